@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(meshtext VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(CMAKE_PROJECT_NAME STREQUAL PROJECT_NAME)
+  set(MESHTEXT_TOP_LEVEL ON)
+else()
+  set(MESHTEXT_TOP_LEVEL OFF)
+endif()
+option(MESHTEXT_BUILD_TESTS "Build meshtext's tests" ${MESHTEXT_TOP_LEVEL})
+option(MESHTEXT_BUILD_SAMPLES "Build meshtext's samples" ${MESHTEXT_TOP_LEVEL})
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+endif()
+
+set(MESHTEXT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MeshtextShaders)
+
+# Every dependency comes from a Debian package (scripts/setup.sh). Found here, at the top,
+# so their imported targets are visible in every folder.
+find_package(Vulkan REQUIRED)   # headers only: the engine loads libvulkan.so.1 itself
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+add_subdirectory(third_party)
+add_subdirectory(engine)
+add_subdirectory(modules/text)
+if(MESHTEXT_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(MESHTEXT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,366 @@
+// meshtext engine — Vulkan context, buffers, render targets, frames in flight, GPU timing,
+// pipelines, PNG capture. The engine knows nothing of text (DESIGN.md §3).
+//
+// Conventions: plain structs and free functions (STYLE.md §1); every function that takes a
+// Context calls Vulkan through ctx.vk. Sizes are in bytes, image sizes in pixels.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "meshtext/vk_functions.h"
+
+namespace meshtext {
+
+// ---- Results for input the user controls (STYLE.md §6 second tier) ---------------------
+
+struct Error {
+  std::string message;
+};
+
+template <class T>
+class [[nodiscard]] Expected {
+ public:
+  Expected(T value) : v_(std::move(value)) {}
+  Expected(Error error) : v_(std::move(error)) {}
+  bool ok() const { return v_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+  T& value() { return std::get<0>(v_); }
+  const T& value() const { return std::get<0>(v_); }
+  T& operator*() { return value(); }
+  T* operator->() { return &value(); }
+  const std::string& error() const { return std::get<1>(v_).message; }
+
+ private:
+  std::variant<T, Error> v_;
+};
+
+struct Ok {};
+using Status = Expected<Ok>;
+
+// ---- Context ------------------------------------------------------------------------------
+
+// Validation messages seen by the debug messenger. Tests fail on any message not in the
+// suppression list (engine/src/context.cpp, one entry per VUID with its reason).
+struct ValidationLog {
+  uint32_t count = 0;               // warnings + errors not suppressed
+  uint32_t suppressed = 0;          // messages matched by the suppression list
+  std::vector<std::string> messages;  // the first few, for the failure report
+  bool print = true;                // echo each message to stderr as it arrives
+};
+
+struct ContextOptions {
+  bool validation = false;        // VK_LAYER_KHRONOS_validation + debug messenger
+  std::string deviceName;         // substring of the device name; empty: $MESHTEXT_DEVICE,
+                                  // else the first discrete GPU, else the first that fits
+  bool enableBarycentrics = true;  // use VK_KHR_fragment_shader_barycentric when present
+  std::vector<const char*> instanceExtensions;  // e.g. GLFW's surface extensions
+  bool swapchain = false;          // enable VK_KHR_swapchain on the device
+};
+
+// Optional features and what the context turned on.
+struct DeviceFeatures {
+  bool taskShader = false;
+  bool meshShaderQueries = false;   // task/mesh invocation counts in pipeline statistics
+  bool pipelineStatistics = false;
+  bool barycentrics = false;        // VK_KHR_fragment_shader_barycentric enabled
+  bool sampleRateShading = false;
+  bool timestamps = false;          // graphics queue has timestampValidBits > 0
+  bool swapchain = false;
+};
+
+struct DeviceLimits {
+  uint32_t maxTaskWorkGroupInvocations = 0;
+  uint32_t maxTaskWorkGroupCount[3] = {};
+  uint32_t maxTaskWorkGroupTotalCount = 0;
+  uint32_t maxTaskPayloadSize = 0;
+  uint32_t maxMeshWorkGroupInvocations = 0;
+  uint32_t maxMeshWorkGroupCount[3] = {};
+  uint32_t maxMeshWorkGroupTotalCount = 0;
+  uint32_t maxMeshOutputVertices = 0;
+  uint32_t maxMeshOutputPrimitives = 0;
+  uint32_t maxPreferredTaskWorkGroupInvocations = 0;
+  uint32_t maxPreferredMeshWorkGroupInvocations = 0;
+  bool prefersLocalInvocationVertexOutput = false;
+  bool prefersLocalInvocationPrimitiveOutput = false;
+  VkSampleCountFlags colorSampleCounts = 0;  // framebuffer colour & depth counts, and-ed
+  float timestampPeriodNs = 0;
+  VkDeviceSize maxStorageBufferRange = 0;
+  uint32_t maxPushConstantsSize = 0;
+  bool standardSampleLocations = false;
+};
+
+struct Context {
+  VulkanFunctions vk;
+  void* loader = nullptr;  // dlopen handle of libvulkan.so.1
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  VkPhysicalDeviceProperties properties{};
+  VkPhysicalDeviceMemoryProperties memory{};
+  std::string driverName;  // VkPhysicalDeviceDriverProperties driverName + driverInfo
+  DeviceFeatures features;
+  DeviceLimits limits;
+  std::unique_ptr<ValidationLog> validation;  // non-null when validation is on
+  VkCommandPool transientPool = VK_NULL_HANDLE;  // one-shot uploads
+};
+
+// Creates instance, device and queue. A missing loader, layer or a device without
+// VK_EXT_mesh_shader is an Error naming what is missing (and which devices were seen).
+Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options);
+void destroyContext(Context& ctx);
+
+// One line per fact: device, driver, mesh/task limits, barycentrics, sample counts.
+std::string describeDevice(const Context& ctx);
+
+// ---- Buffers ------------------------------------------------------------------------------
+
+enum class MemoryUse {
+  DeviceLocal,  // filled by uploadToBuffer
+  Upload,       // host-visible, coherent, persistently mapped (per-frame data)
+  Readback,     // host-visible, cached when possible, persistently mapped
+};
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;
+  VkDeviceAddress address = 0;  // when created with SHADER_DEVICE_ADDRESS usage
+  bool coherent = true;
+};
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+void destroyBuffer(const Context& ctx, Buffer& buffer);
+// Copies bytes into a DeviceLocal buffer through a staging buffer and waits for the copy.
+void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffset, const void* data,
+                    VkDeviceSize size);
+// Makes host writes of a mapped buffer visible to the device (no-op when coherent).
+void flushBuffer(const Context& ctx, const Buffer& buffer, VkDeviceSize offset, VkDeviceSize size);
+void invalidateBuffer(const Context& ctx, const Buffer& buffer);
+
+// Runs `record` in a one-shot command buffer and waits for it.
+template <class F>
+void submitOneShot(const Context& ctx, F&& record);
+VkCommandBuffer beginOneShot(const Context& ctx);
+void endOneShot(const Context& ctx, VkCommandBuffer cmd);
+
+// ---- Images and render targets --------------------------------------------------------------
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // tracked by the functions below
+};
+
+struct RenderTargetDesc {
+  uint32_t width = 0, height = 0;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // or R8G8B8A8_SRGB
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;      // VK_FORMAT_UNDEFINED: no depth
+};
+
+// Offscreen colour (MSAA) + depth, a single-sample resolve target and a readback buffer.
+struct RenderTarget {
+  RenderTargetDesc desc;
+  Image color;    // samples = desc.samples
+  Image resolve;  // single sample; == color's role when samples == 1 (color unused then)
+  Image depth;
+  Buffer readback;  // width * height * 4 bytes
+};
+
+// Checks the sample count against the device (Error names the counts it offers).
+Expected<RenderTarget> createRenderTarget(const Context& ctx, const RenderTargetDesc& desc);
+void destroyRenderTarget(const Context& ctx, RenderTarget& target);
+
+struct ClearValues {
+  float color[4] = {1, 1, 1, 1};  // in the target's colour space (linear for SRGB formats)
+  float depth = 1.0f;
+};
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, RenderTarget& target, const ClearValues& clear);
+void endRendering(const Context& ctx, VkCommandBuffer cmd, RenderTarget& target);
+// Copies the resolved image into target.readback (call after endRendering).
+void recordReadback(const Context& ctx, VkCommandBuffer cmd, RenderTarget& target);
+// RGBA8 rows, top row first, from target.readback (after the frame's fence).
+std::vector<uint8_t> readPixels(const Context& ctx, const RenderTarget& target);
+
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, Image& image, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+void setViewportScissor(const Context& ctx, VkCommandBuffer cmd, uint32_t width, uint32_t height);
+
+// The standard sample locations of the Vulkan spec ("Multisampling", standard sample
+// locations table) for 1, 2, 4, 8 and 16 samples, as (x, y) in [0,1) within the pixel, y
+// down. Empty for other counts. Valid when DeviceLimits::standardSampleLocations.
+std::span<const float[2]> standardSampleLocations(VkSampleCountFlagBits samples);
+
+// Column-major matrix taking 2D points (x, y, 0, 1) of a y-up space to Vulkan clip space,
+// so that a point lands at pixel (originX + scale * x, originY - scale * y) of a
+// width x height framebuffer (pixel y grows downwards).
+void planeToClip(double scale, double originX, double originY, uint32_t width, uint32_t height, float out[16]);
+
+// ---- PNG ----------------------------------------------------------------------------------
+
+struct ImageRGBA8 {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // width * height * 4, top row first
+};
+Status writePng(const std::string& path, const ImageRGBA8& image);
+Expected<ImageRGBA8> readPng(const std::string& path);
+
+// ---- Frames in flight, per-frame upload, GPU timing -----------------------------------------
+
+// A region of host-visible memory handed out for one frame.
+struct UploadSlice {
+  void* data = nullptr;
+  VkDeviceAddress address = 0;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceSize offset = 0;
+};
+
+// Per-frame bump allocator. When a frame needs more than the current block it opens another
+// (nothing is dropped, earlier slices stay valid); when the frame slot comes round again the
+// blocks are merged into one block of the summed size, so a steady state allocates nothing.
+struct UploadArena {
+  std::vector<Buffer> blocks;  // blocks.back() is the one being filled
+  VkDeviceSize used = 0;       // in blocks.back()
+  VkDeviceSize peak = 0;       // bytes handed out this frame, all blocks
+};
+UploadSlice allocateUpload(const Context& ctx, UploadArena& arena, VkDeviceSize size, VkDeviceSize alignment = 16);
+void resetUploadArena(const Context& ctx, UploadArena& arena);  // frame's fence must have signalled
+void destroyUploadArena(const Context& ctx, UploadArena& arena);
+
+struct GpuRegionTime {
+  std::string name;
+  double ms = 0;
+};
+
+constexpr uint32_t kMaxGpuRegionsPerFrame = 64;
+
+struct Frame {
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  UploadArena upload;
+  VkQueryPool timestamps = VK_NULL_HANDLE;
+  std::vector<std::string> regionNames;  // region i uses timestamps 2i and 2i+1
+  std::vector<GpuRegionTime> lastGpuTimes;  // of the previous use of this slot
+  uint64_t frameNumber = 0;
+  bool submitted = false;
+};
+
+struct FrameRing {
+  std::vector<Frame> frames;
+  uint32_t current = 0;
+  uint64_t frameCounter = 0;
+};
+
+FrameRing createFrameRing(const Context& ctx, uint32_t framesInFlight = 2);
+void destroyFrameRing(const Context& ctx, FrameRing& ring);
+// Waits for the slot's previous submission, collects its GPU times, resets its upload arena
+// and begins its command buffer.
+Frame& beginFrame(const Context& ctx, FrameRing& ring);
+// Ends and submits the frame's command buffer (signalling its fence).
+void submitFrame(const Context& ctx, FrameRing& ring, Frame& frame);
+// Waits for every submitted frame and collects their GPU times.
+void waitFrames(const Context& ctx, FrameRing& ring);
+
+// GPU timestamps around a region of the frame's command buffer; times are read back when
+// the slot is next waited for (Frame::lastGpuTimes). Returns the region's id.
+uint32_t beginGpuRegion(const Context& ctx, Frame& frame, const char* name);
+void endGpuRegion(const Context& ctx, Frame& frame, uint32_t region);
+
+struct CpuTimer {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double elapsedMs() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
+// ---- Pipeline statistics (tests prove "one draw, nothing lost" from the GPU's counts) ------
+
+struct PipelineStats {
+  uint64_t taskInvocations = 0;
+  uint64_t meshInvocations = 0;  // one per mesh workgroup invocation (workgroups * size)
+  uint64_t fragmentInvocations = 0;
+  uint64_t clippingPrimitives = 0;
+};
+
+struct PipelineStatsQuery {
+  VkQueryPool pool = VK_NULL_HANDLE;
+  bool mesh = false;  // task/mesh counters included
+};
+// Error when the device lacks pipelineStatisticsQuery.
+Expected<PipelineStatsQuery> createPipelineStatsQuery(const Context& ctx);
+void destroyPipelineStatsQuery(const Context& ctx, PipelineStatsQuery& query);
+void resetPipelineStats(const Context& ctx, VkCommandBuffer cmd, const PipelineStatsQuery& query);  // outside rendering
+void beginPipelineStats(const Context& ctx, VkCommandBuffer cmd, const PipelineStatsQuery& query);
+void endPipelineStats(const Context& ctx, VkCommandBuffer cmd, const PipelineStatsQuery& query);
+PipelineStats readPipelineStats(const Context& ctx, const PipelineStatsQuery& query);  // waits
+
+// ---- Pipelines (STYLE.md §5: a pipeline is one call) ---------------------------------------
+
+struct ShaderCode {
+  const uint32_t* words = nullptr;
+  size_t bytes = 0;
+};
+template <size_t N>
+constexpr ShaderCode shaderCode(const uint32_t (&words)[N]) {
+  return ShaderCode{words, N * sizeof(uint32_t)};
+}
+
+enum class BlendMode { Opaque, PremultipliedAlpha };
+
+struct PipelineDesc {
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;  // UNDEFINED: none
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+  float minSampleShading = 0.0f;  // > 0 turns sample-rate shading on
+  BlendMode blend = BlendMode::PremultipliedAlpha;
+  bool depthTest = false;
+  bool depthWrite = false;
+  VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  std::vector<VkSpecializationMapEntry> specialization;  // applied to every stage
+  std::vector<uint8_t> specializationData;
+};
+
+// Task stage optional (words == nullptr).
+VkPipeline createMeshPipeline(const Context& ctx, const PipelineDesc& desc, ShaderCode task, ShaderCode mesh,
+                              ShaderCode fragment);
+
+struct VertexInput {
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+};
+VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, const VertexInput& input,
+                                ShaderCode vertex, ShaderCode fragment);
+
+VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantBytes,
+                                      VkShaderStageFlags pushStages,
+                                      std::span<const VkDescriptorSetLayout> setLayouts = {});
+
+// ---- inline ------------------------------------------------------------------------------
+
+template <class F>
+void submitOneShot(const Context& ctx, F&& record) {
+  VkCommandBuffer cmd = beginOneShot(ctx);
+  record(cmd);
+  endOneShot(ctx, cmd);
+}
+
+}  // namespace meshtext

@@ -1,0 +1,147 @@
+// meshtext engine — the Vulkan function table.
+//
+// The engine never calls a Vulkan prototype: VK_NO_PROTOTYPES is set and every call goes
+// through Context::vk, loaded with vkGetInstanceProcAddr / vkGetDeviceProcAddr. Tests
+// replace entries of this table to count recorded commands (draws, dispatches) and to inject
+// faults (device loss, out-of-memory) without touching the engine.
+#pragma once
+
+#ifndef VK_NO_PROTOTYPES
+#define VK_NO_PROTOTYPES
+#endif
+#include <vulkan/vulkan.h>
+
+// Functions reached before an instance exists.
+#define MT_VK_GLOBAL_FUNCTIONS(X)          \
+  X(CreateInstance)                        \
+  X(EnumerateInstanceExtensionProperties)  \
+  X(EnumerateInstanceLayerProperties)      \
+  X(EnumerateInstanceVersion)
+
+#define MT_VK_INSTANCE_FUNCTIONS(X)            \
+  X(DestroyInstance)                           \
+  X(EnumeratePhysicalDevices)                  \
+  X(GetPhysicalDeviceProperties)               \
+  X(GetPhysicalDeviceProperties2)              \
+  X(GetPhysicalDeviceFeatures2)                \
+  X(GetPhysicalDeviceMemoryProperties)         \
+  X(GetPhysicalDeviceQueueFamilyProperties)    \
+  X(GetPhysicalDeviceFormatProperties)         \
+  X(EnumerateDeviceExtensionProperties)        \
+  X(CreateDevice)                              \
+  X(GetDeviceProcAddr)                         \
+  X(CreateDebugUtilsMessengerEXT)              \
+  X(DestroyDebugUtilsMessengerEXT)             \
+  X(DestroySurfaceKHR)                         \
+  X(GetPhysicalDeviceSurfaceSupportKHR)        \
+  X(GetPhysicalDeviceSurfaceCapabilitiesKHR)   \
+  X(GetPhysicalDeviceSurfaceFormatsKHR)        \
+  X(GetPhysicalDeviceSurfacePresentModesKHR)
+
+#define MT_VK_DEVICE_FUNCTIONS(X)          \
+  X(DestroyDevice)                         \
+  X(GetDeviceQueue)                        \
+  X(DeviceWaitIdle)                        \
+  X(QueueSubmit)                           \
+  X(QueueWaitIdle)                         \
+  X(AllocateMemory)                        \
+  X(FreeMemory)                            \
+  X(MapMemory)                             \
+  X(UnmapMemory)                           \
+  X(FlushMappedMemoryRanges)               \
+  X(InvalidateMappedMemoryRanges)          \
+  X(CreateBuffer)                          \
+  X(DestroyBuffer)                         \
+  X(GetBufferMemoryRequirements)           \
+  X(BindBufferMemory)                      \
+  X(GetBufferDeviceAddress)                \
+  X(CreateImage)                           \
+  X(DestroyImage)                          \
+  X(GetImageMemoryRequirements)            \
+  X(BindImageMemory)                       \
+  X(CreateImageView)                       \
+  X(DestroyImageView)                      \
+  X(CreateShaderModule)                    \
+  X(DestroyShaderModule)                   \
+  X(CreatePipelineLayout)                  \
+  X(DestroyPipelineLayout)                 \
+  X(CreateGraphicsPipelines)               \
+  X(DestroyPipeline)                       \
+  X(CreateDescriptorSetLayout)             \
+  X(DestroyDescriptorSetLayout)            \
+  X(CreateCommandPool)                     \
+  X(DestroyCommandPool)                    \
+  X(ResetCommandPool)                      \
+  X(AllocateCommandBuffers)                \
+  X(FreeCommandBuffers)                    \
+  X(BeginCommandBuffer)                    \
+  X(EndCommandBuffer)                      \
+  X(CreateFence)                           \
+  X(DestroyFence)                          \
+  X(WaitForFences)                         \
+  X(ResetFences)                           \
+  X(CreateSemaphore)                       \
+  X(DestroySemaphore)                      \
+  X(CreateQueryPool)                       \
+  X(DestroyQueryPool)                      \
+  X(GetQueryPoolResults)                   \
+  X(CmdResetQueryPool)                     \
+  X(CmdWriteTimestamp2)                    \
+  X(CmdBeginQuery)                         \
+  X(CmdEndQuery)                           \
+  X(CmdPipelineBarrier2)                   \
+  X(CmdBeginRendering)                     \
+  X(CmdEndRendering)                       \
+  X(CmdBindPipeline)                       \
+  X(CmdBindVertexBuffers)                  \
+  X(CmdBindIndexBuffer)                    \
+  X(CmdPushConstants)                      \
+  X(CmdSetViewport)                        \
+  X(CmdSetScissor)                         \
+  X(CmdCopyBuffer)                         \
+  X(CmdCopyImageToBuffer)                  \
+  X(CmdCopyBufferToImage)                  \
+  X(CmdBlitImage)                          \
+  X(CmdFillBuffer)                         \
+  X(CmdDraw)                               \
+  X(CmdDrawIndexed)                        \
+  X(CmdDrawIndirect)                       \
+  X(CmdDrawIndexedIndirect)                \
+  X(CmdDrawIndexedIndirectCount)           \
+  X(CmdDrawMeshTasksEXT)                   \
+  X(CmdDrawMeshTasksIndirectEXT)           \
+  X(CmdDrawMeshTasksIndirectCountEXT)      \
+  X(CmdDispatch)                           \
+  X(CmdDispatchIndirect)                   \
+  X(CreateSwapchainKHR)                    \
+  X(DestroySwapchainKHR)                   \
+  X(GetSwapchainImagesKHR)                 \
+  X(AcquireNextImageKHR)                   \
+  X(QueuePresentKHR)
+
+namespace meshtext {
+
+// Every Vulkan entry point the engine uses; a null entry is an extension the device lacks.
+struct VulkanFunctions {
+  PFN_vkGetInstanceProcAddr GetInstanceProcAddr = nullptr;
+#define MT_VK_DECLARE(name) PFN_vk##name name = nullptr;
+  MT_VK_GLOBAL_FUNCTIONS(MT_VK_DECLARE)
+  MT_VK_INSTANCE_FUNCTIONS(MT_VK_DECLARE)
+  MT_VK_DEVICE_FUNCTIONS(MT_VK_DECLARE)
+#undef MT_VK_DECLARE
+};
+
+const char* vkResultName(VkResult result);
+
+// Programming-error tier (STYLE.md §6): prints the call, the VkResult name and file:line,
+// then aborts. Input the user controls never goes through this.
+[[noreturn]] void vkCheckFailed(const char* call, VkResult result, const char* file, int line);
+
+}  // namespace meshtext
+
+#define VK_CHECK(call)                                                            \
+  do {                                                                            \
+    VkResult vk_check_result_ = (call);                                           \
+    if (vk_check_result_ < 0)                                                     \
+      ::meshtext::vkCheckFailed(#call, vk_check_result_, __FILE__, __LINE__);     \
+  } while (0)

@@ -1,0 +1,155 @@
+// Graphics pipelines in one call each (STYLE.md §5): the mesh pipeline (task/mesh/fragment)
+// and the classic vertex pipeline, sharing every fixed-function struct below.
+#include <vector>
+
+#include "meshtext/engine.h"
+
+namespace meshtext {
+
+namespace {
+
+VkShaderModule createModule(const Context& ctx, ShaderCode code) {
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = code.bytes;
+  info.pCode = code.words;
+  VkShaderModule m;
+  VK_CHECK(ctx.vk.CreateShaderModule(ctx.device, &info, nullptr, &m));
+  return m;
+}
+
+struct Stages {
+  std::vector<VkPipelineShaderStageCreateInfo> infos;
+  std::vector<VkShaderModule> modules;
+  VkSpecializationInfo spec{};
+};
+
+void addStage(const Context& ctx, Stages& s, const PipelineDesc& desc, VkShaderStageFlagBits stage, ShaderCode code) {
+  if (!code.words) return;
+  VkShaderModule m = createModule(ctx, code);
+  s.modules.push_back(m);
+  VkPipelineShaderStageCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage = stage;
+  info.module = m;
+  info.pName = "main";
+  info.pSpecializationInfo = desc.specialization.empty() ? nullptr : &s.spec;
+  s.infos.push_back(info);
+}
+
+VkPipeline build(const Context& ctx, const PipelineDesc& desc, Stages& stages,
+                 const VkPipelineVertexInputStateCreateInfo* vertexInput,
+                 const VkPipelineInputAssemblyStateCreateInfo* inputAssembly) {
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.cullMode;
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = desc.samples;
+  ms.sampleShadingEnable = desc.minSampleShading > 0 ? VK_TRUE : VK_FALSE;
+  ms.minSampleShading = desc.minSampleShading;
+
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = desc.depthCompare;
+
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                         VK_COLOR_COMPONENT_A_BIT;
+  if (desc.blend == BlendMode::PremultipliedAlpha) {
+    // out = src + (1 - src.a) * dst, for colour and alpha alike (premultiplied "over").
+    blend.blendEnable = VK_TRUE;
+    blend.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.colorBlendOp = VK_BLEND_OP_ADD;
+    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb.attachmentCount = 1;
+  cb.pAttachments = &blend;
+
+  VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dyn;
+
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &desc.colorFormat;
+  rendering.depthAttachmentFormat = desc.depthFormat;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  info.stageCount = static_cast<uint32_t>(stages.infos.size());
+  info.pStages = stages.infos.data();
+  info.pVertexInputState = vertexInput;
+  info.pInputAssemblyState = inputAssembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &ms;
+  info.pDepthStencilState = desc.depthFormat != VK_FORMAT_UNDEFINED ? &depth : nullptr;
+  info.pColorBlendState = &cb;
+  info.pDynamicState = &dynamic;
+  info.layout = desc.layout;
+
+  VkPipeline pipeline;
+  VK_CHECK(ctx.vk.CreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  for (VkShaderModule m : stages.modules) ctx.vk.DestroyShaderModule(ctx.device, m, nullptr);
+  return pipeline;
+}
+
+Stages makeStages(const PipelineDesc& desc) {
+  Stages s;
+  s.spec.mapEntryCount = static_cast<uint32_t>(desc.specialization.size());
+  s.spec.pMapEntries = desc.specialization.data();
+  s.spec.dataSize = desc.specializationData.size();
+  s.spec.pData = desc.specializationData.data();
+  return s;
+}
+
+}  // namespace
+
+VkPipeline createMeshPipeline(const Context& ctx, const PipelineDesc& desc, ShaderCode task, ShaderCode mesh,
+                              ShaderCode fragment) {
+  Stages s = makeStages(desc);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_TASK_BIT_EXT, task);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_MESH_BIT_EXT, mesh);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_FRAGMENT_BIT, fragment);
+  return build(ctx, desc, s, nullptr, nullptr);
+}
+
+VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, const VertexInput& input,
+                                ShaderCode vertex, ShaderCode fragment) {
+  Stages s = makeStages(desc);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_VERTEX_BIT, vertex);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_FRAGMENT_BIT, fragment);
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vi.vertexBindingDescriptionCount = static_cast<uint32_t>(input.bindings.size());
+  vi.pVertexBindingDescriptions = input.bindings.data();
+  vi.vertexAttributeDescriptionCount = static_cast<uint32_t>(input.attributes.size());
+  vi.pVertexAttributeDescriptions = input.attributes.data();
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = input.topology;
+  return build(ctx, desc, s, &vi, &ia);
+}
+
+VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantBytes, VkShaderStageFlags pushStages,
+                                      std::span<const VkDescriptorSetLayout> setLayouts) {
+  VkPushConstantRange range{pushStages, 0, pushConstantBytes};
+  VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  info.setLayoutCount = static_cast<uint32_t>(setLayouts.size());
+  info.pSetLayouts = setLayouts.data();
+  info.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
+  info.pPushConstantRanges = pushConstantBytes ? &range : nullptr;
+  VkPipelineLayout layout;
+  VK_CHECK(ctx.vk.CreatePipelineLayout(ctx.device, &info, nullptr, &layout));
+  return layout;
+}
+
+}  // namespace meshtext

@@ -1,0 +1,364 @@
+// Buffers, images, one-shot submissions and offscreen render targets.
+#include <cstring>
+
+#include "meshtext/engine.h"
+
+namespace meshtext {
+
+namespace {
+
+uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred) {
+  const VkPhysicalDeviceMemoryProperties& m = ctx.memory;
+  for (uint32_t pass = 0; pass < 2; ++pass) {
+    VkMemoryPropertyFlags want = pass == 0 ? required | preferred : required;
+    for (uint32_t i = 0; i < m.memoryTypeCount; ++i)
+      if ((typeBits & (1u << i)) && (m.memoryTypes[i].propertyFlags & want) == want) return i;
+  }
+  vkCheckFailed("findMemoryType (no memory type fits)", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
+}
+
+VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred, bool deviceAddress, VkMemoryPropertyFlags* gotFlags) {
+  VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+  flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, deviceAddress ? &flags : nullptr};
+  info.allocationSize = req.size;
+  info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, preferred);
+  if (gotFlags) *gotFlags = ctx.memory.memoryTypes[info.memoryTypeIndex].propertyFlags;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(ctx.vk.AllocateMemory(ctx.device, &info, nullptr, &memory));
+  return memory;
+}
+
+}  // namespace
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use) {
+  const VulkanFunctions& vk = ctx.vk;
+  Buffer b;
+  b.size = size;
+  if (use == MemoryUse::DeviceLocal) usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VK_CHECK(vk.CreateBuffer(ctx.device, &info, nullptr, &b.buffer));
+  VkMemoryRequirements req;
+  vk.GetBufferMemoryRequirements(ctx.device, b.buffer, &req);
+
+  VkMemoryPropertyFlags required = 0, preferred = 0;
+  switch (use) {
+    case MemoryUse::DeviceLocal:
+      preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+      break;
+    case MemoryUse::Upload:
+      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      break;
+    case MemoryUse::Readback:
+      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+      preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+      break;
+  }
+  const bool address = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
+  VkMemoryPropertyFlags got = 0;
+  b.memory = allocate(ctx, req, required, preferred, address, &got);
+  VK_CHECK(vk.BindBufferMemory(ctx.device, b.buffer, b.memory, 0));
+  b.coherent = (got & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+  if (use != MemoryUse::DeviceLocal) VK_CHECK(vk.MapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  if (address) {
+    VkBufferDeviceAddressInfo ai{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+    ai.buffer = b.buffer;
+    b.address = vk.GetBufferDeviceAddress(ctx.device, &ai);
+  }
+  return b;
+}
+
+void destroyBuffer(const Context& ctx, Buffer& b) {
+  if (b.buffer) ctx.vk.DestroyBuffer(ctx.device, b.buffer, nullptr);
+  if (b.memory) ctx.vk.FreeMemory(ctx.device, b.memory, nullptr);
+  b = Buffer{};
+}
+
+void flushBuffer(const Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size) {
+  if (b.coherent) return;
+  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+  range.memory = b.memory;
+  range.offset = offset;
+  range.size = size;
+  VK_CHECK(ctx.vk.FlushMappedMemoryRanges(ctx.device, 1, &range));
+}
+
+void invalidateBuffer(const Context& ctx, const Buffer& b) {
+  if (b.coherent) return;
+  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+  range.memory = b.memory;
+  range.size = VK_WHOLE_SIZE;
+  VK_CHECK(ctx.vk.InvalidateMappedMemoryRanges(ctx.device, 1, &range));
+}
+
+VkCommandBuffer beginOneShot(const Context& ctx) {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = ctx.transientPool;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  VK_CHECK(ctx.vk.AllocateCommandBuffers(ctx.device, &ai, &cmd));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(ctx.vk.BeginCommandBuffer(cmd, &bi));
+  return cmd;
+}
+
+void endOneShot(const Context& ctx, VkCommandBuffer cmd) {
+  VK_CHECK(ctx.vk.EndCommandBuffer(cmd));
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  VK_CHECK(ctx.vk.CreateFence(ctx.device, &fi, nullptr, &fence));
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VK_CHECK(ctx.vk.QueueSubmit(ctx.queue, 1, &si, fence));
+  VK_CHECK(ctx.vk.WaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX));
+  ctx.vk.DestroyFence(ctx.device, fence, nullptr);
+  ctx.vk.FreeCommandBuffers(ctx.device, ctx.transientPool, 1, &cmd);
+}
+
+void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffset, const void* data,
+                    VkDeviceSize size) {
+  if (size == 0) return;
+  Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+  std::memcpy(staging.mapped, data, size);
+  flushBuffer(ctx, staging, 0, VK_WHOLE_SIZE);
+  submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+    VkBufferCopy copy{0, dstOffset, size};
+    ctx.vk.CmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &copy);
+    VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    mb.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &mb;
+    ctx.vk.CmdPipelineBarrier2(cmd, &dep);
+  });
+  destroyBuffer(ctx, staging);
+}
+
+// ---- images ---------------------------------------------------------------------------------
+
+namespace {
+
+Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, VkSampleCountFlagBits samples,
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  const VulkanFunctions& vk = ctx.vk;
+  Image img;
+  img.format = format;
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {w, h, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = samples;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VK_CHECK(vk.CreateImage(ctx.device, &info, nullptr, &img.image));
+  VkMemoryRequirements req;
+  vk.GetImageMemoryRequirements(ctx.device, img.image, &req);
+  img.memory = allocate(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, false, nullptr);
+  VK_CHECK(vk.BindImageMemory(ctx.device, img.image, img.memory, 0));
+  VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  vi.image = img.image;
+  vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  vi.format = format;
+  vi.subresourceRange = {aspect, 0, 1, 0, 1};
+  VK_CHECK(vk.CreateImageView(ctx.device, &vi, nullptr, &img.view));
+  return img;
+}
+
+void destroyImage(const Context& ctx, Image& img) {
+  if (img.view) ctx.vk.DestroyImageView(ctx.device, img.view, nullptr);
+  if (img.image) ctx.vk.DestroyImage(ctx.device, img.image, nullptr);
+  if (img.memory) ctx.vk.FreeMemory(ctx.device, img.memory, nullptr);
+  img = Image{};
+}
+
+}  // namespace
+
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, Image& image, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess, VkImageAspectFlags aspect) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = srcStage;
+  b.srcAccessMask = srcAccess;
+  b.dstStageMask = dstStage;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = image.layout;
+  b.newLayout = newLayout;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image.image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = 1;
+  dep.pImageMemoryBarriers = &b;
+  ctx.vk.CmdPipelineBarrier2(cmd, &dep);
+  image.layout = newLayout;
+}
+
+Expected<RenderTarget> createRenderTarget(const Context& ctx, const RenderTargetDesc& desc) {
+  if (desc.width == 0 || desc.height == 0)
+    return Error{"render target size must be positive, got " + std::to_string(desc.width) + "x" +
+                 std::to_string(desc.height)};
+  if (!(ctx.limits.colorSampleCounts & desc.samples)) {
+    std::string offered;
+    for (uint32_t bit = 1; bit <= 64; bit <<= 1)
+      if (ctx.limits.colorSampleCounts & bit) offered += (offered.empty() ? "" : ", ") + std::to_string(bit);
+    return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName +
+                 " (sample counts: " + offered + ")"};
+  }
+  RenderTarget t;
+  t.desc = desc;
+  const VkImageUsageFlags resolveUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (desc.samples != VK_SAMPLE_COUNT_1_BIT)
+    t.color = createImage(ctx, desc.width, desc.height, desc.colorFormat, desc.samples,
+                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                          VK_IMAGE_ASPECT_COLOR_BIT);
+  t.resolve = createImage(ctx, desc.width, desc.height, desc.colorFormat, VK_SAMPLE_COUNT_1_BIT, resolveUsage,
+                          VK_IMAGE_ASPECT_COLOR_BIT);
+  if (desc.depthFormat != VK_FORMAT_UNDEFINED)
+    t.depth = createImage(ctx, desc.width, desc.height, desc.depthFormat, desc.samples,
+                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  t.readback = createBuffer(ctx, VkDeviceSize(desc.width) * desc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            MemoryUse::Readback);
+  return t;
+}
+
+void destroyRenderTarget(const Context& ctx, RenderTarget& t) {
+  destroyImage(ctx, t.color);
+  destroyImage(ctx, t.resolve);
+  destroyImage(ctx, t.depth);
+  destroyBuffer(ctx, t.readback);
+}
+
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, RenderTarget& t, const ClearValues& clear) {
+  const bool msaa = t.desc.samples != VK_SAMPLE_COUNT_1_BIT;
+  const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkAccessFlags2 colorAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+  // Contents are cleared, so the old layout is discarded (UNDEFINED -> attachment).
+  if (msaa) {
+    t.color.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    imageBarrier(ctx, cmd, t.color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorStage, 0, colorStage, colorAccess);
+  }
+  t.resolve.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  imageBarrier(ctx, cmd, t.resolve, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_PIPELINE_STAGE_2_COPY_BIT | colorStage, 0, colorStage, colorAccess);
+  if (t.depth.image) {
+    const VkPipelineStageFlags2 depthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    t.depth.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    imageBarrier(ctx, cmd, t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStages,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                 VK_IMAGE_ASPECT_DEPTH_BIT);
+  }
+
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = msaa ? t.color.view : t.resolve.view;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+  std::memcpy(color.clearValue.color.float32, clear.color, sizeof(clear.color));
+  if (msaa) {
+    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    color.resolveImageView = t.resolve.view;
+    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = t.depth.view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {clear.depth, 0};
+
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {t.desc.width, t.desc.height}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachments = &color;
+  ri.pDepthAttachment = t.depth.image ? &depth : nullptr;
+  ctx.vk.CmdBeginRendering(cmd, &ri);
+  setViewportScissor(ctx, cmd, t.desc.width, t.desc.height);
+}
+
+void endRendering(const Context& ctx, VkCommandBuffer cmd, RenderTarget&) { ctx.vk.CmdEndRendering(cmd); }
+
+void recordReadback(const Context& ctx, VkCommandBuffer cmd, RenderTarget& t) {
+  imageBarrier(ctx, cmd, t.resolve, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {t.desc.width, t.desc.height, 1};
+  ctx.vk.CmdCopyImageToBuffer(cmd, t.resolve.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1,
+                              &region);
+  VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  mb.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &mb;
+  ctx.vk.CmdPipelineBarrier2(cmd, &dep);
+}
+
+std::vector<uint8_t> readPixels(const Context& ctx, const RenderTarget& t) {
+  invalidateBuffer(ctx, t.readback);
+  const auto* p = static_cast<const uint8_t*>(t.readback.mapped);
+  return std::vector<uint8_t>(p, p + size_t(t.desc.width) * t.desc.height * 4);
+}
+
+void setViewportScissor(const Context& ctx, VkCommandBuffer cmd, uint32_t width, uint32_t height) {
+  VkViewport vp{0, 0, float(width), float(height), 0, 1};
+  VkRect2D sc{{0, 0}, {width, height}};
+  ctx.vk.CmdSetViewport(cmd, 0, 1, &vp);
+  ctx.vk.CmdSetScissor(cmd, 0, 1, &sc);
+}
+
+}  // namespace meshtext
+
+namespace meshtext {
+
+std::span<const float[2]> standardSampleLocations(VkSampleCountFlagBits samples) {
+  static const float s1[1][2] = {{0.5f, 0.5f}};
+  static const float s2[2][2] = {{0.75f, 0.75f}, {0.25f, 0.25f}};
+  static const float s4[4][2] = {{0.375f, 0.125f}, {0.875f, 0.375f}, {0.125f, 0.625f}, {0.625f, 0.875f}};
+  static const float s8[8][2] = {{0.5625f, 0.3125f}, {0.4375f, 0.6875f}, {0.8125f, 0.5625f}, {0.3125f, 0.1875f},
+                                 {0.1875f, 0.8125f}, {0.0625f, 0.4375f}, {0.6875f, 0.9375f}, {0.9375f, 0.0625f}};
+  static const float s16[16][2] = {{0.5625f, 0.5625f}, {0.4375f, 0.3125f}, {0.3125f, 0.625f}, {0.75f, 0.4375f},
+                                   {0.1875f, 0.375f},  {0.625f, 0.8125f},  {0.8125f, 0.6875f}, {0.6875f, 0.1875f},
+                                   {0.375f, 0.875f},   {0.5f, 0.0625f},    {0.25f, 0.125f},    {0.125f, 0.75f},
+                                   {0.0f, 0.5f},       {0.9375f, 0.25f},   {0.875f, 0.9375f},  {0.0625f, 0.0f}};
+  switch (samples) {
+    case VK_SAMPLE_COUNT_1_BIT: return s1;
+    case VK_SAMPLE_COUNT_2_BIT: return s2;
+    case VK_SAMPLE_COUNT_4_BIT: return s4;
+    case VK_SAMPLE_COUNT_8_BIT: return s8;
+    case VK_SAMPLE_COUNT_16_BIT: return s16;
+    default: return {};
+  }
+}
+
+void planeToClip(double scale, double originX, double originY, uint32_t width, uint32_t height, float out[16]) {
+  for (int i = 0; i < 16; ++i) out[i] = 0;
+  out[0] = float(2.0 * scale / width);                 // x scale
+  out[5] = float(-2.0 * scale / height);               // y scale (y up -> pixel y down)
+  out[10] = 1.0f;
+  out[12] = float(2.0 * originX / width - 1.0);        // x offset
+  out[13] = float(2.0 * originY / height - 1.0);       // y offset
+  out[15] = 1.0f;
+}
+
+}  // namespace meshtext

@@ -1,0 +1,90 @@
+// meshtext — limits and GPU structs shared by C++ and GLSL (niagara's config.h idiom).
+//
+// Every struct here is std430 on the GLSL side; the C++ side mirrors it with
+// static_asserts on size and offsets (tests/test_shader_layout.cpp also reflects the
+// compiled SPIR-V with spirv-cross and compares). Layout rules kept on purpose
+// (DESIGN.md §2 "Layout traps"): mat4 first, strides multiples of 16 (or 8 for the vec2
+// vertex array), no vec3.
+#ifndef MESHTEXT_SHARED_H
+#define MESHTEXT_SHARED_H
+
+// ---- Glyphlet limits (DESIGN.md §2): one mesh workgroup draws one glyphlet. -------------
+// 64 vertices / 124 triangles: the AMD GPUOpen mesh-shader font paper's choice; 124 keeps a
+// glyphlet's primitive output under 128 and its local indices in 8 bits.
+#define MT_GLYPHLET_MAX_VERTICES 64
+#define MT_GLYPHLET_MAX_TRIANGLES 124
+// Invocations per mesh workgroup: the H100's preferred mesh workgroup size is 32.
+#define MT_MESH_WORKGROUP_SIZE 32
+
+// ---- Triangle word: bits 0-7, 8-15, 16-23 = local vertex indices (a, c, b for curves),
+// bits 24-25 = type, bits 26-31 = flags (reserved; vector art keeps a paint index beside).
+#define MT_TRI_SOLID 0u
+#define MT_TRI_CONVEX 1u   // keep f = u^2 - v <= 0 (bulge between chord and curve)
+#define MT_TRI_CONCAVE 2u  // keep f >= 0 (between curve and control point)
+#define MT_TRI_TYPE_SHIFT 24
+#define MT_TRI_TYPE_BITS 2
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+namespace meshtext::gpu {
+using uint = uint32_t;
+struct vec2 { float x, y; };
+struct vec4 { float x, y, z, w; };
+struct mat4 { float m[16]; };  // column-major, as GLSL
+#define MT_STRUCT(name) struct name
+#else
+#define MT_STRUCT(name) struct name
+#endif
+
+// One glyphlet: a piece of a glyph of at most MT_GLYPHLET_MAX_* vertices / triangles.
+MT_STRUCT(GpuGlyphlet) {
+  uint vertexBase;     // first vertex in the vertex table
+  uint triangleBase;   // first triangle word in the triangle table
+  uint vertexCount;    // <= MT_GLYPHLET_MAX_VERTICES
+  uint triangleCount;  // <= MT_GLYPHLET_MAX_TRIANGLES
+};
+
+// Glyph-index offset table entry, indexed by global glyph index (font base + glyph id).
+MT_STRUCT(GpuGlyphEntry) {
+  uint firstGlyphlet;
+  uint glyphletCount;   // 0 = empty glyph (space): the task shader launches nothing
+  float invUnitsPerEm;  // 1 / the font's unitsPerEm: font units -> em
+  uint flags;           // reserved
+};
+
+// Per-frame: one record per character (DESIGN.md §2).
+MT_STRUCT(GpuCharacter) {
+  vec2 pen;     // pen position in em units of the run's space (glyph-local * invUnitsPerEm + pen)
+  uint glyph;   // global glyph index
+  uint run;     // index into the run table
+};
+
+// Per-frame: one record per run (one text component's placement).
+MT_STRUCT(GpuRun) {
+  mat4 transform;  // run space (em-scaled) -> clip space
+  vec4 color;      // premultiplied linear RGBA
+  vec4 clip;       // clip rectangle in framebuffer pixels (x0, y0, x1, y1); x1 < x0 = none
+  uint flags;      // MT_RUN_* bits
+  float depth;     // depth slice of this run (strict LESS: first write wins in a run)
+  uint pad0;
+  uint pad1;
+};
+#define MT_RUN_WORLD 1u  // depth-tested against the scene (else HUD: always on top)
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuGlyphlet) == 16);
+static_assert(sizeof(GpuGlyphEntry) == 16 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8);
+static_assert(sizeof(GpuCharacter) == 16 && offsetof(GpuCharacter, glyph) == 8);
+static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 &&
+              offsetof(GpuRun, clip) == 80 && offsetof(GpuRun, flags) == 96 &&
+              offsetof(GpuRun, depth) == 100);
+
+constexpr uint packTriangle(uint i0, uint i1, uint i2, uint type) {
+  return i0 | (i1 << 8) | (i2 << 16) | (type << MT_TRI_TYPE_SHIFT);
+}
+constexpr uint triangleType(uint word) { return (word >> MT_TRI_TYPE_SHIFT) & 3u; }
+}  // namespace meshtext::gpu
+#endif
+
+#endif  // MESHTEXT_SHARED_H
