@@ -78,6 +78,8 @@ TEST_F(Frames, OneDrawAndPipelineStatisticsOfTheParenGlyph) {
     counts = recordedCommands(f.cmd);
     submitFrame(*ctx, ring, f);
     waitFrames(*ctx, ring);
+    EXPECT_GT(f.cpuRecordMs, 0.0);
+    EXPECT_GT(f.cpuSubmitMs, 0.0);
     EXPECT_EQ(counts.meshDraws, 1u) << "frame " << frameIndex;  // counts restart at each begin
     EXPECT_EQ(counts.total(), 1u);
     if (ctx->features.timestamps) {

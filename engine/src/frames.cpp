@@ -127,15 +127,19 @@ Frame& beginFrame(const Context& ctx, FrameRing& ring) {
   f.regionNames.clear();
   if (f.timestamps) vk.CmdResetQueryPool(f.cmd, f.timestamps, 0, kMaxGpuRegionsPerFrame * 2);
   f.frameNumber = ring.frameCounter++;
+  f.recordTimer = CpuTimer{};
   return f;
 }
 
 void submitFrame(const Context& ctx, FrameRing& ring, Frame& f) {
+  f.cpuRecordMs = f.recordTimer.elapsedMs();
+  const CpuTimer submitTimer;
   VK_CHECK(ctx.vk.EndCommandBuffer(f.cmd));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &f.cmd;
   VK_CHECK(ctx.vk.QueueSubmit(ctx.queue, 1, &si, f.fence));
+  f.cpuSubmitMs = submitTimer.elapsedMs();
   f.submitted = true;
   ring.current = (ring.current + 1) % static_cast<uint32_t>(ring.frames.size());
 }

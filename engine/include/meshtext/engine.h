@@ -249,6 +249,13 @@ struct GpuRegionTime {
 
 constexpr uint32_t kMaxGpuRegionsPerFrame = 64;
 
+struct CpuTimer {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double elapsedMs() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
 struct Frame {
   VkCommandPool pool = VK_NULL_HANDLE;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -259,6 +266,9 @@ struct Frame {
   std::vector<GpuRegionTime> lastGpuTimes;  // of the previous use of this slot
   uint64_t frameNumber = 0;
   bool submitted = false;
+  CpuTimer recordTimer;      // started when the command buffer is begun
+  double cpuRecordMs = 0;    // begin -> submitFrame of this frame: the CPU's recording time
+  double cpuSubmitMs = 0;    // vkEndCommandBuffer + vkQueueSubmit of this frame
 };
 
 struct FrameRing {
@@ -281,13 +291,6 @@ void waitFrames(const Context& ctx, FrameRing& ring);
 // the slot is next waited for (Frame::lastGpuTimes). Returns the region's id.
 uint32_t beginGpuRegion(const Context& ctx, Frame& frame, const char* name);
 void endGpuRegion(const Context& ctx, Frame& frame, uint32_t region);
-
-struct CpuTimer {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double elapsedMs() const {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
-};
 
 // ---- Pipeline statistics (tests prove "one draw, nothing lost" from the GPU's counts) ------
 

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs a command on the lent NVIDIA machine over a pack made by scripts/device-pack.sh:
+# unpacks the Vulkan loader and the pack, points the loader at the validation layer and
+# the programs at the carried libraries, then runs the command from the pack's folder.
+# Files the command writes under $MESHTEXT_TEST_OUTPUT (= $OUT) come back.
+#
+#   bash scripts/device-run.sh 'bin/test_device && bin/test_golden_paren'
+set -euo pipefail
+cd "$(dirname "$0")/.."
+for f in .gl/*.deb; do dpkg -x "$f" /; done
+ldconfig
+work=/tmp/meshtext-device
+rm -rf "$work" && mkdir -p "$work"
+tar -C "$work" -xJf .devpack/pack.tar.xz
+export LD_LIBRARY_PATH="$work/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export VK_LAYER_PATH="$work/layers"
+export MESHTEXT_TEST_OUTPUT="${OUT:-$work/out}"
+if ! ls /usr/share/vulkan/icd.d/nvidia_icd.json /etc/vulkan/icd.d/nvidia_icd.json >/dev/null 2>&1 &&
+   [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
+  export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+fi
+nvidia-smi --query-gpu=name,driver_version --format=csv,noheader || true
+cd "$work"
+bash -c "$1"
