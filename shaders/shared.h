@@ -15,6 +15,8 @@
 #define MT_GLYPHLET_MAX_TRIANGLES 124
 // Invocations per mesh workgroup: the H100's preferred mesh workgroup size is 32.
 #define MT_MESH_WORKGROUP_SIZE 32
+// Characters per task workgroup (one invocation each; DESIGN.md §2 asks for 32-64).
+#define MT_TASK_WORKGROUP_SIZE 32
 
 // ---- Triangle word: bits 0-7, 8-15, 16-23 = local vertex indices (a, c, b for curves),
 // bits 24-25 = type, bits 26-31 = flags (reserved; vector art keeps a paint index beside).
@@ -33,8 +35,10 @@ struct vec2 { float x, y; };
 struct vec4 { float x, y, z, w; };
 struct mat4 { float m[16]; };  // column-major, as GLSL
 #define MT_STRUCT(name) struct name
+#define MT_ADDRESS uint64_t
 #else
 #define MT_STRUCT(name) struct name
+#define MT_ADDRESS uvec2  // GL_EXT_buffer_reference_uvec2: low word first, as uint64_t
 #endif
 
 // One glyphlet: a piece of a glyph of at most MT_GLYPHLET_MAX_* vertices / triangles.
@@ -51,30 +55,49 @@ MT_STRUCT(GpuGlyphEntry) {
   uint glyphletCount;   // 0 = empty glyph (space): the task shader launches nothing
   float invUnitsPerEm;  // 1 / the font's unitsPerEm: font units -> em
   uint flags;           // reserved
+  vec4 bounds;          // xMin, yMin, xMax, yMax of the glyph's vertices, font units (culling)
 };
 
 // Per-frame: one record per character (DESIGN.md §2).
 MT_STRUCT(GpuCharacter) {
-  vec2 pen;     // pen position in em units of the run's space (glyph-local * invUnitsPerEm + pen)
+  vec2 pen;     // pen position in em of the run's space: point = pen + local * invUnitsPerEm
   uint glyph;   // global glyph index
   uint run;     // index into the run table
 };
 
 // Per-frame: one record per run (one text component's placement).
 MT_STRUCT(GpuRun) {
-  mat4 transform;  // run space (em-scaled) -> clip space
+  mat4 transform;  // run space (em, y up) -> clip space
   vec4 color;      // premultiplied linear RGBA
   vec4 clip;       // clip rectangle in framebuffer pixels (x0, y0, x1, y1); x1 < x0 = none
   uint flags;      // MT_RUN_* bits
-  float depth;     // depth slice of this run (strict LESS: first write wins in a run)
+  float depth;     // NDC depth of the whole run (its slice; strict LESS: first write wins)
   uint pad0;
   uint pad1;
 };
-#define MT_RUN_WORLD 1u  // depth-tested against the scene (else HUD: always on top)
+#define MT_RUN_WORLD 1u          // a world label (else HUD); informational for the shaders
+#define MT_RUN_DEPTH_FROM_TRANSFORM 2u  // depth from the transform, not the constant slice
+#define MT_RUN_CLIP 4u           // clip rectangle active
+
+// Push constants of the text pipeline: per-frame and table buffers by device address.
+MT_STRUCT(TextPush) {
+  MT_ADDRESS characters;  // GpuCharacter[characterCount], this frame
+  MT_ADDRESS runs;        // GpuRun[], this frame
+  MT_ADDRESS entries;     // GpuGlyphEntry[] by global glyph index
+  MT_ADDRESS glyphlets;   // GpuGlyphlet[]
+  MT_ADDRESS vertices;    // vec2[] font units
+  MT_ADDRESS triangles;   // uint[] packed triangle words
+  uint characterCount;
+  uint taskGroupsX;       // task grid width: workgroup id = x + y * taskGroupsX
+  vec2 viewport;          // framebuffer size in pixels
+};
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuGlyphlet) == 16);
-static_assert(sizeof(GpuGlyphEntry) == 16 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8);
+static_assert(sizeof(GpuGlyphEntry) == 32 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8 &&
+              offsetof(GpuGlyphEntry, bounds) == 16);
+static_assert(sizeof(TextPush) == 64 && offsetof(TextPush, characterCount) == 48 &&
+              offsetof(TextPush, viewport) == 56);
 static_assert(sizeof(GpuCharacter) == 16 && offsetof(GpuCharacter, glyph) == 8);
 static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 &&
               offsetof(GpuRun, clip) == 80 && offsetof(GpuRun, flags) == 96 &&

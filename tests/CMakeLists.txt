@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
-add_library(meshtext_test_support STATIC support/vk_test.cpp)
+add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshtext_test_support PUBLIC meshtext::engine GTest::gtest)
+target_link_libraries(meshtext_test_support PUBLIC meshtext::text GTest::gtest)
 target_compile_definitions(meshtext_test_support PRIVATE
   MESHTEXT_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
 
@@ -26,3 +26,4 @@ meshtext_test(test_png SOURCES test_png.cpp LABELS cpu)
 meshtext_test(test_winding SOURCES test_winding.cpp LABELS cpu)
 meshtext_test(test_shader_layout SOURCES test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
+meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)

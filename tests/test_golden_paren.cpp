@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "meshtext/text.h"
+#include "support/coverage.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -26,25 +27,6 @@ struct Placement {
 Placement placement() {
   const double scale = (kHeight - 20.0) / kParenUnitsPerEm;
   return {scale, kWidth / 2.0 - scale * 250.0, 10.0 + scale * 800.0};
-}
-
-// Exact resolved coverage, as 0..255 of "ink" per pixel (white background, black glyph).
-std::vector<uint8_t> referenceImage(VkSampleCountFlagBits samples) {
-  const Outline outline = parenOutline();
-  const Placement pl = placement();
-  const auto locations = standardSampleLocations(samples);
-  std::vector<uint8_t> out(size_t(kWidth) * kHeight);
-  for (uint32_t y = 0; y < kHeight; ++y)
-    for (uint32_t x = 0; x < kWidth; ++x) {
-      uint32_t inside = 0;
-      for (const auto& s : locations) {
-        const double px = x + s[0], py = y + s[1];
-        inside += insideOutline(outline, Vec2{(px - pl.originX) / pl.scale, (pl.originY - py) / pl.scale});
-      }
-      // The resolve averages samples of 255 (background) and 0 (ink).
-      out[size_t(y) * kWidth + x] = uint8_t(std::lround(255.0 * (locations.size() - inside) / locations.size()));
-    }
-  return out;
 }
 
 std::vector<uint8_t> render(Context& ctx, VkSampleCountFlagBits samples, BarycentricPath path) {
@@ -68,46 +50,28 @@ std::vector<uint8_t> render(Context& ctx, VkSampleCountFlagBits samples, Barycen
     endRendering(ctx, cmd, *target);
     recordReadback(ctx, cmd, *target);
   });
-  std::vector<uint8_t> rgba = readPixels(ctx, *target);
+  std::vector<uint8_t> gray = redChannel(readPixels(ctx, *target));
   destroyGlyphPreview(ctx, *preview);
   destroyRenderTarget(ctx, *target);
-  std::vector<uint8_t> gray(size_t(kWidth) * kHeight);
-  for (size_t i = 0; i < gray.size(); ++i) gray[i] = rgba[4 * i];
   return gray;
 }
 
-void writeGray(const std::string& path, const std::vector<uint8_t>& g) {
-  ImageRGBA8 img{kWidth, kHeight, {}};
-  for (uint8_t v : g) img.pixels.insert(img.pixels.end(), {v, v, v, 255});
-  (void)writePng(path, img);
-}
-
 void compareWithReference(Context& ctx, VkSampleCountFlagBits samples, BarycentricPath path, const char* name) {
-  const std::vector<uint8_t> ref = referenceImage(samples);
+  const Outline outline = parenOutline();
+  const Placement pl = placement();
+  const std::vector<uint8_t> ref = exactCoverage(kWidth, kHeight, samples, {{&outline, pl.scale, pl.originX, pl.originY}});
   const std::vector<uint8_t> got = render(ctx, samples, path);
   ASSERT_EQ(got.size(), ref.size());
-  const int oneSample = int(std::lround(255.0 / double(samples)));
-  uint32_t edge = 0, offByOne = 0, worse = 0, inkPixels = 0;
-  std::vector<uint8_t> diff(ref.size(), 255);
-  for (size_t i = 0; i < ref.size(); ++i) {
-    if (ref[i] != 255 && ref[i] != 0) edge++;
-    if (ref[i] == 0) inkPixels++;
-    const int d = std::abs(int(got[i]) - int(ref[i]));
-    if (d > 1) diff[i] = uint8_t(255 - std::min(255, 4 * d));
-    if (d > oneSample + 1) worse++;
-    else if (d > 1) offByOne++;
-  }
+  CoverageDiff d = compareCoverage(got, ref, kWidth, kHeight, samples, "", false);
   std::printf("[%s] %ux MSAA: edge pixels %u, full pixels %u, one-sample differences %u (%.3f%%), worse %u\n", name,
-              unsigned(samples), edge, inkPixels, offByOne, 100.0 * offByOne / std::max(1u, edge), worse);
-  ASSERT_GT(edge, 200u) << "the glyph should have a long anti-aliased edge";
-  ASSERT_GT(inkPixels, 2000u);
-  const bool pass = worse == 0 && offByOne <= edge / 200;
-  if (!pass) {
-    const std::string base = outputDir() + "/golden_paren_" + name;
-    writeGray(base + "_rendered.png", got);
-    writeGray(base + "_reference.png", ref);
-    writeGray(base + "_diff.png", diff);
-    ADD_FAILURE() << "rendered ')' differs from the exact reference; images at " << base << "_*.png";
+              unsigned(samples), d.edgePixels, d.inkPixels, d.oneSample, 100.0 * d.oneSample / std::max(1u, d.edgePixels),
+              d.worse);
+  ASSERT_GT(d.edgePixels, 200u) << "the glyph should have a long anti-aliased edge";
+  ASSERT_GT(d.inkPixels, 2000u);
+  if (d.worse != 0 || d.oneSample > d.edgePixels / 200) {
+    compareCoverage(got, ref, kWidth, kHeight, samples, std::string("golden_paren_") + name, true);
+    ADD_FAILURE() << "rendered ')' differs from the exact reference; images at " << outputDir() << "/golden_paren_"
+                  << name << "_*.png";
   }
 }
 

@@ -11,3 +11,19 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/glyph_preview
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/glyph_preview.frag.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/glyph_preview.frag.glsl
                 NAME glyph_preview_frag_bary DEFINES MT_BARYCENTRIC=1)
+
+# The text pipeline: task + mesh + fragment, in both barycentric paths and both AA modes.
+target_sources(meshtext_text PRIVATE src/text_renderer.cpp src/vertex_baseline.cpp)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.task.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.mesh.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.mesh.glsl
+                NAME text_mesh_bary DEFINES MT_BARYCENTRIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.glsl
+                NAME text_frag_bary DEFINES MT_BARYCENTRIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.glsl
+                NAME text_frag_mask DEFINES MT_SAMPLE_MASK=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.glsl
+                NAME text_frag_mask_bary DEFINES MT_SAMPLE_MASK=1 MT_BARYCENTRIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.vert.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag.glsl)

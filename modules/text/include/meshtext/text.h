@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -116,5 +117,121 @@ void destroyGlyphPreview(const Context& ctx, GlyphPreview& preview);
 // transform: font units -> clip space (column-major); colour: premultiplied linear RGBA.
 void recordGlyphPreview(const Context& ctx, VkCommandBuffer cmd, const GlyphPreview& preview,
                         const float transform[16], const float color[4]);
+
+// ---- GPU glyph tables (DESIGN.md §2) -------------------------------------------------------
+
+// CPU side of the glyph tables, append-only: what is there never moves, so the GPU copy is
+// brought up to date by uploading the tails (syncGlyphTables).
+struct GlyphTables {
+  std::vector<gpu::GpuGlyphEntry> entries;  // by global glyph index
+  std::vector<gpu::GpuGlyphlet> glyphlets;  // absolute vertex/triangle bases
+  std::vector<gpu::vec2> vertices;          // font units
+  std::vector<uint32_t> triangles;          // packed words, glyphlet-local indices
+};
+
+// Appends one glyph's glyphlets; returns its global glyph index. An empty mesh gives an
+// entry with no glyphlets (spaces: the task shader launches nothing for them).
+uint32_t appendGlyph(GlyphTables& tables, const GlyphletMesh& glyph, float invUnitsPerEm);
+
+struct GpuGlyphTables {
+  Buffer entries, glyphlets, vertices, triangles;
+  size_t uploaded[4] = {};  // elements already on the GPU, per table
+  VkDeviceSize bytes() const { return entries.size + glyphlets.size + vertices.size + triangles.size; }
+};
+
+// Uploads what `tables` gained since the last call. A table that outgrows its buffer gets one
+// twice as large, filled by a GPU copy of the old one (after waiting for the queue to idle,
+// since frames in flight may still read the old buffer).
+void syncGlyphTables(const Context& ctx, GpuGlyphTables& gpu, const GlyphTables& tables);
+void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
+
+// ---- The text pipeline: all text of a frame in one mesh-shader draw ---------------------------
+
+enum class AntiAliasing : uint8_t {
+  SampleShading,  // per-sample invocations, interpolated input declared `sample`
+  SampleMask,     // one invocation per pixel, f at each sample from (u,v) derivatives
+};
+
+struct TextPipelineDesc {
+  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+  BarycentricPath path = BarycentricPath::Emulated;
+  AntiAliasing antiAliasing = AntiAliasing::SampleShading;
+};
+
+struct TextPipeline {
+  TextPipelineDesc desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+// Error when the path needs barycentrics the device lacks, or the sample count is unusable.
+Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc);
+void destroyTextPipeline(const Context& ctx, TextPipeline& pipeline);
+
+struct TextDrawInfo {
+  uint32_t characters = 0;
+  uint32_t taskGroupsX = 0, taskGroupsY = 0;  // the launch grid
+};
+
+// Copies the characters and runs into the frame's upload arena and records exactly one
+// vkCmdDrawMeshTasksEXT for all of them (none when there are no characters). Inside
+// rendering; viewport = the framebuffer size in pixels. Characters in one run keep their
+// order (mesh output order is task, mesh workgroup, primitive order).
+TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pipeline, const GpuGlyphTables& tables,
+                        std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                        uint32_t viewportWidth, uint32_t viewportHeight);
+
+// Glyphlets the frame launches when nothing is culled: the sum over characters of their
+// glyph's glyphlet count (what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE
+// invocations each).
+uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters);
+
+// A run for pixel-space text (HUD): em units at `sizePx` pixels per em, the run's origin at
+// pixel (x, y) (y down on screen, y up inside the run), premultiplied linear colour.
+gpu::GpuRun hudRun(float x, float y, float sizePx, uint32_t width, uint32_t height, const float color[4], float depth);
+
+// sRGB-encoded 0..1 component to linear (IEC 61966-2-1).
+float srgbToLinear(float c);
+
+// ---- The vertex-pipeline baseline (three draws per character) --------------------------------
+//
+// What mesh-shader text is measured against: per glyph a vertex range with (position, u, v)
+// attributes (vertices duplicated where (u,v) differ) and three index ranges (solid, convex,
+// concave); per character three vkCmdDrawIndexed with push constants. Same image as the
+// mesh path.
+struct BaselineGlyph {
+  float invUnitsPerEm = 0;
+  uint32_t firstVertex = 0;
+  uint32_t firstIndex[3] = {};
+  uint32_t indexCount[3] = {};
+};
+
+struct BaselineVertex {
+  float x, y;  // font units
+  float u, v;
+};
+
+struct BaselineTables {
+  std::vector<BaselineVertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<BaselineGlyph> glyphs;  // by the same global glyph index as GlyphTables
+};
+uint32_t appendBaselineGlyph(BaselineTables& tables, const GlyphMesh& mesh, float invUnitsPerEm);
+
+struct VertexBaseline {
+  TextPipelineDesc desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  Buffer vertices, indices;
+  std::vector<BaselineGlyph> glyphs;
+};
+Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipelineDesc& desc,
+                                              const BaselineTables& tables);
+void destroyVertexBaseline(const Context& ctx, VertexBaseline& baseline);
+// Records 3 draws per character (empty index ranges are skipped). Returns the draws recorded.
+uint32_t recordVertexBaseline(const Context& ctx, VkCommandBuffer cmd, const VertexBaseline& baseline,
+                              std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs);
 
 }  // namespace meshtext

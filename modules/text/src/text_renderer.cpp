@@ -1,0 +1,203 @@
+// The text pipeline: GPU glyph tables, per-frame character and run buffers, one mesh-shader
+// draw for all text of a frame (DESIGN.md §2).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+// SPIR-V arrays written by glslang --vn (cmake/MeshtextShaders.cmake).
+#include "meshtext/text.h"
+#include "text_frag.h"
+#include "text_frag_bary.h"
+#include "text_frag_mask.h"
+#include "text_frag_mask_bary.h"
+#include "text_mesh.h"
+#include "text_mesh_bary.h"
+#include "text_task.h"
+
+namespace meshtext {
+
+// ---- glyph tables ----------------------------------------------------------------------------
+
+uint32_t appendGlyph(GlyphTables& t, const GlyphletMesh& glyph, float invUnitsPerEm) {
+  gpu::GpuGlyphEntry e{};
+  e.firstGlyphlet = uint32_t(t.glyphlets.size());
+  e.glyphletCount = uint32_t(glyph.glyphlets.size());
+  e.invUnitsPerEm = invUnitsPerEm;
+  e.bounds = {0, 0, 0, 0};
+  if (!glyph.vertices.empty()) {
+    e.bounds = {glyph.vertices[0].x, glyph.vertices[0].y, glyph.vertices[0].x, glyph.vertices[0].y};
+    for (const gpu::vec2& v : glyph.vertices) {
+      e.bounds.x = std::min(e.bounds.x, v.x);
+      e.bounds.y = std::min(e.bounds.y, v.y);
+      e.bounds.z = std::max(e.bounds.z, v.x);
+      e.bounds.w = std::max(e.bounds.w, v.y);
+    }
+  }
+  const uint32_t vbase = uint32_t(t.vertices.size()), tbase = uint32_t(t.triangles.size());
+  for (gpu::GpuGlyphlet g : glyph.glyphlets) {
+    g.vertexBase += vbase;
+    g.triangleBase += tbase;
+    t.glyphlets.push_back(g);
+  }
+  t.vertices.insert(t.vertices.end(), glyph.vertices.begin(), glyph.vertices.end());
+  t.triangles.insert(t.triangles.end(), glyph.triangles.begin(), glyph.triangles.end());
+  t.entries.push_back(e);
+  return uint32_t(t.entries.size() - 1);
+}
+
+namespace {
+
+constexpr VkBufferUsageFlags kTableUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                           VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+// Brings one table up to date: grows (GPU copy of the old contents) and uploads the tail.
+void syncTable(const Context& ctx, Buffer& buffer, size_t& uploaded, const void* data, size_t count, size_t elem) {
+  if (count == uploaded) return;
+  const VkDeviceSize need = VkDeviceSize(count) * elem;
+  if (need > buffer.size) {
+    Buffer grown = createBuffer(ctx, std::max<VkDeviceSize>({need, buffer.size * 2, 4096}), kTableUsage,
+                                MemoryUse::DeviceLocal);
+    if (buffer.buffer) {
+      VK_CHECK(ctx.vk.QueueWaitIdle(ctx.queue));  // frames in flight may read the old buffer
+      submitOneShot(ctx, [&](VkCommandBuffer cmd) {
+        VkBufferCopy copy{0, 0, VkDeviceSize(uploaded) * elem};
+        if (copy.size) ctx.vk.CmdCopyBuffer(cmd, buffer.buffer, grown.buffer, 1, &copy);
+      });
+      destroyBuffer(ctx, buffer);
+    }
+    buffer = grown;
+  }
+  const VkDeviceSize offset = VkDeviceSize(uploaded) * elem;
+  uploadToBuffer(ctx, buffer, offset, static_cast<const uint8_t*>(data) + offset, need - offset);
+  uploaded = count;
+}
+
+}  // namespace
+
+void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, const GlyphTables& t) {
+  syncTable(ctx, g.entries, g.uploaded[0], t.entries.data(), t.entries.size(), sizeof(gpu::GpuGlyphEntry));
+  syncTable(ctx, g.glyphlets, g.uploaded[1], t.glyphlets.data(), t.glyphlets.size(), sizeof(gpu::GpuGlyphlet));
+  syncTable(ctx, g.vertices, g.uploaded[2], t.vertices.data(), t.vertices.size(), sizeof(gpu::vec2));
+  syncTable(ctx, g.triangles, g.uploaded[3], t.triangles.data(), t.triangles.size(), sizeof(uint32_t));
+}
+
+void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {
+  destroyBuffer(ctx, g.entries);
+  destroyBuffer(ctx, g.glyphlets);
+  destroyBuffer(ctx, g.vertices);
+  destroyBuffer(ctx, g.triangles);
+  g = GpuGlyphTables{};
+}
+
+// ---- pipeline --------------------------------------------------------------------------------
+
+Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc) {
+  const bool bary = desc.path == BarycentricPath::Extension;
+  if (bary && !ctx.features.barycentrics)
+    return Error{std::string(ctx.properties.deviceName) + " has no VK_KHR_fragment_shader_barycentric"};
+  if (!(ctx.limits.colorSampleCounts & desc.samples))
+    return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName};
+  const bool mask = desc.antiAliasing == AntiAliasing::SampleMask;
+  if (mask && desc.samples > VK_SAMPLE_COUNT_8_BIT) return Error{"the sample-mask path handles up to 8 samples"};
+
+  TextPipeline p;
+  p.desc = desc;
+  p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT);
+  PipelineDesc pd;
+  pd.layout = p.layout;
+  pd.colorFormat = desc.colorFormat;
+  pd.depthFormat = desc.depthFormat;
+  pd.samples = desc.samples;
+  // Sample-rate shading runs the fragment shader per sample; the mask path once per pixel.
+  pd.minSampleShading = mask ? 0.0f : 1.0f;
+  pd.blend = BlendMode::PremultipliedAlpha;
+  // Strict LESS with depth writes: in a run (one depth slice) the first write wins, so
+  // overlapping glyphs of translucent text are blended once (DESIGN.md §2).
+  pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
+  pd.depthWrite = pd.depthTest;
+  pd.depthCompare = VK_COMPARE_OP_LESS;
+  const uint32_t samples = uint32_t(desc.samples);
+  pd.specialization = {{0, 0, sizeof(uint32_t)}};
+  pd.specializationData.resize(sizeof(uint32_t));
+  std::memcpy(pd.specializationData.data(), &samples, sizeof(uint32_t));
+
+  const ShaderCode frag = mask ? (bary ? shaderCode(text_frag_mask_bary) : shaderCode(text_frag_mask))
+                               : (bary ? shaderCode(text_frag_bary) : shaderCode(text_frag));
+  p.pipeline = createMeshPipeline(ctx, pd, shaderCode(text_task), bary ? shaderCode(text_mesh_bary) : shaderCode(text_mesh),
+                                  frag);
+  return p;
+}
+
+void destroyTextPipeline(const Context& ctx, TextPipeline& p) {
+  if (p.pipeline) ctx.vk.DestroyPipeline(ctx.device, p.pipeline, nullptr);
+  if (p.layout) ctx.vk.DestroyPipelineLayout(ctx.device, p.layout, nullptr);
+  p = TextPipeline{};
+}
+
+// ---- per frame -------------------------------------------------------------------------------
+
+TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pipeline, const GpuGlyphTables& tables,
+                        std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                        uint32_t viewportWidth, uint32_t viewportHeight) {
+  TextDrawInfo info;
+  info.characters = uint32_t(characters.size());
+  if (characters.empty()) return info;
+
+  const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
+  std::memcpy(chars.data, characters.data(), characters.size_bytes());
+  const UploadSlice runSlice = allocateUpload(ctx, frame.upload, std::max<size_t>(runs.size_bytes(), 16), 16);
+  std::memcpy(runSlice.data, runs.data(), runs.size_bytes());
+
+  // Task grid: one workgroup per MT_TASK_WORKGROUP_SIZE characters, linearized over 2D
+  // within maxTaskWorkGroupCount (10 million characters need 312,500 workgroups, more than
+  // one dimension's 65,535 on the H100).
+  const uint64_t groups = (characters.size() + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
+  const uint32_t maxX = ctx.limits.maxTaskWorkGroupCount[0];
+  info.taskGroupsX = uint32_t(std::min<uint64_t>(groups, maxX));
+  info.taskGroupsY = uint32_t((groups + info.taskGroupsX - 1) / info.taskGroupsX);
+  if (info.taskGroupsY > ctx.limits.maxTaskWorkGroupCount[1] ||
+      uint64_t(info.taskGroupsX) * info.taskGroupsY > ctx.limits.maxTaskWorkGroupTotalCount)
+    vkCheckFailed("recordText: more characters than one draw can launch on this device", VK_ERROR_TOO_MANY_OBJECTS,
+                  __FILE__, __LINE__);
+
+  gpu::TextPush push{};
+  push.characters = chars.address;
+  push.runs = runSlice.address;
+  push.entries = tables.entries.address;
+  push.glyphlets = tables.glyphlets.address;
+  push.vertices = tables.vertices.address;
+  push.triangles = tables.triangles.address;
+  push.characterCount = info.characters;
+  push.taskGroupsX = info.taskGroupsX;
+  push.viewport = {float(viewportWidth), float(viewportHeight)};
+
+  ctx.vk.CmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
+  ctx.vk.CmdPushConstants(frame.cmd, pipeline.layout, VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT, 0,
+                          sizeof(push), &push);
+  ctx.vk.CmdDrawMeshTasksEXT(frame.cmd, info.taskGroupsX, info.taskGroupsY, 1);
+  return info;
+}
+
+uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters) {
+  uint64_t n = 0;
+  for (const gpu::GpuCharacter& c : characters) n += tables.entries[c.glyph].glyphletCount;
+  return n;
+}
+
+gpu::GpuRun hudRun(float x, float y, float sizePx, uint32_t width, uint32_t height, const float color[4], float depth) {
+  gpu::GpuRun r{};
+  float m[16];
+  planeToClip(sizePx, x, y, width, height, m);
+  std::memcpy(r.transform.m, m, sizeof(m));
+  r.color = {color[0], color[1], color[2], color[3]};
+  r.clip = {1, 1, 0, 0};
+  r.flags = 0;
+  r.depth = depth;
+  return r;
+}
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+}  // namespace meshtext
