@@ -27,3 +27,7 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.gls
                 NAME text_frag_mask_bary DEFINES MT_SAMPLE_MASK=1 MT_BARYCENTRIC=1)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.vert.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag.glsl)
+
+# Shaping and layout.
+target_sources(meshtext_text PRIVATE src/shaping.cpp)
+target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz)

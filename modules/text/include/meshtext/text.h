@@ -7,10 +7,16 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meshtext/engine.h"
 #include "shared.h"
+
+// HarfBuzz handles (hb.h declares them the same way).
+struct hb_blob_t;
+struct hb_face_t;
+struct hb_font_t;
 
 namespace meshtext {
 
@@ -233,5 +239,34 @@ void destroyVertexBaseline(const Context& ctx, VertexBaseline& baseline);
 // Records 3 draws per character (empty index ranges are skipped). Returns the draws recorded.
 uint32_t recordVertexBaseline(const Context& ctx, VkCommandBuffer cmd, const VertexBaseline& baseline,
                               std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs);
+
+// ---- Shaping (HarfBuzz) ----------------------------------------------------------------------
+
+// A HarfBuzz face and font over font bytes the caller keeps alive, positions in font units.
+struct ShapingFont {
+  hb_blob_t* blob = nullptr;
+  hb_face_t* face = nullptr;
+  hb_font_t* font = nullptr;
+  uint32_t unitsPerEm = 0;
+  int32_t ascender = 0, descender = 0, lineGap = 0;  // font units (hhea / OS/2 via HarfBuzz)
+};
+// Error when HarfBuzz finds no face at `faceIndex` in the bytes.
+Expected<ShapingFont> createShapingFont(std::span<const uint8_t> bytes, uint32_t faceIndex,
+                                        const std::string& name);
+void destroyShapingFont(ShapingFont& font);
+
+struct ShapedGlyph {
+  uint32_t glyphId;   // the font's glyph index
+  uint32_t cluster;   // byte offset in the UTF-8 input of the cluster it belongs to
+  int32_t xAdvance, yAdvance, xOffset, yOffset;  // font units
+};
+
+// Shapes one line (no '\n' handling) with script, direction and language guessed from the
+// text, default features (kerning, ligatures, marks). Invalid UTF-8 becomes U+FFFD.
+// `out` is the caller's, reused (STYLE.md §7).
+void shapeLine(const ShapingFont& font, std::string_view utf8, std::vector<ShapedGlyph>& out);
+
+// Byte offset of the first invalid UTF-8 sequence, or npos when the string is valid.
+size_t firstInvalidUtf8(std::string_view s);
 
 }  // namespace meshtext

@@ -1,0 +1,98 @@
+// Shaping through HarfBuzz, cross-checked against HarfBuzz's own hb-shape tool, and the
+// UTF-8 validator.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <memory>
+
+#include "meshtext/text.h"
+
+namespace meshtext {
+namespace {
+
+std::vector<uint8_t> readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+
+std::string run(const std::string& cmd) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, n);
+  return out;
+}
+
+// hb-shape's "gid=cluster+advance" records, with offsets as "@x,y" when non-zero.
+std::string describe(const std::vector<ShapedGlyph>& glyphs) {
+  std::string s = "[";
+  for (size_t i = 0; i < glyphs.size(); ++i) {
+    const ShapedGlyph& g = glyphs[i];
+    if (i) s += "|";
+    s += std::to_string(g.glyphId) + "=" + std::to_string(g.cluster);
+    if (g.xOffset || g.yOffset) s += "@" + std::to_string(g.xOffset) + "," + std::to_string(g.yOffset);
+    s += "+" + std::to_string(g.xAdvance);
+    if (g.yAdvance) s += "," + std::to_string(g.yAdvance);
+  }
+  return s + "]";
+}
+
+TEST(Shaping, MatchesHbShape) {
+  const std::string path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  const auto bytes = readFile(path);
+  ASSERT_FALSE(bytes.empty());
+  auto font = createShapingFont(bytes, 0, path);
+  ASSERT_TRUE(font) << font.error();
+  EXPECT_EQ(font->unitsPerEm, 2048u);
+  std::vector<ShapedGlyph> glyphs;
+  for (const char* text : {"AVATAR Wolf", "office fi", "e\xCC\x81t\xC3\xA9", "12:30"}) {
+    shapeLine(*font, text, glyphs);
+    const std::string expected =
+        run("hb-shape --no-glyph-names --utf8-clusters --font-size=upem " + path + " '" + std::string(text) + "'");
+    EXPECT_EQ(describe(glyphs) + "\n", expected) << text;
+  }
+  // Kerning: "AV" is narrower than A + V apart.
+  std::vector<ShapedGlyph> a, v, av;
+  shapeLine(*font, "A", a);
+  shapeLine(*font, "V", v);
+  shapeLine(*font, "AV", av);
+  ASSERT_EQ(av.size(), 2u);
+  EXPECT_LT(av[0].xAdvance + av[1].xAdvance, a[0].xAdvance + v[0].xAdvance);
+  destroyShapingFont(*font);
+}
+
+TEST(Shaping, BadFaceIndexIsAClearError) {
+  const auto bytes = readFile("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  auto font = createShapingFont(bytes, 3, "DejaVuSans.ttf");
+  ASSERT_FALSE(font);
+  EXPECT_NE(font.error().find("no face 3"), std::string::npos) << font.error();
+}
+
+TEST(Utf8, FindsTheFirstInvalidSequence) {
+  EXPECT_EQ(firstInvalidUtf8("hello"), std::string_view::npos);
+  EXPECT_EQ(firstInvalidUtf8("h\xC3\xA9llo \xE6\x97\xA5\xF0\x9F\x98\x80"), std::string_view::npos);
+  EXPECT_EQ(firstInvalidUtf8("ab\xFF" "cd"), 2u);
+  EXPECT_EQ(firstInvalidUtf8("ab\xC3"), 2u);              // truncated
+  EXPECT_EQ(firstInvalidUtf8("\xC0\xAF"), 0u);            // overlong
+  EXPECT_EQ(firstInvalidUtf8("x\xED\xA0\x80"), 1u);       // surrogate
+  EXPECT_EQ(firstInvalidUtf8("\xF4\x90\x80\x80"), 0u);    // above U+10FFFF
+}
+
+TEST(Shaping, InvalidUtf8BecomesReplacementCharacter) {
+  const auto bytes = readFile("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  auto font = createShapingFont(bytes, 0, "DejaVuSans.ttf");
+  ASSERT_TRUE(font);
+  std::vector<ShapedGlyph> bad, good;
+  shapeLine(*font, "a\xFF" "b", bad);
+  shapeLine(*font, "a\xEF\xBF\xBD" "b", good);  // U+FFFD spelled out
+  ASSERT_EQ(bad.size(), 3u);
+  EXPECT_EQ(bad[1].glyphId, good[1].glyphId);
+  EXPECT_EQ(bad[0].glyphId, good[0].glyphId);
+  destroyShapingFont(*font);
+}
+
+}  // namespace
+}  // namespace meshtext
