@@ -27,10 +27,12 @@ include(MeshtextShaders)
 find_package(Vulkan REQUIRED)   # headers only: the engine loads libvulkan.so.1 itself
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(CGAL REQUIRED)     # header-only; used by modules/text/src/triangulate.cpp alone
 find_package(PkgConfig REQUIRED)
 add_subdirectory(third_party)
 add_subdirectory(engine)
 add_subdirectory(modules/text)
+add_subdirectory(tools)
 if(MESHTEXT_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

@@ -17,12 +17,15 @@
 #define MT_MESH_WORKGROUP_SIZE 32
 
 // ---- Triangle word: bits 0-7, 8-15, 16-23 = local vertex indices (a, c, b for curves),
-// bits 24-25 = type, bits 26-31 = flags (reserved; vector art keeps a paint index beside).
+// bits 24-25 = type, bits 26-31 = paint index (0 for font glyphs; vector art will index a
+// per-shape palette with it, 64 paints per glyphlet).
 #define MT_TRI_SOLID 0u
 #define MT_TRI_CONVEX 1u   // keep f = u^2 - v <= 0 (bulge between chord and curve)
 #define MT_TRI_CONCAVE 2u  // keep f >= 0 (between curve and control point)
 #define MT_TRI_TYPE_SHIFT 24
 #define MT_TRI_TYPE_BITS 2
+#define MT_TRI_PAINT_SHIFT 26
+#define MT_TRI_PAINT_BITS 6
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -80,10 +83,11 @@ static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 &&
               offsetof(GpuRun, clip) == 80 && offsetof(GpuRun, flags) == 96 &&
               offsetof(GpuRun, depth) == 100);
 
-constexpr uint packTriangle(uint i0, uint i1, uint i2, uint type) {
-  return i0 | (i1 << 8) | (i2 << 16) | (type << MT_TRI_TYPE_SHIFT);
+constexpr uint packTriangle(uint i0, uint i1, uint i2, uint type, uint paint = 0) {
+  return i0 | (i1 << 8) | (i2 << 16) | (type << MT_TRI_TYPE_SHIFT) | (paint << MT_TRI_PAINT_SHIFT);
 }
 constexpr uint triangleType(uint word) { return (word >> MT_TRI_TYPE_SHIFT) & 3u; }
+constexpr uint trianglePaint(uint word) { return word >> MT_TRI_PAINT_SHIFT; }
 }  // namespace meshtext::gpu
 #endif
 

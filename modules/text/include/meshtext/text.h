@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,159 @@ struct GlyphletMesh {
 // Packs a mesh that already fits one glyphlet (<= 64 vertices, <= 124 triangles). Returns an
 // Error naming the counts otherwise.
 Expected<GlyphletMesh> packSingleGlyphlet(const GlyphMesh& mesh);
+
+// ---- Fonts (font.cpp, FreeType) -------------------------------------------------------------
+
+struct FontFace;  // FreeType library + face + the font bytes (font.cpp); opaque
+
+struct FontOptions {
+  uint32_t faceIndex = 0;  // face in a .ttc/.otc collection
+  // Variable fonts: empty = default instance; a named instance ("Bold", "SemiBold Italic");
+  // or axis values in design units, "wght=700,opsz=32" (axes not named keep their default).
+  std::string instance;
+};
+
+struct Font {
+  std::shared_ptr<FontFace> face;  // shared: copies of a Font use the same FreeType face
+  std::string name;                // the file path, or the name given for memory fonts
+  uint32_t unitsPerEm = 0;         // font units per em
+  uint32_t glyphCount = 0;
+  bool cubic = false;     // CFF/CFF2 outlines (cubics); else TrueType (quadratics)
+  bool variable = false;  // has variation axes (then outlines come unrounded, see font.cpp)
+};
+
+// Errors name the file and what failed (not found, not a font, no such face / instance).
+Expected<Font> loadFont(const std::string& path, const FontOptions& options = {});
+// The bytes are kept alive by the Font. `name` is used in error messages.
+Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions& options = {},
+                                  const std::string& name = "<memory>");
+
+// Unhinted metrics in font units (y up): advance, bearings from the glyph origin, exact bounds
+// of the outline (curve extrema, FT_Outline_Get_BBox). Empty glyphs have zero bounds.
+struct GlyphMetrics {
+  double advance = 0;
+  double bearingX = 0, bearingY = 0;  // left side bearing, top side bearing (= yMax)
+  double xMin = 0, yMin = 0, xMax = 0, yMax = 0;
+};
+
+struct GlyphOutline {
+  Outline outline;  // lines, quadratics (TrueType) or cubics (CFF), font units
+  GlyphMetrics metrics;
+};
+
+// Glyph `glyphId` (< font.glyphCount) unhinted, unscaled. A glyph without contours (space)
+// gives an empty outline; a glyph FreeType cannot load gives an Error naming font and glyph.
+Expected<GlyphOutline> loadGlyphOutline(const Font& font, uint32_t glyphId);
+
+// ---- Cubics to quadratics (outline.cpp) ------------------------------------------------------
+
+// The curve tolerance is tied to the largest size text is drawn at: an error of at most
+// maxErrorPixels px at maxPixelsPerEm px/em (default 1/8 px at 1000 px/em = 1/8000 em).
+struct CurveTolerance {
+  double maxPixelsPerEm = 1000;
+  double maxErrorPixels = 0.125;
+};
+// The tolerance in font units for a font of `unitsPerEm`.
+double curveToleranceUnits(double unitsPerEm, const CurveTolerance& tolerance = {});
+
+// Replaces every cubic by quadratics within `tolerance` font units (parametric distance, so
+// also Hausdorff distance), keeping end points; tangent directions are kept except where a
+// piece holds an inflection. Lines and quadratics are copied.
+Outline cubicsToQuadratics(const Outline& outline, double tolerance);
+
+// ---- Glyph meshes from outlines (classify.cpp, resolve.cpp, triangulate.cpp, mesh.cpp) -----
+
+struct MeshOptions {
+  // Font units. Cubics are approximated within it; curve pieces that still overlap after
+  // splitting become lines once they are this flat (see classify.cpp). Set from the font:
+  // curveToleranceUnits(unitsPerEm).
+  double tolerance = 0.125;
+  int maxSplitRounds = 24;  // bound on the t = 1/2 splitting of overlapping curve triangles
+};
+
+// Counts of what was built, for tools and tests.
+struct MeshStats {
+  uint32_t resolvedPieces = 0;  // boundary pieces kept by fill-region resolution
+  uint32_t intersections = 0;   // split points found between segments
+  uint32_t splitRounds = 0;     // rounds of t = 1/2 splitting that were needed
+};
+
+// The glyph's fill region as a partition: solid triangles of a CDT plus convex and concave
+// curve triangles (DESIGN.md §1). The outline's fill rule is used; cubics are converted with
+// options.tolerance. An outline that cannot be resolved gives an Error (never a wrong mesh).
+Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& options = {},
+                                   MeshStats* stats = nullptr);
+
+// Area a mesh covers, by the partition (font units squared): solid triangles in full, the
+// kept part of convex curve triangles 2/3 of the triangle, of concave ones 1/3.
+double meshArea(const GlyphMesh& mesh);
+// Signed area enclosed by an outline (Green's theorem with exact quadratic/cubic terms),
+// positive for counter-clockwise contours. Font units squared.
+double outlineArea(const Outline& outline);
+
+// ---- Glyphlets (glyphlets.cpp) --------------------------------------------------------------
+
+// Splits a mesh into glyphlets of <= MT_GLYPHLET_MAX_VERTICES vertices and
+// <= MT_GLYPHLET_MAX_TRIANGLES triangles, growing each over triangle adjacency (breadth first
+// across shared edges) so neighbouring triangles stay together. Triangle words:
+// gpu::packTriangle(local a, c, b, type), paint index 0 (bits 26-31, shaders/shared.h).
+GlyphletMesh buildGlyphlets(const GlyphMesh& mesh);
+
+// ---- GPU glyph tables (glyph_tables.cpp, DESIGN.md §2) --------------------------------------
+
+// Byte buffers ready to upload, append-only: adding a font never changes bytes already there,
+// so an upload only copies the ranges past a previous GlyphTablesSize.
+struct GlyphTables {
+  std::vector<uint8_t> entries;    // gpu::GpuGlyphEntry per global glyph index
+  std::vector<uint8_t> glyphlets;  // gpu::GpuGlyphlet, absolute vertex / triangle bases
+  std::vector<uint8_t> vertices;   // gpu::vec2, glyph-local font units
+  std::vector<uint8_t> triangles;  // uint32 triangle words
+};
+
+// Sizes in bytes of the four buffers at some moment (what the GPU already has).
+struct GlyphTablesSize {
+  size_t entries = 0, glyphlets = 0, vertices = 0, triangles = 0;
+};
+GlyphTablesSize glyphTablesSize(const GlyphTables& tables);
+
+struct ByteRange {
+  size_t offset = 0, size = 0;  // bytes
+};
+// What is new in each buffer since `since` (offset = since's size, size = what was added).
+struct GlyphTablesUpload {
+  ByteRange entries, glyphlets, vertices, triangles;
+};
+GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& since);
+
+// Appends one font: glyphs[id] is glyph id's glyphlets (missing ids past glyphs.size(), up to
+// glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
+// glyph index = base + glyph id.
+uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount,
+                    double unitsPerEm);
+
+// ---- Glyph checks (glyph_check.cpp) ---------------------------------------------------------
+
+// Checks glyphlets against the outline they came from: sample points, each classified exactly
+// from the original outline (windingNumber, cubics included) and counted against the kept
+// primitives of the glyphlets (solid triangles, curve triangles by f = u^2 - v). A point inside
+// must be covered exactly once, a point outside never; covered twice is a mismatch even
+// inside. Points closer to the outline than `ignoreDistance` are not counted.
+struct GlyphCheckOptions {
+  uint32_t samples = 1024;       // half uniform in the bounds, half within nearDistance
+  double nearDistance = 0;       // font units (tools use 0.01 em)
+  double ignoreDistance = 0;     // font units (tools use max(1e-4 em, the curve tolerance))
+  uint32_t seed = 1;             // the samples are a deterministic function of the seed
+};
+struct GlyphCheck {
+  uint32_t points = 0;      // points counted (not ignored)
+  uint32_t mismatches = 0;
+  Vec2 firstMismatch;       // font units
+  int expected = 0, covered = 0;  // at firstMismatch: inside (0/1) and how often covered
+};
+GlyphCheck checkGlyph(const Outline& original, const GlyphletMesh& glyph, const GlyphCheckOptions& options);
+
+// How often the kept primitives of `glyph` cover p (font units).
+int coverage(const GlyphletMesh& glyph, Vec2 p);
 
 // ---- The example of DESIGN.md §1: a right parenthesis ---------------------------------------
 //

@@ -1,0 +1,172 @@
+// Pieces from outline segments, convex / concave classification, and the t = 1/2 splitting
+// of curve triangles that overlap (DESIGN.md §1; Loop & Blinn 2005, §4: "overlapping
+// triangles ... are subdivided").
+//
+//   convex (control outside the fill)      concave (control on the fill side)
+//            c                                     c
+//           / \   .                           fill / \ fill
+//          /___\   fill below the chord          /___\    solid edges a-c, c-b
+//         a     b  a-b: solid edge              a     b   (curve bulges up towards c)
+//
+// Both kinds of curve triangle (a, c, b) lie outside the solid region, beside its solid edges.
+// For the partition to hold, no curve triangle may overlap another, nor cross any solid edge.
+// Resolved pieces meet only at end points, so splitting shrinks overlapping triangles onto
+// their curves until they separate — except where two curves leave a shared end point with
+// the same tangent on the same side (a hole touching the outline tangentially). There no
+// split helps; once such a piece is within `flatTolerance` of its chord it becomes a line,
+// which moves the boundary by less than that (see mesh.cpp for the tolerance chosen).
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "stages.h"
+
+namespace meshtext::detail {
+
+bool convexOverlap(const Vec2* p, int np, const Vec2* q, int nq, double tol) {
+  auto separates = [&](Vec2 e0, Vec2 e1) {
+    Vec2 n = perp(e1 - e0);
+    const double len = length(n);
+    if (len == 0) return false;
+    n = (1.0 / len) * n;
+    double p0 = dot(n, p[0]), p1 = p0, q0 = dot(n, q[0]), q1 = q0;
+    for (int i = 1; i < np; ++i) p0 = std::min(p0, dot(n, p[i])), p1 = std::max(p1, dot(n, p[i]));
+    for (int i = 1; i < nq; ++i) q0 = std::min(q0, dot(n, q[i])), q1 = std::max(q1, dot(n, q[i]));
+    return p1 <= q0 + tol || q1 <= p0 + tol;
+  };
+  for (int i = 0; i < np; ++i)
+    if ((np > 2 || i == 0) && separates(p[i], p[(i + 1) % np])) return false;
+  for (int i = 0; i < nq; ++i)
+    if ((nq > 2 || i == 0) && separates(q[i], q[(i + 1) % nq])) return false;
+  return true;
+}
+
+namespace {
+
+double chordDistance(const Piece& p) {
+  const Vec2 d = p.b - p.a;
+  const double len = length(d);
+  if (len == 0) return length(p.c - p.a);
+  return std::abs(cross(d, p.c - p.a)) / len;
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+Box boxOf(const Vec2* p, int n) {
+  Box b{p[0].x, p[0].y, p[0].x, p[0].y};
+  for (int i = 1; i < n; ++i)
+    b = {std::min(b.x0, p[i].x), std::min(b.y0, p[i].y), std::max(b.x1, p[i].x), std::max(b.y1, p[i].y)};
+  return b;
+}
+bool boxesOverlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+}  // namespace
+
+std::vector<Piece> piecesFromOutline(const Outline& outline, double eps) {
+  std::vector<Piece> out;
+  for (const Contour& c : outline.contours) {
+    for (const Segment& s : c.segments) {
+      assert(s.kind != Segment::Cubic && "convert cubics first (cubicsToQuadratics)");
+      Piece p;
+      p.a = s.p[0];
+      p.b = s.end();
+      if (s.kind == Segment::Quadratic) {
+        p.c = s.p[1];
+        p.line = false;
+      }
+      // A zero-length segment (or a quadratic that goes out and comes back) bounds nothing.
+      if (length(p.b - p.a) <= eps) continue;
+      if (!p.line && chordDistance(p) <= eps) p.line = true;
+      if (p.line) p.c = 0.5 * (p.a + p.b);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+CurveClass classify(const Piece& p) {
+  if (p.line) return CurveClass::Line;
+  return cross(p.b - p.a, p.c - p.a) > 0 ? CurveClass::Concave : CurveClass::Convex;
+}
+
+Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTolerance, int maxRounds) {
+  for (int round = 0;; ++round) {
+    const size_t n = pieces.size();
+    // Solid edges with their owner, and the curve triangles.
+    struct Edge {
+      Vec2 p[2];
+      Box box;
+      uint32_t owner;
+    };
+    std::vector<Edge> edges;
+    std::vector<uint32_t> curves;
+    std::vector<Box> triBox(n);
+    double scale = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      const Piece& p = pieces[i];
+      for (Vec2 v : {p.a, p.b, p.c}) scale = std::max({scale, std::abs(v.x), std::abs(v.y)});
+      const CurveClass k = classify(p);
+      auto add = [&](Vec2 a, Vec2 b) {
+        Edge e{{a, b}, {}, i};
+        e.box = boxOf(e.p, 2);
+        edges.push_back(e);
+      };
+      if (k == CurveClass::Concave) {
+        add(p.a, p.c);
+        add(p.c, p.b);
+      } else {
+        add(p.a, p.b);
+      }
+      if (k != CurveClass::Line) {
+        const Vec2 t[3] = {p.a, p.c, p.b};
+        triBox[i] = boxOf(t, 3);
+        curves.push_back(i);
+      }
+    }
+    // Touching (shared vertices, collinear edges) is not overlap: a small positive tolerance.
+    const double tol = 1e-9 * std::max(scale, 1.0);
+    std::vector<uint8_t> mark(n, 0);
+    bool any = false;
+    for (size_t ii = 0; ii < curves.size(); ++ii) {
+      const uint32_t i = curves[ii];
+      const Vec2 ti[3] = {pieces[i].a, pieces[i].c, pieces[i].b};
+      for (size_t jj = ii + 1; jj < curves.size(); ++jj) {
+        const uint32_t j = curves[jj];
+        if (!boxesOverlap(triBox[i], triBox[j])) continue;
+        const Vec2 tj[3] = {pieces[j].a, pieces[j].c, pieces[j].b};
+        if (convexOverlap(ti, 3, tj, 3, tol)) mark[i] = mark[j] = 1, any = true;
+      }
+      for (const Edge& e : edges) {
+        if (e.owner == i || !boxesOverlap(triBox[i], e.box)) continue;
+        if (convexOverlap(ti, 3, e.p, 2, tol)) {
+          mark[i] = 1, any = true;
+          if (!pieces[e.owner].line) mark[e.owner] = 1;
+        }
+      }
+    }
+    if (!any) return round;
+    if (round >= maxRounds)
+      return Error{"curve triangles still overlap after " + std::to_string(maxRounds) + " rounds of splitting"};
+    std::vector<Piece> next;
+    next.reserve(n + n / 2);
+    for (uint32_t i = 0; i < n; ++i) {
+      Piece p = pieces[i];
+      if (!mark[i] || p.line) {
+        next.push_back(p);
+      } else if (chordDistance(p) * 0.5 <= flatTolerance) {
+        // Max distance of the curve from its chord is half the control point's.
+        p.line = true;
+        p.c = 0.5 * (p.a + p.b);
+        next.push_back(p);
+      } else {
+        const Vec2 ac = 0.5 * (p.a + p.c), cb = 0.5 * (p.c + p.b), m = 0.5 * (ac + cb);
+        next.push_back({p.a, ac, m, false});
+        next.push_back({m, cb, p.b, false});
+      }
+    }
+    pieces = std::move(next);
+  }
+}
+
+}  // namespace meshtext::detail

@@ -1,0 +1,487 @@
+// Fill-region resolution (DESIGN.md §1): overlapping contours -> non-crossing loops that bound
+// exactly the filled region, oriented with the fill on the left.
+//
+//  1. Every pair of pieces whose hulls overlap is intersected: line-line (parametric),
+//     quadratic-line (the line's implicit equation on the quadratic: a quadratic in t), and
+//     quadratic-quadratic (recursive subdivision until both are flat within eps/4, then the
+//     chords are intersected). End points lying on another piece (T-junctions, touches) and
+//     coincident stretches (collinear lines, duplicate curves) are found explicitly.
+//  2. All end points and split points go into one point set in which points closer than eps
+//     are the same point (snapping), so pieces that meet share exactly equal end points.
+//  3. Every piece is cut at its split points (quadratic sub-curves by blossoming).
+//  4. Coincident pieces (same end points, same control point within eps) form one group; the
+//     group's net direction count d is the jump of winding number across it.
+//  5. The winding number just beside each group comes from a ray cast from the group's
+//     midpoint (+x, or +y where the piece runs nearly horizontally) counting every other
+//     crossing; left = right + d. Groups whose sides are one filled, one not are kept, turned
+//     so that the fill is on the left. Groups that meet only each other at a point share their
+//     windings, so one ray per chain of such groups is enough.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "stages.h"
+
+namespace meshtext::detail {
+
+namespace {
+
+// ---- point set with snapping ---------------------------------------------------------------
+
+struct PointSet {
+  double eps;
+  std::vector<Vec2> pos;
+  std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+
+  uint64_t key(int64_t cx, int64_t cy) const { return (uint64_t(cx) << 32) ^ uint64_t(uint32_t(cy)); }
+  uint32_t add(Vec2 p) {
+    const double cell = 2 * eps;
+    const int64_t cx = int64_t(std::floor(p.x / cell)), cy = int64_t(std::floor(p.y / cell));
+    uint32_t best = UINT32_MAX;
+    double bestD = eps;
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        auto it = grid.find(key(cx + dx, cy + dy));
+        if (it == grid.end()) continue;
+        for (uint32_t id : it->second) {
+          const double d = length(pos[id] - p);
+          if (d <= bestD) bestD = d, best = id;
+        }
+      }
+    if (best != UINT32_MAX) return best;
+    pos.push_back(p);
+    grid[key(cx, cy)].push_back(uint32_t(pos.size() - 1));
+    return uint32_t(pos.size() - 1);
+  }
+};
+
+// ---- pieces as curves ----------------------------------------------------------------------
+
+Vec2 at(const Piece& p, double t) { return p.line ? lerp(p.a, p.b, t) : quadAt(p.a, p.c, p.b, t); }
+Vec2 tangent(const Piece& p, double t) {
+  return p.line ? p.b - p.a : 2.0 * ((1 - t) * (p.c - p.a) + t * (p.b - p.c));
+}
+// Sub-curve on [t0, t1]: the control point is the blossom f(t0, t1).
+Piece subPiece(const Piece& p, double t0, double t1) {
+  Piece s;
+  s.line = p.line;
+  s.a = at(p, t0);
+  s.b = at(p, t1);
+  if (p.line) s.c = 0.5 * (s.a + s.b);
+  else s.c = (1 - t0) * (1 - t1) * p.a + ((1 - t0) * t1 + t0 * (1 - t1)) * p.c + t0 * t1 * p.b;
+  return s;
+}
+
+int hull(const Piece& p, Vec2 out[3]) {
+  out[0] = p.a;
+  if (p.line) {
+    out[1] = p.b;
+    return 2;
+  }
+  out[1] = p.c;
+  out[2] = p.b;
+  return 3;
+}
+
+// Closest parameter on p to q (lines exactly; quadratics by sampling, then Newton on the
+// derivative of the squared distance).
+double closestParam(const Piece& p, Vec2 q) {
+  if (p.line) {
+    const Vec2 d = p.b - p.a;
+    const double l2 = dot(d, d);
+    return l2 == 0 ? 0 : std::clamp(dot(q - p.a, d) / l2, 0.0, 1.0);
+  }
+  double best = 0, bestD = 1e300;
+  for (int i = 0; i <= 16; ++i) {
+    const double t = i / 16.0;
+    const double d = dot(at(p, t) - q, at(p, t) - q);
+    if (d < bestD) bestD = d, best = t;
+  }
+  const Vec2 dd = 2.0 * (p.a - 2.0 * p.c + p.b);  // second derivative
+  double t = best;
+  for (int it = 0; it < 8; ++it) {
+    const Vec2 r = at(p, t) - q, d1 = tangent(p, t);
+    const double g = dot(r, d1), h = dot(d1, d1) + dot(r, dd);
+    if (h <= 0) break;
+    t = std::clamp(t - g / h, 0.0, 1.0);
+  }
+  const double dt = dot(at(p, t) - q, at(p, t) - q);
+  return dt <= bestD ? t : best;
+}
+
+// ---- intersections -------------------------------------------------------------------------
+
+struct Hit {
+  double t, u;  // parameters on the first and second piece
+  Vec2 p;
+};
+
+void lineLine(const Piece& A, const Piece& B, double eps, std::vector<Hit>& out) {
+  const Vec2 d1 = A.b - A.a, d2 = B.b - B.a;
+  const double den = cross(d1, d2);
+  const double l1 = length(d1), l2 = length(d2);
+  if (std::abs(den) <= 1e-12 * l1 * l2) return;  // parallel: only end point touches (found apart)
+  const Vec2 w = B.a - A.a;
+  const double t = cross(w, d2) / den, u = cross(w, d1) / den;
+  const double m1 = eps / l1, m2 = eps / l2;
+  if (t < -m1 || t > 1 + m1 || u < -m2 || u > 1 + m2) return;
+  out.push_back({std::clamp(t, 0.0, 1.0), std::clamp(u, 0.0, 1.0), at(A, std::clamp(t, 0.0, 1.0))});
+}
+
+// Roots in [0, 1] (with a margin) of a t^2 + b t + c, with the tangency (double root) case.
+int quadRoots(double a, double b, double c, double margin, double tangentTol, double out[2]) {
+  int n = 0;
+  auto push = [&](double t) {
+    if (t >= -margin && t <= 1 + margin) out[n++] = std::clamp(t, 0.0, 1.0);
+  };
+  const double scale = std::abs(a) + std::abs(b);
+  if (std::abs(a) <= 1e-12 * scale) {
+    if (b != 0) push(-c / b);
+    return n;
+  }
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) {
+    const double tv = -b / (2 * a);  // the extremum: a touch if it comes within tangentTol
+    const double fv = (a * tv + b) * tv + c;
+    if (std::abs(fv) <= tangentTol) push(tv);
+    return n;
+  }
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  push(q / a);
+  if (q != 0) push(c / q);
+  return n;
+}
+
+void quadLine(const Piece& Q, const Piece& L, double eps, std::vector<Hit>& out) {
+  const Vec2 d = L.b - L.a;
+  const double len = length(d);
+  const Vec2 n = (1.0 / len) * perp(d);
+  const double a = dot(n, Q.a - 2.0 * Q.c + Q.b), b = 2 * dot(n, Q.c - Q.a), c = dot(n, Q.a - L.a);
+  double roots[2];
+  const double qlen = length(Q.c - Q.a) + length(Q.b - Q.c);
+  const int k = quadRoots(a, b, c, eps / qlen, eps, roots);
+  for (int i = 0; i < k; ++i) {
+    const Vec2 p = at(Q, roots[i]);
+    const double s = dot(p - L.a, d) / (len * len);
+    if (s < -eps / len || s > 1 + eps / len) continue;
+    out.push_back({roots[i], std::clamp(s, 0.0, 1.0), p});
+  }
+}
+
+struct QQ {
+  const Piece* A;
+  const Piece* B;
+  double eps;
+  int budget;  // subdivision steps left: nearly coincident curves would never stop
+  std::vector<Hit>* out;
+
+  void run(double a0, double a1, double b0, double b1) {
+    if (--budget < 0) return;
+    const Piece sa = subPiece(*A, a0, a1), sb = subPiece(*B, b0, b1);
+    Vec2 ha[3], hb[3];
+    hull(sa, ha);
+    hull(sb, hb);
+    if (!convexOverlap(ha, 3, hb, 3, -eps)) return;
+    const double fa = std::abs(cross(sa.b - sa.a, sa.c - sa.a)) / std::max(length(sa.b - sa.a), 1e-300);
+    const double fb = std::abs(cross(sb.b - sb.a, sb.c - sb.a)) / std::max(length(sb.b - sb.a), 1e-300);
+    const double sizeA = length(sa.b - sa.a) + fa, sizeB = length(sb.b - sb.a) + fb;
+    if ((fa <= eps * 0.25 && fb <= eps * 0.25) || (sizeA <= eps && sizeB <= eps)) {
+      // Both flat: intersect the chords; a near miss (parallel chords closer than eps) is a touch.
+      Piece ca{sa.a, {}, sa.b, true}, cb{sb.a, {}, sb.b, true};
+      std::vector<Hit> h;
+      if (length(ca.b - ca.a) > 0 && length(cb.b - cb.a) > 0) lineLine(ca, cb, eps, h);
+      if (h.empty()) {
+        // Closest approach between the chords, from their end points.
+        double best = eps;
+        Hit hit{};
+        bool found = false;
+        for (int e = 0; e < 2; ++e) {
+          const Vec2 pa = e ? ca.b : ca.a;
+          const double u = closestParam(cb, pa);
+          const double dd = length(at(cb, u) - pa);
+          if (dd < best) best = dd, hit = {double(e), u, pa}, found = true;
+          const Vec2 pb = e ? cb.b : cb.a;
+          const double t = closestParam(ca, pb);
+          const double de = length(at(ca, t) - pb);
+          if (de < best) best = de, hit = {t, double(e), pb}, found = true;
+        }
+        if (found) h.push_back(hit);
+      }
+      for (Hit& x : h) out->push_back({a0 + x.t * (a1 - a0), b0 + x.u * (b1 - b0), x.p});
+      return;
+    }
+    const double am = 0.5 * (a0 + a1), bm = 0.5 * (b0 + b1);
+    if (sizeA >= sizeB) {
+      run(a0, am, b0, b1);
+      run(am, a1, b0, b1);
+    } else {
+      run(a0, a1, b0, bm);
+      run(a0, a1, bm, b1);
+    }
+  }
+};
+
+// ---- ray crossings for winding numbers -------------------------------------------------------
+
+// Crossings of the ray from o towards +x with piece p (coordinates swapped x <-> y when
+// `swap`), signed +1 upwards, half-open in y so a vertex on the ray counts once. With
+// `skipMid`, the y-monotone part holding t = 1/2 is left out (the ray starts on it).
+int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
+  auto sw = [&](Vec2 v) { return swap ? Vec2{v.y, v.x} : v; };
+  const Piece p{sw(p0.a), sw(p0.c), sw(p0.b), p0.line};
+  const double ymin = std::min({p.a.y, p.b.y, p.line ? p.a.y : p.c.y}), ymax = std::max({p.a.y, p.b.y, p.line ? p.a.y : p.c.y});
+  if (o.y < ymin || o.y > ymax) return 0;
+  if (std::max({p.a.x, p.b.x, p.line ? p.a.x : p.c.x}) <= o.x) return 0;
+  double breaks[3] = {0, 1, 1};
+  int nb = 2;
+  if (!p.line) {
+    const double d = p.a.y - 2 * p.c.y + p.b.y;
+    if (d != 0) {
+      const double t = (p.a.y - p.c.y) / d;
+      if (t > 0 && t < 1) breaks[1] = t, nb = 3;
+    }
+  }
+  int w = 0;
+  for (int i = 0; i + 1 < nb; ++i) {
+    const double t0 = breaks[i], t1 = breaks[i + 1];
+    if (skipMid && t0 <= 0.5 && 0.5 <= t1) continue;
+    const double y0 = at(p, t0).y, y1 = at(p, t1).y;
+    if (y0 == y1) continue;
+    const bool up = y1 > y0;
+    if (!(o.y >= std::min(y0, y1) && o.y < std::max(y0, y1))) continue;
+    double t;
+    if (p.line) {
+      t = (o.y - p.a.y) / (p.b.y - p.a.y);
+    } else {
+      // y(t) = (a - 2c + b) t^2 + 2 (c - a) t + a = o.y; the root inside [t0, t1].
+      double r[2];
+      const int k = quadRoots(p.a.y - 2 * p.c.y + p.b.y, 2 * (p.c.y - p.a.y), p.a.y - o.y, 1e-9, 0, r);
+      t = 0.5 * (t0 + t1);
+      double bestD = 1e300;
+      for (int j = 0; j < k; ++j) {
+        const double dd = r[j] < t0 ? t0 - r[j] : r[j] > t1 ? r[j] - t1 : 0;
+        if (dd < bestD) bestD = dd, t = std::clamp(r[j], t0, t1);
+      }
+    }
+    if (at(p, t).x > o.x) w += up ? 1 : -1;
+  }
+  return w;
+}
+
+bool filled(int w, FillRule rule) { return rule == FillRule::NonZero ? w != 0 : (w & 1) != 0; }
+
+}  // namespace
+
+Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule fill, double eps) {
+  const size_t n = input.size();
+  Resolved result;
+  if (n == 0) return result;
+  PointSet points{eps, {}, {}};
+  std::vector<uint32_t> startId(n), endId(n);
+  for (size_t i = 0; i < n; ++i) {
+    startId[i] = points.add(input[i].a);
+    endId[i] = points.add(input[i].b);
+  }
+
+  // 1. Pairwise intersections, with a box sweep over x.
+  struct Split {
+    double t;
+    uint32_t id;
+  };
+  std::vector<std::vector<Split>> splits(n);
+  std::vector<std::array<double, 4>> box(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Piece& p = input[i];
+    double x0 = std::min(p.a.x, p.b.x), x1 = std::max(p.a.x, p.b.x), y0 = std::min(p.a.y, p.b.y), y1 = std::max(p.a.y, p.b.y);
+    if (!p.line) x0 = std::min(x0, p.c.x), x1 = std::max(x1, p.c.x), y0 = std::min(y0, p.c.y), y1 = std::max(y1, p.c.y);
+    box[i] = {x0 - eps, y0 - eps, x1 + eps, y1 + eps};
+  }
+  std::vector<uint32_t> order(n);
+  for (uint32_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return box[a][0] < box[b][0]; });
+  std::vector<Hit> hits;
+  auto record = [&](uint32_t i, uint32_t j, const Hit& h) {
+    const uint32_t id = points.add(h.p);
+    splits[i].push_back({h.t, id});
+    splits[j].push_back({h.u, id});
+    ++result.intersections;
+  };
+  for (size_t oi = 0; oi < n; ++oi) {
+    const uint32_t i = order[oi];
+    for (size_t oj = oi + 1; oj < n && box[order[oj]][0] <= box[i][2]; ++oj) {
+      const uint32_t j = order[oj];
+      if (box[j][1] > box[i][3] || box[i][1] > box[j][3]) continue;
+      const Piece &A = input[i], &B = input[j];
+      Vec2 ha[3], hb[3];
+      const int na = hull(A, ha), nb = hull(B, hb);
+      if (!convexOverlap(ha, na, hb, nb, -eps)) continue;  // farther apart than eps
+      // End points on the other piece (T-junctions, touches, coincident stretches).
+      for (int e = 0; e < 2; ++e) {
+        const Vec2 pa = e ? A.b : A.a;
+        const double u = closestParam(B, pa);
+        if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        const Vec2 pb = e ? B.b : B.a;
+        const double t = closestParam(A, pb);
+        if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+      }
+      // Hulls that only touch: the pieces can meet only at those end points.
+      if (!convexOverlap(ha, na, hb, nb, 1e-12 * (std::abs(A.a.x) + std::abs(A.a.y) + 1))) continue;
+      hits.clear();
+      if (A.line && B.line) {
+        lineLine(A, B, eps, hits);
+      } else if (!A.line && B.line) {
+        quadLine(A, B, eps, hits);
+      } else if (A.line && !B.line) {
+        quadLine(B, A, eps, hits);
+        for (Hit& h : hits) std::swap(h.t, h.u);
+      } else {
+        // Coincident curves (same parabola stretch): the end point checks found their overlap
+        // ends; subdividing them would never stop.
+        const double tm = 0.5, um = closestParam(B, at(A, tm));
+        const bool coincident = length(at(B, um) - at(A, tm)) <= eps &&
+                                length(at(A, closestParam(A, at(B, 0.5))) - at(B, 0.5)) <= eps &&
+                                length(at(B, closestParam(B, at(A, 0.25))) - at(A, 0.25)) <= eps &&
+                                length(at(B, closestParam(B, at(A, 0.75))) - at(A, 0.75)) <= eps;
+        if (!coincident) {
+          QQ qq{&A, &B, eps, 4096, &hits};
+          qq.run(0, 1, 0, 1);
+          if (qq.budget < 0)
+            return Error{"two curves run within " + std::to_string(eps) + " font units of each other without meeting"};
+        }
+      }
+      for (const Hit& h : hits) record(i, j, h);
+    }
+  }
+
+  // 2-3. Cut every piece at its split points.
+  struct Cut {
+    Piece p;
+    uint32_t a, b;  // point ids
+  };
+  std::vector<Cut> cuts;
+  cuts.reserve(n * 2);
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<Split>& s = splits[i];
+    std::erase_if(s, [&](const Split& x) { return x.id == startId[i] || x.id == endId[i]; });
+    std::sort(s.begin(), s.end(), [](const Split& x, const Split& y) { return x.t < y.t; });
+    double t0 = 0;
+    uint32_t id0 = startId[i];
+    auto emit = [&](double t1, uint32_t id1) {
+      if (id1 == id0) return;
+      Piece p = subPiece(input[i], t0, t1);
+      p.a = points.pos[id0];
+      p.b = points.pos[id1];
+      if (p.line) p.c = 0.5 * (p.a + p.b);
+      else if (std::abs(cross(p.b - p.a, p.c - p.a)) <= eps * length(p.b - p.a)) p.line = true, p.c = 0.5 * (p.a + p.b);
+      cuts.push_back({p, id0, id1});
+      t0 = t1;
+      id0 = id1;
+    };
+    for (const Split& x : s) emit(x.t, x.id);
+    emit(1, endId[i]);
+  }
+
+  // 4. Groups of coincident pieces.
+  const size_t m = cuts.size();
+  std::vector<uint32_t> groupOf(m);
+  std::vector<int> groupD;         // net count of pieces along the representative
+  std::vector<uint32_t> groupRep;  // representative cut
+  {
+    std::unordered_map<uint64_t, std::vector<uint32_t>> byEnds;  // key -> groups
+    for (uint32_t k = 0; k < m; ++k) {
+      const Cut& c = cuts[k];
+      const uint64_t key = (uint64_t(std::min(c.a, c.b)) << 32) | std::max(c.a, c.b);
+      auto& gs = byEnds[key];
+      uint32_t g = UINT32_MAX;
+      for (uint32_t cand : gs) {
+        const Cut& r = cuts[groupRep[cand]];
+        if (r.p.line != c.p.line) continue;
+        if (c.p.line || length(r.p.c - c.p.c) <= 4 * eps) {
+          g = cand;
+          break;
+        }
+      }
+      if (g == UINT32_MAX) {
+        g = uint32_t(groupRep.size());
+        groupRep.push_back(k);
+        groupD.push_back(0);
+        gs.push_back(g);
+      }
+      groupOf[k] = g;
+      groupD[g] += cuts[groupRep[g]].a == c.a ? 1 : -1;
+    }
+  }
+  const size_t ng = groupRep.size();
+
+  // Degree of each point over groups, for chains.
+  std::vector<uint32_t> degree(points.pos.size(), 0);
+  std::vector<std::vector<uint32_t>> groupsAt(points.pos.size());
+  for (uint32_t g = 0; g < ng; ++g) {
+    const Cut& r = cuts[groupRep[g]];
+    ++degree[r.a];
+    ++degree[r.b];
+    groupsAt[r.a].push_back(g);
+    groupsAt[r.b].push_back(g);
+  }
+
+  // 5. Winding numbers beside each group (left, right of its representative).
+  std::vector<int> wl(ng), wr(ng);
+  std::vector<uint8_t> known(ng, 0);
+  std::vector<uint32_t> stack;
+  for (uint32_t g0 = 0; g0 < ng; ++g0) {
+    if (known[g0]) continue;
+    const Piece& rp = cuts[groupRep[g0]].p;
+    const Vec2 mid = at(rp, 0.5), tan = tangent(rp, 0.5);
+    const bool swap = std::abs(tan.x) > std::abs(tan.y);
+    const Vec2 o = swap ? Vec2{mid.y, mid.x} : mid;
+    int w = 0;
+    for (uint32_t k = 0; k < m; ++k) w += rayCrossings(cuts[k].p, o, swap, groupOf[k] == g0);
+    const double ty = swap ? tan.x : tan.y;
+    int left, right;  // in the (possibly swapped) frame
+    if (ty > 0) right = w, left = w + groupD[g0];
+    else left = w, right = w - groupD[g0];
+    if (swap) {
+      const int l = -right, r = -left;  // mirroring swaps sides and negates windings
+      left = l, right = r;
+    }
+    wl[g0] = left, wr[g0] = right, known[g0] = 1;
+    // Along a chain (points of degree 2), the sides keep their windings.
+    stack.assign(1, g0);
+    while (!stack.empty()) {
+      const uint32_t g = stack.back();
+      stack.pop_back();
+      const Cut& r = cuts[groupRep[g]];
+      for (uint32_t v : {r.a, r.b}) {
+        if (degree[v] != 2) continue;
+        const uint32_t h = groupsAt[v][0] == g ? groupsAt[v][1] : groupsAt[v][0];
+        if (h == g || known[h]) continue;
+        const Cut& s = cuts[groupRep[h]];
+        const bool sameWay = (v == r.b && s.a == v) || (v == r.a && s.b == v);
+        wl[h] = sameWay ? wl[g] : wr[g];
+        wr[h] = sameWay ? wr[g] : wl[g];
+        known[h] = 1;
+        stack.push_back(h);
+      }
+    }
+  }
+
+  // Keep one-sided groups, fill on the left; check that every point stays balanced.
+  std::vector<int> balance(points.pos.size(), 0);
+  for (uint32_t g = 0; g < ng; ++g) {
+    const bool fl = filled(wl[g], fill), fr = filled(wr[g], fill);
+    if (fl == fr) continue;
+    const Cut& c = cuts[groupRep[g]];
+    Piece p = c.p;
+    if (fr) std::swap(p.a, p.b);
+    result.pieces.push_back(p);
+    ++balance[fr ? c.b : c.a];
+    --balance[fr ? c.a : c.b];
+  }
+  for (size_t v = 0; v < balance.size(); ++v)
+    if (balance[v] != 0)
+      return Error{"fill-region resolution left an open boundary at (" + std::to_string(points.pos[v].x) + ", " +
+                   std::to_string(points.pos[v].y) + ")"};
+  return result;
+}
+
+}  // namespace meshtext::detail

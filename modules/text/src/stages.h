@@ -1,0 +1,95 @@
+// Internal plain-data interfaces between the glyph-building stages (not installed):
+//
+//   outline.cpp      FreeType outline -> Outline; cubics -> quadratics
+//   classify.cpp     segments -> directed pieces; convex / concave; split overlapping curves
+//   resolve.cpp      fill-region resolution (split at intersections, keep one-sided pieces)
+//   triangulate.cpp  CGAL constrained Delaunay triangulation of the solid region (only CGAL user)
+//   mesh.cpp         the stages in order -> GlyphMesh
+//
+// All coordinates are font units (y up).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "meshtext/text.h"
+
+struct FT_Outline_;
+
+namespace meshtext::detail {
+
+// ---- outline.cpp ----------------------------------------------------------------------------
+
+// `scale` converts FreeType's coordinates to font units (1 for FT_LOAD_NO_SCALE, 1/64 for
+// 26.6 coordinates loaded at ppem = unitsPerEm). Contours come out closed; FreeType's
+// implied on-curve points of TrueType become explicit.
+Outline outlineFromFreeType(const FT_Outline_& outline, double scale);
+// The point at parameter t in [0, 1] of a line, quadratic or cubic (de Casteljau).
+Vec2 segmentAt(const Segment& s, double t);
+
+// ---- classify.cpp ---------------------------------------------------------------------------
+
+// A directed boundary piece: a line a -> b (c unused), or a quadratic (a, c, b).
+struct Piece {
+  Vec2 a, c, b;
+  bool line = true;
+};
+
+enum class CurveClass : uint8_t { Line, Convex, Concave };
+
+// The segments of a line/quadratic outline as pieces: zero-length segments dropped, quadratics
+// whose control point lies within `eps` of the chord made lines (DESIGN.md §1).
+std::vector<Piece> piecesFromOutline(const Outline& outline, double eps);
+// For a piece with the fill on its left: a control point on the fill side is concave.
+CurveClass classify(const Piece& piece);
+// Splits curve pieces (t = 1/2, de Casteljau) whose triangles (a, c, b) overlap another curve
+// triangle or cross another piece's solid edge, until none do; a piece that is already within
+// `flatTolerance` of its chord becomes a line instead. Returns the rounds used, or an Error
+// after `maxRounds`.
+Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTolerance, int maxRounds);
+
+// ---- resolve.cpp ----------------------------------------------------------------------------
+
+struct Resolved {
+  std::vector<Piece> pieces;  // non-crossing, fill on the left
+  uint32_t intersections = 0;
+};
+// DESIGN.md §1 "resolve the fill region". `eps` (font units): points closer than this are
+// one point; curves closer than this touch.
+Expected<Resolved> resolveFillRegion(const std::vector<Piece>& pieces, FillRule fill, double eps);
+
+// ---- triangulate.cpp ------------------------------------------------------------------------
+
+struct SolidRegion {
+  std::vector<Vec2> points;                          // distinct points
+  std::vector<std::array<uint32_t, 2>> edges;        // directed solid boundary, fill on the left
+};
+struct SolidTriangulation {
+  std::vector<Vec2> points;  // the input points, then points CGAL added where edges cross
+  std::vector<std::array<uint32_t, 3>> triangles;  // counter-clockwise, inside the region only
+};
+// Constrained Delaunay triangulation of the region bounded by `edges`; faces are kept where
+// the winding number of the directed edges at their centroid is positive.
+Expected<SolidTriangulation> triangulateSolid(const SolidRegion& region);
+
+// ---- shared small geometry ----------------------------------------------------------------
+
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double length(Vec2 a) { return std::sqrt(dot(a, a)); }
+inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
+inline Vec2 quadAt(Vec2 a, Vec2 c, Vec2 b, double t) { return lerp(lerp(a, c, t), lerp(c, b, t), t); }
+inline Vec2 perp(Vec2 a) { return {-a.y, a.x}; }
+
+// Separating-axis test of two convex polygons (2 or 3 points each, any orientation): true
+// when no edge normal of either separates them. `tol` (font units) widens the gap that
+// counts as separation: tol > 0 lets polygons that only touch (within tol) count as
+// separated; tol < 0 makes polygons within -tol of each other count as overlapping.
+bool convexOverlap(const Vec2* p, int np, const Vec2* q, int nq, double tol);
+
+}  // namespace meshtext::detail

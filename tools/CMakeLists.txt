@@ -1,0 +1,5 @@
+# Command-line tools for glyph building: checks and benchmarks (README "Tools").
+add_executable(meshtext-glyphcheck glyphcheck/main.cpp)
+target_link_libraries(meshtext-glyphcheck PRIVATE meshtext::text)
+add_executable(meshtext-glyphbench glyphbench/main.cpp)
+target_link_libraries(meshtext-glyphbench PRIVATE meshtext::text)

@@ -1,0 +1,87 @@
+// meshtext-glyphbench: glyph building speed and size, one core, per font (not a test).
+//
+//   meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|A-B] [--repeat N]
+//
+// Per font: every glyph loaded (FreeType), meshed (resolve, CDT) and split into glyphlets, N
+// times; prints glyphs per second, microseconds per glyph, and the averages per glyph of
+// vertices, triangles, glyphlets and GPU bytes (vertices 8 B, triangle words 4 B, glyphlets
+// 16 B, the glyph entry 16 B). With no fonts, the Latin fonts of the test suite.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "meshtext/text.h"
+
+using namespace meshtext;
+
+int main(int argc, char** argv) {
+  std::vector<std::string> fonts;
+  std::string range = "all";
+  int repeat = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--glyphs" && i + 1 < argc) range = argv[++i];
+    else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "usage: meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|A-B] [--repeat N]\n");
+      return 2;
+    } else fonts.push_back(a);
+  }
+  if (fonts.empty())
+    fonts = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+             "/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf",
+             "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+             "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf",
+             "/usr/share/fonts/opentype/sourcesans3/SourceSans3-Regular.otf",
+             "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf"};
+  int status = 0;
+  for (const std::string& spec : fonts) {
+    FontOptions options;
+    std::string path = spec;
+    const size_t colon = spec.rfind(':');
+    if (colon != std::string::npos && colon + 1 < spec.size() && std::isdigit(static_cast<unsigned char>(spec[colon + 1]))) {
+      path = spec.substr(0, colon);
+      options.faceIndex = uint32_t(std::atoi(spec.c_str() + colon + 1));
+    }
+    Expected<Font> font = loadFont(path, options);
+    if (!font) {
+      std::fprintf(stderr, "meshtext-glyphbench: %s\n", font.error().c_str());
+      status = 1;
+      continue;
+    }
+    uint32_t first = 0, last = font->glyphCount - 1;
+    if (range != "all" && std::sscanf(range.c_str(), "%u-%u", &first, &last) != 2) {
+      std::fprintf(stderr, "meshtext-glyphbench: bad --glyphs '%s'\n", range.c_str());
+      return 2;
+    }
+    last = std::min(last, font->glyphCount - 1);
+    MeshOptions mo;
+    mo.tolerance = curveToleranceUnits(font->unitsPerEm);
+    uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int r = 0; r < repeat; ++r)
+      for (uint32_t id = first; id <= last; ++id) {
+        Expected<GlyphOutline> o = loadGlyphOutline(*font, id);
+        Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, mo) : Expected<GlyphMesh>(Error{o.error()});
+        ++glyphs;
+        if (!m) {
+          ++failed;
+          continue;
+        }
+        const GlyphletMesh g = buildGlyphlets(*m);
+        vertices += g.vertices.size();
+        triangles += g.triangles.size();
+        glyphlets += g.glyphlets.size();
+        bytes += g.vertices.size() * 8 + g.triangles.size() * 4 + g.glyphlets.size() * 16 + 16;
+      }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = double(glyphs - failed);
+    std::printf("%s: glyphs=%llu failed=%llu glyphs_per_s=%.0f us_per_glyph=%.1f vertices=%.1f triangles=%.1f "
+                "glyphlets=%.2f bytes=%.0f\n",
+                path.c_str(), (unsigned long long)(glyphs / repeat), (unsigned long long)(failed / repeat), glyphs / s,
+                s * 1e6 / glyphs, vertices / n, triangles / n, glyphlets / n, bytes / n);
+  }
+  return status;
+}

@@ -1,0 +1,139 @@
+// meshtext-glyphcheck: builds glyphs of a font into glyphlets and checks each against its own
+// outline (checkGlyph: exact point classification from the original outline, every inside
+// point covered exactly once, every outside point never).
+//
+//   meshtext-glyphcheck FONT [--face N] [--instance NAME|tag=value,...]
+//                            [--glyphs all|ID,ID,A-B,...] [--samples K]
+//
+// One line per failed (not built) or mismatched glyph, then the summary line
+//   glyphs=N built=B failed=F mismatched=M points=P mismatch_rate=R us_per_glyph=T
+// (T: load + mesh + glyphlets, per built glyph, one core). Exit 0 only when F = 0 and M = 0.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "meshtext/text.h"
+
+using namespace meshtext;
+
+namespace {
+
+int usage(const char* why) {
+  std::fprintf(stderr,
+               "meshtext-glyphcheck: %s\n"
+               "usage: meshtext-glyphcheck FONT [--face N] [--instance NAME|tag=value,...] "
+               "[--glyphs all|ID,ID,A-B,...] [--samples K]\n",
+               why);
+  return 2;
+}
+
+bool parseUint(const std::string& s, uint32_t& out) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  out = uint32_t(std::stoul(s));
+  return true;
+}
+
+// "all" or comma-separated ids and inclusive ranges A-B.
+bool parseGlyphs(const std::string& spec, uint32_t glyphCount, std::vector<uint32_t>& out) {
+  if (spec == "all") {
+    for (uint32_t g = 0; g < glyphCount; ++g) out.push_back(g);
+    return true;
+  }
+  size_t pos = 0;
+  while (pos <= spec.size()) {
+    size_t end = spec.find(',', pos);
+    if (end == std::string::npos) end = spec.size();
+    const std::string item = spec.substr(pos, end - pos);
+    const size_t dash = item.find('-');
+    uint32_t a, b;
+    if (dash == std::string::npos) {
+      if (!parseUint(item, a)) return false;
+      b = a;
+    } else if (!parseUint(item.substr(0, dash), a) || !parseUint(item.substr(dash + 1), b) || b < a) {
+      return false;
+    }
+    for (uint32_t g = a; g <= b && g < glyphCount; ++g) out.push_back(g);
+    pos = end + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path, glyphSpec = "all";
+  FontOptions fontOptions;
+  uint32_t samples = 1024;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--face" || a == "--instance" || a == "--glyphs" || a == "--samples") {
+      const char* v = value();
+      if (!v) return usage((a + " needs a value").c_str());
+      if (a == "--face" && !parseUint(v, fontOptions.faceIndex)) return usage("--face needs a number");
+      if (a == "--samples" && !parseUint(v, samples)) return usage("--samples needs a number");
+      if (a == "--instance") fontOptions.instance = v;
+      if (a == "--glyphs") glyphSpec = v;
+    } else if (a.size() > 1 && a[0] == '-') {
+      return usage(("unknown option '" + a + "'").c_str());
+    } else if (path.empty()) {
+      path = a;
+    } else {
+      return usage("more than one font given");
+    }
+  }
+  if (path.empty()) return usage("no font given");
+
+  Expected<Font> font = loadFont(path, fontOptions);
+  if (!font) {
+    std::fprintf(stderr, "meshtext-glyphcheck: %s\n", font.error().c_str());
+    return 1;
+  }
+  std::vector<uint32_t> glyphs;
+  if (!parseGlyphs(glyphSpec, font->glyphCount, glyphs)) return usage(("bad --glyphs '" + glyphSpec + "'").c_str());
+
+  const double upem = font->unitsPerEm;
+  MeshOptions meshOptions;
+  meshOptions.tolerance = curveToleranceUnits(upem);
+  GlyphCheckOptions check;
+  check.samples = samples;
+  check.nearDistance = 0.01 * upem;
+  check.ignoreDistance = std::max(1e-4 * upem, meshOptions.tolerance);
+
+  uint32_t built = 0, failed = 0, mismatched = 0;
+  uint64_t points = 0, mismatches = 0;
+  double buildSeconds = 0;
+  for (uint32_t id : glyphs) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Expected<GlyphOutline> outline = loadGlyphOutline(*font, id);
+    if (!outline) {
+      ++failed;
+      std::printf("glyph %u: failed: %s\n", id, outline.error().c_str());
+      continue;
+    }
+    Expected<GlyphMesh> mesh = buildGlyphMesh(outline->outline, meshOptions);
+    if (!mesh) {
+      ++failed;
+      std::printf("glyph %u: failed: %s\n", id, mesh.error().c_str());
+      continue;
+    }
+    const GlyphletMesh glyphlets = buildGlyphlets(*mesh);
+    buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++built;
+    check.seed = id + 1;
+    const GlyphCheck r = checkGlyph(outline->outline, glyphlets, check);
+    points += r.points;
+    mismatches += r.mismatches;
+    if (r.mismatches) {
+      ++mismatched;
+      std::printf("glyph %u: mismatched: %u of %u points, first at (%.3f, %.3f): inside=%d covered=%d\n", id,
+                  r.mismatches, r.points, r.firstMismatch.x, r.firstMismatch.y, r.expected, r.covered);
+    }
+  }
+  std::printf("glyphs=%zu built=%u failed=%u mismatched=%u points=%llu mismatch_rate=%.6g us_per_glyph=%.1f\n",
+              glyphs.size(), built, failed, mismatched, (unsigned long long)points,
+              points ? double(mismatches) / double(points) : 0.0, built ? buildSeconds * 1e6 / built : 0.0);
+  return failed == 0 && mismatched == 0 ? 0 : 1;
+}
