@@ -27,8 +27,10 @@ struct Scene {
   uint32_t space = 0, paren = 0;
 
   Scene(Context& c, uint32_t width, uint32_t height, VkSampleCountFlagBits samples) : ctx(c) {
-    space = appendGlyph(tables, GlyphletMesh{}, 1.0f / kParenUnitsPerEm);
-    paren = appendGlyph(tables, *packSingleGlyphlet(parenMesh()), 1.0f / kParenUnitsPerEm);
+    const GlyphletMesh glyphs[2] = {GlyphletMesh{}, *packSingleGlyphlet(parenMesh())};
+    const uint32_t base = appendFont(tables, glyphs, 2, kParenUnitsPerEm);
+    space = base;
+    paren = base + 1;
     appendBaselineGlyph(baselineTables, GlyphMesh{}, 1.0f / kParenUnitsPerEm);
     appendBaselineGlyph(baselineTables, parenMesh(), 1.0f / kParenUnitsPerEm);
     syncGlyphTables(ctx, gpu, tables);
@@ -309,24 +311,27 @@ TEST_F(TextRenderer, TablesGrowAndAppendWithoutReupload) {
   GlyphTables t;
   GpuGlyphTables g;
   const GlyphletMesh paren = *packSingleGlyphlet(parenMesh());
-  appendGlyph(t, paren, 1e-3f);
+  appendFont(t, {&paren, 1}, 1, kParenUnitsPerEm);
   syncGlyphTables(*ctx, g, t);
   const VkBuffer first = g.vertices.buffer;
-  EXPECT_EQ(g.uploaded[2], t.vertices.size());
-  for (int i = 0; i < 1000; ++i) appendGlyph(t, paren, 1e-3f);  // outgrows the first buffers
+  EXPECT_EQ(g.uploaded.vertices, t.vertices.size());
+  const std::vector<GlyphletMesh> many(1000, paren);
+  appendFont(t, many, 1000, kParenUnitsPerEm);  // outgrows the first buffers
   syncGlyphTables(*ctx, g, t);
   EXPECT_NE(g.vertices.buffer, first);
-  EXPECT_EQ(g.uploaded[0], t.entries.size());
-  EXPECT_EQ(t.entries.back().firstGlyphlet, 1000u);
-  EXPECT_EQ(t.glyphlets.back().vertexBase, 1000u * paren.vertices.size());
+  EXPECT_EQ(g.uploaded.entries, t.entries.size());
+  gpu::GpuGlyphEntry last;
+  std::memcpy(&last, t.entries.data() + t.entries.size() - sizeof(last), sizeof(last));
+  EXPECT_EQ(last.firstGlyphlet, 1000u);
+  EXPECT_FLOAT_EQ(last.bounds.z, 400.0f) << "bounds of the ')' vertices";
   // The grown buffer holds the old contents: copy it back and compare.
   Buffer rb = createBuffer(*ctx, g.vertices.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
   submitOneShot(*ctx, [&](VkCommandBuffer cmd) {
-    VkBufferCopy copy{0, 0, t.vertices.size() * sizeof(gpu::vec2)};
+    VkBufferCopy copy{0, 0, t.vertices.size()};
     ctx->vk.CmdCopyBuffer(cmd, g.vertices.buffer, rb.buffer, 1, &copy);
   });
   invalidateBuffer(*ctx, rb);
-  EXPECT_EQ(std::memcmp(rb.mapped, t.vertices.data(), t.vertices.size() * sizeof(gpu::vec2)), 0);
+  EXPECT_EQ(std::memcmp(rb.mapped, t.vertices.data(), t.vertices.size()), 0);
   destroyBuffer(*ctx, rb);
   destroyGpuGlyphTables(*ctx, g);
 }

@@ -19,33 +19,6 @@ namespace meshtext {
 
 // ---- glyph tables ----------------------------------------------------------------------------
 
-uint32_t appendGlyph(GlyphTables& t, const GlyphletMesh& glyph, float invUnitsPerEm) {
-  gpu::GpuGlyphEntry e{};
-  e.firstGlyphlet = uint32_t(t.glyphlets.size());
-  e.glyphletCount = uint32_t(glyph.glyphlets.size());
-  e.invUnitsPerEm = invUnitsPerEm;
-  e.bounds = {0, 0, 0, 0};
-  if (!glyph.vertices.empty()) {
-    e.bounds = {glyph.vertices[0].x, glyph.vertices[0].y, glyph.vertices[0].x, glyph.vertices[0].y};
-    for (const gpu::vec2& v : glyph.vertices) {
-      e.bounds.x = std::min(e.bounds.x, v.x);
-      e.bounds.y = std::min(e.bounds.y, v.y);
-      e.bounds.z = std::max(e.bounds.z, v.x);
-      e.bounds.w = std::max(e.bounds.w, v.y);
-    }
-  }
-  const uint32_t vbase = uint32_t(t.vertices.size()), tbase = uint32_t(t.triangles.size());
-  for (gpu::GpuGlyphlet g : glyph.glyphlets) {
-    g.vertexBase += vbase;
-    g.triangleBase += tbase;
-    t.glyphlets.push_back(g);
-  }
-  t.vertices.insert(t.vertices.end(), glyph.vertices.begin(), glyph.vertices.end());
-  t.triangles.insert(t.triangles.end(), glyph.triangles.begin(), glyph.triangles.end());
-  t.entries.push_back(e);
-  return uint32_t(t.entries.size() - 1);
-}
-
 namespace {
 
 constexpr VkBufferUsageFlags kTableUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
@@ -53,34 +26,34 @@ constexpr VkBufferUsageFlags kTableUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 // Brings one table up to date: grows (GPU copy of the old contents) and uploads the tail.
-void syncTable(const Context& ctx, Buffer& buffer, size_t& uploaded, const void* data, size_t count, size_t elem) {
-  if (count == uploaded) return;
-  const VkDeviceSize need = VkDeviceSize(count) * elem;
+void syncTable(const Context& ctx, Buffer& buffer, size_t& uploaded, const std::vector<uint8_t>& bytes) {
+  if (bytes.size() == uploaded) return;
+  const VkDeviceSize need = bytes.size();
   if (need > buffer.size) {
     Buffer grown = createBuffer(ctx, std::max<VkDeviceSize>({need, buffer.size * 2, 4096}), kTableUsage,
                                 MemoryUse::DeviceLocal);
     if (buffer.buffer) {
       VK_CHECK(ctx.vk.QueueWaitIdle(ctx.queue));  // frames in flight may read the old buffer
       submitOneShot(ctx, [&](VkCommandBuffer cmd) {
-        VkBufferCopy copy{0, 0, VkDeviceSize(uploaded) * elem};
+        VkBufferCopy copy{0, 0, VkDeviceSize(uploaded)};
         if (copy.size) ctx.vk.CmdCopyBuffer(cmd, buffer.buffer, grown.buffer, 1, &copy);
       });
       destroyBuffer(ctx, buffer);
     }
     buffer = grown;
   }
-  const VkDeviceSize offset = VkDeviceSize(uploaded) * elem;
-  uploadToBuffer(ctx, buffer, offset, static_cast<const uint8_t*>(data) + offset, need - offset);
-  uploaded = count;
+  const VkDeviceSize offset = uploaded;
+  uploadToBuffer(ctx, buffer, offset, bytes.data() + offset, need - offset);
+  uploaded = bytes.size();
 }
 
 }  // namespace
 
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, const GlyphTables& t) {
-  syncTable(ctx, g.entries, g.uploaded[0], t.entries.data(), t.entries.size(), sizeof(gpu::GpuGlyphEntry));
-  syncTable(ctx, g.glyphlets, g.uploaded[1], t.glyphlets.data(), t.glyphlets.size(), sizeof(gpu::GpuGlyphlet));
-  syncTable(ctx, g.vertices, g.uploaded[2], t.vertices.data(), t.vertices.size(), sizeof(gpu::vec2));
-  syncTable(ctx, g.triangles, g.uploaded[3], t.triangles.data(), t.triangles.size(), sizeof(uint32_t));
+  syncTable(ctx, g.entries, g.uploaded.entries, t.entries);
+  syncTable(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
+  syncTable(ctx, g.vertices, g.uploaded.vertices, t.vertices);
+  syncTable(ctx, g.triangles, g.uploaded.triangles, t.triangles);
 }
 
 void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {
@@ -182,7 +155,8 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
 
 uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters) {
   uint64_t n = 0;
-  for (const gpu::GpuCharacter& c : characters) n += tables.entries[c.glyph].glyphletCount;
+  const auto* entries = reinterpret_cast<const gpu::GpuGlyphEntry*>(tables.entries.data());
+  for (const gpu::GpuCharacter& c : characters) n += entries[c.glyph].glyphletCount;
   return n;
 }
 
