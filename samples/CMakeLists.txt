@@ -5,3 +5,4 @@ function(meshtext_sample name)
 endfunction()
 
 meshtext_sample(meshtext-demo demo/main.cpp)
+meshtext_sample(meshtext-render render/main.cpp)

@@ -10,7 +10,8 @@ add_library(meshtext_text
   src/mesh.cpp
   src/glyphlets.cpp
   src/glyph_tables.cpp
-  src/glyph_check.cpp)
+  src/glyph_check.cpp
+  src/glyph_cache.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -11,10 +11,13 @@
 // FreeType's scale is exactly 64 (26.6 per font unit) and coordinate / 64 is font units,
 // exactly (a 26.6 value is an integer, exact in a double divided by a power of two).
 #include <cassert>
+#include <cerrno>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -188,8 +191,17 @@ Expected<Font> openFace(std::shared_ptr<FontFace> f, const std::string& path, co
 }  // namespace
 
 Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
-  return openFace(std::make_shared<FontFace>(), path, options, path);
+  // Read the file ourselves: the bytes then serve FreeType and HarfBuzz alike (fontBytes).
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Error{path + ": cannot open the font file (" + std::strerror(errno) + ")"};
+  std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(file), {}};
+  if (bytes.empty()) return Error{path + ": the font file is empty"};
+  auto f = std::make_shared<FontFace>();
+  f->bytes = std::move(bytes);
+  return openFace(std::move(f), "", options, path);
 }
+
+std::span<const uint8_t> fontBytes(const Font& font) { return font.face->bytes; }
 
 Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions& options, const std::string& name) {
   if (bytes.empty()) return Error{name + ": no font data (0 bytes)"};

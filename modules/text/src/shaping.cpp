@@ -2,6 +2,8 @@
 #include <hb-ot.h>
 #include <hb.h>
 
+#include <algorithm>
+
 #include "meshtext/text.h"
 
 namespace meshtext {
@@ -51,6 +53,29 @@ void shapeLine(const ShapingFont& font, std::string_view utf8, std::vector<Shape
     out.push_back({info[i].codepoint, info[i].cluster, pos[i].x_advance, pos[i].y_advance, pos[i].x_offset,
                    pos[i].y_offset});
   hb_buffer_destroy(buf);
+}
+
+void layoutText(const ShapingFont& font, uint32_t fontBase, std::string_view utf8, uint32_t run, LaidOutText& out) {
+  const double em = 1.0 / font.unitsPerEm;
+  out.ascender = font.ascender * em;
+  out.descender = font.descender * em;
+  out.lineAdvance = (font.ascender - font.descender + font.lineGap) * em;
+  thread_local std::vector<ShapedGlyph> shaped;
+  for (size_t start = 0;;) {
+    const size_t end = utf8.find('\n', start);
+    shapeLine(font, utf8.substr(start, end == std::string_view::npos ? end : end - start), shaped);
+    const double y = -double(out.lines) * out.lineAdvance;
+    double x = 0;
+    for (const ShapedGlyph& g : shaped) {
+      out.characters.push_back({{float(x + g.xOffset * em), float(y + g.yOffset * em)}, fontBase + g.glyphId, run});
+      out.glyphIds.push_back(g.glyphId);
+      x += g.xAdvance * em;
+    }
+    out.width = std::max(out.width, x);
+    out.lines++;
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
 }
 
 size_t firstInvalidUtf8(std::string_view s) {

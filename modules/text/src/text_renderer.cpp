@@ -49,7 +49,15 @@ void syncTable(const Context& ctx, Buffer& buffer, size_t& uploaded, const std::
 
 }  // namespace
 
-void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, const GlyphTables& t) {
+void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
+  // Entries rewritten in place within what the GPU already has.
+  if (t.dirtyBegin < t.dirtyEnd && t.dirtyBegin < g.uploaded.entries) {
+    const size_t end = std::min(t.dirtyEnd, g.uploaded.entries);
+    VK_CHECK(ctx.vk.QueueWaitIdle(ctx.queue));  // frames in flight may read the old entries
+    uploadToBuffer(ctx, g.entries, t.dirtyBegin, t.entries.data() + t.dirtyBegin, end - t.dirtyBegin);
+  }
+  t.dirtyBegin = SIZE_MAX;
+  t.dirtyEnd = 0;
   syncTable(ctx, g.entries, g.uploaded.entries, t.entries);
   syncTable(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
   syncTable(ctx, g.vertices, g.uploaded.vertices, t.vertices);

@@ -23,6 +23,12 @@ static_assert(sizeof(BaselinePush) == 104);
 }  // namespace
 
 uint32_t appendBaselineGlyph(BaselineTables& t, const GlyphMesh& mesh, float invUnitsPerEm) {
+  const uint32_t index = uint32_t(t.glyphs.size());
+  setBaselineGlyph(t, index, mesh, invUnitsPerEm);
+  return index;
+}
+
+void setBaselineGlyph(BaselineTables& t, uint32_t index, const GlyphMesh& mesh, float invUnitsPerEm) {
   BaselineGlyph g;
   g.invUnitsPerEm = invUnitsPerEm;
   g.firstVertex = uint32_t(t.vertices.size());
@@ -46,8 +52,8 @@ uint32_t appendBaselineGlyph(BaselineTables& t, const GlyphMesh& mesh, float inv
     }
     g.indexCount[type] = uint32_t(t.indices.size()) - g.firstIndex[type];
   }
-  t.glyphs.push_back(g);
-  return uint32_t(t.glyphs.size() - 1);
+  if (t.glyphs.size() <= index) t.glyphs.resize(index + 1);
+  t.glyphs[index] = g;
 }
 
 Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipelineDesc& desc,

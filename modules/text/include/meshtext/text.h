@@ -185,6 +185,9 @@ struct GlyphTables {
   std::vector<uint8_t> glyphlets;  // gpu::GpuGlyphlet, absolute vertex / triangle bases
   std::vector<uint8_t> vertices;   // gpu::vec2, glyph-local font units
   std::vector<uint8_t> triangles;  // uint32 triangle words
+  // Entries rewritten in place since the last GPU sync (glyphs built on first use), bytes
+  // [dirtyBegin, dirtyEnd); the other three tables only ever grow.
+  size_t dirtyBegin = SIZE_MAX, dirtyEnd = 0;
 };
 
 // Sizes in bytes of the four buffers at some moment (what the GPU already has).
@@ -205,8 +208,37 @@ GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& sin
 // Appends one font: glyphs[id] is glyph id's glyphlets (missing ids past glyphs.size(), up to
 // glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
 // glyph index = base + glyph id.
+// Appends one glyph's glyphlets, vertices and triangles (not its entry) and returns the entry
+// that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).
+gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& glyph, double unitsPerEm);
+void setGlyphEntry(GlyphTables& tables, uint32_t globalIndex, const gpu::GpuGlyphEntry& entry);
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount,
                     double unitsPerEm);
+
+// ---- Glyphs built on first use (glyph_cache.cpp) ----------------------------------------------
+
+// One font in the glyph tables: its entries are appended at once, empty; glyphs are built
+// when first asked for and their entries rewritten then.
+struct FontSlot {
+  Font font;
+  uint32_t base = 0;           // global glyph index of the font's glyph 0
+  std::vector<uint8_t> state;  // per glyph id: 0 not built, 1 built, 2 failed (shows .notdef)
+  MeshOptions options;         // tolerance from the font's units per em
+};
+FontSlot addFont(GlyphTables& tables, Font font);
+
+struct GlyphBuildError {
+  uint32_t glyphId;
+  std::string message;  // names the font and the glyph
+};
+// Builds the listed glyphs not built yet. A glyph that cannot be loaded or resolved shows
+// the font's .notdef (glyph 0) instead, and is reported once in `errors` (may be null).
+// Returns how many glyphs were built by this call.
+uint32_t buildGlyphs(GlyphTables& tables, FontSlot& slot, std::span<const uint32_t> glyphIds,
+                     std::vector<GlyphBuildError>* errors);
+
+// The font file's bytes (kept by the Font for its whole life), e.g. for HarfBuzz.
+std::span<const uint8_t> fontBytes(const Font& font);
 
 // ---- Glyph checks (glyph_check.cpp) ---------------------------------------------------------
 
@@ -289,7 +321,8 @@ struct GpuGlyphTables {
 // Uploads what `tables` gained since the last call (newSince(tables, gpu.uploaded)). A table that outgrows its buffer gets one
 // twice as large, filled by a GPU copy of the old one (after waiting for the queue to idle,
 // since frames in flight may still read the old buffer).
-void syncGlyphTables(const Context& ctx, GpuGlyphTables& gpu, const GlyphTables& tables);
+// Entries rewritten in place (tables.dirtyBegin/End) are uploaded too, and the range cleared.
+void syncGlyphTables(const Context& ctx, GpuGlyphTables& gpu, GlyphTables& tables);
 void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 
 // ---- The text pipeline: all text of a frame in one mesh-shader draw ---------------------------
@@ -366,6 +399,8 @@ struct BaselineTables {
   std::vector<BaselineGlyph> glyphs;  // by the same global glyph index as GlyphTables
 };
 uint32_t appendBaselineGlyph(BaselineTables& tables, const GlyphMesh& mesh, float invUnitsPerEm);
+// Appends the glyph's data and makes it glyph `index` (growing `glyphs` with empty ones).
+void setBaselineGlyph(BaselineTables& tables, uint32_t index, const GlyphMesh& mesh, float invUnitsPerEm);
 
 struct VertexBaseline {
   TextPipelineDesc desc;
@@ -406,6 +441,18 @@ struct ShapedGlyph {
 // text, default features (kerning, ligatures, marks). Invalid UTF-8 becomes U+FFFD.
 // `out` is the caller's, reused (STYLE.md §7).
 void shapeLine(const ShapingFont& font, std::string_view utf8, std::vector<ShapedGlyph>& out);
+
+// Simple layout: lines broken at '\n', each shaped with shapeLine, pen positions in em with
+// the first baseline's origin at (0,0), y up, line l at y = -l * lineAdvance (ascender -
+// descender + line gap). Appends to `out` (the caller's, reused).
+struct LaidOutText {
+  std::vector<gpu::GpuCharacter> characters;
+  std::vector<uint32_t> glyphIds;  // the font's glyph id of each character (to build them)
+  double width = 0;                // em, the widest line's advance
+  uint32_t lines = 0;
+  double ascender = 0, descender = 0, lineAdvance = 0;  // em
+};
+void layoutText(const ShapingFont& font, uint32_t fontBase, std::string_view utf8, uint32_t run, LaidOutText& out);
 
 // Byte offset of the first invalid UTF-8 sequence, or npos when the string is valid.
 size_t firstInvalidUtf8(std::string_view s);

@@ -1,0 +1,233 @@
+// meshtext-render: shapes a string with HarfBuzz, builds its glyphs, draws it in one
+// mesh-shader draw (or through the vertex baseline) and writes a PNG.
+//
+//   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
+//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask]
+//                   [--stats] [--validation] -o out.png
+//
+// The pen starts at (16, 16 + ascender) px; '\n' breaks lines (line advance = ascender -
+// descender + line gap); black on white unless --color; the canvas fits the text plus
+// 16 px margins unless --width/--height are given. The target is sRGB: blending happens in
+// linear space. Exit codes: 0 done, 1 a device or font error, 2 bad arguments, 3 invalid
+// UTF-8 (the image is still written, with U+FFFD in place of the bad bytes).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "meshtext/text.h"
+
+using namespace meshtext;
+
+namespace {
+
+struct Args {
+  std::string font, text, output;
+  uint32_t face = 0;
+  double size = 0;
+  uint32_t width = 0, height = 0;
+  uint32_t msaa = 4;
+  float color[4] = {0, 0, 0, 1};  // sRGB-encoded RGBA
+  bool vertexPath = false;
+  bool sampleMask = false;
+  bool stats = false;
+  bool validation = false;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "meshtext-render: %s\n"
+               "usage: meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]\n"
+               "       [--msaa 1|4|8] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask] [--stats]\n"
+               "       [--validation] -o out.png\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+uint32_t parseUint(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  const unsigned long n = std::strtoul(v, &end, 10);
+  if (!*v || *end || n > 1u << 20) usage(flag + " wants a whole number, got '" + v + "'");
+  return uint32_t(n);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage(f + " needs a value");
+      return argv[++i];
+    };
+    if (f == "--font") a.font = value();
+    else if (f == "--face") a.face = parseUint(f, value());
+    else if (f == "--size") {
+      const char* v = value();
+      char* end = nullptr;
+      a.size = std::strtod(v, &end);
+      if (*end || !(a.size > 0 && a.size <= 4096)) usage("--size wants pixels per em in (0, 4096], got '" + std::string(v) + "'");
+    } else if (f == "--text") a.text = value();
+    else if (f == "--width") a.width = parseUint(f, value());
+    else if (f == "--height") a.height = parseUint(f, value());
+    else if (f == "--msaa") a.msaa = parseUint(f, value());
+    else if (f == "--color") {
+      const std::string v = value();
+      if (v.size() != 8 || v.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        usage("--color wants RRGGBBAA in hex, got '" + v + "'");
+      for (int k = 0; k < 4; ++k) a.color[k] = float(std::stoul(v.substr(2 * k, 2), nullptr, 16)) / 255.0f;
+    } else if (f == "--path") {
+      const std::string v = value();
+      if (v != "mesh" && v != "vertex") usage("--path is mesh or vertex, got '" + v + "'");
+      a.vertexPath = v == "vertex";
+    } else if (f == "--aa") {
+      const std::string v = value();
+      if (v != "shading" && v != "mask") usage("--aa is shading or mask, got '" + v + "'");
+      a.sampleMask = v == "mask";
+    } else if (f == "--stats") a.stats = true;
+    else if (f == "--validation") a.validation = true;
+    else if (f == "-o") a.output = value();
+    else usage("unknown argument '" + f + "'");
+  }
+  if (a.font.empty()) usage("--font is required");
+  if (a.size <= 0) usage("--size is required");
+  if (a.output.empty()) usage("-o is required");
+  if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
+  if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  const size_t bad = firstInvalidUtf8(args.text);
+  if (bad != std::string::npos)
+    std::fprintf(stderr, "meshtext-render: --text has invalid UTF-8 at byte %zu; it is drawn as U+FFFD\n", bad);
+
+  FontOptions fo;
+  fo.faceIndex = args.face;
+  Expected<Font> font = loadFont(args.font, fo);
+  if (!font) {
+    std::fprintf(stderr, "meshtext-render: %s\n", font.error().c_str());
+    return 1;
+  }
+  Expected<ShapingFont> shaping = createShapingFont(fontBytes(*font), args.face, args.font);
+  if (!shaping) {
+    std::fprintf(stderr, "meshtext-render: %s\n", shaping.error().c_str());
+    return 1;
+  }
+
+  const double em = 1.0 / shaping->unitsPerEm;
+  GlyphTables tables;
+  FontSlot slot = addFont(tables, *font);
+  LaidOutText text;
+  layoutText(*shaping, slot.base, args.text, 0, text);
+  const std::vector<gpu::GpuCharacter>& chars = text.characters;
+  const std::vector<uint32_t>& ids = text.glyphIds;
+  std::vector<GlyphBuildError> errors;
+  buildGlyphs(tables, slot, ids, &errors);
+  for (const GlyphBuildError& e : errors)
+    std::fprintf(stderr, "meshtext-render: %s (drawn as .notdef)\n", e.message.c_str());
+
+  const uint32_t width = args.width ? args.width : uint32_t(std::ceil(32 + text.width * args.size));
+  const uint32_t height =
+      args.height ? args.height
+                  : uint32_t(std::ceil(32 + ((text.lines - 1) * text.lineAdvance + text.ascender - text.descender) * args.size));
+
+  ContextOptions co;
+  co.validation = args.validation;
+  auto ctx = createContext(co);
+  if (!ctx) {
+    std::fprintf(stderr, "meshtext-render: %s\n", ctx.error().c_str());
+    return 1;
+  }
+  Context& c = **ctx;
+  RenderTargetDesc rd{width, height, VkSampleCountFlagBits(args.msaa), VK_FORMAT_R8G8B8A8_SRGB};
+  auto target = createRenderTarget(c, rd);
+  if (!target) {
+    std::fprintf(stderr, "meshtext-render: %s\n", target.error().c_str());
+    return 1;
+  }
+  TextPipelineDesc pd;
+  pd.colorFormat = rd.colorFormat;
+  pd.depthFormat = rd.depthFormat;
+  pd.samples = rd.samples;
+  pd.antiAliasing = args.sampleMask ? AntiAliasing::SampleMask : AntiAliasing::SampleShading;
+  pd.path = c.features.barycentrics ? BarycentricPath::Extension : BarycentricPath::Emulated;
+
+  // Premultiplied linear colour.
+  const float a = args.color[3];
+  const float linear[4] = {srgbToLinear(args.color[0]) * a, srgbToLinear(args.color[1]) * a,
+                           srgbToLinear(args.color[2]) * a, a};
+  const gpu::GpuRun run = hudRun(16.0f, float(16 + text.ascender * args.size), float(args.size), width, height, linear, 0.5f);
+
+  GpuGlyphTables gpuTables;
+  TextPipeline pipeline;
+  VertexBaseline baseline;
+  BaselineTables baselineTables;
+  if (args.vertexPath) {
+    // The baseline keeps its own per-glyph buffers, indexed by the same global glyph index.
+    baselineTables.glyphs.resize(slot.base + slot.font.glyphCount);
+    std::vector<char> seen(slot.font.glyphCount, 0);
+    for (uint32_t id : ids) {
+      if (seen[id]++) continue;
+      Expected<GlyphOutline> o = loadGlyphOutline(slot.font, id);
+      Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, slot.options) : Expected<GlyphMesh>(Error{o.error()});
+      if (m) setBaselineGlyph(baselineTables, slot.base + id, *m, float(em));  // failures reported above
+    }
+    auto b = createVertexBaseline(c, pd, baselineTables);
+    if (!b) {
+      std::fprintf(stderr, "meshtext-render: %s\n", b.error().c_str());
+      return 1;
+    }
+    baseline = *b;
+  } else {
+    syncGlyphTables(c, gpuTables, tables);
+    auto p = createTextPipeline(c, pd);
+    if (!p) {
+      std::fprintf(stderr, "meshtext-render: %s\n", p.error().c_str());
+      return 1;
+    }
+    pipeline = *p;
+  }
+
+  FrameRing ring = createFrameRing(c, 2);
+  Frame& frame = beginFrame(c, ring);
+  uint32_t draws = 0;
+  beginRendering(c, frame.cmd, *target, ClearValues{});
+  const uint32_t region = beginGpuRegion(c, frame, "text");
+  if (args.vertexPath) {
+    draws = recordVertexBaseline(c, frame.cmd, baseline, chars, {&run, 1});
+  } else {
+    draws = recordText(c, frame, pipeline, gpuTables, chars, {&run, 1}, width, height).characters ? 1 : 0;
+  }
+  endGpuRegion(c, frame, region);
+  endRendering(c, frame.cmd, *target);
+  recordReadback(c, frame.cmd, *target);
+  submitFrame(c, ring, frame);
+  waitFrames(c, ring);
+
+  if (args.stats) {
+    const double gpuMs = frame.lastGpuTimes.empty() ? -1.0 : frame.lastGpuTimes[0].ms;
+    std::printf("draws=%u characters=%zu glyphlets=%llu gpu_ms=%.3f cpu_record_ms=%.3f\n", draws, chars.size(),
+                (unsigned long long)expectedGlyphlets(tables, chars), gpuMs, frame.cpuRecordMs);
+  }
+  const ImageRGBA8 image{width, height, readPixels(c, *target)};
+  const Status written = writePng(args.output, image);
+
+  destroyFrameRing(c, ring);
+  if (args.vertexPath) destroyVertexBaseline(c, baseline);
+  else destroyTextPipeline(c, pipeline);
+  destroyGpuGlyphTables(c, gpuTables);
+  destroyRenderTarget(c, *target);
+  destroyShapingFont(*shaping);
+  destroyContext(c);
+  if (!written) {
+    std::fprintf(stderr, "meshtext-render: %s\n", written.error().c_str());
+    return 1;
+  }
+  return bad != std::string::npos ? 3 : 0;
+}
