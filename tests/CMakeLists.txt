@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
-add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp)
+add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshtext_test_support PUBLIC meshtext::text GTest::gtest)
+target_link_libraries(meshtext_test_support PUBLIC meshtext::text GTest::gtest PRIVATE Freetype::Freetype)
 target_compile_definitions(meshtext_test_support PRIVATE
   MESHTEXT_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
 
@@ -28,3 +28,4 @@ meshtext_test(test_shader_layout SOURCES test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
+meshtext_test(test_text_quality SOURCES test_text_quality.cpp LABELS gpu)

@@ -1,0 +1,320 @@
+#include "support/text_scene.h"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#define GLM_FORCE_DEPTH_ZERO_TO_ONE
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "support/coverage.h"
+#include "support/vk_test.h"
+
+namespace meshtext::test {
+
+namespace {
+const float kBlack[4] = {0, 0, 0, 1};
+
+// Column-major run transform restricted to the plane z = 0: [X Y W] = H [x y 1].
+struct Homography {
+  double h[3][3];
+};
+Homography planeHomography(const float* m) {
+  return {{{m[0], m[4], m[12]}, {m[1], m[5], m[13]}, {m[3], m[7], m[15]}}};
+}
+Homography inverse(const Homography& a) {
+  const auto& h = a.h;
+  const double det = h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1]) -
+                     h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0]) +
+                     h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]);
+  Homography r;
+  r.h[0][0] = (h[1][1] * h[2][2] - h[1][2] * h[2][1]) / det;
+  r.h[0][1] = (h[0][2] * h[2][1] - h[0][1] * h[2][2]) / det;
+  r.h[0][2] = (h[0][1] * h[1][2] - h[0][2] * h[1][1]) / det;
+  r.h[1][0] = (h[1][2] * h[2][0] - h[1][0] * h[2][2]) / det;
+  r.h[1][1] = (h[0][0] * h[2][2] - h[0][2] * h[2][0]) / det;
+  r.h[1][2] = (h[0][2] * h[1][0] - h[0][0] * h[1][2]) / det;
+  r.h[2][0] = (h[1][0] * h[2][1] - h[1][1] * h[2][0]) / det;
+  r.h[2][1] = (h[0][1] * h[2][0] - h[0][0] * h[2][1]) / det;
+  r.h[2][2] = (h[0][0] * h[1][1] - h[0][1] * h[1][0]) / det;
+  return r;
+}
+
+// Run-space point (em) seen at pixel (x, y).
+Vec2 pixelToRun(const TextScene& s, double x, double y) {
+  const Homography inv = inverse(planeHomography(s.runs[0].transform.m));
+  const double nx = 2 * x / s.width - 1, ny = 2 * y / s.height - 1;
+  const double X = inv.h[0][0] * nx + inv.h[0][1] * ny + inv.h[0][2];
+  const double Y = inv.h[1][0] * nx + inv.h[1][1] * ny + inv.h[1][2];
+  const double W = inv.h[2][0] * nx + inv.h[2][1] * ny + inv.h[2][2];
+  return {X / W, Y / W};
+}
+
+// Pixel of a run-space point.
+Vec2 runToPixel(const TextScene& s, Vec2 p) {
+  const Homography h = planeHomography(s.runs[0].transform.m);
+  const double X = h.h[0][0] * p.x + h.h[0][1] * p.y + h.h[0][2];
+  const double Y = h.h[1][0] * p.x + h.h[1][1] * p.y + h.h[1][2];
+  const double W = h.h[2][0] * p.x + h.h[2][1] * p.y + h.h[2][2];
+  return {(X / W + 1) * s.width / 2, (Y / W + 1) * s.height / 2};
+}
+
+double invUnitsPerEm(const TextScene& s) { return 1.0 / s.font.unitsPerEm; }
+
+template <class F>
+void forEachGlyphAt(const TextScene& s, Vec2 run, F&& f) {
+  const double inv = invUnitsPerEm(s);
+  for (size_t i = 0; i < s.text.characters.size(); ++i) {
+    const gpu::GpuCharacter& c = s.text.characters[i];
+    const GlyphOutline& g = s.outlines[s.text.glyphIds[i]];
+    const Vec2 local{(run.x - c.pen.x) / inv, (run.y - c.pen.y) / inv};
+    f(g, local);
+  }
+}
+}  // namespace
+
+bool loadTextScene(Context& ctx, TextScene& s, const std::string& fontPath, const std::string& utf8) {
+  s.ctx = &ctx;
+  auto font = loadFont(fontPath);
+  if (!font) {
+    ADD_FAILURE() << font.error();
+    return false;
+  }
+  s.font = *font;
+  auto shaping = createShapingFont(fontBytes(s.font), 0, fontPath);
+  if (!shaping) {
+    ADD_FAILURE() << shaping.error();
+    return false;
+  }
+  s.shaping = *shaping;
+  s.slot = addFont(s.tables, s.font);
+  layoutText(s.shaping, s.slot.base, utf8, 0, s.text);
+  std::vector<GlyphBuildError> errors;
+  buildGlyphs(s.tables, s.slot, s.text.glyphIds, &errors);
+  for (const auto& e : errors) ADD_FAILURE() << e.message;
+  syncGlyphTables(ctx, s.gpu, s.tables);
+  s.outlines.resize(s.font.glyphCount);
+  s.baseline.glyphs.resize(s.slot.base + s.font.glyphCount);
+  for (uint32_t id : s.text.glyphIds) {
+    if (!s.outlines[id].outline.contours.empty()) continue;
+    auto o = loadGlyphOutline(s.font, id);
+    if (!o) continue;
+    s.outlines[id] = *o;
+    auto m = buildGlyphMesh(o->outline, s.slot.options);
+    if (m) setBaselineGlyph(s.baseline, s.slot.base + id, *m, float(invUnitsPerEm(s)));
+  }
+  return errors.empty();
+}
+
+void destroyTextScene(TextScene& s) {
+  if (s.ctx) destroyGpuGlyphTables(*s.ctx, s.gpu);
+  destroyShapingFont(s.shaping);
+}
+
+void placeHud(TextScene& s, double size) {
+  s.width = uint32_t(std::ceil(32 + s.text.width * size));
+  s.height = uint32_t(std::ceil(32 + ((s.text.lines - 1) * s.text.lineAdvance + s.text.ascender - s.text.descender) * size));
+  s.runs = {hudRun(16.0f, float(16 + s.text.ascender * size), float(size), s.width, s.height, kBlack, 0.5f)};
+}
+
+void placePerspective(TextScene& s, uint32_t width, uint32_t height) {
+  s.width = width;
+  s.height = height;
+  glm::mat4 proj = glm::perspective(glm::radians(40.0f), float(width) / float(height), 0.1f, 100.0f);
+  proj[1][1] *= -1;  // Vulkan: y down in NDC
+  const glm::mat4 view = glm::lookAt(glm::vec3(0.4f, -2.2f, 2.2f), glm::vec3(0, 0, 0), glm::vec3(0, 0, 1));
+  const float k = 3.0f / float(std::max(1e-3, s.text.width));  // the string spans 3 units
+  const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1), glm::vec3(-1.5f, 0, 0)), glm::vec3(k, k, k));
+  const glm::mat4 m = proj * view * model;
+  gpu::GpuRun r = hudRun(0, 0, 1, width, height, kBlack, 0.5f);
+  std::memcpy(r.transform.m, glm::value_ptr(m), sizeof(r.transform.m));
+  s.runs = {r};
+}
+
+std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
+  Context& ctx = *s.ctx;
+  RenderTargetDesc desc{s.width, s.height, o.samples};
+  auto target = createRenderTarget(ctx, desc);
+  EXPECT_TRUE(target) << target.error();
+  if (!target) return {};
+  TextPipelineDesc pd;
+  pd.colorFormat = desc.colorFormat;
+  pd.depthFormat = desc.depthFormat;
+  pd.samples = desc.samples;
+  pd.path = o.path;
+  pd.antiAliasing = o.antiAliasing;
+  std::vector<gpu::GpuRun> runs = s.runs;
+  for (gpu::GpuRun& r : runs) {
+    std::memcpy(&r.color, o.color, sizeof(o.color));
+    // Shift the image: NDC translation applied after the transform.
+    const float tx = 2 * o.shiftX / s.width, ty = 2 * o.shiftY / s.height;
+    for (int c = 0; c < 4; ++c) {
+      r.transform.m[c * 4 + 0] += tx * r.transform.m[c * 4 + 3];
+      r.transform.m[c * 4 + 1] += ty * r.transform.m[c * 4 + 3];
+    }
+  }
+  TextPipeline pipeline;
+  VertexBaseline baseline;
+  if (o.vertexBaseline) {
+    auto b = createVertexBaseline(ctx, pd, s.baseline);
+    EXPECT_TRUE(b) << b.error();
+    baseline = *b;
+  } else {
+    auto p = createTextPipeline(ctx, pd);
+    EXPECT_TRUE(p) << p.error();
+    pipeline = *p;
+  }
+  FrameRing ring = createFrameRing(ctx, 1);
+  Frame& f = beginFrame(ctx, ring);
+  beginRendering(ctx, f.cmd, *target, ClearValues{});
+  if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, s.text.characters, runs);
+  else recordText(ctx, f, pipeline, s.gpu, s.text.characters, runs, s.width, s.height);
+  endRendering(ctx, f.cmd, *target);
+  recordReadback(ctx, f.cmd, *target);
+  submitFrame(ctx, ring, f);
+  waitFrames(ctx, ring);
+  std::vector<uint8_t> red = redChannel(readPixels(ctx, *target));
+  destroyFrameRing(ctx, ring);
+  if (o.vertexBaseline) destroyVertexBaseline(ctx, baseline);
+  else destroyTextPipeline(ctx, pipeline);
+  destroyRenderTarget(ctx, *target);
+  return red;
+}
+
+bool exactlyCovered(const TextScene& s, double x, double y) {
+  bool covered = false;
+  forEachGlyphAt(s, pixelToRun(s, x, y), [&](const GlyphOutline& g, Vec2 local) {
+    if (covered || g.outline.contours.empty()) return;
+    const GlyphMetrics& m = g.metrics;
+    if (local.x < m.xMin || local.x > m.xMax || local.y < m.yMin || local.y > m.yMax) return;
+    covered = insideOutline(g.outline, local);
+  });
+  return covered;
+}
+
+double distanceToOutline(const TextScene& s, double x, double y) {
+  double best = 1e300;
+  const double inv = invUnitsPerEm(s);
+  for (size_t i = 0; i < s.text.characters.size(); ++i) {
+    const gpu::GpuCharacter& c = s.text.characters[i];
+    const GlyphOutline& g = s.outlines[s.text.glyphIds[i]];
+    auto toPixel = [&](Vec2 l) { return runToPixel(s, {c.pen.x + l.x * inv, c.pen.y + l.y * inv}); };
+    for (const Contour& contour : g.outline.contours)
+      for (const Segment& seg : contour.segments) {
+        const int steps = seg.kind == Segment::Line ? 1 : 512;
+        Vec2 prev = toPixel(seg.p[0]);
+        for (int k = 1; k <= steps; ++k) {
+          const double t = double(k) / steps, u = 1 - t;
+          Vec2 l;
+          if (seg.kind == Segment::Line) l = seg.p[1];
+          else if (seg.kind == Segment::Quadratic)
+            l = {u * u * seg.p[0].x + 2 * u * t * seg.p[1].x + t * t * seg.p[2].x,
+                 u * u * seg.p[0].y + 2 * u * t * seg.p[1].y + t * t * seg.p[2].y};
+          else
+            l = {u * u * u * seg.p[0].x + 3 * u * u * t * seg.p[1].x + 3 * u * t * t * seg.p[2].x + t * t * t * seg.p[3].x,
+                 u * u * u * seg.p[0].y + 3 * u * u * t * seg.p[1].y + 3 * u * t * t * seg.p[2].y + t * t * t * seg.p[3].y};
+          const Vec2 p = toPixel(l);
+          // Distance from (x, y) to the chord prev-p.
+          const double dx = p.x - prev.x, dy = p.y - prev.y, len2 = dx * dx + dy * dy;
+          double tt = len2 > 0 ? ((x - prev.x) * dx + (y - prev.y) * dy) / len2 : 0;
+          tt = std::clamp(tt, 0.0, 1.0);
+          const double ex = prev.x + tt * dx - x, ey = prev.y + tt * dy - y;
+          best = std::min(best, std::sqrt(ex * ex + ey * ey));
+          prev = p;
+        }
+      }
+  }
+  return best;
+}
+
+std::vector<uint8_t> exactSceneCoverage(const TextScene& s, VkSampleCountFlagBits samples) {
+  const auto loc = standardSampleLocations(samples);
+  std::vector<uint8_t> out(size_t(s.width) * s.height);
+  for (uint32_t y = 0; y < s.height; ++y)
+    for (uint32_t x = 0; x < s.width; ++x) {
+      uint32_t inside = 0;
+      for (const auto& l : loc) inside += exactlyCovered(s, x + l[0], y + l[1]);
+      out[size_t(y) * s.width + x] = uint8_t(std::lround(255.0 * (loc.size() - inside) / loc.size()));
+    }
+  return out;
+}
+
+namespace {
+struct SpanTarget {
+  std::vector<uint8_t>* coverage;
+  uint32_t width, height;
+};
+void spanCallback(int y, int count, const FT_Span* spans, void* user) {
+  auto* t = static_cast<SpanTarget*>(user);
+  const int row = int(t->height) - 1 - y;  // FreeType's y grows upwards
+  if (row < 0 || row >= int(t->height)) return;
+  for (int i = 0; i < count; ++i)
+    for (int x = spans[i].x; x < spans[i].x + spans[i].len && x < int(t->width); ++x) {
+      uint8_t& c = (*t->coverage)[size_t(row) * t->width + x];
+      c = std::max<uint8_t>(c, spans[i].coverage);
+    }
+}
+}  // namespace
+
+std::vector<uint8_t> freetypeCoverage(const TextScene& s) {
+  std::vector<uint8_t> cov(size_t(s.width) * s.height, 0);
+  FT_Library lib;
+  FT_Init_FreeType(&lib);
+  FT_Face face;
+  const auto bytes = fontBytes(s.font);
+  if (FT_New_Memory_Face(lib, bytes.data(), FT_Long(bytes.size()), 0, &face)) {
+    ADD_FAILURE() << "FreeType cannot open " << s.font.name;
+    FT_Done_FreeType(lib);
+    return cov;
+  }
+  // hudRun: pixel = (ox + size * em.x, oy - size * em.y).
+  const float* m = s.runs[0].transform.m;
+  const double size = m[0] * s.width / 2.0, ox = (m[12] + 1.0) * s.width / 2.0, oy = (m[13] + 1.0) * s.height / 2.0;
+  const double k = size * invUnitsPerEm(s);  // pixels per font unit
+  SpanTarget target{&cov, s.width, s.height};
+  for (size_t i = 0; i < s.text.characters.size(); ++i) {
+    const gpu::GpuCharacter& c = s.text.characters[i];
+    if (FT_Load_Glyph(face, s.text.glyphIds[i], FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) continue;
+    if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE || face->glyph->outline.n_contours == 0) continue;
+    FT_Outline outline;
+    FT_Outline_New(lib, face->glyph->outline.n_points, face->glyph->outline.n_contours, &outline);
+    FT_Outline_Copy(&face->glyph->outline, &outline);
+    // Font units -> 26.6 pixels, y up from the bottom row.
+    FT_Matrix scale{FT_Fixed(std::lround(k * 64 * 65536)), 0, 0, FT_Fixed(std::lround(k * 64 * 65536))};
+    FT_Outline_Transform(&outline, &scale);
+    FT_Outline_Translate(&outline, FT_Pos(std::lround((ox + size * c.pen.x) * 64)),
+                         FT_Pos(std::lround((s.height - oy + size * c.pen.y) * 64)));
+    FT_Raster_Params params{};
+    params.source = &outline;
+    params.flags = FT_RASTER_FLAG_AA | FT_RASTER_FLAG_DIRECT | FT_RASTER_FLAG_CLIP;
+    params.gray_spans = spanCallback;
+    params.user = &target;
+    params.clip_box = {0, 0, FT_Pos(s.width), FT_Pos(s.height)};
+    FT_Outline_Render(lib, &outline, &params);
+    FT_Outline_Done(lib, &outline);
+  }
+  FT_Done_Face(face);
+  FT_Done_FreeType(lib);
+  for (uint8_t& v : cov) v = uint8_t(255 - v);
+  return cov;
+}
+
+std::pair<double, uint32_t> meanEdgeError(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  double sum = 0;
+  uint32_t n = 0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    const bool edge = (a[i] != 0 && a[i] != 255) || (b[i] != 0 && b[i] != 255);
+    if (!edge) continue;
+    sum += std::abs(int(a[i]) - int(b[i])) / 255.0;
+    n++;
+  }
+  return {n ? sum / n : 0.0, n};
+}
+
+}  // namespace meshtext::test

@@ -1,0 +1,72 @@
+// Real-font scenes for GPU tests: a string laid out with HarfBuzz, its glyphs built into
+// glyph tables, rendered through the mesh path (any AA mode / barycentric path) or the
+// vertex baseline, and the independent references it is measured against:
+//  - the exact point-in-outline test of the ORIGINAL glyph outlines (cubics included) at any
+//    sample position, through the inverse of the run transform (perspective too);
+//  - FreeType's exact-area anti-aliasing of the same unhinted outlines at the same HarfBuzz
+//    positions (affine runs only).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "meshtext/text.h"
+
+namespace meshtext::test {
+
+struct TextScene {
+  Context* ctx = nullptr;
+  Font font;
+  ShapingFont shaping;
+  GlyphTables tables;
+  FontSlot slot;
+  GpuGlyphTables gpu;
+  BaselineTables baseline;
+  LaidOutText text;
+  std::vector<GlyphOutline> outlines;  // by glyph id, loaded for the glyphs the text uses
+  std::vector<gpu::GpuRun> runs;       // runs[0]: the string's placement
+  uint32_t width = 0, height = 0;
+};
+
+// Loads `fontPath`, lays out `utf8` and builds its glyphs (mesh and baseline). The run
+// transform is set by placeHud or placePerspective.
+bool loadTextScene(Context& ctx, TextScene& scene, const std::string& fontPath, const std::string& utf8);
+void destroyTextScene(TextScene& scene);
+
+// Pixel-space HUD run: size px/em, first baseline origin at (16, 16 + ascender); sets the
+// canvas to the text plus 16 px margins.
+void placeHud(TextScene& scene, double sizePx);
+// The string on a plane tilted away from the camera, under a perspective projection.
+void placePerspective(TextScene& scene, uint32_t width, uint32_t height);
+
+struct RenderOptions {
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+  BarycentricPath path = BarycentricPath::Emulated;
+  AntiAliasing antiAliasing = AntiAliasing::SampleShading;
+  bool vertexBaseline = false;
+  float shiftX = 0, shiftY = 0;  // whole image shifted by this many pixels (sub-pixel sampling)
+  float color[4] = {0, 0, 0, 1};  // premultiplied linear
+};
+// Black text on white into an UNORM target; returns the red channel (255 = background).
+std::vector<uint8_t> renderTextScene(TextScene& scene, const RenderOptions& options);
+
+// Exact: is the sample at pixel position (x, y) (y down, pixel centres at +0.5) inside any
+// glyph of the scene?
+bool exactlyCovered(const TextScene& scene, double x, double y);
+// Distance in pixels from (x, y) to the nearest outline edge of any glyph (flattened finely).
+double distanceToOutline(const TextScene& scene, double x, double y);
+
+// Exact resolved coverage at the standard sample locations (255 = background), like
+// exactCoverage in coverage.h but for the scene's glyphs and transform.
+std::vector<uint8_t> exactSceneCoverage(const TextScene& scene, VkSampleCountFlagBits samples);
+
+// FreeType's anti-aliased rendering (exact area coverage) of the scene's glyphs at the same
+// positions, 255 = background; overlapping glyphs take the larger coverage. HUD runs only.
+std::vector<uint8_t> freetypeCoverage(const TextScene& scene);
+
+// Mean absolute coverage difference (0..1) over edge pixels: pixels that either image has
+// neither empty nor full. Returns {mean, edge pixel count}.
+std::pair<double, uint32_t> meanEdgeError(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
+
+}  // namespace meshtext::test
