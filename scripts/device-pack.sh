@@ -5,6 +5,11 @@
 #
 #   scripts/device-pack.sh build/tests/test_device build/tests/test_golden_paren ...
 #
+# Files given after --files (fonts the tests read, say) travel too and are put back at the
+# same absolute paths there:
+#
+#   scripts/device-pack.sh build/tests/test_text_quality --files /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+#
 # It writes .devpack/ (git-ignored): pack.tar.xz with bin/ (stripped programs), lib/ (every
 # shared library they need except glibc, libstdc++ and libgcc_s, which the image has),
 # layers/ (Debian's VK_LAYER_KHRONOS_validation with its manifest), and .gl/ (Debian's
@@ -17,10 +22,21 @@ cd "$(dirname "$0")/.."
 
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
-mkdir -p "$stage/bin" "$stage/lib" "$stage/layers"
+mkdir -p "$stage/bin" "$stage/lib" "$stage/layers" "$stage/files"
+
+programs=()
+while [ $# -gt 0 ]; do
+  if [ "$1" = "--files" ]; then
+    shift
+    for f in "$@"; do cp --parents -L "$f" "$stage/files/"; done
+    break
+  fi
+  programs+=("$1")
+  shift
+done
 
 skip='^(linux-vdso|ld-linux|libc\.so|libm\.so|libdl\.so|libpthread\.so|librt\.so|libstdc\+\+|libgcc_s)'
-for prog in "$@"; do
+for prog in "${programs[@]}"; do
   [ -x "$prog" ] || { echo "device-pack: $prog is not a built program" >&2; exit 1; }
   cp "$prog" "$stage/bin/"
   strip --strip-debug "$stage/bin/$(basename "$prog")"
@@ -44,5 +60,5 @@ if ! ls .gl/libvulkan1_*.deb >/dev/null 2>&1; then
 fi
 
 mkdir -p .devpack
-tar -C "$stage" -cJf .devpack/pack.tar.xz bin lib layers
+tar -C "$stage" -cJf .devpack/pack.tar.xz bin lib layers files
 du -sh .devpack/pack.tar.xz .gl

@@ -5,6 +5,7 @@
 # Files the command writes under $MESHTEXT_TEST_OUTPUT (= $OUT) come back.
 #
 #   bash scripts/device-run.sh 'bin/test_device && bin/test_golden_paren'
+#   bash scripts/device-run.sh 'bash $MESHTEXT_REPO/scripts/device-checks.sh'
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for f in .gl/*.deb; do dpkg -x "$f" /; done
@@ -12,6 +13,7 @@ ldconfig
 work=/tmp/meshtext-device
 rm -rf "$work" && mkdir -p "$work"
 tar -C "$work" -xJf .devpack/pack.tar.xz
+cp -r "$work/files/." /   # fonts and other files, back at their absolute paths
 export LD_LIBRARY_PATH="$work/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export VK_LAYER_PATH="$work/layers"
 export MESHTEXT_TEST_OUTPUT="${OUT:-$work/out}"
@@ -20,5 +22,6 @@ if ! ls /usr/share/vulkan/icd.d/nvidia_icd.json /etc/vulkan/icd.d/nvidia_icd.jso
   export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
 fi
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader || true
+export MESHTEXT_REPO=$PWD
 cd "$work"
 bash -c "$1"

@@ -35,6 +35,8 @@ struct Args {
   bool sampleMask = false;
   bool stats = false;
   bool validation = false;
+  uint32_t frames = 1;  // > 1: render that many frames, --stats reports the median GPU time
+  std::string barycentrics = "auto";  // auto | on | off
 };
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -42,7 +44,7 @@ struct Args {
                "meshtext-render: %s\n"
                "usage: meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]\n"
                "       [--msaa 1|4|8] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask] [--stats]\n"
-               "       [--validation] -o out.png\n",
+               "       [--frames N] [--barycentrics auto|on|off] [--validation] -o out.png\n",
                problem.c_str());
   std::exit(2);
 }
@@ -88,6 +90,12 @@ Args parse(int argc, char** argv) {
       a.sampleMask = v == "mask";
     } else if (f == "--stats") a.stats = true;
     else if (f == "--validation") a.validation = true;
+    else if (f == "--frames") a.frames = std::max(1u, parseUint(f, value()));
+    else if (f == "--barycentrics") {
+      a.barycentrics = value();
+      if (a.barycentrics != "auto" && a.barycentrics != "on" && a.barycentrics != "off")
+        usage("--barycentrics is auto, on or off");
+    }
     else if (f == "-o") a.output = value();
     else usage("unknown argument '" + f + "'");
   }
@@ -156,7 +164,11 @@ int main(int argc, char** argv) {
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.antiAliasing = args.sampleMask ? AntiAliasing::SampleMask : AntiAliasing::SampleShading;
-  pd.path = c.features.barycentrics ? BarycentricPath::Extension : BarycentricPath::Emulated;
+  if (args.barycentrics == "on" && !c.features.barycentrics) {
+    std::fprintf(stderr, "meshtext-render: %s has no VK_KHR_fragment_shader_barycentric\n", c.properties.deviceName);
+    return 1;
+  }
+  pd.path = c.features.barycentrics && args.barycentrics != "off" ? BarycentricPath::Extension : BarycentricPath::Emulated;
 
   // Premultiplied linear colour.
   const float a = args.color[3];
@@ -194,27 +206,32 @@ int main(int argc, char** argv) {
     pipeline = *p;
   }
 
-  FrameRing ring = createFrameRing(c, 2);
-  Frame& frame = beginFrame(c, ring);
+  // Frames are waited for one by one so each frame's GPU time is its own.
+  FrameRing ring = createFrameRing(c, 1);
   uint32_t draws = 0;
-  beginRendering(c, frame.cmd, *target, ClearValues{});
-  const uint32_t region = beginGpuRegion(c, frame, "text");
-  if (args.vertexPath) {
-    draws = recordVertexBaseline(c, frame.cmd, baseline, chars, {&run, 1});
-  } else {
-    draws = recordText(c, frame, pipeline, gpuTables, chars, {&run, 1}, width, height).characters ? 1 : 0;
+  std::vector<double> gpuMs, cpuMs;
+  for (uint32_t i = 0; i < args.frames; ++i) {
+    Frame& frame = beginFrame(c, ring);
+    beginRendering(c, frame.cmd, *target, ClearValues{});
+    const uint32_t region = beginGpuRegion(c, frame, "text");
+    if (args.vertexPath) draws = recordVertexBaseline(c, frame.cmd, baseline, chars, {&run, 1});
+    else draws = recordText(c, frame, pipeline, gpuTables, chars, {&run, 1}, width, height).characters ? 1 : 0;
+    endGpuRegion(c, frame, region);
+    endRendering(c, frame.cmd, *target);
+    if (i + 1 == args.frames) recordReadback(c, frame.cmd, *target);
+    submitFrame(c, ring, frame);
+    waitFrames(c, ring);
+    if (!frame.lastGpuTimes.empty()) gpuMs.push_back(frame.lastGpuTimes[0].ms);
+    cpuMs.push_back(frame.cpuRecordMs);
   }
-  endGpuRegion(c, frame, region);
-  endRendering(c, frame.cmd, *target);
-  recordReadback(c, frame.cmd, *target);
-  submitFrame(c, ring, frame);
-  waitFrames(c, ring);
-
-  if (args.stats) {
-    const double gpuMs = frame.lastGpuTimes.empty() ? -1.0 : frame.lastGpuTimes[0].ms;
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return -1.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  if (args.stats)
     std::printf("draws=%u characters=%zu glyphlets=%llu gpu_ms=%.3f cpu_record_ms=%.3f\n", draws, chars.size(),
-                (unsigned long long)expectedGlyphlets(tables, chars), gpuMs, frame.cpuRecordMs);
-  }
+                (unsigned long long)expectedGlyphlets(tables, chars), median(gpuMs), median(cpuMs));
   const ImageRGBA8 image{width, height, readPixels(c, *target)};
   const Status written = writePng(args.output, image);
 

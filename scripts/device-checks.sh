@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The GPU checks run on the lent NVIDIA machine (through scripts/device-run.sh, from the
+# unpacked pack's folder): the device test, the GPU test suites (validation on), the demo,
+# and the anti-aliasing mode timings of meshtext-render. Logs go to $MESHTEXT_TEST_OUTPUT.
+set -u
+# Everything is written to a scratch folder and packed into one results.tgz (the device
+# tool brings back at most 8 files).
+final=${MESHTEXT_TEST_OUTPUT:-/tmp}
+out=$(mktemp -d)
+export MESHTEXT_TEST_OUTPUT=$out
+for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality; do
+  [ -x bin/$t ] || continue
+  echo "== $t"
+  bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"
+  grep -E '^\[(samples|resolve|baseline|emulated|extension|text_)|^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage|emulated vs|mesh vs|n=|task=)|FAILED|PASSED|validation' "$out/$t.log" | grep -v '^\[ RUN'
+done
+bin/meshtext-demo --validation -o "$out/demo.png"
+# AA modes: one invocation per sample vs per pixel with gl_SampleMask, both barycentric paths.
+text=$(head -c 4000 /usr/share/common-licenses/GPL-3 | tr '\n' ' ' | fold -w 150)
+text="$text
+$text"
+font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+for msaa in 4 8; do
+  for aa in shading mask; do
+    for bary in off on; do
+      printf 'msaa=%s aa=%s barycentrics=%s ' $msaa $aa $bary
+      bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --aa $aa \
+        --barycentrics $bary --frames 30 --stats --text "$text" -o "$out/aa_${msaa}_${aa}_${bary}.png"
+    done
+  done
+  printf 'msaa=%s vertex-baseline ' $msaa
+  bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --path vertex \
+    --frames 30 --stats --text "$text" -o "$out/aa_${msaa}_vertex.png"
+done
+tar -C "$out" -czf "$final/results.tgz" .
+echo "results: $final/results.tgz"
