@@ -208,3 +208,71 @@ TEST_F(TextQuality, VertexBaselineGivesTheSameImage) {
 
 }  // namespace
 }  // namespace meshtext::test
+
+namespace meshtext::test {
+namespace {
+
+// VK_KHR_fragment_shader_barycentric and the per-primitive uv matrix give the same image:
+// at most one sample differs on at most 0.1% of pixels (NVIDIA only: lavapipe has no
+// barycentrics).
+TEST_F(TextQuality, BarycentricPathsGiveTheSameImage) {
+  if (!ctx->features.barycentrics) GTEST_SKIP() << "device has no VK_KHR_fragment_shader_barycentric";
+  for (const Case& c : kCases)
+    for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::SampleMask}) {
+      TextScene s;
+      ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
+      placeHud(s, 33);
+      RenderOptions o;
+      o.antiAliasing = aa;
+      const auto emulated = renderTextScene(s, o);
+      o.path = BarycentricPath::Extension;
+      const auto bary = renderTextScene(s, o);
+      uint32_t oneSample = 0, worse = 0;
+      for (size_t i = 0; i < emulated.size(); ++i) {
+        const int d = std::abs(int(emulated[i]) - int(bary[i]));
+        if (d > 65) worse++;
+        else if (d > 1) oneSample++;
+      }
+      std::printf("[paths %s %s] %u pixels one sample apart, %u more, of %zu\n", c.name,
+                  aa == AntiAliasing::SampleMask ? "mask" : "shading", oneSample, worse, emulated.size());
+      EXPECT_EQ(worse, 0u);
+      EXPECT_LE(oneSample, emulated.size() / 1000);
+      destroyTextScene(s);
+    }
+}
+
+// sRGB targets: blending and the resolve happen in linear space, so 50% black over white is
+// linear 0.5, stored as sRGB 188.
+TEST_F(TextQuality, SrgbTargetsBlendInLinearSpace) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, kSans, "\xE2\x96\x88"));  // U+2588 FULL BLOCK
+  placeHud(s, 64);
+  RenderTargetDesc desc{s.width, s.height, VK_SAMPLE_COUNT_4_BIT, VK_FORMAT_R8G8B8A8_SRGB};
+  auto target = createRenderTarget(*ctx, desc);
+  ASSERT_TRUE(target) << target.error();
+  TextPipelineDesc pd;
+  pd.colorFormat = desc.colorFormat;
+  pd.samples = desc.samples;
+  auto pipeline = createTextPipeline(*ctx, pd);
+  ASSERT_TRUE(pipeline) << pipeline.error();
+  std::vector<gpu::GpuRun> runs = s.runs;
+  runs[0].color = {0, 0, 0, 0.5f};
+  FrameRing ring = createFrameRing(*ctx, 1);
+  Frame& f = beginFrame(*ctx, ring);
+  beginRendering(*ctx, f.cmd, *target, ClearValues{});
+  recordText(*ctx, f, *pipeline, s.gpu, s.text.characters, runs, s.width, s.height);
+  endRendering(*ctx, f.cmd, *target);
+  recordReadback(*ctx, f.cmd, *target);
+  submitFrame(*ctx, ring, f);
+  waitFrames(*ctx, ring);
+  const auto red = redChannel(readPixels(*ctx, *target));
+  const uint8_t darkest = *std::min_element(red.begin(), red.end());
+  EXPECT_NEAR(int(darkest), 188, 2) << "linear 0.5 in sRGB";
+  destroyFrameRing(*ctx, ring);
+  destroyTextPipeline(*ctx, *pipeline);
+  destroyRenderTarget(*ctx, *target);
+  destroyTextScene(s);
+}
+
+}  // namespace
+}  // namespace meshtext::test
