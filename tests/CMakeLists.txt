@@ -28,3 +28,6 @@ meshtext_test(test_shader_layout SOURCES test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
+
+# ECS, transforms, cameras, glTF scenes, the scene renderer, the window (issue #5, engine half).
+meshtext_test(test_ecs SOURCES test_ecs.cpp LABELS cpu)
