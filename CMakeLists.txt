@@ -28,6 +28,8 @@ find_package(Vulkan REQUIRED)   # headers only: the engine loads libvulkan.so.1 
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)        # libglm-dev: glm::glm
+find_package(TinyGLTF REQUIRED)   # libtinygltf-dev: TinyGLTF::TinyGLTF (the library holds the implementation)
 add_subdirectory(third_party)
 add_subdirectory(engine)
 add_subdirectory(modules/text)

@@ -31,3 +31,5 @@ meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
 
 # ECS, transforms, cameras, glTF scenes, the scene renderer, the window (issue #5, engine half).
 meshtext_test(test_ecs SOURCES test_ecs.cpp LABELS cpu)
+meshtext_test(test_scene_cpu SOURCES test_scene_cpu.cpp LABELS cpu)
+meshtext_test(test_scene_render SOURCES test_scene_render.cpp LABELS gpu)

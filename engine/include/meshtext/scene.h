@@ -1,0 +1,195 @@
+// meshtext engine — scene components and systems: transforms with a parent/child hierarchy,
+// cameras, an orbit camera controller, glTF scenes (tinygltf) and a simple lit mesh renderer.
+//
+// Spaces and units (the same as glTF 2.0, §3.4 "Coordinate System and Units"):
+//   world / mesh space: right-handed, +Y up, metres;
+//   view space: the camera at the origin looking down -Z, +Y up, +X right (glTF cameras);
+//   clip space: Vulkan's — NDC y points down (y = -1 is the top row of the viewport), depth
+//   z/w in [0, 1]. Standard Z, not reversed: near -> 0, far -> 1, so scene and text share the
+//   depth test VK_COMPARE_OP_LESS against depth cleared to 1.0.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "meshtext/ecs.h"
+#include "meshtext/engine.h"
+
+namespace meshtext {
+
+// ---- Components -------------------------------------------------------------------------------
+
+// Local TRS relative to the parent (world when parent is kNullEntity), and the world matrix
+// updateTransforms computes from it: world = parent.world * T * R * S.
+struct Transform {
+  glm::vec3 translation{0.0f};     // metres, parent space
+  glm::quat rotation{1, 0, 0, 0};  // parent space; glm's constructor order is (w, x, y, z)
+  glm::vec3 scale{1.0f};
+  Entity parent = kNullEntity;     // kNullEntity: a root
+
+  glm::mat4 world{1.0f};           // mesh -> world; written by updateTransforms
+  bool worldValid = false;         // world has been computed at least once
+  uint8_t updateState = 0;         // bookkeeping of updateTransforms: 0 todo, 1 visiting, 2 done
+};
+
+struct Name {
+  std::string value;  // glTF node name (UTF-8), may be empty
+};
+
+// A perspective camera. Its view is the inverse of its entity's Transform::world; the aspect
+// ratio comes from the viewport at use (viewProjection's argument).
+struct Camera {
+  float verticalFovRadians = 0.87266463f;  // 50 degrees, full angle
+  float nearMeters = 0.1f;
+  float farMeters = 1000.0f;
+};
+
+// Refers to SceneData::meshes[mesh] (and the same index in SceneGpu).
+struct Mesh {
+  uint32_t mesh = 0;
+};
+
+// ---- Transforms and cameras ---------------------------------------------------------------------
+
+glm::mat4 localMatrix(const Transform& t);  // T * R * S
+
+// Computes Transform::world for every entity with a Transform, parents before children
+// (each entity resolves its parent chain first; no allocation). A parent that was destroyed
+// or has lost its Transform detaches the child: the child keeps its last world pose (its
+// local TRS is set to it) and becomes a root. Chains deeper than kMaxHierarchyDepth (or a
+// cycle) are cut the same way at that depth.
+constexpr uint32_t kMaxHierarchyDepth = 64;
+void updateTransforms(Registry& registry);
+
+// Sets e's parent, keeping its local TRS (so its world pose changes with the new parent).
+void setParent(Registry& registry, Entity child, Entity parent);
+
+// View space -> Vulkan clip space (see the top of this file). aspect = width / height.
+glm::mat4 perspectiveVulkan(float verticalFovRadians, float aspect, float nearMeters, float farMeters);
+// World -> view space of a camera whose mesh->world matrix is cameraWorld.
+glm::mat4 viewMatrix(const glm::mat4& cameraWorld);
+// World -> clip for the camera entity (needs Camera and Transform, world up to date).
+glm::mat4 viewProjection(const Registry& registry, Entity camera, float aspect);
+
+// ---- Orbit camera controller (plain data + an update function) ---------------------------------
+
+//        +Y    eye = target + distance * (cos(pitch) sin(yaw), sin(pitch), cos(pitch) cos(yaw))
+//         |  eye
+//         | /      yaw: about +Y, 0 puts the eye on the +Z side of the target;
+//         |/ pitch  pitch: above the horizon (the camera looks down at the target)
+//  target +------ +X
+struct OrbitCamera {
+  glm::vec3 target{0.0f};      // world, metres
+  float yawRadians = 0.0f;
+  float pitchRadians = 0.5f;
+  float distanceMeters = 40.0f;
+
+  float minPitchRadians = -1.45f, maxPitchRadians = 1.45f;  // short of the poles (no flip)
+  float minDistanceMeters = 1.0f, maxDistanceMeters = 500.0f;
+  float radiansPerPixel = 0.005f;      // mouse drag
+  float radiansPerSecond = 1.5f;       // arrow keys
+  float zoomPerScrollStep = 0.9f;      // distance factor per wheel notch
+  float zoomPerSecond = 3.0f;          // distance factor per second of a zoom key
+};
+
+struct OrbitInput {
+  float dragPixelsX = 0, dragPixelsY = 0;  // cursor motion while the left button is held
+  float scrollSteps = 0;                   // wheel notches, positive: towards the scene
+  bool left = false, right = false, up = false, down = false;  // orbit keys (arrows / A D W S)
+  bool zoomIn = false, zoomOut = false;                          // keys (+ / -, E / Q)
+};
+
+void updateOrbit(OrbitCamera& orbit, const OrbitInput& input, float dtSeconds);
+// The camera transform (a root) for the orbit: at the eye, looking at the target, +Y up.
+Transform orbitTransform(const OrbitCamera& orbit);
+
+// ---- Scene data (CPU) -----------------------------------------------------------------------
+
+struct SceneVertex {
+  glm::vec3 position;  // mesh space, metres
+  glm::vec3 normal;    // mesh space, unit
+};
+static_assert(sizeof(SceneVertex) == 24);
+
+struct ScenePrimitive {
+  uint32_t firstIndex = 0, indexCount = 0;  // into SceneData::indices, triangle list
+  int32_t vertexOffset = 0;                 // added to every index
+  glm::vec4 baseColor{1.0f};                // linear RGBA (glTF baseColorFactor)
+};
+
+struct SceneMesh {
+  std::string name;
+  uint32_t firstPrimitive = 0, primitiveCount = 0;
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // mesh space, metres
+};
+
+struct SceneData {
+  std::vector<SceneVertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<ScenePrimitive> primitives;
+  std::vector<SceneMesh> meshes;
+};
+
+struct LoadedScene {
+  SceneData data;
+  std::vector<Entity> nodes;  // glTF node index -> entity (kNullEntity: not in the scene)
+  std::vector<Entity> roots;  // the scene's root nodes, in file order
+};
+
+// Loads a .gltf (JSON, buffers embedded as base64 or beside it) or .glb into the registry:
+// one entity per node of the default scene (the first when none is named) with a Transform
+// (hierarchy kept) and a Name, plus a Mesh for nodes with a mesh. Errors name the file and
+// the reason (missing file, bad JSON, unsupported accessor, ...); on error the registry is
+// left unchanged. World matrices are not computed: call updateTransforms.
+Expected<LoadedScene> loadGltf(const std::string& path, Registry& registry);
+
+// First entity whose Name is `name` (kNullEntity when none).
+Entity findByName(const Registry& registry, std::string_view name);
+
+// Anchors for labels: every entity with a Name and a Transform (world up to date).
+struct NodeAnchor {
+  Entity entity;
+  std::string_view name;   // valid until the Name pool changes
+  glm::vec3 originWorld;   // the node's origin, world metres
+  glm::vec3 topWorld;      // centre of the top of its mesh's bounds (origin when no Mesh)
+};
+// Clears and fills `out` (its capacity is reused: no allocation once warmed up).
+void collectNodeAnchors(const Registry& registry, std::span<const SceneMesh> meshes, std::vector<NodeAnchor>& out);
+
+// ---- Scene renderer (GPU) -------------------------------------------------------------------
+
+struct SceneLight {
+  glm::vec3 directionToLight{0.35f, 0.85f, 0.4f};  // world, towards the light (normalised on use)
+  glm::vec3 color{0.85f, 0.82f, 0.75f};             // linear
+  glm::vec3 ambient{0.28f, 0.30f, 0.34f};           // linear
+};
+
+struct SceneGpu {
+  Buffer vertices;  // SceneVertex[]
+  Buffer indices;   // uint32_t[]
+  std::vector<ScenePrimitive> primitives;
+  std::vector<SceneMesh> meshes;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+// Uploads the meshes and builds the lit pipeline for targets like `target` (formats, MSAA).
+// The light is baked into the pipeline (specialization constants): a new light, a new
+// SceneGpu. Writes sRGB-encoded colour into UNORM targets, linear into SRGB ones.
+SceneGpu createSceneGpu(const Context& ctx, const SceneData& data, const RenderTargetDesc& target,
+                        const SceneLight& light = {});
+void destroySceneGpu(const Context& ctx, SceneGpu& scene);
+
+// Draws every entity with Mesh + Transform (world up to date), depth test LESS + write.
+// Call inside beginRendering/endRendering of a target matching createSceneGpu's.
+// viewProj: world -> clip. One vkCmdDrawIndexed per primitive; no allocation.
+void recordScene(const Context& ctx, VkCommandBuffer cmd, const SceneGpu& scene, const Registry& registry,
+                 const glm::mat4& viewProj);
+
+}  // namespace meshtext
