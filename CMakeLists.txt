@@ -29,6 +29,7 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)        # libglm-dev: glm::glm
+find_package(glfw3 3.3 REQUIRED)  # libglfw3-dev: glfw
 find_package(TinyGLTF REQUIRED)   # libtinygltf-dev: TinyGLTF::TinyGLTF (the library holds the implementation)
 add_subdirectory(third_party)
 add_subdirectory(engine)

@@ -7,13 +7,14 @@ add_library(meshtext_engine
   src/ecs.cpp
   src/transforms.cpp
   src/gltf.cpp
-  src/scene_renderer.cpp)
+  src/scene_renderer.cpp
+  src/window.cpp)
 add_library(meshtext::engine ALIAS meshtext_engine)
 target_include_directories(meshtext_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${MESHTEXT_SHADER_DIR}>)
 target_link_libraries(meshtext_engine PUBLIC Vulkan::Headers glm::glm
-  PRIVATE PNG::PNG TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG TinyGLTF::TinyGLTF glfw ${CMAKE_DL_LIBS})
 target_compile_definitions(meshtext_engine PUBLIC VK_NO_PROTOTYPES)
 
 # The sample scene's lit mesh pipeline (scene_renderer.cpp).

@@ -5,3 +5,8 @@ function(meshtext_sample name)
 endfunction()
 
 meshtext_sample(meshtext-demo demo/main.cpp)
+
+# The town square (issue #5): lit glTF scene, orbit camera, window or headless capture.
+meshtext_sample(meshtext-scene-labels scene_labels/main.cpp)
+target_compile_definitions(meshtext-scene-labels PRIVATE
+  MESHTEXT_SCENE_LABELS_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/scene_labels/assets")

@@ -131,13 +131,22 @@ Frame& beginFrame(const Context& ctx, FrameRing& ring) {
   return f;
 }
 
-void submitFrame(const Context& ctx, FrameRing& ring, Frame& f) {
+void submitFrame(const Context& ctx, FrameRing& ring, Frame& f, const SubmitSemaphores& sem) {
   f.cpuRecordMs = f.recordTimer.elapsedMs();
   const CpuTimer submitTimer;
   VK_CHECK(ctx.vk.EndCommandBuffer(f.cmd));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &f.cmd;
+  if (sem.wait) {
+    si.waitSemaphoreCount = 1;
+    si.pWaitSemaphores = &sem.wait;
+    si.pWaitDstStageMask = &sem.waitStage;
+  }
+  if (sem.signal) {
+    si.signalSemaphoreCount = 1;
+    si.pSignalSemaphores = &sem.signal;
+  }
   VK_CHECK(ctx.vk.QueueSubmit(ctx.queue, 1, &si, f.fence));
   f.cpuSubmitMs = submitTimer.elapsedMs();
   f.submitted = true;

@@ -253,8 +253,10 @@ void beginRendering(const Context& ctx, VkCommandBuffer cmd, RenderTarget& t, co
     imageBarrier(ctx, cmd, t.color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorStage, 0, colorStage, colorAccess);
   }
   t.resolve.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  // Waits for earlier reads of the resolve image: the readback copy, and the blit into a
+  // swapchain image (window.cpp) of the previous frame.
   imageBarrier(ctx, cmd, t.resolve, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-               VK_PIPELINE_STAGE_2_COPY_BIT | colorStage, 0, colorStage, colorAccess);
+               VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT | colorStage, 0, colorStage, colorAccess);
   if (t.depth.image) {
     const VkPipelineStageFlags2 depthStages =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;

@@ -282,8 +282,14 @@ void destroyFrameRing(const Context& ctx, FrameRing& ring);
 // Waits for the slot's previous submission, collects its GPU times, resets its upload arena
 // and begins its command buffer.
 Frame& beginFrame(const Context& ctx, FrameRing& ring);
+// Semaphores of a frame that presents (window.h): wait before `waitStage`, signal at the end.
+struct SubmitSemaphores {
+  VkSemaphore wait = VK_NULL_HANDLE;
+  VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  VkSemaphore signal = VK_NULL_HANDLE;
+};
 // Ends and submits the frame's command buffer (signalling its fence).
-void submitFrame(const Context& ctx, FrameRing& ring, Frame& frame);
+void submitFrame(const Context& ctx, FrameRing& ring, Frame& frame, const SubmitSemaphores& semaphores = {});
 // Waits for every submitted frame and collects their GPU times.
 void waitFrames(const Context& ctx, FrameRing& ring);
 

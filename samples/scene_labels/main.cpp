@@ -1,0 +1,251 @@
+// meshtext-scene-labels: the town square of assets/town.gltf, lit, with an orbit camera.
+// Text (building labels, HUD) is added by the text module later; see the TEXT HOOK below.
+//
+//   meshtext-scene-labels                    a window; drag / wheel / arrows / +- to orbit
+//   meshtext-scene-labels --frames N --capture out.png
+//                                            headless: N frames of a scripted camera, the
+//                                            last one written to out.png (no window)
+//   meshtext-scene-labels --frames N [--ready-file F] [--hold-ms MS]
+//                                            a window showing the same N scripted frames,
+//                                            then holding the last one: F is created once it
+//                                            is on screen, and the program ends when F is
+//                                            deleted or after MS milliseconds (tests capture
+//                                            the window meanwhile)
+//   common: [--size WxH] [--msaa 1|4|8] [--validation] [--device NAME] [--scene FILE.gltf]
+//
+// The window shows exactly the headless pixels: every frame is rendered into the same
+// offscreen RenderTarget, which the window path then blits into the swapchain image.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "meshtext/scene.h"
+#include "meshtext/window.h"
+
+using namespace meshtext;
+
+namespace {
+
+struct Options {
+  std::string scene = MESHTEXT_SCENE_LABELS_ASSETS "/town.gltf";
+  std::string capture;       // headless when set
+  std::string readyFile;
+  uint32_t frames = 0;       // 0: interactive
+  uint32_t width = 960, height = 540;
+  uint32_t msaa = 4;
+  uint32_t holdMs = 0;
+  ContextOptions context;
+};
+
+struct App {
+  Registry registry;
+  LoadedScene scene;
+  SceneGpu gpu;
+  RenderTarget target;
+  Entity camera = kNullEntity;
+  OrbitCamera orbit;
+  std::vector<NodeAnchor> anchors;  // label anchors of every named node, refreshed each frame
+};
+
+constexpr float kClear[4] = {0.55f, 0.70f, 0.90f, 1.0f};  // sky
+
+// The scripted camera of frame i: a slow turn around the square. Headless and windowed
+// runs of the same --frames N therefore end on the same view.
+OrbitCamera scriptedOrbit(uint32_t frame) {
+  OrbitCamera o;
+  o.target = {0, 3, 0};
+  o.distanceMeters = 48;
+  o.pitchRadians = 0.35f;
+  o.yawRadians = 0.3f + 0.04f * float(frame);
+  return o;
+}
+
+// TEXT HOOK: the text module records its one draw here — inside the scene's rendering pass,
+// after the scene, depth-tested against it (DESIGN.md §2: world labels first, HUD last).
+// What it will use: app.anchors (NodeAnchor: name, originWorld, topWorld for each building),
+// viewProj (world -> clip) for world labels, and target.desc (width, height, samples,
+// formats) for HUD placement and its pipeline.
+void recordLabels(const Context& ctx, Frame& frame, const App& app, const glm::mat4& viewProj) {
+  (void)ctx, (void)frame, (void)app, (void)viewProj;
+}
+
+// One frame of the scene into app.target (both paths): camera, transforms, anchors, draws.
+void recordFrame(const Context& ctx, Frame& frame, App& app) {
+  get<Transform>(app.registry, app.camera) = orbitTransform(app.orbit);
+  updateTransforms(app.registry);
+  collectNodeAnchors(app.registry, app.scene.data.meshes, app.anchors);
+  const float aspect = float(app.target.desc.width) / float(app.target.desc.height);
+  const glm::mat4 viewProj = viewProjection(app.registry, app.camera, aspect);
+
+  ClearValues clear;
+  std::copy(kClear, kClear + 4, clear.color);
+  beginRendering(ctx, frame.cmd, app.target, clear);
+  recordScene(ctx, frame.cmd, app.gpu, app.registry, viewProj);
+  recordLabels(ctx, frame, app, viewProj);
+  endRendering(ctx, frame.cmd, app.target);
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "meshtext-scene-labels: %s\n", message.c_str());
+  return 1;
+}
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "meshtext-scene-labels: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--frames") o.frames = uint32_t(std::atoi(next()));
+    else if (a == "--capture") o.capture = next();
+    else if (a == "--ready-file") o.readyFile = next();
+    else if (a == "--hold-ms") o.holdMs = uint32_t(std::atoi(next()));
+    else if (a == "--scene") o.scene = next();
+    else if (a == "--msaa") o.msaa = uint32_t(std::atoi(next()));
+    else if (a == "--validation") o.context.validation = true;
+    else if (a == "--device") o.context.deviceName = next();
+    else if (a == "--size") {
+      if (std::sscanf(next(), "%ux%u", &o.width, &o.height) != 2 || !o.width || !o.height) return false;
+    } else {
+      return false;
+    }
+  }
+  return o.capture.empty() || o.frames > 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parse(argc, argv, opt)) {
+    std::fprintf(stderr,
+                 "usage: meshtext-scene-labels [--frames N [--capture OUT.png | --ready-file F --hold-ms MS]]\n"
+                 "       [--size WxH] [--msaa 1|4|8] [--validation] [--device NAME] [--scene FILE.gltf]\n");
+    return 2;
+  }
+  const bool headless = !opt.capture.empty();
+
+  // Window system first: the instance needs its surface extensions.
+  if (!headless) {
+    auto extensions = initWindowSystem();
+    if (!extensions) return fail(extensions.error());
+    opt.context.instanceExtensions = *extensions;
+    opt.context.swapchain = true;
+  }
+  auto created = createContext(opt.context);
+  if (!created) return fail(created.error());
+  Context& ctx = **created;
+
+  App app;
+  auto loaded = loadGltf(opt.scene, app.registry);
+  if (!loaded) return fail(loaded.error());
+  app.scene = std::move(*loaded);
+  app.camera = createEntity(app.registry);
+  add<Camera>(app.registry, app.camera, Camera{0.9f, 0.1f, 500.0f});
+  add<Transform>(app.registry, app.camera);
+  app.orbit = scriptedOrbit(0);
+
+  RenderTargetDesc desc{opt.width, opt.height, VkSampleCountFlagBits(opt.msaa)};
+  std::unique_ptr<Window> window;
+  if (!headless) {
+    auto w = createWindow(ctx, WindowDesc{opt.width, opt.height, "meshtext scene_labels", true}, 2);
+    if (!w) return fail(w.error());
+    window = std::move(*w);
+    const VkExtent2D fb = framebufferSize(*window);
+    desc.width = fb.width ? fb.width : desc.width;
+    desc.height = fb.height ? fb.height : desc.height;
+  }
+  auto target = createRenderTarget(ctx, desc);
+  if (!target) return fail(target.error());
+  app.target = *target;
+  app.gpu = createSceneGpu(ctx, app.scene.data, desc);
+  FrameRing ring = createFrameRing(ctx, 2);
+
+  if (headless) {
+    for (uint32_t i = 0; i < opt.frames; ++i) {
+      app.orbit = scriptedOrbit(i);
+      Frame& frame = beginFrame(ctx, ring);
+      recordFrame(ctx, frame, app);
+      if (i + 1 == opt.frames) recordReadback(ctx, frame.cmd, app.target);
+      submitFrame(ctx, ring, frame);
+    }
+    waitFrames(ctx, ring);
+    Status written = writePng(opt.capture, ImageRGBA8{desc.width, desc.height, readPixels(ctx, app.target)});
+    if (!written) return fail(written.error());
+    std::printf("%s\n", opt.capture.c_str());
+  } else {
+    using Clock = std::chrono::steady_clock;
+    auto last = Clock::now();
+    Clock::time_point holdStart{};
+    uint32_t frameIndex = 0, heldFrames = 0;
+    for (;;) {
+      const WindowInput input = pollWindow(*window);
+      if (input.closeRequested) break;
+      const auto now = Clock::now();
+      const float dt = std::chrono::duration<float>(now - last).count();
+      last = now;
+      if (opt.frames) {
+        // Scripted: frames 0..N-1, then hold the last (same pixels every present).
+        app.orbit = scriptedOrbit(std::min(frameIndex, opt.frames - 1));
+        if (frameIndex >= opt.frames) {
+          if (heldFrames == 0) holdStart = now;
+          ++heldFrames;
+          // A few identical presents in: whatever the presentation engine shows is frame N-1.
+          if (heldFrames == 3 && !opt.readyFile.empty()) {
+            ctx.vk.QueueWaitIdle(ctx.queue);
+            std::FILE* f = std::fopen(opt.readyFile.c_str(), "w");
+            if (f) std::fclose(f);
+          }
+          const bool released = heldFrames > 3 && !opt.readyFile.empty() && !std::filesystem::exists(opt.readyFile);
+          const bool timedOut = std::chrono::duration<double, std::milli>(now - holdStart).count() >= opt.holdMs &&
+                                (opt.readyFile.empty() || opt.holdMs > 0);
+          if (released || (heldFrames > 3 && timedOut)) break;
+          std::this_thread::sleep_for(std::chrono::milliseconds(15));
+        }
+      } else {
+        updateOrbit(app.orbit, input.orbit, dt);
+      }
+
+      Frame& frame = beginFrame(ctx, ring);
+      acquireWindowImage(ctx, *window, ring, frame);
+      const VkExtent2D fb = window->swapchain.extent;
+      if (fb.width && (fb.width != app.target.desc.width || fb.height != app.target.desc.height)) {
+        // Resized: a render target of the new size (the pipeline does not depend on it).
+        waitFrames(ctx, ring);
+        RenderTargetDesc d = app.target.desc;
+        d.width = fb.width;
+        d.height = fb.height;
+        auto resized = createRenderTarget(ctx, d);
+        if (resized) {
+          destroyRenderTarget(ctx, app.target);
+          app.target = *resized;
+        }
+      }
+      recordFrame(ctx, frame, app);
+      recordPresentCopy(ctx, frame.cmd, *window, app.target);
+      presentFrame(ctx, ring, frame, *window);
+      ++frameIndex;
+    }
+  }
+
+  waitFrames(ctx, ring);
+  destroyFrameRing(ctx, ring);
+  destroySceneGpu(ctx, app.gpu);
+  destroyRenderTarget(ctx, app.target);
+  if (window) destroyWindow(ctx, *window);
+  const uint32_t messages = ctx.validation ? ctx.validation->count : 0;
+  destroyContext(ctx);
+  if (window) shutdownWindowSystem();
+  if (messages) {
+    std::fprintf(stderr, "meshtext-scene-labels: %u validation message(s)\n", messages);
+    return 3;
+  }
+  return 0;
+}
