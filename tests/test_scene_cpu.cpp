@@ -212,6 +212,28 @@ TEST(Gltf, LoadsTheTownWithNamesAndHierarchy) {
   expectNear(it->originWorld, {10, 0, -13});
 }
 
+// The binary container (glTF 2.0 §4.4): a 12-byte header and a JSON chunk padded with
+// spaces to 4 bytes; the buffer stays a base64 data URI, which .glb files may use too.
+TEST(Gltf, LoadsTheSameSceneFromAGlb) {
+  std::ifstream in(kTown, std::ios::binary);
+  std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (json.size() % 4) json += ' ';
+  auto u32 = [](std::string& out, uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };  // little-endian host
+  std::string glb = "glTF";
+  u32(glb, 2);
+  u32(glb, uint32_t(12 + 8 + json.size()));
+  u32(glb, uint32_t(json.size()));
+  glb += "JSON";
+  glb += json;
+  const std::string path = outputDir() + "/town.glb";
+  std::ofstream(path, std::ios::binary) << glb;
+  Registry r;
+  auto loaded = loadGltf(path, r);
+  ASSERT_TRUE(loaded) << loaded.error();
+  EXPECT_EQ(entityCount(r), 16u);
+  EXPECT_NE(findByName(r, "Clock Face"), kNullEntity);
+}
+
 TEST(Gltf, ErrorsNameTheFileAndTheReason) {
   Registry r;
   auto missing = loadGltf("/nonexistent/town.gltf", r);

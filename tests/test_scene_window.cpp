@@ -141,18 +141,19 @@ bool startXvfb(Xvfb& x) {
   return true;
 }
 
-TEST(SceneWindow, WindowShowsTheHeadlessFrame) {
-  if (!onPath("Xvfb") || !onPath("xwd"))
-    GTEST_SKIP() << "Xvfb or xwd is not installed (Debian packages xvfb, x11-apps; scripts/setup.sh installs them)";
+// Runs the sample headless with `headlessArgs` and windowed with `windowArgs` (both after
+// the common flags), dumps the window, and compares the two images.
+void expectWindowMatchesHeadless(const std::string& name, const std::vector<std::string>& headlessArgs,
+                                 const std::vector<std::string>& windowArgs) {
   const std::string exe = MESHTEXT_SCENE_LABELS_EXE;
   const std::string dir = outputDir();
-  const std::string headlessPng = dir + "/window_headless.png", dump = dir + "/window.xwd",
-                    ready = dir + "/window.ready";
-  const std::vector<std::string> common = {"--frames", "6", "--size", "320x200", "--validation"};
+  const std::string headlessPng = dir + "/" + name + "_headless.png", dump = dir + "/" + name + ".xwd",
+                    ready = dir + "/" + name + ".ready";
+  const std::vector<std::string> common = {exe, "--frames", "6", "--validation"};
 
   // Headless: no display at all.
-  std::vector<std::string> args = {exe};
-  args.insert(args.end(), common.begin(), common.end());
+  std::vector<std::string> args = common;
+  args.insert(args.end(), headlessArgs.begin(), headlessArgs.end());
   args.insert(args.end(), {"--capture", headlessPng});
   ASSERT_EQ(waitExit(spawn(args, {})), 0) << "headless run failed (3: validation messages)";
   auto headless = readPng(headlessPng);
@@ -162,8 +163,8 @@ TEST(SceneWindow, WindowShowsTheHeadlessFrame) {
   ASSERT_TRUE(startXvfb(x)) << "Xvfb did not start";
   const std::string displayEnv = "DISPLAY=" + x.display;
   fs::remove(ready);
-  args = {exe};
-  args.insert(args.end(), common.begin(), common.end());
+  args = common;
+  args.insert(args.end(), windowArgs.begin(), windowArgs.end());
   args.insert(args.end(), {"--ready-file", ready, "--hold-ms", "30000"});
   const pid_t sample = spawn(args, {displayEnv});
   const auto start = std::chrono::steady_clock::now();
@@ -174,7 +175,11 @@ TEST(SceneWindow, WindowShowsTheHeadlessFrame) {
       early = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       break;
     }
-    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60)) << "the window never got ready";
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(60)) {
+      kill(sample, SIGTERM);
+      waitExit(sample);
+      FAIL() << "the window never got ready";
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_EQ(early, -1) << "the windowed sample ended before showing its frame, exit " << early;
@@ -197,12 +202,25 @@ TEST(SceneWindow, WindowShowsTheHeadlessFrame) {
     differing += d > 0;
     if (d) diff.pixels[i + 1] = diff.pixels[i + 2] = uint8_t(255 - std::min(255, d * 32));  // red where they differ
   }
-  // Same bytes through a UNORM blit: identical expected; allow a rounding step per channel.
-  EXPECT_LE(worst, 1) << differing << " pixels differ; see " << dir << "/window_diff.png";
+  // The same bytes through a UNORM blit: identical expected; allow one rounding step.
+  EXPECT_LE(worst, 1) << differing << " pixels differ; see " << dir << "/" << name << "_diff.png";
   if (worst > 1) {
-    (void)writePng(dir + "/window_diff.png", diff);
-    (void)writePng(dir + "/window_shown.png", *window);
+    (void)writePng(dir + "/" + name + "_diff.png", diff);
+    (void)writePng(dir + "/" + name + "_shown.png", *window);
   }
+}
+
+bool toolsMissing() { return !onPath("Xvfb") || !onPath("xwd"); }
+constexpr const char* kNoTools = "Xvfb or xwd is not installed (Debian packages xvfb, x11-apps; scripts/setup.sh installs them)";
+
+TEST(SceneWindow, WindowShowsTheHeadlessFrame) {
+  if (toolsMissing()) GTEST_SKIP() << kNoTools;
+  expectWindowMatchesHeadless("window", {"--size", "320x200"}, {"--size", "320x200"});
+}
+
+TEST(SceneWindow, AfterAResizeTheWindowShowsTheHeadlessFrameOfTheNewSize) {
+  if (toolsMissing()) GTEST_SKIP() << kNoTools;
+  expectWindowMatchesHeadless("resized", {"--size", "360x240"}, {"--size", "320x200", "--resize", "360x240"});
 }
 
 }  // namespace

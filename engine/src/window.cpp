@@ -192,6 +192,10 @@ VkExtent2D framebufferSize(const Window& w) {
   return VkExtent2D{uint32_t(std::max(width, 0)), uint32_t(std::max(height, 0))};
 }
 
+void setWindowSize(Window& w, uint32_t width, uint32_t height) {
+  glfwSetWindowSize(w.handle, int(width), int(height));
+}
+
 bool acquireWindowImage(const Context& ctx, Window& w, const FrameRing& ring, const Frame& frame) {
   w.imageIndex = UINT32_MAX;
   w.acquiredSlot = uint32_t(&frame - ring.frames.data());

@@ -11,6 +11,8 @@
 //                                            is on screen, and the program ends when F is
 //                                            deleted or after MS milliseconds (tests capture
 //                                            the window meanwhile)
+//   --resize WxH (windowed, scripted)      resizes the window half-way through the N frames
+//                                            (tests the swapchain and target rebuild)
 //   common: [--size WxH] [--msaa 1|4|8] [--validation] [--device NAME] [--scene FILE.gltf]
 //
 // The window shows exactly the headless pixels: every frame is rendered into the same
@@ -35,6 +37,7 @@ struct Options {
   std::string readyFile;
   uint32_t frames = 0;       // 0: interactive
   uint32_t width = 960, height = 540;
+  uint32_t resizeWidth = 0, resizeHeight = 0;  // --resize
   uint32_t msaa = 4;
   uint32_t holdMs = 0;
   ContextOptions context;
@@ -88,6 +91,35 @@ void recordFrame(const Context& ctx, Frame& frame, App& app) {
   endRendering(ctx, frame.cmd, app.target);
 }
 
+// After a scripted windowed run, the last frame stays on screen ("held") so that a test can
+// dump the window: `ready` is created once window, swapchain and target agree on the size
+// and three identical frames have been presented; the hold ends when the file is deleted,
+// after --hold-ms (a timeout with --ready-file, the hold's length without), or after 60 s.
+struct Hold {
+  std::chrono::steady_clock::time_point start;
+  bool started = false, readyWritten = false;
+  uint32_t settledFrames = 0;
+};
+
+bool keepHolding(Hold& h, const Options& o, const Context& ctx, Window& window, const RenderTarget& target) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!h.started) h.start = now, h.started = true;
+  const double ms = std::chrono::duration<double, std::milli>(now - h.start).count();
+  const VkExtent2D fb = framebufferSize(window), sc = window.swapchain.extent;
+  if (fb.width == sc.width && fb.height == sc.height && sc.width == target.desc.width &&
+      sc.height == target.desc.height)
+    ++h.settledFrames;
+  if (o.readyFile.empty()) return h.settledFrames < 3 || ms < o.holdMs;
+  if (!h.readyWritten && h.settledFrames >= 3) {
+    ctx.vk.QueueWaitIdle(ctx.queue);  // the frames shown are finished
+    if (std::FILE* f = std::fopen(o.readyFile.c_str(), "w")) std::fclose(f);
+    h.readyWritten = true;
+    return true;
+  }
+  if (h.readyWritten && !std::filesystem::exists(o.readyFile)) return false;
+  return ms < (o.holdMs ? o.holdMs : 60000.0);
+}
+
 int fail(const std::string& message) {
   std::fprintf(stderr, "meshtext-scene-labels: %s\n", message.c_str());
   return 1;
@@ -113,6 +145,8 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--device") o.context.deviceName = next();
     else if (a == "--size") {
       if (std::sscanf(next(), "%ux%u", &o.width, &o.height) != 2 || !o.width || !o.height) return false;
+    } else if (a == "--resize") {
+      if (std::sscanf(next(), "%ux%u", &o.resizeWidth, &o.resizeHeight) != 2 || !o.resizeWidth) return false;
     } else {
       return false;
     }
@@ -126,7 +160,7 @@ int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) {
     std::fprintf(stderr,
-                 "usage: meshtext-scene-labels [--frames N [--capture OUT.png | --ready-file F --hold-ms MS]]\n"
+                 "usage: meshtext-scene-labels [--frames N [--capture OUT.png | --ready-file F --hold-ms MS --resize WxH]]\n"
                  "       [--size WxH] [--msaa 1|4|8] [--validation] [--device NAME] [--scene FILE.gltf]\n");
     return 2;
   }
@@ -183,8 +217,8 @@ int main(int argc, char** argv) {
   } else {
     using Clock = std::chrono::steady_clock;
     auto last = Clock::now();
-    Clock::time_point holdStart{};
-    uint32_t frameIndex = 0, heldFrames = 0;
+    Hold hold;
+    uint32_t frameIndex = 0;
     for (;;) {
       const WindowInput input = pollWindow(*window);
       if (input.closeRequested) break;
@@ -194,19 +228,9 @@ int main(int argc, char** argv) {
       if (opt.frames) {
         // Scripted: frames 0..N-1, then hold the last (same pixels every present).
         app.orbit = scriptedOrbit(std::min(frameIndex, opt.frames - 1));
+        if (opt.resizeWidth && frameIndex == opt.frames / 2) setWindowSize(*window, opt.resizeWidth, opt.resizeHeight);
         if (frameIndex >= opt.frames) {
-          if (heldFrames == 0) holdStart = now;
-          ++heldFrames;
-          // A few identical presents in: whatever the presentation engine shows is frame N-1.
-          if (heldFrames == 3 && !opt.readyFile.empty()) {
-            ctx.vk.QueueWaitIdle(ctx.queue);
-            std::FILE* f = std::fopen(opt.readyFile.c_str(), "w");
-            if (f) std::fclose(f);
-          }
-          const bool released = heldFrames > 3 && !opt.readyFile.empty() && !std::filesystem::exists(opt.readyFile);
-          const bool timedOut = std::chrono::duration<double, std::milli>(now - holdStart).count() >= opt.holdMs &&
-                                (opt.readyFile.empty() || opt.holdMs > 0);
-          if (released || (heldFrames > 3 && timedOut)) break;
+          if (!keepHolding(hold, opt, ctx, *window, app.target)) break;
           std::this_thread::sleep_for(std::chrono::milliseconds(15));
         }
       } else {

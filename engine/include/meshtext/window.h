@@ -79,6 +79,8 @@ void destroyWindow(const Context& ctx, Window& window);
 WindowInput pollWindow(Window& window);
 // Current framebuffer size in pixels (0 x 0 while minimised).
 VkExtent2D framebufferSize(const Window& window);
+// Asks for a new size (as a user's resize would; the swapchain follows on a later acquire).
+void setWindowSize(Window& window, uint32_t width, uint32_t height);
 
 // Acquires the swapchain image for `frame` (after beginFrame), rebuilding the swapchain first
 // when the window was resized or it went out of date. Returns false when nothing can be
