@@ -8,6 +8,7 @@
 #include "meshtext/window.h"
 
 #include <algorithm>
+#include <cassert>
 #include <string>
 
 #define GLFW_INCLUDE_NONE  // vulkan.h (VK_NO_PROTOTYPES) is already in: glfwCreateWindowSurface is declared
@@ -199,6 +200,7 @@ void setWindowSize(Window& w, uint32_t width, uint32_t height) {
 bool acquireWindowImage(const Context& ctx, Window& w, const FrameRing& ring, const Frame& frame) {
   w.imageIndex = UINT32_MAX;
   w.acquiredSlot = uint32_t(&frame - ring.frames.data());
+  assert(w.acquiredSlot < w.acquired.size() && "createWindow's framesInFlight must match the ring's");
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (w.rebuild || !w.swapchain.swapchain) {
       ctx.vk.DeviceWaitIdle(ctx.device);  // the old images may still be in use

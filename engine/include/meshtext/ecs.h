@@ -213,12 +213,11 @@ struct View {
   PoolBase* lead() const {
     PoolBase* best = nullptr;
     bool missing = false;
-    std::apply(
-        [&](auto*... p) {
-          ((missing = missing || !p), ...);
-          ((best = (!best || (p && p->size() < best->size())) ? static_cast<PoolBase*>(p) : best), ...);
-        },
-        pools);
+    auto consider = [&](PoolBase* p) {
+      if (!p) missing = true;
+      else if (!best || p->size() < best->size()) best = p;
+    };
+    std::apply([&](auto*... p) { (consider(p), ...); }, pools);
     return missing ? nullptr : best;
   }
 

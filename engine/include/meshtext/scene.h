@@ -159,7 +159,8 @@ struct NodeAnchor {
   glm::vec3 originWorld;   // the node's origin, world metres
   glm::vec3 topWorld;      // centre of the top of its mesh's bounds (origin when no Mesh)
 };
-// Clears and fills `out` (its capacity is reused: no allocation once warmed up).
+// Clears and fills `out`, in no particular order (its capacity is reused: no allocation once
+// warmed up).
 void collectNodeAnchors(const Registry& registry, std::span<const SceneMesh> meshes, std::vector<NodeAnchor>& out);
 
 // ---- Scene renderer (GPU) -------------------------------------------------------------------
