@@ -20,8 +20,9 @@
 //
 // Iteration rules (View::each, which walks the smallest pool from its last element down):
 //   - allowed in the callback: removing components from the entity being visited (of any
-//     type, viewed or not), destroying the entity being visited, creating entities, adding
-//     or removing components of types the view does not name;
+//     type, viewed or not; the reference to a removed component is dead from then on),
+//     destroying the entity being visited, creating entities, adding or removing components
+//     of types the view does not name;
 //   - not allowed: removing viewed components of *other* entities (an entity could be
 //     skipped or visited twice) and adding viewed components to any entity (the pool may
 //     reallocate, which invalidates the references handed to the callback; the new entity
