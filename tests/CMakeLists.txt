@@ -29,3 +29,14 @@ add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
 meshtext_test(test_text_quality SOURCES test_text_quality.cpp LABELS gpu)
+
+# ECS, transforms, cameras, glTF scenes, the scene renderer, the window (issue #5, engine half).
+meshtext_test(test_ecs SOURCES test_ecs.cpp LABELS cpu)
+meshtext_test(test_scene_cpu SOURCES test_scene_cpu.cpp LABELS cpu)
+meshtext_test(test_scene_render SOURCES test_scene_render.cpp LABELS gpu)
+if(TARGET meshtext-scene-labels)
+  meshtext_test(test_scene_window SOURCES test_scene_window.cpp LABELS gpu)
+  target_compile_definitions(test_scene_window PRIVATE
+    MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
+  add_dependencies(test_scene_window meshtext-scene-labels)
+endif()
