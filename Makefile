@@ -12,7 +12,7 @@ build: configure
 	cmake --build --preset default
 
 demo: build
-	./build/samples/meshtext-demo -o out/demo.png
+	./build/samples/meshtext-scene-labels --frames 30 --capture out/demo.png
 
 test: build
 	ctest --preset default

@@ -8,7 +8,7 @@ set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
 out=$(mktemp -d)
 export MESHTEXT_TEST_OUTPUT=$out
-for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality; do
+for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality test_scene_render; do
   [ -x bin/$t ] || continue
   echo "== $t"
   bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"

@@ -39,5 +39,7 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.vert
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag.glsl)
 
 # Shaping and layout.
-target_sources(meshtext_text PRIVATE src/shaping.cpp)
-target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz)
+target_sources(meshtext_text PRIVATE src/shaping.cpp src/layout.cpp src/text_system.cpp)
+pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
+pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
+target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz PRIVATE PkgConfig::FRIBIDI PkgConfig::UNIBREAK)

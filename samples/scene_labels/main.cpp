@@ -1,5 +1,6 @@
-// meshtext-scene-labels: the town square of assets/town.gltf, lit, with an orbit camera.
-// Text (building labels, HUD) is added by the text module later; see the TEXT HOOK below.
+// meshtext-scene-labels: the town square of assets/town.gltf, lit, with an orbit camera, a
+// Label3D above every building and HUD text (title, frame time, text statistics) -- all the
+// text of a frame in one mesh-shader draw, depth-tested against the scene.
 //
 //   meshtext-scene-labels                    a window; drag / wheel / arrows / +- to orbit
 //   meshtext-scene-labels --frames N --capture out.png
@@ -17,6 +18,7 @@
 //
 // The window shows exactly the headless pixels: every frame is rendered into the same
 // offscreen RenderTarget, which the window path then blits into the swapchain image.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +27,7 @@
 #include <thread>
 
 #include "meshtext/scene.h"
+#include "meshtext/text.h"
 #include "meshtext/window.h"
 
 using namespace meshtext;
@@ -43,6 +46,14 @@ struct Options {
   ContextOptions context;
 };
 
+// Fonts from Debian's fonts-dejavu-core (scripts/setup.sh installs them).
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+
+// The buildings that get a label (node names of town.gltf).
+constexpr const char* kBuildings[] = {"Town Hall", "Clock Tower", "Library", "Bakery", "Inn", "Market", "Smithy",
+                                      "Fountain"};
+
 struct App {
   Registry registry;
   LoadedScene scene;
@@ -51,7 +62,52 @@ struct App {
   Entity camera = kNullEntity;
   OrbitCamera orbit;
   std::vector<NodeAnchor> anchors;  // label anchors of every named node, refreshed each frame
+  std::unique_ptr<TextSystem> text;
+  Entity title = kNullEntity, hudStats = kNullEntity;
+  bool scripted = false;            // --frames: a deterministic replay (fixed frame time shown)
+  double lastFrameMs = 0;
+  TextView textView;
 };
+
+// Labels above every building, HUD title and statistics (the text module's components).
+Status addText(App& app) {
+  auto regular = addSystemFont(*app.text, kFont);
+  if (!regular) return Error{regular.error()};
+  auto bold = addSystemFont(*app.text, kBoldFont, {}, {*regular});
+  if (!bold) return Error{bold.error()};
+  updateTransforms(app.registry);
+  collectNodeAnchors(app.registry, app.scene.data.meshes, app.anchors);
+  for (const NodeAnchor& a : app.anchors) {
+    if (std::find(std::begin(kBuildings), std::end(kBuildings), a.name) == std::end(kBuildings)) continue;
+    // Above the building and its parts (roofs, spires are child nodes).
+    float top = a.topWorld.y;
+    for (const NodeAnchor& child : app.anchors)
+      if (get<Transform>(app.registry, child.entity).parent == a.entity) top = std::max(top, child.topWorld.y);
+    Label3D label;
+    label.utf8 = std::string(a.name);
+    label.font = *bold;
+    label.size = 18;  // px per em, constant on screen
+    label.offsetWorld = glm::vec3(a.topWorld.x, top + 1.5f, a.topWorld.z) - a.originWorld;
+    label.color[0] = 1.0f, label.color[1] = 0.97f, label.color[2] = 0.85f, label.color[3] = 1.0f;
+    label.fadeStartMeters = 80;
+    label.fadeEndMeters = 110;
+    add<Label3D>(app.registry, a.entity, label);
+  }
+  app.title = createEntity(app.registry);
+  Text& title = add<Text>(app.registry, app.title);
+  title.utf8 = "meshtext \u2014 town square";
+  title.font = *bold;
+  title.sizePx = 28;
+  title.positionPx[0] = 16;
+  title.positionPx[1] = 14;
+  app.hudStats = createEntity(app.registry);
+  Text& stats = add<Text>(app.registry, app.hudStats);
+  stats.font = *regular;
+  stats.sizePx = 14;
+  stats.anchor = TextAnchor::BottomLeft;
+  stats.color[0] = 0.08f, stats.color[1] = 0.1f, stats.color[2] = 0.16f;
+  return Ok{};
+}
 
 constexpr float kClear[4] = {0.55f, 0.70f, 0.90f, 1.0f};  // sky
 
@@ -66,13 +122,39 @@ OrbitCamera scriptedOrbit(uint32_t frame) {
   return o;
 }
 
-// TEXT HOOK: the text module records its one draw here — inside the scene's rendering pass,
+// The text module records its one draw here — inside the scene's rendering pass,
 // after the scene, depth-tested against it (DESIGN.md §2: world labels first, HUD last).
 // What it will use: app.anchors (NodeAnchor: name, originWorld, topWorld for each building),
 // viewProj (world -> clip) for world labels, and target.desc (width, height, samples,
 // formats) for HUD placement and its pipeline.
-void recordLabels(const Context& ctx, Frame& frame, const App& app, const glm::mat4& viewProj) {
-  (void)ctx, (void)frame, (void)app, (void)viewProj;
+void recordLabels(const Context& ctx, Frame& frame, App& app, const glm::mat4&) {
+  recordTextSystem(ctx, frame, *app.text, app.textView);
+}
+
+// Before the rendering pass: the HUD statistics line, then gathering, layout and glyph
+// uploads of every text component.
+void prepareLabels(const Context& ctx, App& app) {
+  const Camera& cam = get<Camera>(app.registry, app.camera);
+  const Transform& camT = get<Transform>(app.registry, app.camera);
+  TextView& v = app.textView;
+  v.width = app.target.desc.width;
+  v.height = app.target.desc.height;
+  v.view = viewMatrix(camT.world);
+  v.projection = perspectiveVulkan(cam.verticalFovRadians, float(v.width) / float(v.height), cam.nearMeters,
+                                   cam.farMeters);
+  v.cameraPosition = glm::vec3(camT.world[3]);
+  const TextStats& last = app.text->stats;  // of the previous frame
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "frame %s \u00b7 text: %u components, %u characters, %llu glyphlets, %u draw%s",
+                app.scripted ? "16.7 ms (scripted)" : (std::to_string(int(app.lastFrameMs * 10) / 10.0).substr(0, 5) + " ms").c_str(),
+                last.components, last.characters, (unsigned long long)last.glyphlets, last.draws,
+                last.draws == 1 ? "" : "s");
+  Text& stats = get<Text>(app.registry, app.hudStats);
+  stats.utf8 = line;
+  stats.positionPx[0] = 16;
+  stats.positionPx[1] = float(v.height) - 12;
+  prepareText(ctx, *app.text, app.registry, v);
 }
 
 // One frame of the scene into app.target (both paths): camera, transforms, anchors, draws.
@@ -82,6 +164,7 @@ void recordFrame(const Context& ctx, Frame& frame, App& app) {
   collectNodeAnchors(app.registry, app.scene.data.meshes, app.anchors);
   const float aspect = float(app.target.desc.width) / float(app.target.desc.height);
   const glm::mat4 viewProj = viewProjection(app.registry, app.camera, aspect);
+  prepareLabels(ctx, app);
 
   ClearValues clear;
   std::copy(kClear, kClear + 4, clear.color);
@@ -200,6 +283,16 @@ int main(int argc, char** argv) {
   if (!target) return fail(target.error());
   app.target = *target;
   app.gpu = createSceneGpu(ctx, app.scene.data, desc);
+  TextPipelineDesc textDesc;
+  textDesc.colorFormat = desc.colorFormat;
+  textDesc.depthFormat = desc.depthFormat;
+  textDesc.samples = desc.samples;
+  textDesc.path = ctx.features.barycentrics ? BarycentricPath::Extension : BarycentricPath::Emulated;
+  auto text = createTextSystem(ctx, textDesc);
+  if (!text) return fail(text.error());
+  app.text = std::move(*text);
+  app.scripted = opt.frames > 0;
+  if (Status s = addText(app); !s) return fail(s.error());
   FrameRing ring = createFrameRing(ctx, 2);
 
   if (headless) {
@@ -252,7 +345,9 @@ int main(int argc, char** argv) {
           app.target = *resized;
         }
       }
+      const CpuTimer frameTimer;
       recordFrame(ctx, frame, app);
+      app.lastFrameMs = frameTimer.elapsedMs();
       recordPresentCopy(ctx, frame.cmd, *window, app.target);
       presentFrame(ctx, ring, frame, *window);
       ++frameIndex;
@@ -261,6 +356,7 @@ int main(int argc, char** argv) {
 
   waitFrames(ctx, ring);
   destroyFrameRing(ctx, ring);
+  destroyTextSystem(ctx, *app.text);
   destroySceneGpu(ctx, app.gpu);
   destroyRenderTarget(ctx, app.target);
   if (window) destroyWindow(ctx, *window);

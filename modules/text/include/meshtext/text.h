@@ -9,9 +9,12 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
+#include "meshtext/ecs.h"
 #include "meshtext/engine.h"
+#include "meshtext/scene.h"
 #include "shared.h"
 
 // HarfBuzz handles (hb.h declares them the same way).
@@ -454,7 +457,165 @@ struct LaidOutText {
 };
 void layoutText(const ShapingFont& font, uint32_t fontBase, std::string_view utf8, uint32_t run, LaidOutText& out);
 
+// ---- Paragraph layout (layout.cpp) ---------------------------------------------------------
+//
+// Script itemization, bidirectional text (UAX #9, FriBidi), font fallback per character
+// (the first font of the chain that has it; the first font's .notdef when none has),
+// shaping per run, line breaking (UAX #14, libunibreak) with wrapping, alignment. Units: em
+// of the chain's first font, first baseline at y = 0, y up, line l at -l * lineAdvance.
+
+struct LayoutFont {
+  const ShapingFont* shaping = nullptr;
+};
+
+enum class TextAlign : uint8_t { Left, Center, Right };
+
+struct LayoutOptions {
+  double wrapWidthEm = 0;  // 0: lines break only at '\n'
+  TextAlign align = TextAlign::Left;
+};
+
+struct GlyphPlacement {
+  uint32_t font = 0;     // index in the chain
+  uint32_t glyphId = 0;  // that font's glyph index
+  double x = 0, y = 0;   // pen position, em
+  double advance = 0;    // em
+  uint32_t byte = 0;     // byte offset of its cluster in the UTF-8 input
+  bool rtl = false;
+};
+
+struct LayoutLine {
+  uint32_t firstGlyph = 0, glyphCount = 0;  // visual order
+  double x = 0;          // alignment offset, em
+  double width = 0;      // em, trailing spaces excluded
+  double baselineY = 0;  // em
+  uint32_t byteBegin = 0, byteEnd = 0;
+};
+
+struct TextLayout {
+  std::vector<GlyphPlacement> glyphs;
+  std::vector<LayoutLine> lines;
+  double width = 0, height = 0;  // em: widest line; ascender - descender + (lines - 1) advances
+  double ascender = 0, descender = 0, lineAdvance = 0;  // em, of the chain's first font
+};
+
+void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, const LayoutOptions& options,
+                      TextLayout& out);
+
+// Measuring API for UI code (em, layout space).
+struct CaretPosition {
+  uint32_t line = 0;
+  double x = 0, baselineY = 0;
+};
+CaretPosition caretAt(const TextLayout& layout, uint32_t byteOffset);
+// The byte offset of the cluster under (x, y), or the line's start / end beside it.
+uint32_t hitTest(const TextLayout& layout, double x, double y);
+
 // Byte offset of the first invalid UTF-8 sequence, or npos when the string is valid.
 size_t firstInvalidUtf8(std::string_view s);
+
+// ---- Text components and the text system (text_system.cpp) -----------------------------------
+//
+// Every frame the text system gathers every Text (HUD) and Label3D (world) component into
+// the per-frame character and run buffers and records the single text draw: world labels
+// reach the GPU through the run transform (view-projection x label placement), the same path
+// as HUD text. Shaping and layout are cached per (string, font, wrap width, alignment): an
+// unchanged component costs no shaping.
+
+struct FontId {
+  uint32_t index = UINT32_MAX;  // into TextSystem::fonts
+  bool valid() const { return index != UINT32_MAX; }
+};
+
+enum class TextAnchor : uint8_t { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
+
+// HUD text, framebuffer pixels (y down).
+struct Text {
+  std::string utf8;
+  FontId font;
+  float sizePx = 16;               // pixels per em
+  float positionPx[2] = {0, 0};    // where the anchor point of the text block goes
+  TextAnchor anchor = TextAnchor::TopLeft;
+  TextAlign align = TextAlign::Left;
+  float color[4] = {1, 1, 1, 1};   // sRGB, straight alpha
+  float wrapWidthPx = 0;           // 0: no wrapping
+  bool visible = true;
+};
+
+// A label in the world, at its entity's world position (Transform::world) plus an offset.
+struct Label3D {
+  std::string utf8;
+  FontId font;
+  glm::vec3 offsetWorld{0.0f};     // metres, added to the entity's world position
+  bool billboard = true;           // faces the camera; else lies in the entity's XY plane
+  bool constantScreenSize = true;  // size in pixels per em; else metres per em
+  float size = 20;
+  TextAnchor anchor = TextAnchor::Bottom;  // the point of the text block at the position
+  float color[4] = {1, 1, 1, 1};   // sRGB, straight alpha
+  bool depthTested = true;         // hidden behind scene geometry; else always visible
+  bool hideFromBehind = false;     // world-oriented labels seen from behind: hide, else turn
+  float fadeStartMeters = 1e30f;   // fades out between these camera distances
+  float fadeEndMeters = 1e30f;
+};
+
+struct TextStats {
+  uint32_t components = 0, runs = 0, characters = 0;
+  uint64_t glyphlets = 0;          // launched if nothing is culled
+  uint32_t draws = 0;              // text draws recorded this frame (1, or 0 without text)
+  uint32_t shapedThisFrame = 0;    // layouts computed (cache misses)
+  uint32_t glyphsBuiltThisFrame = 0;
+};
+
+struct SystemFont {
+  FontSlot slot;
+  ShapingFont shaping;
+  std::vector<FontId> fallbacks;  // tried in order for characters this font lacks
+};
+
+struct CachedLayout {
+  TextLayout layout;
+  std::vector<uint32_t> globalGlyphs;  // per layout glyph: the global glyph index
+  uint64_t lastUsedFrame = 0;
+};
+
+struct TextSystem {
+  std::vector<std::unique_ptr<SystemFont>> fonts;
+  GlyphTables tables;
+  GpuGlyphTables gpu;
+  TextPipeline pipeline;
+  bool linearColor = false;  // the target is sRGB: colours are converted to linear
+  std::unordered_map<std::string, CachedLayout> cache;
+  uint64_t frame = 0;
+  // Per frame, reused (no allocation once warmed up).
+  std::vector<gpu::GpuCharacter> characters;
+  std::vector<gpu::GpuRun> runs;
+  std::vector<std::pair<float, uint32_t>> worldOrder;  // (distance, label) back to front
+  std::vector<uint32_t> pendingGlyphs;
+  std::string key;
+  TextStats stats;
+};
+
+Expected<std::unique_ptr<TextSystem>> createTextSystem(const Context& ctx, const TextPipelineDesc& pipeline);
+void destroyTextSystem(const Context& ctx, TextSystem& system);
+// Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file.
+Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, const FontOptions& options = {},
+                               std::vector<FontId> fallbacks = {});
+
+struct TextView {
+  glm::mat4 view{1.0f}, projection{1.0f};  // world -> camera, camera -> clip (Vulkan)
+  glm::vec3 cameraPosition{0.0f};          // world
+  uint32_t width = 0, height = 0;          // framebuffer pixels
+};
+
+// Gathers the components of `registry` (Transform::world must be up to date), lays out what
+// changed, builds glyphs not built yet (all of a frame's new glyphs in one batch, uploaded
+// before the draw: a new glyph never shows late, and one frame stalls for that one batch),
+// and fills the per-frame buffers. Then recordTextSystem records the one draw.
+void prepareText(const Context& ctx, TextSystem& system, Registry& registry, const TextView& view);
+void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
+
+// Lays out with the system's cache (as prepareText does): for UI code measuring strings.
+const TextLayout& measureText(TextSystem& system, FontId font, std::string_view utf8, float sizePx,
+                              float wrapWidthPx = 0, TextAlign align = TextAlign::Left);
 
 }  // namespace meshtext
