@@ -14,7 +14,8 @@ for t in test_device test_golden_paren test_frames test_text_renderer test_text_
   bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"
   grep -E '^\[(samples|resolve|baseline|emulated|extension|text_)|^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage|emulated vs|mesh vs|n=|task=)|FAILED|PASSED|validation' "$out/$t.log" | grep -v '^\[ RUN'
 done
-bin/meshtext-demo --validation -o "$out/demo.png"
+bin/meshtext-demo --validation -o "$out/paren.png"
+[ -x bin/meshtext-scene-labels ] && bin/meshtext-scene-labels --frames 30 --capture "$out/scene.png" --validation
 # AA modes: one invocation per sample vs per pixel with gl_SampleMask, both barycentric paths.
 text=$(head -c 4000 /usr/share/common-licenses/GPL-3 | tr '\n' ' ' | fold -w 150)
 text="$text
