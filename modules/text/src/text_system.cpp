@@ -54,6 +54,10 @@ const CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf
   options.align = align;
   layoutParagraphs(chain, utf8, options, entry.layout);
   entry.lastUsedFrame = sys.frame;
+  entry.utf8 = std::string(utf8);
+  entry.font = font;
+  entry.wrapEm = wrapEm;
+  entry.align = align;
   entry.globalGlyphs.reserve(entry.layout.glyphs.size());
   // Build the glyphs this layout needs that no earlier layout needed.
   for (uint32_t c = 0; c < ids.size(); ++c) {
@@ -67,8 +71,41 @@ const CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf
   }
   for (const GlyphPlacement& g : entry.layout.glyphs)
     entry.globalGlyphs.push_back(sys.fonts[ids[g.font]]->slot.base + g.glyphId);
+  for (uint32_t g : entry.globalGlyphs) {
+    gpu::GpuGlyphEntry e;
+    std::memcpy(&e, sys.tables.entries.data() + size_t(g) * sizeof(e), sizeof(e));
+    entry.glyphlets += e.glyphletCount;
+  }
   sys.stats.shapedThisFrame++;
   return sys.cache.emplace(key, std::move(entry)).first->second;
+}
+
+// A component's layout: its memo when it still matches, else the cache (and a new memo).
+template <class C>
+const CachedLayout& componentLayout(TextSystem& sys, C& c, double wrapEm, TextAlign align) {
+  const CachedLayout* m = c.cachedLayout;
+  if (m && c.cachedGeneration == sys.cacheGeneration && m->font.index == c.font.index && m->wrapEm == wrapEm &&
+      m->align == align && m->utf8 == c.utf8) {
+    const_cast<CachedLayout*>(m)->lastUsedFrame = sys.frame;
+    return *m;
+  }
+  const CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align);
+  c.cachedLayout = &l;
+  c.cachedGeneration = sys.cacheGeneration;
+  return l;
+}
+
+// Sorts (key, entity) pairs by key, descending, in linear time (LSD radix, 8 bits a pass):
+// labels are ordered back to front every frame, for every label.
+void radixSortDescending(std::vector<std::pair<uint32_t, Entity>>& v, std::vector<std::pair<uint32_t, Entity>>& tmp) {
+  tmp.resize(v.size());
+  for (int shift = 0; shift < 32; shift += 8) {
+    uint32_t count[257] = {};
+    for (const auto& x : v) count[(~x.first >> shift & 0xFF) + 1]++;
+    for (int i = 0; i < 256; ++i) count[i + 1] += count[i];
+    for (const auto& x : v) tmp[count[~x.first >> shift & 0xFF]++] = x;
+    v.swap(tmp);
+  }
 }
 
 // Anchor point of a text block, em, in layout space (y up, first baseline at 0).
@@ -141,21 +178,25 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
   const glm::vec3 cameraUp = glm::normalize(glm::vec3(cameraWorld[1]));
   const float p11 = std::abs(view.projection[1][1]);
 
-  // World labels: visible ones, back to front.
-  thread_local std::vector<std::pair<float, Entity>> labels;
-  labels.clear();
+  // World labels: visible ones, back to front. A non-negative float's bits order like the
+  // float, so distances sort as 32-bit keys.
+  std::vector<std::pair<uint32_t, Entity>>& labels = sys.worldOrder;
   ::meshtext::view<Label3D, Transform>(registry).each([&](Entity e, Label3D& label, Transform& t) {
     sys.stats.components++;
     if (label.utf8.empty() || !label.font.valid()) return;
     const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
     const float dist = glm::length(p - view.cameraPosition);
     if (dist >= label.fadeEndMeters) return;
-    labels.push_back({dist, e});
+    uint32_t key;
+    std::memcpy(&key, &dist, sizeof(key));
+    labels.push_back({key, e});
   });
-  std::sort(labels.begin(), labels.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  radixSortDescending(labels, sys.worldScratch);
 
-  for (const auto& [dist, e] : labels) {
-    const Label3D& label = get<Label3D>(registry, e);
+  for (const auto& [key, e] : labels) {
+    float dist;
+    std::memcpy(&dist, &key, sizeof(dist));
+    Label3D& label = get<Label3D>(registry, e);
     const Transform& t = get<Transform>(registry, e);
     const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
     const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
@@ -177,7 +218,7 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     // Metres per em: constant screen size scales with the depth (clip w): 1 px at depth w is
     // 2 w / (H * P11) metres.
     const float s = label.constantScreenSize ? label.size * 2.0f * clip.w / (float(view.height) * p11) : label.size;
-    const CachedLayout& cl = layoutFor(sys, label.font, label.utf8, 0.0, TextAlign::Center);
+    const CachedLayout& cl = componentLayout(sys, label, 0.0, TextAlign::Center);
     double ax, ay;
     anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
     glm::mat4 model(1.0f);
@@ -193,6 +234,7 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     run.flags = MT_RUN_WORLD;
     run.depth = label.depthTested ? std::max(0.0f, clip.z / clip.w - kLabelDepthBias) : kAlwaysVisibleDepth;
     appendCharacters(sys, cl, uint32_t(sys.runs.size()));
+    sys.stats.glyphlets += cl.glyphlets;
     sys.runs.push_back(run);
   }
 
@@ -204,7 +246,7 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     const size_t k = hudIndex++;
     if (!text.visible || text.utf8.empty() || !text.font.valid()) return;
     const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
-    const CachedLayout& cl = layoutFor(sys, text.font, text.utf8, wrapEm, text.align);
+    const CachedLayout& cl = componentLayout(sys, text, wrapEm, text.align);
     double ax, ay;
     anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
     const float depth = kHudDepth * float(hudCount - k) / float(hudCount + 1);
@@ -212,17 +254,24 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
                              text.sizePx, view.width, view.height, text.color, depth);
     run.color = runColor(sys, text.color, 1.0f);
     appendCharacters(sys, cl, uint32_t(sys.runs.size()));
+    sys.stats.glyphlets += cl.glyphlets;
     sys.runs.push_back(run);
   });
 
   // Glyphs built this frame reach the GPU before the draw; old layouts leave the cache.
   syncGlyphTables(ctx, sys.gpu, sys.tables);
-  if (sys.frame % 256 == 0)
-    std::erase_if(sys.cache, [&](const auto& kv) { return kv.second.lastUsedFrame + kCacheKeepFrames < sys.frame; });
+  // Evict layouts unused for a while; when strings change every frame the cache would
+  // otherwise grow by one entry per component per frame, so past twice the components it
+  // keeps only what the last two frames used.
+  const size_t limit = 2 * size_t(sys.stats.components) + 4096;
+  if (sys.cache.size() > limit || sys.frame % 256 == 0) {
+    const uint64_t keep = sys.cache.size() > limit ? 2 : kCacheKeepFrames;
+    if (std::erase_if(sys.cache, [&](const auto& kv) { return kv.second.lastUsedFrame + keep < sys.frame; }))
+      sys.cacheGeneration++;  // components' memos may point at erased entries
+  }
 
   sys.stats.runs = uint32_t(sys.runs.size());
   sys.stats.characters = uint32_t(sys.characters.size());
-  sys.stats.glyphlets = sys.characters.empty() ? 0 : expectedGlyphlets(sys.tables, sys.characters);
 }
 
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& sys, const TextView& view) {

@@ -540,6 +540,10 @@ struct Text {
   float color[4] = {1, 1, 1, 1};   // sRGB, straight alpha
   float wrapWidthPx = 0;           // 0: no wrapping
   bool visible = true;
+  // The text system's memo of this component's layout (checked against the string, font,
+  // wrap and alignment before use; never dereferenced by user code).
+  const struct CachedLayout* cachedLayout = nullptr;
+  uint64_t cachedGeneration = 0;
 };
 
 // A label in the world, at its entity's world position (Transform::world) plus an offset.
@@ -556,6 +560,8 @@ struct Label3D {
   bool hideFromBehind = false;     // world-oriented labels seen from behind: hide, else turn
   float fadeStartMeters = 1e30f;   // fades out between these camera distances
   float fadeEndMeters = 1e30f;
+  const struct CachedLayout* cachedLayout = nullptr;  // the text system's memo, as in Text
+  uint64_t cachedGeneration = 0;
 };
 
 struct TextStats {
@@ -575,7 +581,13 @@ struct SystemFont {
 struct CachedLayout {
   TextLayout layout;
   std::vector<uint32_t> globalGlyphs;  // per layout glyph: the global glyph index
+  uint64_t glyphlets = 0;              // launched by the whole layout (statistics)
   uint64_t lastUsedFrame = 0;
+  // What it was laid out for (components' memos compare against these).
+  std::string utf8;
+  FontId font;
+  double wrapEm = 0;
+  TextAlign align = TextAlign::Left;
 };
 
 struct TextSystem {
@@ -585,11 +597,12 @@ struct TextSystem {
   TextPipeline pipeline;
   bool linearColor = false;  // the target is sRGB: colours are converted to linear
   std::unordered_map<std::string, CachedLayout> cache;
+  uint64_t cacheGeneration = 1;  // bumped when entries are evicted (memos go stale)
   uint64_t frame = 0;
   // Per frame, reused (no allocation once warmed up).
   std::vector<gpu::GpuCharacter> characters;
   std::vector<gpu::GpuRun> runs;
-  std::vector<std::pair<float, uint32_t>> worldOrder;  // (distance, label) back to front
+  std::vector<std::pair<uint32_t, Entity>> worldOrder, worldScratch;  // (distance key, label): radix sort
   std::vector<uint32_t> pendingGlyphs;
   std::string key;
   TextStats stats;

@@ -1,0 +1,87 @@
+// meshtext-textbench: CPU time per frame of the text system (prepareText: gathering,
+// cached layout, placement, per-frame buffers) for N world labels of about 10 characters
+// with the camera moving, (1) strings unchanged and (2) every string changed every frame.
+// Not a test: it prints numbers.
+//
+//   meshtext-textbench [--labels N] [--frames F] [--font FILE]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "meshtext/text.h"
+
+using namespace meshtext;
+
+int main(int argc, char** argv) {
+  uint32_t labels = 10000, frames = 60;
+  std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--labels") labels = uint32_t(std::atoi(argv[i + 1]));
+    else if (a == "--frames") frames = uint32_t(std::atoi(argv[i + 1]));
+    else if (a == "--font") font = argv[i + 1];
+    else {
+      std::fprintf(stderr, "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n");
+      return 2;
+    }
+  }
+  auto ctx = createContext({});
+  if (!ctx) {
+    std::fprintf(stderr, "meshtext-textbench: %s\n", ctx.error().c_str());
+    return 1;
+  }
+  auto sys = createTextSystem(**ctx, TextPipelineDesc{});
+  if (!sys) {
+    std::fprintf(stderr, "meshtext-textbench: %s\n", sys.error().c_str());
+    return 1;
+  }
+  auto fontId = addSystemFont(**sys, font);
+  if (!fontId) {
+    std::fprintf(stderr, "meshtext-textbench: %s\n", fontId.error().c_str());
+    return 1;
+  }
+  Registry registry;
+  std::vector<Entity> entities;
+  for (uint32_t i = 0; i < labels; ++i) {
+    const Entity e = createEntity(registry);
+    Transform& t = add<Transform>(registry, e);
+    t.world = glm::translate(glm::mat4(1), glm::vec3(float(i % 100) - 50, 0, -float(i / 100)));
+    Label3D& l = add<Label3D>(registry, e);
+    l.utf8 = "Building " + std::to_string(i % 1000);  // ~10 characters
+    l.font = *fontId;
+    entities.push_back(e);
+  }
+  TextView view;
+  view.width = 1920;
+  view.height = 1080;
+  view.projection = perspectiveVulkan(0.9f, 1920.0f / 1080.0f, 0.1f, 1000.0f);
+  auto measure = [&](bool changeStrings) {
+    std::vector<double> ms;
+    for (uint32_t f = 0; f < frames; ++f) {
+      const float a = 0.01f * float(f);
+      view.cameraPosition = glm::vec3(60 * std::sin(a), 20, 60 * std::cos(a) - 50);
+      view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
+      if (changeStrings)
+        for (uint32_t i = 0; i < labels; ++i)
+          get<Label3D>(registry, entities[i]).utf8 = "Bldg " + std::to_string((i + f * 7919) % 100000);
+      const CpuTimer t;
+      prepareText(**ctx, **sys, registry, view);
+      ms.push_back(t.elapsedMs());
+    }
+    std::sort(ms.begin() + 1, ms.end());  // frame 0 warms caches
+    return ms[1 + (ms.size() - 1) / 2];
+  };
+  measure(false);  // warm-up: every string laid out and every glyph built once
+  const double unchanged = measure(false);
+  const double changed = measure(true);
+  const TextStats& s = (*sys)->stats;
+  std::printf("device: %s\nlabels=%u characters=%u runs=%u\n", (*ctx)->properties.deviceName, labels, s.characters,
+              s.runs);
+  std::printf("prepareText median: unchanged strings %.3f ms, all strings changed %.3f ms (%.1f ns/char unchanged)\n",
+              unchanged, changed, unchanged * 1e6 / std::max(1u, s.characters));
+  destroyTextSystem(**ctx, **sys);
+  destroyContext(**ctx);
+  return 0;
+}
