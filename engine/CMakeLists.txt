@@ -12,7 +12,9 @@ add_library(meshtext_engine
 add_library(meshtext::engine ALIAS meshtext_engine)
 target_include_directories(meshtext_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${MESHTEXT_SHADER_DIR}>)
+  $<BUILD_INTERFACE:${MESHTEXT_SHADER_DIR}>
+  $<INSTALL_INTERFACE:include>
+  $<INSTALL_INTERFACE:include/meshtext>)
 target_link_libraries(meshtext_engine PUBLIC Vulkan::Headers glm::glm
   PRIVATE PNG::PNG TinyGLTF::TinyGLTF glfw ${CMAKE_DL_LIBS})
 target_compile_definitions(meshtext_engine PUBLIC VK_NO_PROTOTYPES)

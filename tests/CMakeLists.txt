@@ -41,3 +41,8 @@ if(TARGET meshtext-scene-labels)
   add_dependencies(test_scene_window meshtext-scene-labels)
 endif()
 meshtext_test(test_text_system SOURCES test_text_system.cpp LABELS gpu)
+
+# cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
+add_test(NAME InstallAndConsume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
+set_tests_properties(InstallAndConsume PROPERTIES LABELS cpu TIMEOUT 300)

@@ -14,7 +14,8 @@ add_library(meshtext_text
   src/glyph_cache.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(meshtext_text PUBLIC meshtext::engine PRIVATE Freetype::Freetype CGAL::CGAL)
 
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/glyph_preview.mesh.glsl)
