@@ -3,6 +3,7 @@
 // shaping goldens cross-checked against HarfBuzz's own hb-shape.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -305,6 +306,110 @@ TEST_F(TextSystemTest, UnchangedComponentsCostNoShaping) {
   prepareText(*ctx, **sys, registry, view);
   EXPECT_EQ((*sys)->stats.shapedThisFrame, 1u);
   destroyTextSystem(*ctx, **sys);
+}
+
+// Depth, fading and back faces, with text as the only geometry: a near world label written
+// first occludes a farther one behind it (depth-tested labels), a label that ignores depth
+// and HUD text stay visible over it, a label past its fade distance is gone, a world-oriented
+// label seen from behind is hidden when asked.
+TEST_F(TextSystemTest, DepthFadeAndBackFaces) {
+  constexpr uint32_t W = 200, H = 150;
+  RenderTargetDesc desc{W, H, VK_SAMPLE_COUNT_4_BIT};
+  auto target = createRenderTarget(*ctx, desc);
+  ASSERT_TRUE(target);
+  TextPipelineDesc pd;
+  auto sys = createTextSystem(*ctx, pd);
+  ASSERT_TRUE(sys);
+  auto sans = addSystemFont(**sys, kSans);
+  ASSERT_TRUE(sans);
+  TextView view;
+  view.width = W;
+  view.height = H;
+  view.cameraPosition = glm::vec3(0, 0, 10);
+  view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+  view.projection = perspectiveVulkan(0.9f, float(W) / H, 0.1f, 100.0f);
+  FrameRing ring = createFrameRing(*ctx, 1);
+  const std::string block = "\xE2\x96\x88\xE2\x96\x88\xE2\x96\x88";  // three U+2588 FULL BLOCKs
+
+  // Renders the registry; returns how many pixels are mostly red, green, blue.
+  auto render = [&](Registry& reg) {
+    updateTransforms(reg);
+    Frame& f = beginFrame(*ctx, ring);
+    prepareText(*ctx, **sys, reg, view);
+    beginRendering(*ctx, f.cmd, *target, ClearValues{{0, 0, 0, 1}});
+    recordTextSystem(*ctx, f, **sys, view);
+    endRendering(*ctx, f.cmd, *target);
+    recordReadback(*ctx, f.cmd, *target);
+    submitFrame(*ctx, ring, f);
+    waitFrames(*ctx, ring);
+    const auto px = readPixels(*ctx, *target);
+    std::array<uint32_t, 3> n{};
+    for (size_t i = 0; i < px.size(); i += 4)
+      for (int c = 0; c < 3; ++c) n[c] += px[i + c] > 200 && px[i + (c + 1) % 3] < 60 && px[i + (c + 2) % 3] < 60;
+    return n;
+  };
+  auto label = [&](Registry& reg, glm::vec3 at, float r, float g, float b, float sizePx) -> Label3D& {
+    const Entity e = createEntity(reg);
+    add<Transform>(reg, e).translation = at;
+    Label3D& l = add<Label3D>(reg, e);
+    l.utf8 = block;
+    l.font = *sans;
+    l.size = sizePx;
+    l.anchor = TextAnchor::Center;
+    l.color[0] = r, l.color[1] = g, l.color[2] = b;
+    return l;
+  };
+
+  {  // near red in front of far green: green hidden
+    Registry reg;
+    label(reg, {0, 0, 4}, 1, 0, 0, 40);
+    label(reg, {0, 0, -4}, 0, 1, 0, 20);
+    const auto n = render(reg);
+    EXPECT_GT(n[0], 500u);
+    EXPECT_EQ(n[1], 0u) << "the far label is behind the near one";
+  }
+  {  // the far label ignores depth: it shows over the near one; HUD text over both
+    Registry reg;
+    label(reg, {0, 0, 4}, 1, 0, 0, 40);
+    label(reg, {0, 0, -4}, 0, 1, 0, 20).depthTested = false;
+    Text& t = add<Text>(reg, createEntity(reg));
+    t.utf8 = block;
+    t.font = *sans;
+    t.sizePx = 30;
+    t.anchor = TextAnchor::Center;
+    t.positionPx[0] = W / 2.0f + 20, t.positionPx[1] = H / 2.0f;
+    t.color[0] = 0, t.color[1] = 0, t.color[2] = 1;
+    const auto n = render(reg);
+    EXPECT_GT(n[1], 100u) << "always-visible label";
+    EXPECT_GT(n[2], 300u) << "HUD on top";
+  }
+  {  // fading: past fadeEnd nothing, halfway half the colour
+    Registry reg;
+    Label3D& l = label(reg, {0, 0, 0}, 1, 0, 0, 40);
+    l.fadeStartMeters = 5, l.fadeEndMeters = 8;
+    EXPECT_EQ(render(reg)[0], 0u) << "10 m away, past the fade end";
+    l.fadeStartMeters = 5, l.fadeEndMeters = 15;
+    render(reg);
+    const auto px = readPixels(*ctx, *target);
+    uint8_t brightest = 0;
+    for (size_t i = 0; i < px.size(); i += 4) brightest = std::max(brightest, px[i]);
+    EXPECT_NEAR(int(brightest), 128, 3) << "half faded";
+  }
+  {  // world-oriented label facing away from the camera
+    Registry reg;
+    Label3D& l = label(reg, {0, 0, 0}, 1, 0, 0, 1.0f);
+    l.billboard = false;
+    l.constantScreenSize = false;  // 1 m per em
+    Entity e = kNullEntity;
+    ::meshtext::view<Label3D>(reg).each([&](Entity x, Label3D&) { e = x; });
+    get<Transform>(reg, e).rotation = glm::angleAxis(3.14159265f, glm::vec3(0, 1, 0));  // faces -Z
+    EXPECT_GT(render(reg)[0], 300u) << "turned to read correctly";
+    get<Label3D>(reg, e).hideFromBehind = true;
+    EXPECT_EQ(render(reg)[0], 0u) << "hidden from behind";
+  }
+  destroyFrameRing(*ctx, ring);
+  destroyTextSystem(*ctx, **sys);
+  destroyRenderTarget(*ctx, *target);
 }
 
 TEST_F(TextSystemTest, MissingFontIsAClearError) {
