@@ -46,3 +46,8 @@ meshtext_test(test_text_system SOURCES test_text_system.cpp LABELS gpu)
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
 set_tests_properties(InstallAndConsume PROPERTIES LABELS cpu TIMEOUT 300)
+if(TARGET meshtext-scene-labels)
+  meshtext_test(test_scene_labels SOURCES test_scene_labels.cpp LABELS gpu)
+  target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
+  add_dependencies(test_scene_labels meshtext-scene-labels)
+endif()

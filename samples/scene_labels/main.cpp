@@ -115,8 +115,8 @@ constexpr float kClear[4] = {0.55f, 0.70f, 0.90f, 1.0f};  // sky
 // runs of the same --frames N therefore end on the same view.
 OrbitCamera scriptedOrbit(uint32_t frame) {
   OrbitCamera o;
-  o.target = {0, 3, 0};
-  o.distanceMeters = 48;
+  o.target = {0, 6, 0};
+  o.distanceMeters = 54;
   o.pitchRadians = 0.35f;
   o.yawRadians = 0.3f + 0.04f * float(frame);
   return o;
