@@ -8,10 +8,12 @@ set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
 out=$(mktemp -d)
 export MESHTEXT_TEST_OUTPUT=$out
-for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality test_scene_render; do
+for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality test_scene_render test_text_system; do
   [ -x bin/$t ] || continue
   echo "== $t"
-  bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"
+  filter=""
+  [ $t = test_text_system ] && filter="--gtest_filter=TextSystemTest.*"  # the rest is CPU-only (hb-shape)
+  bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
   grep -E '^\[(samples|resolve|baseline|emulated|extension|text_)|^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage|emulated vs|mesh vs|n=|task=)|FAILED|PASSED|validation' "$out/$t.log" | grep -v '^\[ RUN'
 done
 bin/meshtext-demo --validation -o "$out/paren.png"
