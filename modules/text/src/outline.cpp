@@ -1,16 +1,19 @@
 // Outlines: FreeType's outline -> Outline, cubics -> quadratics, exact outline areas.
 //
-// Cubic -> quadratic (CFF/CFF2 outlines, DESIGN.md §1): each cubic p0 p1 p2 p3 is split at
-// t = 1/2 (de Casteljau) until one quadratic approximates each piece within the tolerance.
-// The quadratic keeps the end points and, preferably, the end tangents: its control point is
-// where the tangent lines at p0 (direction p1 - p0) and p3 (direction p3 - p2) meet. Its error
-// is bounded exactly: degree-elevating the quadratic (p0, c, p3) gives the cubic
-// (p0, p0 + 2/3 (c - p0), p3 + 2/3 (c - p3), p3); the difference of two cubics with equal end
-// points has Bernstein coefficients (0, e1, e2, 0), so |C(t) - Q(t)| <= 3t(1-t)((1-t)|e1| +
-// t|e2|) <= min(3/4 max(|e1|,|e2|), 4/9 (|e1| + |e2|)). Where the tangents do not meet ahead
-// of both ends (an inflection in the piece), the midpoint quadratic c = (3(p1 + p2) - p0 -
-// p3) / 4 is used, whose error is at most sqrt(3)/36 |p3 - 3 p2 + 3 p1 - p0| (the standard
-// bound for that approximation: the difference is (t - 3t^2 + 2t^3)/4 * that third difference).
+// Cubic -> quadratic (CFF/CFF2 outlines, DESIGN.md §1): each cubic p0 p1 p2 p3 is cut into
+// the fewest equal-parameter pieces that one quadratic each approximates within the tolerance
+// (the search of fontTools' cu2qu). The quadratic keeps the piece's end points and end
+// tangents: its control point is where the tangent lines at p0 (direction p1 - p0) and p3
+// (direction p3 - p2) meet. Its error is bounded: degree-elevating the quadratic (p0, c, p3)
+// gives the cubic (p0, p0 + 2/3 (c - p0), p3 + 2/3 (c - p3), p3); the difference of two cubics
+// with equal end points has Bernstein coefficients (0, e1, e2, 0), i.e. D(t) = 3t(1-t)((1-t) e1
+// + t e2), and |D(t)| bounds the distance between the curves (parametric, so also Hausdorff);
+// where it is too pessimistic, the distance of cubic points to the quadratic decides (below).
+// Where the tangents do not meet ahead of both ends (an inflection), the cubic is halved until
+// a piece fits or is small enough for the midpoint quadratic c = (3(p1 + p2) - p0 - p3) / 4,
+// whose error is at most sqrt(3)/36 |p3 - 3 p2 + 3 p1 - p0| (the standard bound for that
+// approximation: the difference is (t - 3t^2 + 2t^3)/4 * that third difference).
+#include <algorithm>
 #include <cmath>
 
 #include <ft2build.h>
@@ -62,44 +65,86 @@ int cubicTo(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void*
   return 0;
 }
 
-void cubicToQuads(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, double tol, int depth, Contour& out) {
-  // The tangent-preserving quadratic. Degenerate handles (p1 == p0) take the next point.
+struct Cubic {
+  Vec2 p[4];
+};
+
+// The piece [t0, t1] of a cubic: its control points are the blossoms f(t0,t0,t0), f(t0,t0,t1),
+// f(t0,t1,t1), f(t1,t1,t1).
+Cubic subCubic(const Cubic& c, double t0, double t1) {
+  auto blossom = [&](double a, double b, double d) {
+    Vec2 q[3] = {lerp(c.p[0], c.p[1], a), lerp(c.p[1], c.p[2], a), lerp(c.p[2], c.p[3], a)};
+    q[0] = lerp(q[0], q[1], b), q[1] = lerp(q[1], q[2], b);
+    return lerp(q[0], q[1], d);
+  };
+  return {{blossom(t0, t0, t0), blossom(t0, t0, t1), blossom(t0, t1, t1), blossom(t1, t1, t1)}};
+}
+
+// Distance from p to the quadratic (a, c, b): Newton on the squared distance from parameter t.
+double distanceToQuad(Vec2 a, Vec2 c, Vec2 b, Vec2 p, double t) {
+  const Vec2 dd = 2.0 * (a - 2.0 * c + b);
+  for (int it = 0; it < 6; ++it) {
+    const Vec2 r = quadAt(a, c, b, t) - p, d1 = 2.0 * ((1 - t) * (c - a) + t * (b - c));
+    const double h = dot(d1, d1) + dot(r, dd);
+    if (h <= 0) break;
+    t = std::clamp(t - dot(r, d1) / h, 0.0, 1.0);
+  }
+  return length(quadAt(a, c, b, t) - p);
+}
+
+// The tangent-preserving quadratic of a cubic piece, if its end tangents meet ahead of both
+// ends and it stays within tol of the cubic. Two measures: the parametric bound |D(t)| (top of
+// the file), rigorous but pessimistic where the two parametrizations drift apart; if it fails,
+// the distance of 16 cubic points to the quadratic, which must stay under 3/4 tol (the margin
+// covers what lies between the points).
+bool tangentQuad(const Cubic& c, double tol, Vec2& control) {
+  const Vec2 p0 = c.p[0], p1 = c.p[1], p2 = c.p[2], p3 = c.p[3];
   Vec2 d0 = p1 - p0, d1 = p3 - p2;
-  if (dot(d0, d0) == 0) d0 = p2 - p0;
+  if (dot(d0, d0) == 0) d0 = p2 - p0;  // degenerate handle: the next point gives the tangent
   if (dot(d1, d1) == 0) d1 = p3 - p1;
   const double den = cross(d0, d1);
-  bool tangentOk = false;
-  if (den != 0) {
-    // p0 + s d0 = p3 - r d1
-    const Vec2 w = p3 - p0;
-    const double s = cross(w, d1) / den, r = cross(d0, w) / den;
-    if (s > 0 && r > 0 && std::isfinite(s) && std::isfinite(r)) {
-      tangentOk = true;
-      const Vec2 c = p0 + s * d0;
-      const Vec2 e1 = p1 - (p0 + (2.0 / 3.0) * (c - p0));
-      const Vec2 e2 = p2 - (p3 + (2.0 / 3.0) * (c - p3));
-      const double l1 = length(e1), l2 = length(e2);
-      const double err = std::min(0.75 * std::max(l1, l2), 4.0 / 9.0 * (l1 + l2));
-      if (err <= tol) {
-        out.segments.push_back({Segment::Quadratic, {p0, c, p3, {}}});
-        return;
-      }
-    }
+  if (den == 0) return false;
+  const Vec2 w = p3 - p0;
+  const double s = cross(w, d1) / den, r = cross(d0, w) / den;
+  if (!(s > 0 && r > 0) || !std::isfinite(s) || !std::isfinite(r)) return false;
+  control = p0 + s * d0;
+  const Vec2 e1 = p1 - (p0 + (2.0 / 3.0) * (control - p0));
+  const Vec2 e2 = p2 - (p3 + (2.0 / 3.0) * (control - p3));
+  const double l1 = length(e1), l2 = length(e2);
+  if (std::min(0.75 * std::max(l1, l2), 4.0 / 9.0 * (l1 + l2)) <= tol) return true;
+  const Segment cubic{Segment::Cubic, {p0, p1, p2, p3}};
+  for (int i = 1; i < 16; ++i) {
+    const double t = i / 16.0;
+    if (distanceToQuad(p0, control, p3, segmentAt(cubic, t), t) > 0.75 * tol) return false;
   }
-  if (!tangentOk || depth >= 12) {
-    const Vec2 third = p3 - 3.0 * p2 + 3.0 * p1 - p0;
-    const double err = std::sqrt(3.0) / 36.0 * length(third);
-    if (err <= tol || depth >= 16) {
-      const Vec2 c = 0.25 * (3.0 * (p1 + p2) - p0 - p3);
-      out.segments.push_back({Segment::Quadratic, {p0, c, p3, {}}});
-      return;
+  return true;
+}
+
+// Fewest equal-parameter pieces (up to kMaxPieces) that tangent-preserving quadratics fit,
+// as fontTools' cu2qu searches; pieces holding an inflection never fit, and then the cubic is
+// halved and each half tried again, down to the midpoint quadratic.
+void cubicToQuads(const Cubic& c, double tol, int depth, Contour& out) {
+  constexpr int kMaxPieces = 8;
+  Vec2 controls[kMaxPieces];
+  for (int n = 1; n <= kMaxPieces; ++n) {
+    bool ok = true;
+    for (int i = 0; i < n && ok; ++i) ok = tangentQuad(n == 1 ? c : subCubic(c, double(i) / n, double(i + 1) / n), tol, controls[i]);
+    if (!ok) continue;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 a = i == 0 ? c.p[0] : segmentAt({Segment::Cubic, {c.p[0], c.p[1], c.p[2], c.p[3]}}, double(i) / n);
+      const Vec2 b = i + 1 == n ? c.p[3] : segmentAt({Segment::Cubic, {c.p[0], c.p[1], c.p[2], c.p[3]}}, double(i + 1) / n);
+      out.segments.push_back({Segment::Quadratic, {a, controls[i], b, {}}});
     }
+    return;
   }
-  // de Casteljau at t = 1/2.
-  const Vec2 a = 0.5 * (p0 + p1), b = 0.5 * (p1 + p2), c = 0.5 * (p2 + p3);
-  const Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), m = 0.5 * (ab + bc);
-  cubicToQuads(p0, a, ab, m, tol, depth + 1, out);
-  cubicToQuads(m, bc, c, p3, tol, depth + 1, out);
+  const Vec2 third = c.p[3] - 3.0 * c.p[2] + 3.0 * c.p[1] - c.p[0];
+  if (std::sqrt(3.0) / 36.0 * length(third) <= tol || depth >= 12) {
+    const Vec2 m = 0.25 * (3.0 * (c.p[1] + c.p[2]) - c.p[0] - c.p[3]);
+    out.segments.push_back({Segment::Quadratic, {c.p[0], m, c.p[3], {}}});
+    return;
+  }
+  cubicToQuads(subCubic(c, 0, 0.5), tol, depth + 1, out);
+  cubicToQuads(subCubic(c, 0.5, 1), tol, depth + 1, out);
 }
 
 Vec2 derivSegment(const Segment& s, double t) {
@@ -162,7 +207,7 @@ Outline cubicsToQuadratics(const Outline& outline, double tolerance) {
   for (const Contour& c : outline.contours) {
     Contour& oc = out.contours.emplace_back();
     for (const Segment& s : c.segments) {
-      if (s.kind == Segment::Cubic) cubicToQuads(s.p[0], s.p[1], s.p[2], s.p[3], tolerance, 0, oc);
+      if (s.kind == Segment::Cubic) cubicToQuads({{s.p[0], s.p[1], s.p[2], s.p[3]}}, tolerance, 0, oc);
       else oc.segments.push_back(s);
     }
   }

@@ -31,27 +31,31 @@ namespace {
 struct PointSet {
   double eps;
   std::vector<Vec2> pos;
-  std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+  std::vector<uint32_t> next;                    // chain of points in the same grid cell
+  std::unordered_map<uint64_t, uint32_t> cells;  // cell -> first point
 
-  uint64_t key(int64_t cx, int64_t cy) const { return (uint64_t(cx) << 32) ^ uint64_t(uint32_t(cy)); }
+  static uint64_t key(int64_t cx, int64_t cy) { return (uint64_t(cx) << 32) ^ uint64_t(uint32_t(cy)); }
   uint32_t add(Vec2 p) {
-    const double cell = 2 * eps;
+    const double cell = 2 * eps;  // a point within eps lies in this cell or a neighbour
     const int64_t cx = int64_t(std::floor(p.x / cell)), cy = int64_t(std::floor(p.y / cell));
     uint32_t best = UINT32_MAX;
     double bestD = eps;
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = grid.find(key(cx + dx, cy + dy));
-        if (it == grid.end()) continue;
-        for (uint32_t id : it->second) {
+        auto it = cells.find(key(cx + dx, cy + dy));
+        if (it == cells.end()) continue;
+        for (uint32_t id = it->second; id != UINT32_MAX; id = next[id]) {
           const double d = length(pos[id] - p);
           if (d <= bestD) bestD = d, best = id;
         }
       }
     if (best != UINT32_MAX) return best;
+    const uint32_t id = uint32_t(pos.size());
     pos.push_back(p);
-    grid[key(cx, cy)].push_back(uint32_t(pos.size() - 1));
-    return uint32_t(pos.size() - 1);
+    auto [it, inserted] = cells.try_emplace(key(cx, cy), id);
+    next.push_back(inserted ? UINT32_MAX : it->second);
+    it->second = id;
+    return id;
   }
 };
 
@@ -268,6 +272,8 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   return w;
 }
 
+bool inBox(const std::array<double, 4>& b, Vec2 p) { return p.x >= b[0] && p.y >= b[1] && p.x <= b[2] && p.y <= b[3]; }
+
 bool filled(int w, FillRule rule) { return rule == FillRule::NonZero ? w != 0 : (w & 1) != 0; }
 
 }  // namespace
@@ -276,7 +282,8 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   const size_t n = input.size();
   Resolved result;
   if (n == 0) return result;
-  PointSet points{eps, {}, {}};
+  PointSet points{eps, {}, {}, {}};
+  points.cells.reserve(4 * n);
   std::vector<uint32_t> startId(n), endId(n);
   for (size_t i = 0; i < n; ++i) {
     startId[i] = points.add(input[i].a);
@@ -304,7 +311,6 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
     const uint32_t id = points.add(h.p);
     splits[i].push_back({h.t, id});
     splits[j].push_back({h.u, id});
-    ++result.intersections;
   };
   for (size_t oi = 0; oi < n; ++oi) {
     const uint32_t i = order[oi];
@@ -316,13 +322,20 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
       const int na = hull(A, ha), nb = hull(B, hb);
       if (!convexOverlap(ha, na, hb, nb, -eps)) continue;  // farther apart than eps
       // End points on the other piece (T-junctions, touches, coincident stretches).
+      // An end point shared with the other piece's end needs no split; one outside the other's
+      // box (widened by eps) cannot lie on it.
+      const uint32_t ea[2] = {startId[i], endId[i]}, eb[2] = {startId[j], endId[j]};
       for (int e = 0; e < 2; ++e) {
         const Vec2 pa = e ? A.b : A.a;
-        const double u = closestParam(B, pa);
-        if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        if (ea[e] != eb[0] && ea[e] != eb[1] && inBox(box[j], pa)) {
+          const double u = closestParam(B, pa);
+          if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        }
         const Vec2 pb = e ? B.b : B.a;
-        const double t = closestParam(A, pb);
-        if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+        if (eb[e] != ea[0] && eb[e] != ea[1] && inBox(box[i], pb)) {
+          const double t = closestParam(A, pb);
+          if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+        }
       }
       // Hulls that only touch: the pieces can meet only at those end points.
       if (!convexOverlap(ha, na, hb, nb, 1e-12 * (std::abs(A.a.x) + std::abs(A.a.y) + 1))) continue;
@@ -360,9 +373,11 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   };
   std::vector<Cut> cuts;
   cuts.reserve(n * 2);
+  std::vector<uint8_t> splitsSomething(points.pos.size(), 0);
   for (size_t i = 0; i < n; ++i) {
     std::vector<Split>& s = splits[i];
     std::erase_if(s, [&](const Split& x) { return x.id == startId[i] || x.id == endId[i]; });
+    for (const Split& x : s) result.intersections += !splitsSomething[x.id], splitsSomething[x.id] = 1;
     std::sort(s.begin(), s.end(), [](const Split& x, const Split& y) { return x.t < y.t; });
     double t0 = 0;
     uint32_t id0 = startId[i];

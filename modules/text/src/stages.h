@@ -54,7 +54,7 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
 
 struct Resolved {
   std::vector<Piece> pieces;  // non-crossing, fill on the left
-  uint32_t intersections = 0;
+  uint32_t intersections = 0;  // points that split a piece in its interior
 };
 // DESIGN.md §1 "resolve the fill region". `eps` (font units): points closer than this are
 // one point; curves closer than this touch.

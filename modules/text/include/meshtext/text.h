@@ -145,7 +145,7 @@ struct MeshOptions {
 // Counts of what was built, for tools and tests.
 struct MeshStats {
   uint32_t resolvedPieces = 0;  // boundary pieces kept by fill-region resolution
-  uint32_t intersections = 0;   // split points found between segments
+  uint32_t intersections = 0;   // points where resolution split a segment (crossings, touches)
   uint32_t splitRounds = 0;     // rounds of t = 1/2 splitting that were needed
 };
 
