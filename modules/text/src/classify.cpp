@@ -91,58 +91,52 @@ CurveClass classify(const Piece& p) {
 }
 
 Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTolerance, int maxRounds) {
+  // Curve triangles and solid edges, each with its box and owner piece; pairs come from a
+  // sort-and-sweep over the boxes' x extents.
+  struct Item {
+    Vec2 p[3];
+    int n;  // 3: curve triangle (a, c, b); 2: solid edge
+    Box box;
+    uint32_t owner;
+  };
+  std::vector<Item> items;
+  std::vector<uint8_t> mark;
   for (int round = 0;; ++round) {
     const size_t n = pieces.size();
-    // Solid edges with their owner, and the curve triangles.
-    struct Edge {
-      Vec2 p[2];
-      Box box;
-      uint32_t owner;
-    };
-    std::vector<Edge> edges;
-    std::vector<uint32_t> curves;
-    std::vector<Box> triBox(n);
+    items.clear();
     double scale = 0;
     for (uint32_t i = 0; i < n; ++i) {
       const Piece& p = pieces[i];
-      for (Vec2 v : {p.a, p.b, p.c}) scale = std::max({scale, std::abs(v.x), std::abs(v.y)});
+      scale = std::max({scale, std::abs(p.a.x), std::abs(p.a.y), std::abs(p.b.x), std::abs(p.b.y)});
       const CurveClass k = classify(p);
-      auto add = [&](Vec2 a, Vec2 b) {
-        Edge e{{a, b}, {}, i};
-        e.box = boxOf(e.p, 2);
-        edges.push_back(e);
+      auto add = [&](Vec2 a, Vec2 b, Vec2 c, int count) {
+        Item it{{a, b, c}, count, {}, i};
+        it.box = boxOf(it.p, count);
+        items.push_back(it);
       };
       if (k == CurveClass::Concave) {
-        add(p.a, p.c);
-        add(p.c, p.b);
+        add(p.a, p.c, {}, 2);
+        add(p.c, p.b, {}, 2);
       } else {
-        add(p.a, p.b);
+        add(p.a, p.b, {}, 2);
       }
-      if (k != CurveClass::Line) {
-        const Vec2 t[3] = {p.a, p.c, p.b};
-        triBox[i] = boxOf(t, 3);
-        curves.push_back(i);
-      }
+      if (k != CurveClass::Line) add(p.a, p.c, p.b, 3);
     }
+    std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.box.x0 < y.box.x0; });
     // Touching (shared vertices, collinear edges) is not overlap: a small positive tolerance.
     const double tol = 1e-9 * std::max(scale, 1.0);
-    std::vector<uint8_t> mark(n, 0);
+    mark.assign(n, 0);
     bool any = false;
-    for (size_t ii = 0; ii < curves.size(); ++ii) {
-      const uint32_t i = curves[ii];
-      const Vec2 ti[3] = {pieces[i].a, pieces[i].c, pieces[i].b};
-      for (size_t jj = ii + 1; jj < curves.size(); ++jj) {
-        const uint32_t j = curves[jj];
-        if (!boxesOverlap(triBox[i], triBox[j])) continue;
-        const Vec2 tj[3] = {pieces[j].a, pieces[j].c, pieces[j].b};
-        if (convexOverlap(ti, 3, tj, 3, tol)) mark[i] = mark[j] = 1, any = true;
-      }
-      for (const Edge& e : edges) {
-        if (e.owner == i || !boxesOverlap(triBox[i], e.box)) continue;
-        if (convexOverlap(ti, 3, e.p, 2, tol)) {
-          mark[i] = 1, any = true;
-          if (!pieces[e.owner].line) mark[e.owner] = 1;
-        }
+    for (size_t x = 0; x < items.size(); ++x) {
+      const Item& a = items[x];
+      for (size_t y = x + 1; y < items.size() && items[y].box.x0 < a.box.x1; ++y) {
+        const Item& b = items[y];
+        if ((a.n == 2 && b.n == 2) || a.owner == b.owner || !boxesOverlap(a.box, b.box)) continue;
+        if (!convexOverlap(a.p, a.n, b.p, b.n, tol)) continue;
+        // A curve triangle over another, or over a solid edge: split both curves.
+        mark[a.owner] |= !pieces[a.owner].line;
+        mark[b.owner] |= !pieces[b.owner].line;
+        any = true;
       }
     }
     if (!any) return round;
@@ -152,7 +146,7 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
     next.reserve(n + n / 2);
     for (uint32_t i = 0; i < n; ++i) {
       Piece p = pieces[i];
-      if (!mark[i] || p.line) {
+      if (!mark[i]) {
         next.push_back(p);
       } else if (chordDistance(p) * 0.5 <= flatTolerance) {
         // Max distance of the curve from its chord is half the control point's.

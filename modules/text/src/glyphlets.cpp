@@ -9,7 +9,6 @@
 // repeated in the next glyphlet. When a connected piece is done and room is left, the glyphlet
 // goes on with the next unassigned triangle. Most Latin glyphs fit one glyphlet.
 #include <algorithm>
-#include <unordered_map>
 
 #include "meshtext/text.h"
 
@@ -20,12 +19,39 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
   const size_t nt = mesh.triangles.size();
   if (nt == 0) return out;
 
-  // Triangle adjacency through shared edges (undirected vertex pairs).
-  std::unordered_map<uint64_t, std::vector<uint32_t>> byEdge;
-  byEdge.reserve(nt * 3);
-  auto edgeKey = [](uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
+  // Triangle adjacency through shared edges (undirected vertex pairs): sort the 3 nt edges by
+  // key; triangles in a run of equal keys are neighbours (compressed rows in adjStart/adj).
+  struct EdgeRef {
+    uint64_t key;
+    uint32_t tri;
+  };
+  std::vector<EdgeRef> edges;
+  edges.reserve(nt * 3);
   for (uint32_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) byEdge[edgeKey(mesh.triangles[t].v[k], mesh.triangles[t].v[(k + 1) % 3])].push_back(t);
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = mesh.triangles[t].v[k], b = mesh.triangles[t].v[(k + 1) % 3];
+      edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t});
+    }
+  std::sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
+  std::vector<uint32_t> adjStart(nt + 1, 0), adj;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<uint32_t> fill(adjStart.begin(), adjStart.end() - 1);
+    for (size_t i = 0; i < edges.size();) {
+      size_t j = i;
+      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+      for (size_t x = i; x < j; ++x)
+        for (size_t y = i; y < j; ++y)
+          if (x != y) {
+            if (pass == 0) ++adjStart[edges[x].tri + 1];
+            else adj[fill[edges[x].tri]++] = edges[y].tri;
+          }
+      i = j;
+    }
+    if (pass == 0) {
+      for (size_t t = 0; t < nt; ++t) adjStart[t + 1] += adjStart[t];
+      adj.resize(adjStart[nt]);
+    }
+  }
 
   std::vector<uint8_t> assigned(nt, 0);
   std::vector<uint32_t> localOf(mesh.vertices.size(), UINT32_MAX);  // global -> local, this glyphlet
@@ -69,9 +95,8 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
       out.triangles.push_back(gpu::packTriangle(local[0], local[1], local[2], uint32_t(tri.type)));
       ++g.triangleCount;
       assigned[t] = 1;
-      for (int k = 0; k < 3; ++k)
-        for (uint32_t n : byEdge[edgeKey(tri.v[k], tri.v[(k + 1) % 3])])
-          if (!assigned[n]) queue.push_back(n);
+      for (uint32_t k = adjStart[t]; k < adjStart[t + 1]; ++k)
+        if (!assigned[adj[k]]) queue.push_back(adj[k]);
     }
     g.vertexCount = uint32_t(locals.size());
     for (uint32_t v : locals) localOf[v] = UINT32_MAX;

@@ -249,7 +249,9 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   for (int i = 0; i + 1 < nb; ++i) {
     const double t0 = breaks[i], t1 = breaks[i + 1];
     if (skipMid && t0 <= 0.5 && 0.5 <= t1) continue;
-    const double y0 = at(p, t0).y, y1 = at(p, t1).y;
+    // End points exactly (a + 1 (b - a) need not round to b): pieces that meet must agree on
+    // their shared point's y, or the half-open rule counts a vertex twice or never.
+    const double y0 = t0 == 0 ? p.a.y : at(p, t0).y, y1 = t1 == 1 ? p.b.y : at(p, t1).y;
     if (y0 == y1) continue;
     const bool up = y1 > y0;
     if (!(o.y >= std::min(y0, y1) && o.y < std::max(y0, y1))) continue;

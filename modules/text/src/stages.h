@@ -82,7 +82,8 @@ inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double length(Vec2 a) { return std::sqrt(dot(a, a)); }
-inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
+// (1 - t) a + t b: exactly a at t = 0 and exactly b at t = 1 (a + t (b - a) is not, at t = 1).
+inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {(1 - t) * a.x + t * b.x, (1 - t) * a.y + t * b.y}; }
 inline Vec2 quadAt(Vec2 a, Vec2 c, Vec2 b, double t) { return lerp(lerp(a, c, t), lerp(c, b, t), t); }
 inline Vec2 perp(Vec2 a) { return {-a.y, a.x}; }
 
