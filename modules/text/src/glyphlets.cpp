@@ -18,6 +18,13 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
   GlyphletMesh out;
   const size_t nt = mesh.triangles.size();
   if (nt == 0) return out;
+  if (mesh.vertices.size() <= MT_GLYPHLET_MAX_VERTICES && nt <= MT_GLYPHLET_MAX_TRIANGLES) {
+    // The common case (most Latin glyphs): the whole mesh is one glyphlet.
+    out.vertices = mesh.vertices;
+    for (const MeshTriangle& t : mesh.triangles) out.triangles.push_back(gpu::packTriangle(t.v[0], t.v[1], t.v[2], uint32_t(t.type)));
+    out.glyphlets.push_back({0, 0, uint32_t(mesh.vertices.size()), uint32_t(nt)});
+    return out;
+  }
 
   // Triangle adjacency through shared edges (undirected vertex pairs): sort the 3 nt edges by
   // key; triangles in a run of equal keys are neighbours (compressed rows in adjStart/adj).

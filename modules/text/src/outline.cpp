@@ -113,7 +113,9 @@ bool tangentQuad(const Cubic& c, double tol, Vec2& control) {
   const double l1 = length(e1), l2 = length(e2);
   if (std::min(0.75 * std::max(l1, l2), 4.0 / 9.0 * (l1 + l2)) <= tol) return true;
   const Segment cubic{Segment::Cubic, {p0, p1, p2, p3}};
-  for (int i = 1; i < 16; ++i) {
+  // Middle first: that is where the curves part most, so a failing fit fails early.
+  constexpr int kOrder[15] = {8, 4, 12, 2, 6, 10, 14, 1, 3, 5, 7, 9, 11, 13, 15};
+  for (int i : kOrder) {
     const double t = i / 16.0;
     if (distanceToQuad(p0, control, p3, segmentAt(cubic, t), t) > 0.75 * tol) return false;
   }

@@ -294,10 +294,11 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
 
   // 1. Pairwise intersections, with a box sweep over x.
   struct Split {
-    double t;
+    uint32_t piece;
     uint32_t id;
+    double t;
   };
-  std::vector<std::vector<Split>> splits(n);
+  std::vector<Split> splits;
   std::vector<std::array<double, 4>> box(n);
   for (size_t i = 0; i < n; ++i) {
     const Piece& p = input[i];
@@ -311,8 +312,8 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   std::vector<Hit> hits;
   auto record = [&](uint32_t i, uint32_t j, const Hit& h) {
     const uint32_t id = points.add(h.p);
-    splits[i].push_back({h.t, id});
-    splits[j].push_back({h.u, id});
+    if (id != startId[i] && id != endId[i]) splits.push_back({i, id, h.t});
+    if (id != startId[j] && id != endId[j]) splits.push_back({j, id, h.u});
   };
   for (size_t oi = 0; oi < n; ++oi) {
     const uint32_t i = order[oi];
@@ -375,12 +376,13 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   };
   std::vector<Cut> cuts;
   cuts.reserve(n * 2);
+  std::sort(splits.begin(), splits.end(), [](const Split& x, const Split& y) {
+    return x.piece != y.piece ? x.piece < y.piece : x.t < y.t;
+  });
   std::vector<uint8_t> splitsSomething(points.pos.size(), 0);
-  for (size_t i = 0; i < n; ++i) {
-    std::vector<Split>& s = splits[i];
-    std::erase_if(s, [&](const Split& x) { return x.id == startId[i] || x.id == endId[i]; });
-    for (const Split& x : s) result.intersections += !splitsSomething[x.id], splitsSomething[x.id] = 1;
-    std::sort(s.begin(), s.end(), [](const Split& x, const Split& y) { return x.t < y.t; });
+  for (const Split& x : splits) result.intersections += !splitsSomething[x.id], splitsSomething[x.id] = 1;
+  size_t next = 0;
+  for (uint32_t i = 0; i < n; ++i) {
     double t0 = 0;
     uint32_t id0 = startId[i];
     auto emit = [&](double t1, uint32_t id1) {
@@ -394,7 +396,7 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
       t0 = t1;
       id0 = id1;
     };
-    for (const Split& x : s) emit(x.t, x.id);
+    for (; next < splits.size() && splits[next].piece == i; ++next) emit(splits[next].t, splits[next].id);
     emit(1, endId[i]);
   }
 
@@ -404,41 +406,48 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   std::vector<int> groupD;         // net count of pieces along the representative
   std::vector<uint32_t> groupRep;  // representative cut
   {
-    std::unordered_map<uint64_t, std::vector<uint32_t>> byEnds;  // key -> groups
-    for (uint32_t k = 0; k < m; ++k) {
-      const Cut& c = cuts[k];
-      const uint64_t key = (uint64_t(std::min(c.a, c.b)) << 32) | std::max(c.a, c.b);
-      auto& gs = byEnds[key];
-      uint32_t g = UINT32_MAX;
-      for (uint32_t cand : gs) {
-        const Cut& r = cuts[groupRep[cand]];
-        if (r.p.line != c.p.line) continue;
-        if (c.p.line || length(r.p.c - c.p.c) <= 4 * eps) {
-          g = cand;
-          break;
+    // Cuts sorted by their (unordered) end points; coincident ones are neighbours in the order.
+    auto endsKey = [&](uint32_t k) {
+      return (uint64_t(std::min(cuts[k].a, cuts[k].b)) << 32) | std::max(cuts[k].a, cuts[k].b);
+    };
+    std::vector<uint32_t> byEnds(m);
+    for (uint32_t k = 0; k < m; ++k) byEnds[k] = k;
+    std::sort(byEnds.begin(), byEnds.end(), [&](uint32_t x, uint32_t y) { return endsKey(x) < endsKey(y); });
+    for (size_t r0 = 0; r0 < m;) {
+      size_t r1 = r0;
+      while (r1 < m && endsKey(byEnds[r1]) == endsKey(byEnds[r0])) ++r1;
+      const size_t firstGroup = groupRep.size();
+      for (size_t x = r0; x < r1; ++x) {
+        const uint32_t k = byEnds[x];
+        const Cut& c = cuts[k];
+        uint32_t g = UINT32_MAX;
+        for (size_t cand = firstGroup; cand < groupRep.size(); ++cand) {
+          const Cut& r = cuts[groupRep[cand]];
+          if (r.p.line == c.p.line && (c.p.line || length(r.p.c - c.p.c) <= 4 * eps)) {
+            g = uint32_t(cand);
+            break;
+          }
         }
+        if (g == UINT32_MAX) {
+          g = uint32_t(groupRep.size());
+          groupRep.push_back(k);
+          groupD.push_back(0);
+        }
+        groupOf[k] = g;
+        groupD[g] += cuts[groupRep[g]].a == c.a ? 1 : -1;
       }
-      if (g == UINT32_MAX) {
-        g = uint32_t(groupRep.size());
-        groupRep.push_back(k);
-        groupD.push_back(0);
-        gs.push_back(g);
-      }
-      groupOf[k] = g;
-      groupD[g] += cuts[groupRep[g]].a == c.a ? 1 : -1;
+      r0 = r1;
     }
   }
   const size_t ng = groupRep.size();
 
   // Degree of each point over groups, for chains.
   std::vector<uint32_t> degree(points.pos.size(), 0);
-  std::vector<std::vector<uint32_t>> groupsAt(points.pos.size());
+  std::vector<std::array<uint32_t, 2>> groupsAt(points.pos.size());  // the first two groups
   for (uint32_t g = 0; g < ng; ++g) {
     const Cut& r = cuts[groupRep[g]];
-    ++degree[r.a];
-    ++degree[r.b];
-    groupsAt[r.a].push_back(g);
-    groupsAt[r.b].push_back(g);
+    for (uint32_t v : {r.a, r.b})
+      if (degree[v]++ < 2) groupsAt[v][degree[v] - 1] = g;
   }
 
   // 5. Winding numbers beside each group (left, right of its representative).
