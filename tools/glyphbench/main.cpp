@@ -6,7 +6,7 @@
 // times; prints glyphs per second, microseconds per glyph, and the averages per glyph of
 // vertices, triangles, glyphlets and GPU bytes (vertices 8 B, triangle words 4 B, glyphlets
 // 16 B, the glyph entry 16 B). With no fonts, the Latin fonts of the test suite.
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -15,6 +15,16 @@
 #include "meshtext/text.h"
 
 using namespace meshtext;
+
+namespace {
+// CPU time of this thread in seconds: unlike wall time, it does not count time the thread
+// waits for a core (the build machines are shared).
+double cpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> fonts;
@@ -60,7 +70,7 @@ int main(int argc, char** argv) {
     MeshOptions mo;
     mo.tolerance = curveToleranceUnits(font->unitsPerEm);
     uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuSeconds();
     for (int r = 0; r < repeat; ++r)
       for (uint32_t id = first; id <= last; ++id) {
         Expected<GlyphOutline> o = loadGlyphOutline(*font, id);
@@ -76,7 +86,7 @@ int main(int argc, char** argv) {
         glyphlets += g.glyphlets.size();
         bytes += g.vertices.size() * 8 + g.triangles.size() * 4 + g.glyphlets.size() * 16 + 16;
       }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = (cpuSeconds() - t0);
     const double n = double(glyphs - failed);
     std::printf("%s: glyphs=%llu failed=%llu glyphs_per_s=%.0f us_per_glyph=%.1f vertices=%.1f triangles=%.1f "
                 "glyphlets=%.2f bytes=%.0f\n",

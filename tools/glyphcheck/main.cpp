@@ -7,8 +7,8 @@
 //
 // One line per failed (not built) or mismatched glyph, then the summary line
 //   glyphs=N built=B failed=F mismatched=M points=P mismatch_rate=R us_per_glyph=T
-// (T: load + mesh + glyphlets, per built glyph, one core). Exit 0 only when F = 0 and M = 0.
-#include <chrono>
+// (T: load + mesh + glyphlets, per built glyph, thread CPU time). Exit 0 only when F = 0 and M = 0.
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -17,6 +17,16 @@
 #include "meshtext/text.h"
 
 using namespace meshtext;
+
+namespace {
+// CPU time of this thread in seconds: unlike wall time, it does not count time the thread
+// waits for a core (the build machines are shared).
+double cpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+}  // namespace
 
 namespace {
 
@@ -106,7 +116,7 @@ int main(int argc, char** argv) {
   uint64_t points = 0, mismatches = 0;
   double buildSeconds = 0;
   for (uint32_t id : glyphs) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuSeconds();
     Expected<GlyphOutline> outline = loadGlyphOutline(*font, id);
     if (!outline) {
       ++failed;
@@ -120,7 +130,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const GlyphletMesh glyphlets = buildGlyphlets(*mesh);
-    buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    buildSeconds += (cpuSeconds() - t0);
     ++built;
     check.seed = id + 1;
     const GlyphCheck r = checkGlyph(outline->outline, glyphlets, check);

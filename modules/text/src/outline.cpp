@@ -9,8 +9,9 @@
 // with equal end points has Bernstein coefficients (0, e1, e2, 0), i.e. D(t) = 3t(1-t)((1-t) e1
 // + t e2), and |D(t)| bounds the distance between the curves (parametric, so also Hausdorff);
 // where it is too pessimistic, the distance of cubic points to the quadratic decides (below).
-// Where the tangents do not meet ahead of both ends (an inflection), the cubic is halved until
-// a piece fits or is small enough for the midpoint quadratic c = (3(p1 + p2) - p0 - p3) / 4,
+// Cubics are first cut at their inflections. Where the tangents still do not meet ahead of both
+// ends (cusps, degenerate handles), the cubic is halved until a piece fits or is small enough
+// for the midpoint quadratic c = (3(p1 + p2) - p0 - p3) / 4,
 // whose error is at most sqrt(3)/36 |p3 - 3 p2 + 3 p1 - p0| (the standard bound for that
 // approximation: the difference is (t - 3t^2 + 2t^3)/4 * that third difference).
 #include <algorithm>
@@ -80,22 +81,36 @@ Cubic subCubic(const Cubic& c, double t0, double t1) {
   return {{blossom(t0, t0, t0), blossom(t0, t0, t1), blossom(t0, t1, t1), blossom(t1, t1, t1)}};
 }
 
-// Distance from p to the quadratic (a, c, b): Newton on the squared distance from parameter t.
-double distanceToQuad(Vec2 a, Vec2 c, Vec2 b, Vec2 p, double t) {
-  const Vec2 dd = 2.0 * (a - 2.0 * c + b);
-  for (int it = 0; it < 6; ++it) {
-    const Vec2 r = quadAt(a, c, b, t) - p, d1 = 2.0 * ((1 - t) * (c - a) + t * (b - c));
-    const double h = dot(d1, d1) + dot(r, dd);
-    if (h <= 0) break;
-    t = std::clamp(t - dot(r, d1) / h, 0.0, 1.0);
+// Distance from points to the quadratic (a, c, b), to first order, from its implicit form
+// (Loop & Blinn 2005, §3): with (u, v) the affine coordinates that put a, c, b at (0,0),
+// (1/2,0), (1,1), the curve is f = u^2 - v = 0, and the distance of p is about |f| / |grad f|.
+// The points asked about lie within about the tolerance of the curve, where the first-order
+// term is all that matters.
+struct QuadDistance {
+  Vec2 a, ru, rv;  // u = ru . (p - a), v = rv . (p - a)
+  bool ok = false;
+  QuadDistance(Vec2 a0, Vec2 c, Vec2 b) : a(a0) {
+    // [c - a, b - a] maps (s, t) to p - a; (u, v) = (s/2 + t, t).
+    const Vec2 e1 = c - a, e2 = b - a;
+    const double det = cross(e1, e2);
+    if (det == 0) return;
+    const Vec2 rs{e2.y / det, -e2.x / det}, rt{-e1.y / det, e1.x / det};
+    ru = 0.5 * rs + rt;
+    rv = rt;
+    ok = true;
   }
-  return length(quadAt(a, c, b, t) - p);
-}
+  double operator()(Vec2 p) const {
+    const Vec2 d = p - a;
+    const double u = dot(ru, d), v = dot(rv, d);
+    const double g = length(2 * u * ru - rv);
+    return g > 0 ? std::abs(u * u - v) / g : 0;
+  }
+};
 
 // The tangent-preserving quadratic of a cubic piece, if its end tangents meet ahead of both
 // ends and it stays within tol of the cubic. Two measures: the parametric bound |D(t)| (top of
 // the file), rigorous but pessimistic where the two parametrizations drift apart; if it fails,
-// the distance of 16 cubic points to the quadratic, which must stay under 3/4 tol (the margin
+// the distance of 15 cubic points to the quadratic, which must stay under 3/4 tol (the margin
 // covers what lies between the points).
 bool tangentQuad(const Cubic& c, double tol, Vec2& control) {
   const Vec2 p0 = c.p[0], p1 = c.p[1], p2 = c.p[2], p3 = c.p[3];
@@ -113,18 +128,45 @@ bool tangentQuad(const Cubic& c, double tol, Vec2& control) {
   const double l1 = length(e1), l2 = length(e2);
   if (std::min(0.75 * std::max(l1, l2), 4.0 / 9.0 * (l1 + l2)) <= tol) return true;
   const Segment cubic{Segment::Cubic, {p0, p1, p2, p3}};
+  const QuadDistance distance(p0, control, p3);
+  if (!distance.ok) return false;
   // Middle first: that is where the curves part most, so a failing fit fails early.
   constexpr int kOrder[15] = {8, 4, 12, 2, 6, 10, 14, 1, 3, 5, 7, 9, 11, 13, 15};
-  for (int i : kOrder) {
-    const double t = i / 16.0;
-    if (distanceToQuad(p0, control, p3, segmentAt(cubic, t), t) > 0.75 * tol) return false;
-  }
+  for (int i : kOrder)
+    if (distance(segmentAt(cubic, i / 16.0)) > 0.75 * tol) return false;
   return true;
 }
 
+// Parameters in (0, 1) where the cubic inflects, sorted: cross(B'(t), B''(t)) = 0, which with
+// A = p1 - p0, B = p2 - 2 p1 + p0, C = p3 - 3 p2 + 3 p1 - p0 is
+// cross(B, C) t^2 + cross(A, C) t + cross(A, B) = 0.
+int inflections(const Cubic& c, double out[2]) {
+  const Vec2 A = c.p[1] - c.p[0], B = c.p[2] - 2.0 * c.p[1] + c.p[0], C = c.p[3] - 3.0 * c.p[2] + 3.0 * c.p[1] - c.p[0];
+  const double qa = cross(B, C), qb = cross(A, C), qc = cross(A, B);
+  double r[2];
+  int k = 0;
+  if (std::abs(qa) <= 1e-12 * (std::abs(qb) + std::abs(qc))) {
+    if (qb != 0) r[k++] = -qc / qb;
+  } else {
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+      r[k++] = q / qa;
+      if (q != 0) r[k++] = qc / q;
+    }
+  }
+  int n = 0;
+  for (int i = 0; i < k; ++i)
+    if (r[i] > 1e-6 && r[i] < 1 - 1e-6) out[n++] = r[i];
+  if (n == 2 && out[0] > out[1]) std::swap(out[0], out[1]);
+  if (n == 2 && out[1] - out[0] < 1e-6) n = 1;
+  return n;
+}
+
 // Fewest equal-parameter pieces (up to kMaxPieces) that tangent-preserving quadratics fit,
-// as fontTools' cu2qu searches; pieces holding an inflection never fit, and then the cubic is
-// halved and each half tried again, down to the midpoint quadratic.
+// as fontTools' cu2qu searches. Cubics come here cut at their inflections; should no count fit
+// (a cusp, degenerate handles), the cubic is halved and each half tried again, down to the
+// midpoint quadratic.
 void cubicToQuads(const Cubic& c, double tol, int depth, Contour& out) {
   constexpr int kMaxPieces = 8;
   Vec2 controls[kMaxPieces];
@@ -209,8 +251,16 @@ Outline cubicsToQuadratics(const Outline& outline, double tolerance) {
   for (const Contour& c : outline.contours) {
     Contour& oc = out.contours.emplace_back();
     for (const Segment& s : c.segments) {
-      if (s.kind == Segment::Cubic) cubicToQuads({{s.p[0], s.p[1], s.p[2], s.p[3]}}, tolerance, 0, oc);
-      else oc.segments.push_back(s);
+      if (s.kind != Segment::Cubic) {
+        oc.segments.push_back(s);
+        continue;
+      }
+      // Cut at inflections first: a piece holding one has no tangent-preserving quadratic.
+      const Cubic c{{s.p[0], s.p[1], s.p[2], s.p[3]}};
+      double cuts[4] = {0, 1, 1, 1};
+      const int n = inflections(c, cuts + 1);
+      cuts[n + 1] = 1;
+      for (int i = 0; i <= n; ++i) cubicToQuads(n == 0 ? c : subCubic(c, cuts[i], cuts[i + 1]), tolerance, 0, oc);
     }
   }
   return out;
