@@ -6,25 +6,16 @@
 // times; prints glyphs per second, microseconds per glyph, and the averages per glyph of
 // vertices, triangles, glyphlets and GPU bytes (vertices 8 B, triangle words 4 B, glyphlets
 // 16 B, the glyph entry 16 B). With no fonts, the Latin fonts of the test suite.
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "../cpu_time.h"
 #include "meshtext/text.h"
 
 using namespace meshtext;
 
-namespace {
-// CPU time of this thread in seconds: unlike wall time, it does not count time the thread
-// waits for a core (the build machines are shared).
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> fonts;

@@ -8,25 +8,16 @@
 // One line per failed (not built) or mismatched glyph, then the summary line
 //   glyphs=N built=B failed=F mismatched=M points=P mismatch_rate=R us_per_glyph=T
 // (T: load + mesh + glyphlets, per built glyph, thread CPU time). Exit 0 only when F = 0 and M = 0.
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "../cpu_time.h"
 #include "meshtext/text.h"
 
 using namespace meshtext;
 
-namespace {
-// CPU time of this thread in seconds: unlike wall time, it does not count time the thread
-// waits for a core (the build machines are shared).
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-}  // namespace
 
 namespace {
 
