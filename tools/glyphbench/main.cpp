@@ -5,7 +5,9 @@
 // Per font: every glyph loaded (FreeType), meshed (resolve, CDT) and split into glyphlets, N
 // times; prints glyphs per second, microseconds per glyph, and the averages per glyph of
 // vertices, triangles, glyphlets and GPU bytes (vertices 8 B, triangle words 4 B, glyphlets
-// 16 B, the glyph entry 16 B). With no fonts, the Latin fonts of the test suite.
+// 16 B, the glyph entry 16 B), how many glyphs needed fill-region resolution (contours that
+// cross or touch) and the most t = 1/2 splitting rounds a glyph needed. With no fonts, the
+// Latin fonts of the test suite.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -60,18 +62,22 @@ int main(int argc, char** argv) {
     last = std::min(last, font->glyphCount - 1);
     MeshOptions mo;
     mo.tolerance = curveToleranceUnits(font->unitsPerEm);
-    uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0;
+    uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0, crossing = 0;
+    uint32_t maxRounds = 0;
     const double t0 = cpuSeconds();
     for (int r = 0; r < repeat; ++r)
       for (uint32_t id = first; id <= last; ++id) {
         Expected<GlyphOutline> o = loadGlyphOutline(*font, id);
-        Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, mo) : Expected<GlyphMesh>(Error{o.error()});
+        MeshStats stats;
+        Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, mo, &stats) : Expected<GlyphMesh>(Error{o.error()});
         ++glyphs;
         if (!m) {
           ++failed;
           continue;
         }
         const GlyphletMesh g = buildGlyphlets(*m);
+        crossing += stats.intersections > 0;
+        maxRounds = std::max(maxRounds, stats.splitRounds);
         vertices += g.vertices.size();
         triangles += g.triangles.size();
         glyphlets += g.glyphlets.size();
@@ -80,9 +86,10 @@ int main(int argc, char** argv) {
     const double s = (cpuSeconds() - t0);
     const double n = double(glyphs - failed);
     std::printf("%s: glyphs=%llu failed=%llu glyphs_per_s=%.0f us_per_glyph=%.1f vertices=%.1f triangles=%.1f "
-                "glyphlets=%.2f bytes=%.0f\n",
+                "glyphlets=%.2f bytes=%.0f resolved=%llu max_split_rounds=%u\n",
                 path.c_str(), (unsigned long long)(glyphs / repeat), (unsigned long long)(failed / repeat), glyphs / s,
-                s * 1e6 / glyphs, vertices / n, triangles / n, glyphlets / n, bytes / n);
+                s * 1e6 / glyphs, vertices / n, triangles / n, glyphlets / n, bytes / n, (unsigned long long)(crossing / repeat),
+                maxRounds);
   }
   return status;
 }
