@@ -60,22 +60,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     last = std::min(last, font->glyphCount - 1);
-    MeshOptions mo;
-    mo.tolerance = curveToleranceUnits(font->unitsPerEm);
     uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0, crossing = 0;
     uint32_t maxRounds = 0;
     const double t0 = cpuSeconds();
     for (int r = 0; r < repeat; ++r)
       for (uint32_t id = first; id <= last; ++id) {
-        Expected<GlyphOutline> o = loadGlyphOutline(*font, id);
         MeshStats stats;
-        Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, mo, &stats) : Expected<GlyphMesh>(Error{o.error()});
+        Expected<Glyph> glyph = buildGlyph(*font, id, {}, &stats);
         ++glyphs;
-        if (!m) {
+        if (!glyph) {
           ++failed;
           continue;
         }
-        const GlyphletMesh g = buildGlyphlets(*m);
+        const GlyphletMesh& g = glyph->glyphlets;
         crossing += stats.intersections > 0;
         maxRounds = std::max(maxRounds, stats.splitRounds);
         vertices += g.vertices.size();

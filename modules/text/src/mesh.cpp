@@ -114,6 +114,20 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
   return mesh;
 }
 
+Expected<Glyph> buildGlyph(const Font& font, uint32_t glyphId, const CurveTolerance& tolerance, MeshStats* stats) {
+  Expected<GlyphOutline> outline = loadGlyphOutline(font, glyphId);
+  if (!outline) return Error{outline.error()};
+  MeshOptions options;
+  options.tolerance = curveToleranceUnits(font.unitsPerEm, tolerance);
+  Expected<GlyphMesh> mesh = buildGlyphMesh(outline->outline, options, stats);
+  if (!mesh) return Error{font.name + ": glyph " + std::to_string(glyphId) + ": " + mesh.error()};
+  Glyph g;
+  g.metrics = outline->metrics;
+  g.glyphlets = buildGlyphlets(*mesh);
+  g.mesh = std::move(*mesh);
+  return g;
+}
+
 double meshArea(const GlyphMesh& mesh) {
   double area = 0;
   for (const MeshTriangle& t : mesh.triangles) {

@@ -170,6 +170,18 @@ double outlineArea(const Outline& outline);
 // gpu::packTriangle(local a, c, b, type), paint index 0 (bits 26-31, shaders/shared.h).
 GlyphletMesh buildGlyphlets(const GlyphMesh& mesh);
 
+// ---- One glyph of a font, all stages (mesh.cpp) ---------------------------------------------
+
+struct Glyph {
+  GlyphMetrics metrics;    // font units
+  GlyphMesh mesh;          // font units
+  GlyphletMesh glyphlets;  // what goes into the GPU glyph tables
+};
+// loadGlyphOutline, buildGlyphMesh with the font's tolerance (curveToleranceUnits), and
+// buildGlyphlets. Errors name the font and the glyph.
+Expected<Glyph> buildGlyph(const Font& font, uint32_t glyphId, const CurveTolerance& tolerance = {},
+                           MeshStats* stats = nullptr);
+
 // ---- GPU glyph tables (glyph_tables.cpp, DESIGN.md §2) --------------------------------------
 
 // Byte buffers ready to upload, append-only: adding a font never changes bytes already there,
