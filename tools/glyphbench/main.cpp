@@ -1,9 +1,12 @@
 // meshtext-glyphbench: glyph building speed and size, one core, per font (not a test).
 //
-//   meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|A-B] [--repeat N]
+//   meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|latin|A-B] [--repeat N]
 //
+// --glyphs latin: the glyphs of U+0020-U+007E and U+00A0-U+017F (Basic Latin, Latin-1,
+// Latin Extended-A) through the font's character map, each once.
 // Per font: every glyph loaded (FreeType), meshed (resolve, CDT) and split into glyphlets, N
-// times; prints glyphs per second, microseconds per glyph, and the averages per glyph of
+// times; prints glyphs per second and microseconds per glyph of the fastest pass (thread CPU
+// time: the machines are shared), and the averages per glyph of
 // vertices, triangles, glyphlets and GPU bytes (vertices 8 B, triangle words 4 B, glyphlets
 // 16 B, the glyph entry 16 B), how many glyphs needed fill-region resolution (contours that
 // cross or touch) and the most t = 1/2 splitting rounds a glyph needed. With no fonts, the
@@ -28,7 +31,7 @@ int main(int argc, char** argv) {
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--glyphs" && i + 1 < argc) range = argv[++i];
     else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "usage: meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|A-B] [--repeat N]\n");
+      std::fprintf(stderr, "usage: meshtext-glyphbench [FONT[:FACE] ...] [--glyphs all|latin|A-B] [--repeat N]\n");
       return 2;
     } else fonts.push_back(a);
   }
@@ -54,17 +57,28 @@ int main(int argc, char** argv) {
       status = 1;
       continue;
     }
-    uint32_t first = 0, last = font->glyphCount - 1;
-    if (range != "all" && std::sscanf(range.c_str(), "%u-%u", &first, &last) != 2) {
-      std::fprintf(stderr, "meshtext-glyphbench: bad --glyphs '%s'\n", range.c_str());
-      return 2;
+    std::vector<uint32_t> ids;
+    if (range == "latin") {
+      std::vector<uint8_t> seen(font->glyphCount, 0);
+      for (char32_t c = 0x20; c <= 0x17f; ++c) {
+        if (c > 0x7e && c < 0xa0) continue;
+        const uint32_t id = glyphForCodepoint(*font, c);
+        if (id != 0 && !seen[id]) seen[id] = 1, ids.push_back(id);
+      }
+    } else {
+      uint32_t first = 0, last = font->glyphCount - 1;
+      if (range != "all" && std::sscanf(range.c_str(), "%u-%u", &first, &last) != 2) {
+        std::fprintf(stderr, "meshtext-glyphbench: bad --glyphs '%s'\n", range.c_str());
+        return 2;
+      }
+      for (uint32_t id = first; id <= std::min(last, font->glyphCount - 1); ++id) ids.push_back(id);
     }
-    last = std::min(last, font->glyphCount - 1);
     uint64_t glyphs = 0, failed = 0, vertices = 0, triangles = 0, glyphlets = 0, bytes = 0, crossing = 0;
     uint32_t maxRounds = 0;
-    const double t0 = cpuSeconds();
-    for (int r = 0; r < repeat; ++r)
-      for (uint32_t id = first; id <= last; ++id) {
+    double best = 1e300;  // the fastest pass: the least disturbed by other work on the machine
+    for (int r = 0; r < repeat; ++r) {
+      const double t0 = cpuSeconds();
+      for (uint32_t id : ids) {
         MeshStats stats;
         Expected<Glyph> glyph = buildGlyph(*font, id, {}, &stats);
         ++glyphs;
@@ -80,12 +94,14 @@ int main(int argc, char** argv) {
         glyphlets += g.glyphlets.size();
         bytes += g.vertices.size() * 8 + g.triangles.size() * 4 + g.glyphlets.size() * 16 + 16;
       }
-    const double s = (cpuSeconds() - t0);
+      best = std::min(best, cpuSeconds() - t0);
+    }
+    const double perPass = double(ids.size());
     const double n = double(glyphs - failed);
     std::printf("%s: glyphs=%llu failed=%llu glyphs_per_s=%.0f us_per_glyph=%.1f vertices=%.1f triangles=%.1f "
                 "glyphlets=%.2f bytes=%.0f resolved=%llu max_split_rounds=%u\n",
-                path.c_str(), (unsigned long long)(glyphs / repeat), (unsigned long long)(failed / repeat), glyphs / s,
-                s * 1e6 / glyphs, vertices / n, triangles / n, glyphlets / n, bytes / n, (unsigned long long)(crossing / repeat),
+                path.c_str(), (unsigned long long)(glyphs / repeat), (unsigned long long)(failed / repeat), perPass / best,
+                best * 1e6 / perPass, vertices / n, triangles / n, glyphlets / n, bytes / n, (unsigned long long)(crossing / repeat),
                 maxRounds);
   }
   return status;

@@ -1,6 +1,6 @@
 // Pieces from outline segments, convex / concave classification, and the t = 1/2 splitting
-// of curve triangles that overlap (DESIGN.md §1; Loop & Blinn 2005, §4: "overlapping
-// triangles ... are subdivided").
+// of curve triangles that overlap (DESIGN.md §1; Loop & Blinn 2005 likewise subdivide curves
+// whose triangles overlap).
 //
 //   convex (control outside the fill)      concave (control on the fill side)
 //            c                                     c

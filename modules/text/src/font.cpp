@@ -198,6 +198,11 @@ Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions&
   return openFace(std::move(f), "", options, name);
 }
 
+uint32_t glyphForCodepoint(const Font& font, char32_t codepoint) {
+  assert(font.face && "glyphForCodepoint on a Font that was not loaded");
+  return FT_Get_Char_Index(font.face->face, FT_ULong(codepoint));
+}
+
 Expected<GlyphOutline> loadGlyphOutline(const Font& font, uint32_t glyphId) {
   assert(font.face && "loadGlyphOutline on a Font that was not loaded");
   FontFace& f = *font.face;

@@ -26,39 +26,29 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
     return out;
   }
 
-  // Triangle adjacency through shared edges (undirected vertex pairs): sort the 3 nt edges by
-  // key; triangles in a run of equal keys are neighbours (compressed rows in adjStart/adj).
-  struct EdgeRef {
-    uint64_t key;
-    uint32_t tri;
-  };
-  std::vector<EdgeRef> edges;
-  edges.reserve(nt * 3);
-  for (uint32_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = mesh.triangles[t].v[k], b = mesh.triangles[t].v[(k + 1) % 3];
-      edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t});
-    }
-  std::sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
-  std::vector<uint32_t> adjStart(nt + 1, 0), adj;
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<uint32_t> fill(adjStart.begin(), adjStart.end() - 1);
-    for (size_t i = 0; i < edges.size();) {
-      size_t j = i;
-      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
-      for (size_t x = i; x < j; ++x)
-        for (size_t y = i; y < j; ++y)
-          if (x != y) {
-            if (pass == 0) ++adjStart[edges[x].tri + 1];
-            else adj[fill[edges[x].tri]++] = edges[y].tri;
-          }
-      i = j;
-    }
-    if (pass == 0) {
-      for (size_t t = 0; t < nt; ++t) adjStart[t + 1] += adjStart[t];
-      adj.resize(adjStart[nt]);
-    }
+  // Triangle adjacency through shared edges: triangles by vertex (counting sort), then for each
+  // edge (a, b) of t the other triangles at a that also hold b.
+  const size_t nv = mesh.vertices.size();
+  std::vector<uint32_t> atStart(nv + 1, 0), at(nt * 3);
+  for (const MeshTriangle& t : mesh.triangles)
+    for (uint32_t v : t.v) ++atStart[v + 1];
+  for (size_t v = 0; v < nv; ++v) atStart[v + 1] += atStart[v];
+  {
+    std::vector<uint32_t> fill(atStart.begin(), atStart.end() - 1);
+    for (uint32_t t = 0; t < nt; ++t)
+      for (uint32_t v : mesh.triangles[t].v) at[fill[v]++] = t;
   }
+  auto forNeighbours = [&](uint32_t t, auto&& f) {
+    const MeshTriangle& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = tri.v[k], b = tri.v[(k + 1) % 3];
+      for (uint32_t i = atStart[a]; i < atStart[a + 1]; ++i) {
+        const uint32_t n = at[i];
+        const MeshTriangle& o = mesh.triangles[n];
+        if (n != t && (o.v[0] == b || o.v[1] == b || o.v[2] == b)) f(n);
+      }
+    }
+  };
 
   std::vector<uint8_t> assigned(nt, 0);
   std::vector<uint32_t> localOf(mesh.vertices.size(), UINT32_MAX);  // global -> local, this glyphlet
@@ -102,8 +92,9 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
       out.triangles.push_back(gpu::packTriangle(local[0], local[1], local[2], uint32_t(tri.type)));
       ++g.triangleCount;
       assigned[t] = 1;
-      for (uint32_t k = adjStart[t]; k < adjStart[t + 1]; ++k)
-        if (!assigned[adj[k]]) queue.push_back(adj[k]);
+      forNeighbours(t, [&](uint32_t n) {
+        if (!assigned[n]) queue.push_back(n);
+      });
     }
     g.vertexCount = uint32_t(locals.size());
     for (uint32_t v : locals) localOf[v] = UINT32_MAX;

@@ -82,7 +82,7 @@ Cubic subCubic(const Cubic& c, double t0, double t1) {
 }
 
 // Distance from points to the quadratic (a, c, b), to first order, from its implicit form
-// (Loop & Blinn 2005, §3): with (u, v) the affine coordinates that put a, c, b at (0,0),
+// (Loop & Blinn 2005, quadratic curves): with (u, v) the affine coordinates that put a, c, b at (0,0),
 // (1/2,0), (1,1), the curve is f = u^2 - v = 0, and the distance of p is about |f| / |grad f|.
 // The points asked about lie within about the tolerance of the curve, where the first-order
 // term is all that matters.

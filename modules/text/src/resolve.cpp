@@ -31,30 +31,38 @@ namespace {
 struct PointSet {
   double eps;
   std::vector<Vec2> pos;
-  std::vector<uint32_t> next;                    // chain of points in the same grid cell
-  std::unordered_map<uint64_t, uint32_t> cells;  // cell -> first point
+  std::vector<uint32_t> next;   // chain of points in the same hash slot
+  std::vector<uint32_t> heads;  // open hash of grid cells (size a power of two), UINT32_MAX = empty
+  uint32_t mask = 0;
 
-  static uint64_t key(int64_t cx, int64_t cy) { return (uint64_t(cx) << 32) ^ uint64_t(uint32_t(cy)); }
+  PointSet(double e, size_t expected) : eps(e) {
+    size_t size = 64;
+    while (size < 4 * expected) size *= 2;
+    heads.assign(size, UINT32_MAX);
+    mask = uint32_t(size - 1);
+    pos.reserve(expected);
+    next.reserve(expected);
+  }
+  uint32_t slot(int64_t cx, int64_t cy) const {
+    return uint32_t((uint64_t(cx) * 0x9E3779B97F4A7C15ull ^ uint64_t(cy) * 0xC2B2AE3D27D4EB4Full) >> 40) & mask;
+  }
   uint32_t add(Vec2 p) {
     const double cell = 2 * eps;  // a point within eps lies in this cell or a neighbour
     const int64_t cx = int64_t(std::floor(p.x / cell)), cy = int64_t(std::floor(p.y / cell));
     uint32_t best = UINT32_MAX;
     double bestD = eps;
     for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = cells.find(key(cx + dx, cy + dy));
-        if (it == cells.end()) continue;
-        for (uint32_t id = it->second; id != UINT32_MAX; id = next[id]) {
-          const double d = length(pos[id] - p);
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (uint32_t id = heads[slot(cx + dx, cy + dy)]; id != UINT32_MAX; id = next[id]) {
+          const double d = length(pos[id] - p);  // slots may mix cells: compare distances only
           if (d <= bestD) bestD = d, best = id;
         }
-      }
     if (best != UINT32_MAX) return best;
     const uint32_t id = uint32_t(pos.size());
     pos.push_back(p);
-    auto [it, inserted] = cells.try_emplace(key(cx, cy), id);
-    next.push_back(inserted ? UINT32_MAX : it->second);
-    it->second = id;
+    uint32_t& head = heads[slot(cx, cy)];
+    next.push_back(head);
+    head = id;
     return id;
   }
 };
@@ -284,8 +292,7 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   const size_t n = input.size();
   Resolved result;
   if (n == 0) return result;
-  PointSet points{eps, {}, {}, {}};
-  points.cells.reserve(4 * n);
+  PointSet points(eps, 2 * n + 16);
   std::vector<uint32_t> startId(n), endId(n);
   for (size_t i = 0; i < n; ++i) {
     startId[i] = points.add(input[i].a);

@@ -99,6 +99,10 @@ Expected<Font> loadFont(const std::string& path, const FontOptions& options = {}
 Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions& options = {},
                                   const std::string& name = "<memory>");
 
+// The glyph id of a Unicode code point through the font's character map; 0 (.notdef) where
+// the font has none.
+uint32_t glyphForCodepoint(const Font& font, char32_t codepoint);
+
 // Unhinted metrics in font units (y up): advance, bearings from the glyph origin, exact bounds
 // of the outline (curve extrema, FT_Outline_Get_BBox). Empty glyphs have zero bounds.
 struct GlyphMetrics {
