@@ -228,6 +228,11 @@ TEST(Resolve, TouchingContours) {
   buildAndCheck(o, 1000, "circles touching");
   o.contours = {circle({500, 500}, 400), circle({600, 500}, 300, true)};
   buildAndCheck(o, 1000, "hole touching the outline");
+  // Nearly coincident contours (a duplicate moved by a hair): resolved or an Error, never wrong.
+  for (double off : {1e-7, 1e-3, 1e-2}) {
+    o.contours = {circle({500, 500}, 400), circle({500, 500 + off}, 400)};
+    buildAndCheck(o, 1000, "nearly coincident circles");
+  }
   // A T-junction: a square's corner on another's edge.
   o.contours = {square(0, 0, 400, 400), square(400, 100, 800, 300)};
   buildAndCheck(o, 1000, "T-junction");

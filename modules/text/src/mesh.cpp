@@ -6,7 +6,7 @@
 // Tolerances, in font units, all from the glyph's size (coordinates up to a few thousand units):
 //   eps        1e-7 of the glyph's extent: points closer than this are one point, curves closer
 //              than this touch. Far below the 1e-4 em a glyph check looks at, far above double
-//              rounding (1e-16 relative).
+//              rounding (1e-16 relative). Resolution that fails is tried once more at 100 eps.
 //   flat       options.tolerance / 8: a curve piece that must be flattened (see classify.cpp)
 //              moves the boundary by less than this, on top of the cubic approximation.
 #include <algorithm>
@@ -58,7 +58,13 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
   std::vector<Piece> pieces = piecesFromOutline(hasCubic ? quads : outline, eps);
 
   Expected<Resolved> resolved = resolveFillRegion(pieces, outline.fill, eps);
-  if (!resolved) return Error{resolved.error()};
+  if (!resolved) {
+    // Curves that run within a hair of each other without meeting (duplicated contours moved
+    // by a rounding in a variable font, say) resolve once eps is wide enough to call them
+    // coincident: one retry at 100 eps, still far below what a glyph check looks at.
+    resolved = resolveFillRegion(piecesFromOutline(hasCubic ? quads : outline, 100 * eps), outline.fill, 100 * eps);
+    if (!resolved) return Error{resolved.error()};
+  }
   std::vector<Piece>& kept = resolved->pieces;
   Expected<int> rounds = splitOverlappingCurves(kept, options.tolerance / 8, options.maxSplitRounds);
   if (!rounds) return Error{rounds.error()};
