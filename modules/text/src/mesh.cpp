@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
 
 #include "stages.h"
 
@@ -22,22 +21,14 @@ using namespace detail;
 
 namespace {
 
-struct PointIndex {
-  std::unordered_map<uint64_t, uint32_t> map;  // key: the two coordinates' float bits
-  std::vector<Vec2>* points;
-  static uint64_t keyOf(Vec2 p) {
-    const float fx = float(p.x) + 0.0f, fy = float(p.y) + 0.0f;  // + 0: -0 becomes +0
-    uint32_t bx, by;
-    std::memcpy(&bx, &fx, 4);
-    std::memcpy(&by, &fy, 4);
-    return (uint64_t(bx) << 32) | by;
-  }
-  uint32_t get(Vec2 p) {
-    auto [it, inserted] = map.try_emplace(keyOf(p), uint32_t(points->size()));
-    if (inserted) points->push_back(p);
-    return it->second;
-  }
-};
+// Vertices are shared by their float position, which is what the GPU sees.
+uint64_t floatKey(Vec2 p) {
+  const float fx = float(p.x) + 0.0f, fy = float(p.y) + 0.0f;  // + 0: -0 becomes +0
+  uint32_t bx, by;
+  std::memcpy(&bx, &fx, 4);
+  std::memcpy(&by, &fy, 4);
+  return (uint64_t(bx) << 32) | by;
+}
 
 }  // namespace
 
@@ -74,39 +65,72 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
     stats->splitRounds = uint32_t(*rounds);
   }
 
-  // Solid region: lines, chords of convex curves, a-c-b of concave ones.
-  SolidRegion region;
-  PointIndex index{{}, &region.points};
-  struct Curve {
-    uint32_t a, b;
-    Vec2 c;
-    CurveClass kind;
+  // Points of the pieces by float position: end points and concave control points go into the
+  // CDT; convex control points only into curve triangles. Slot 3i, 3i+1, 3i+2 = a, b, c of
+  // piece i; equal positions get one id by sorting (ids with kMeshOnly are not CDT points).
+  constexpr uint32_t kMeshOnly = 0x80000000u;
+  const uint32_t nk = uint32_t(kept.size());
+  std::vector<CurveClass> kind(nk);
+  struct Slot {
+    uint64_t key;
+    uint32_t slot;
   };
-  std::vector<Curve> curves;
-  for (const Piece& p : kept) {
-    const uint32_t a = index.get(p.a), b = index.get(p.b);
-    const CurveClass k = classify(p);
-    if (k == CurveClass::Concave) {
-      const uint32_t c = index.get(p.c);
+  std::vector<Slot> slots;
+  slots.reserve(3 * nk);
+  auto slotPoint = [&](uint32_t s) { return s % 3 == 0 ? kept[s / 3].a : s % 3 == 1 ? kept[s / 3].b : kept[s / 3].c; };
+  for (uint32_t i = 0; i < nk; ++i) {
+    kind[i] = classify(kept[i]);
+    slots.push_back({floatKey(kept[i].a), 3 * i});
+    slots.push_back({floatKey(kept[i].b), 3 * i + 1});
+    if (kind[i] != CurveClass::Line) slots.push_back({floatKey(kept[i].c), 3 * i + 2});
+  }
+  std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) { return x.key < y.key; });
+  SolidRegion region;
+  std::vector<Vec2> meshOnly;
+  std::vector<uint32_t> id(3 * nk, UINT32_MAX);
+  for (size_t r0 = 0; r0 < slots.size();) {
+    size_t r1 = r0;
+    bool inCdt = false;
+    for (; r1 < slots.size() && slots[r1].key == slots[r0].key; ++r1) {
+      const uint32_t s = slots[r1].slot;
+      inCdt |= s % 3 != 2 || kind[s / 3] == CurveClass::Concave;
+    }
+    const Vec2 p = slotPoint(slots[r0].slot);
+    uint32_t pid;
+    if (inCdt) {
+      pid = uint32_t(region.points.size());
+      region.points.push_back(p);
+    } else {
+      pid = kMeshOnly | uint32_t(meshOnly.size());
+      meshOnly.push_back(p);
+    }
+    for (size_t x = r0; x < r1; ++x) id[slots[x].slot] = pid;
+    r0 = r1;
+  }
+  // Solid region: lines, chords of convex curves, a-c-b of concave ones.
+  for (uint32_t i = 0; i < nk; ++i) {
+    const uint32_t a = id[3 * i], b = id[3 * i + 1], c = id[3 * i + 2];
+    if (kind[i] == CurveClass::Concave) {
       region.edges.push_back({a, c});
       region.edges.push_back({c, b});
     } else {
       region.edges.push_back({a, b});
     }
-    if (k != CurveClass::Line) curves.push_back({a, b, p.c, k});
   }
   Expected<SolidTriangulation> tri = triangulateSolid(region);
   if (!tri) return Error{tri.error()};
 
-  // Shared vertices: the CDT's points, then convex control points (concave ones are CDT points).
-  std::vector<Vec2> points = tri->points;
-  PointIndex all{{}, &points};
-  for (uint32_t i = 0; i < points.size(); ++i) all.map.try_emplace(all.keyOf(points[i]), i);
+  // Shared vertices: the CDT's points (with any it added), then the convex control points.
+  std::vector<Vec2> points = std::move(tri->points);
+  const uint32_t meshOnlyBase = uint32_t(points.size());
+  points.insert(points.end(), meshOnly.begin(), meshOnly.end());
+  auto vertex = [&](uint32_t pid) { return pid & kMeshOnly ? meshOnlyBase + (pid & ~kMeshOnly) : pid; };
+  mesh.triangles.reserve(tri->triangles.size() + nk);
   for (const auto& t : tri->triangles) mesh.triangles.push_back({{t[0], t[1], t[2]}, TriangleType::Solid});
-  for (const Curve& c : curves) {
-    const uint32_t ci = all.get(c.c);
-    mesh.triangles.push_back({{c.a, ci, c.b}, c.kind == CurveClass::Convex ? TriangleType::Convex : TriangleType::Concave});
-  }
+  for (uint32_t i = 0; i < nk; ++i)
+    if (kind[i] != CurveClass::Line)
+      mesh.triangles.push_back({{vertex(id[3 * i]), vertex(id[3 * i + 2]), vertex(id[3 * i + 1])},
+                                kind[i] == CurveClass::Convex ? TriangleType::Convex : TriangleType::Concave});
   // Keep only the vertices some triangle uses (CGAL may have added some outside the fill).
   std::vector<uint32_t> remap(points.size(), UINT32_MAX);
   for (MeshTriangle& t : mesh.triangles)
