@@ -228,6 +228,13 @@ TEST(Resolve, TouchingContours) {
   buildAndCheck(o, 1000, "circles touching");
   o.contours = {circle({500, 500}, 400), circle({600, 500}, 300, true)};
   buildAndCheck(o, 1000, "hole touching the outline");
+  // That one needs several rounds of t = 1/2 splitting; with none allowed it is an Error,
+  // not a mesh with overlapping curve triangles.
+  MeshOptions noSplits;
+  noSplits.maxSplitRounds = 0;
+  Expected<GlyphMesh> refused = buildGlyphMesh(o, noSplits);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("overlap"), std::string::npos);
   // Nearly coincident contours (a duplicate moved by a hair): resolved or an Error, never wrong.
   for (double off : {1e-7, 1e-3, 1e-2}) {
     o.contours = {circle({500, 500}, 400), circle({500, 500 + off}, 400)};

@@ -131,17 +131,17 @@ struct CurveTolerance {
 // The tolerance in font units for a font of `unitsPerEm`.
 double curveToleranceUnits(double unitsPerEm, const CurveTolerance& tolerance = {});
 
-// Replaces every cubic by quadratics within `tolerance` font units (parametric distance, so
-// also Hausdorff distance), keeping end points; tangent directions are kept except where a
-// piece holds an inflection. Lines and quadratics are copied.
+// Replaces every cubic by quadratics within `tolerance` font units, keeping end points and
+// end tangents (cubics are first cut at their inflections; the fewest equal pieces that fit
+// are used; outline.cpp says how the error is bounded). Lines and quadratics are copied.
 Outline cubicsToQuadratics(const Outline& outline, double tolerance);
 
 // ---- Glyph meshes from outlines (classify.cpp, resolve.cpp, triangulate.cpp, mesh.cpp) -----
 
 struct MeshOptions {
-  // Font units. Cubics are approximated within it; curve pieces that still overlap after
-  // splitting become lines once they are this flat (see classify.cpp). Set from the font:
-  // curveToleranceUnits(unitsPerEm).
+  // Font units. Cubics are approximated within it; curve pieces whose triangles still overlap
+  // after splitting become lines once within tolerance / 8 of their chord (classify.cpp). Set
+  // it from the font: curveToleranceUnits(unitsPerEm).
   double tolerance = 0.125;
   int maxSplitRounds = 24;  // bound on the t = 1/2 splitting of overlapping curve triangles
 };
