@@ -47,3 +47,11 @@ meshtext_glyphcheck(InterVariable ${FONTS}/truetype/inter-vf/Inter.var.ttf --sam
 meshtext_glyphcheck(InterVariableBold ${FONTS}/truetype/inter-vf/Inter.var.ttf --instance Bold --samples 256)
 meshtext_glyphcheck(NotoSansCJK ${FONTS}/opentype/noto/NotoSansCJK-Regular.ttc --face 0
                     --glyphs 0-1500,14000-15000,30000-31000,60000-60500 --samples 256)
+# The tool's contract: the exact summary line, and non-zero exits with a message for bad input.
+add_test(NAME glyphcheck_summary_line
+         COMMAND meshtext-glyphcheck ${FONTS}/truetype/dejavu/DejaVuSans.ttf --glyphs 36,37,40-45 --samples 64)
+set_tests_properties(glyphcheck_summary_line PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
+  "glyphs=8 built=8 failed=0 mismatched=0 points=[0-9]+ mismatch_rate=0 us_per_glyph=[0-9.]+\n$")
+add_test(NAME glyphcheck_unreadable_font COMMAND meshtext-glyphcheck ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+add_test(NAME glyphcheck_bad_arguments COMMAND meshtext-glyphcheck ${FONTS}/truetype/dejavu/DejaVuSans.ttf --glyphs x)
+set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERTIES LABELS cpu WILL_FAIL TRUE)

@@ -36,7 +36,7 @@ bool parseUint(const std::string& s, uint32_t& out) {
   return true;
 }
 
-// "all" or comma-separated ids and inclusive ranges A-B.
+// "all" or comma-separated ids and inclusive ranges A-B (ranges are clipped to the font).
 bool parseGlyphs(const std::string& spec, uint32_t glyphCount, std::vector<uint32_t>& out) {
   if (spec == "all") {
     for (uint32_t g = 0; g < glyphCount; ++g) out.push_back(g);
@@ -50,7 +50,7 @@ bool parseGlyphs(const std::string& spec, uint32_t glyphCount, std::vector<uint3
     const size_t dash = item.find('-');
     uint32_t a, b;
     if (dash == std::string::npos) {
-      if (!parseUint(item, a)) return false;
+      if (!parseUint(item, a) || a >= glyphCount) return false;  // a single id must exist
       b = a;
     } else if (!parseUint(item.substr(0, dash), a) || !parseUint(item.substr(dash + 1), b) || b < a) {
       return false;
@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<uint32_t> glyphs;
-  if (!parseGlyphs(glyphSpec, font->glyphCount, glyphs)) return usage(("bad --glyphs '" + glyphSpec + "'").c_str());
+  if (!parseGlyphs(glyphSpec, font->glyphCount, glyphs))
+    return usage(("bad --glyphs '" + glyphSpec + "' (the font has glyphs 0-" + std::to_string(font->glyphCount - 1) + ")").c_str());
 
   const double upem = font->unitsPerEm;
   MeshOptions meshOptions;

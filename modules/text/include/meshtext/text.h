@@ -84,6 +84,8 @@ struct FontOptions {
   std::string instance;
 };
 
+// A loaded face. Copies share one FreeType face, which is not thread-safe: use a Font and its
+// copies from one thread at a time (load the font once per thread to build in parallel).
 struct Font {
   std::shared_ptr<FontFace> face;  // shared: copies of a Font use the same FreeType face
   std::string name;                // the file path, or the name given for memory fonts
