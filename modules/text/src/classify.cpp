@@ -100,10 +100,12 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
     uint32_t owner;
   };
   std::vector<Item> items;
+  std::vector<uint32_t> order;  // items by box.x0
   std::vector<uint8_t> mark;
   for (int round = 0;; ++round) {
     const size_t n = pieces.size();
     items.clear();
+    items.reserve(3 * pieces.size());
     double scale = 0;
     for (uint32_t i = 0; i < n; ++i) {
       const Piece& p = pieces[i];
@@ -122,15 +124,17 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
       }
       if (k != CurveClass::Line) add(p.a, p.c, p.b, 3);
     }
-    std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.box.x0 < y.box.x0; });
+    order.resize(items.size());
+    for (uint32_t k = 0; k < items.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return items[x].box.x0 < items[y].box.x0; });
     // Touching (shared vertices, collinear edges) is not overlap: a small positive tolerance.
     const double tol = 1e-9 * std::max(scale, 1.0);
     mark.assign(n, 0);
     bool any = false;
-    for (size_t x = 0; x < items.size(); ++x) {
-      const Item& a = items[x];
-      for (size_t y = x + 1; y < items.size() && items[y].box.x0 < a.box.x1; ++y) {
-        const Item& b = items[y];
+    for (size_t x = 0; x < order.size(); ++x) {
+      const Item& a = items[order[x]];
+      for (size_t y = x + 1; y < order.size() && items[order[y]].box.x0 < a.box.x1; ++y) {
+        const Item& b = items[order[y]];
         if ((a.n == 2 && b.n == 2) || a.owner == b.owner || !boxesOverlap(a.box, b.box)) continue;
         if (!convexOverlap(a.p, a.n, b.p, b.n, tol)) continue;
         // A curve triangle over another, or over a solid edge: split both curves.
