@@ -2,11 +2,13 @@
 // of curve triangles that overlap (DESIGN.md §1; Loop & Blinn 2005 likewise subdivide curves
 // whose triangles overlap).
 //
-//   convex (control outside the fill)      concave (control on the fill side)
-//            c                                     c
-//           / \   .                           fill / \ fill
-//          /___\   fill below the chord          /___\    solid edges a-c, c-b
-//         a     b  a-b: solid edge              a     b   (curve bulges up towards c)
+//   convex (c outside the fill)            concave (c on the fill side)
+//
+//           c                                      c
+//          / \    ~ : the curve a..b        fill   / \   fill     ~ : the curve a..b
+//         / ~ \   (bulge kept: f <= 0)           / ~ \   (between curve and c kept: f >= 0)
+//        a-----b   solid edge: a-b                a     b         solid edges: a-c, c-b
+//          fill
 //
 // Both kinds of curve triangle (a, c, b) lie outside the solid region, beside its solid edges.
 // For the partition to hold, no curve triangle may overlap another, nor cross any solid edge.

@@ -11,9 +11,9 @@
 // where it is too pessimistic, the distance of cubic points to the quadratic decides (below).
 // Cubics are first cut at their inflections. Where the tangents still do not meet ahead of both
 // ends (cusps, degenerate handles), the cubic is halved until a piece fits or is small enough
-// for the midpoint quadratic c = (3(p1 + p2) - p0 - p3) / 4,
-// whose error is at most sqrt(3)/36 |p3 - 3 p2 + 3 p1 - p0| (the standard bound for that
-// approximation: the difference is (t - 3t^2 + 2t^3)/4 * that third difference).
+// for the midpoint quadratic c = (3(p1 + p2) - p0 - p3) / 4, whose error is at most
+// sqrt(3)/36 |p3 - 3 p2 + 3 p1 - p0| (the standard bound: here e1 = -e2 = d/6 with d that third
+// difference, so D(t) = t(1-t)(1-2t) d / 2, largest at t = 1/2 -+ sqrt(3)/6).
 #include <algorithm>
 #include <cmath>
 
