@@ -195,6 +195,23 @@ TEST(Resolve, OverlappingSquaresAndCircles) {
   buildAndCheck(o, 1000, "three circles, even-odd");
 }
 
+TEST(GlyphMesh, ShapesWithoutSolidArea) {
+  // A 'D' of one curve and its chord, and a lens of two curves: no solid triangle at all.
+  Outline o;
+  Contour d;
+  d.segments = {quad({0, 0}, {500, 500}, {0, 1000}), line({0, 1000}, {0, 0})};
+  o.contours = {d};
+  GlyphMesh m = buildAndCheck(o, 1000, "D");
+  EXPECT_EQ(countType(m, TriangleType::Solid), 0);
+  EXPECT_EQ(countType(m, TriangleType::Convex), 1);
+  Contour lens;
+  lens.segments = {quad({0, 0}, {500, 500}, {0, 1000}), quad({0, 1000}, {-500, 500}, {0, 0})};
+  o.contours = {lens};
+  m = buildAndCheck(o, 1000, "lens");
+  EXPECT_EQ(countType(m, TriangleType::Solid), 0);
+  EXPECT_NEAR(meshArea(m), 2 * 2.0 / 3.0 * 250000, 1e-3);
+}
+
 TEST(Resolve, NestedAndDuplicateContours) {
   Outline o;
   // Same direction nested: nonzero fills the inner one too (winding 2); even-odd makes a ring.
