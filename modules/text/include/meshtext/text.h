@@ -216,7 +216,8 @@ GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& sin
 
 // Appends one font: glyphs[id] is glyph id's glyphlets (missing ids past glyphs.size(), up to
 // glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
-// glyph index = base + glyph id.
+// glyph index = base + glyph id. Glyphs of a font built later go in by appending the font
+// again (a new base); entries already uploaded are never rewritten.
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount,
                     double unitsPerEm);
 
