@@ -11,7 +11,9 @@
 //          fill
 //
 // Both kinds of curve triangle (a, c, b) lie outside the solid region, beside its solid edges.
-// For the partition to hold, no curve triangle may overlap another, nor cross any solid edge.
+// For the partition to hold, no curve triangle may overlap another, nor cross any solid edge;
+// and no solid edge of a curve may run along another solid edge (the CDT needs its
+// constraints to meet at vertices, not to lie on top of each other at a rounding's distance).
 // Resolved pieces meet only at end points, so splitting shrinks overlapping triangles onto
 // their curves until they separate — except where two curves leave a shared end point with
 // the same tangent on the same side (a hole touching the outline tangentially). There no
@@ -62,6 +64,16 @@ Box boxOf(const Vec2* p, int n) {
   return b;
 }
 bool boxesOverlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+// Segments e and f on one line (within tol) that share a stretch longer than tol.
+bool collinearOverlap(const Vec2 e[2], const Vec2 f[2], double tol) {
+  const Vec2 d = e[1] - e[0];
+  const double len = length(d);
+  if (len == 0) return false;
+  if (std::abs(cross(d, f[0] - e[0])) > tol * len || std::abs(cross(d, f[1] - e[0])) > tol * len) return false;
+  const double s0 = dot(d, f[0] - e[0]) / len, s1 = dot(d, f[1] - e[0]) / len;
+  return std::min(std::max(s0, s1), len) - std::max(std::min(s0, s1), 0.0) > tol;
+}
 
 }  // namespace
 
@@ -137,9 +149,16 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
       const Item& a = items[order[x]];
       for (size_t y = x + 1; y < order.size() && items[order[y]].box.x0 < a.box.x1; ++y) {
         const Item& b = items[order[y]];
-        if ((a.n == 2 && b.n == 2) || a.owner == b.owner || !boxesOverlap(a.box, b.box)) continue;
-        if (!convexOverlap(a.p, a.n, b.p, b.n, tol)) continue;
-        // A curve triangle over another, or over a solid edge: split both curves.
+        if (a.owner == b.owner) continue;
+        if (a.n == 2 && b.n == 2) {
+          // Two solid edges along one line (a convex chord over a line of another contour):
+          // the CDT would get near-collinear constraints whose slivers it cannot classify.
+          if ((pieces[a.owner].line && pieces[b.owner].line) || !collinearOverlap(a.p, b.p, tol)) continue;
+        } else if (!boxesOverlap(a.box, b.box) || !convexOverlap(a.p, a.n, b.p, b.n, tol)) {
+          continue;
+        }
+        // A curve triangle over another, over a solid edge, or a curve's solid edge along
+        // another: split the curves.
         mark[a.owner] |= !pieces[a.owner].line;
         mark[b.owner] |= !pieces[b.owner].line;
         any = true;
