@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <random>
 
 #include "meshtext/text.h"
 
@@ -260,6 +261,47 @@ TEST(Resolve, TouchingContours) {
   // A T-junction: a square's corner on another's edge.
   o.contours = {square(0, 0, 400, 400), square(400, 100, 800, 300)};
   buildAndCheck(o, 1000, "T-junction");
+}
+
+TEST(Resolve, RandomSelfIntersectingOutlines) {
+  // Random contours of lines, quadratics and cubics, crossing themselves and each other, half
+  // of them on a coarse grid (coincident points, collinear and overlapping edges, T-junctions),
+  // nonzero and even-odd: each is built and exact, or refused with an Error, never wrong.
+  int errors = 0;
+  for (uint32_t seed = 0; seed < 160; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0, 1000);
+    auto coord = [&]() { return seed % 2 ? std::round(unit(rng) / 100) * 100 : unit(rng); };
+    Outline o;
+    o.fill = seed % 3 == 0 ? FillRule::EvenOdd : FillRule::NonZero;
+    const int contours = 1 + int(rng() % 3);
+    for (int c = 0; c < contours; ++c) {
+      const int n = 3 + int(rng() % 10);
+      std::vector<Vec2> p(n);
+      for (Vec2& v : p) v = {coord(), coord()};
+      Contour ct;
+      for (int i = 0; i < n; ++i) {
+        const Vec2 a = p[i], b = p[(i + 1) % n];
+        switch (rng() % 3) {
+          case 0: ct.segments.push_back(line(a, b)); break;
+          case 1: ct.segments.push_back(quad(a, {coord(), coord()}, b)); break;
+          default: ct.segments.push_back({Segment::Cubic, {a, {unit(rng), unit(rng)}, {unit(rng), unit(rng)}, b}});
+        }
+      }
+      o.contours.push_back(ct);
+    }
+    Expected<GlyphMesh> m = buildGlyphMesh(o);
+    if (!m) {
+      ++errors;
+      continue;
+    }
+    GlyphCheckOptions co = checkOptions(1000, 1024);
+    co.seed = seed;
+    const GlyphCheck r = checkGlyph(o, buildGlyphlets(*m), co);
+    EXPECT_EQ(r.mismatches, 0u) << "seed " << seed << ": first at (" << r.firstMismatch.x << ", " << r.firstMismatch.y
+                                << ") inside=" << r.expected << " covered=" << r.covered;
+  }
+  EXPECT_LE(errors, 2);
 }
 
 // ---- glyphlets and tables ------------------------------------------------------------------
