@@ -65,6 +65,20 @@ Box boxOf(const Vec2* p, int n) {
 }
 bool boxesOverlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
 
+bool samePoint(Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; }
+bool sameEdge(const Vec2 e[2], const Vec2 f[2]) {
+  return (samePoint(e[0], f[0]) && samePoint(e[1], f[1])) || (samePoint(e[0], f[1]) && samePoint(e[1], f[0]));
+}
+
+// Whether q lies on segment e within tol, away from its ends by more than tol.
+bool onInterior(const Vec2 e[2], Vec2 q, double tol) {
+  const Vec2 d = e[1] - e[0];
+  const double len = length(d);
+  if (len <= 2 * tol) return false;
+  const double s = dot(d, q - e[0]) / len;
+  return s > tol && s < len - tol && std::abs(cross(d, q - e[0])) <= tol * len;
+}
+
 // Segments e and f on one line (within tol) that share a stretch longer than tol.
 bool collinearOverlap(const Vec2 e[2], const Vec2 f[2], double tol) {
   const Vec2 d = e[1] - e[0];
@@ -116,6 +130,11 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
   std::vector<Item> items;
   std::vector<uint32_t> order;  // items by box.x0
   std::vector<uint8_t> mark;
+  struct LineSplit {
+    uint32_t line;
+    Vec2 at;
+  };
+  std::vector<LineSplit> lineSplits;
   for (int round = 0;; ++round) {
     const size_t n = pieces.size();
     items.clear();
@@ -143,17 +162,40 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
     std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return items[x].box.x0 < items[y].box.x0; });
     // Touching (shared vertices, collinear edges) is not overlap: a small positive tolerance.
     const double tol = 1e-9 * std::max(scale, 1.0);
+    // A vertex closer than this to a solid edge's interior is on it (as resolution's eps).
+    const double junctionTol = 1e-7 * std::max(scale, 1.0);
     mark.assign(n, 0);
+    lineSplits.clear();
     bool any = false;
     for (size_t x = 0; x < order.size(); ++x) {
       const Item& a = items[order[x]];
-      for (size_t y = x + 1; y < order.size() && items[order[y]].box.x0 < a.box.x1; ++y) {
+      for (size_t y = x + 1; y < order.size() && items[order[y]].box.x0 <= a.box.x1 + junctionTol; ++y) {
         const Item& b = items[order[y]];
         if (a.owner == b.owner) continue;
         if (a.n == 2 && b.n == 2) {
+          const bool bothLines = pieces[a.owner].line && pieces[b.owner].line;
+          if (bothLines) continue;  // resolution already met lines with lines
+          // A vertex of one on the other's interior (a concave control point on a line, a line's
+          // end on a chord): the CDT must see that vertex on the edge exactly, not a rounding
+          // away, or it leaves slivers it cannot classify. Lines are cut there; curves split.
+          bool junction = false;
+          for (const Item* e : {&a, &b}) {
+            const Item& f = e == &a ? b : a;
+            for (int k = 0; k < 2; ++k) {
+              if (!onInterior(e->p, f.p[k], junctionTol)) continue;
+              junction = true;
+              if (pieces[e->owner].line) lineSplits.push_back({e->owner, f.p[k]});
+              else mark[e->owner] = 1;
+            }
+          }
           // Two solid edges along one line (a convex chord over a line of another contour):
-          // the CDT would get near-collinear constraints whose slivers it cannot classify.
-          if ((pieces[a.owner].line && pieces[b.owner].line) || !collinearOverlap(a.p, b.p, tol)) continue;
+          // the same near-collinear constraints.
+          if (junction) {
+            any = true;
+            continue;
+          }
+          // (The same edge twice, as a D's chord and line, is one constraint: no sliver.)
+          if (sameEdge(a.p, b.p) || !collinearOverlap(a.p, b.p, tol)) continue;
         } else if (!boxesOverlap(a.box, b.box) || !convexOverlap(a.p, a.n, b.p, b.n, tol)) {
           continue;
         }
@@ -168,10 +210,26 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
     if (round >= maxRounds)
       return Error{"curve triangles still overlap after " + std::to_string(maxRounds) + " rounds of splitting"};
     std::vector<Piece> next;
-    next.reserve(n + n / 2);
+    next.reserve(n + n / 2 + lineSplits.size());
+    std::sort(lineSplits.begin(), lineSplits.end(), [&](const LineSplit& x, const LineSplit& y) {
+      if (x.line != y.line) return x.line < y.line;
+      const Vec2 d = pieces[x.line].b - pieces[x.line].a;
+      return dot(d, x.at) < dot(d, y.at);
+    });
+    size_t ls = 0;
     for (uint32_t i = 0; i < n; ++i) {
       Piece p = pieces[i];
-      if (!mark[i]) {
+      if (p.line && ls < lineSplits.size() && lineSplits[ls].line == i) {
+        // Cut the line at its junction vertices, which become its exact end points.
+        Vec2 from = p.a;
+        for (; ls < lineSplits.size() && lineSplits[ls].line == i; ++ls) {
+          const Vec2 at = lineSplits[ls].at;
+          if (samePoint(at, from)) continue;
+          next.push_back({from, 0.5 * (from + at), at, true});
+          from = at;
+        }
+        next.push_back({from, 0.5 * (from + p.b), p.b, true});
+      } else if (!mark[i]) {
         next.push_back(p);
       } else if (chordDistance(p) * 0.5 <= flatTolerance) {
         // Max distance of the curve from its chord is half the control point's.
