@@ -45,9 +45,10 @@ std::vector<Piece> piecesFromOutline(const Outline& outline, double eps);
 // For a piece with the fill on its left: a control point on the fill side is concave.
 CurveClass classify(const Piece& piece);
 // Splits curve pieces (t = 1/2, de Casteljau) whose triangles (a, c, b) overlap another curve
-// triangle or cross another piece's solid edge, until none do; a piece that is already within
-// `flatTolerance` of its chord becomes a line instead. Returns the rounds used, or an Error
-// after `maxRounds`.
+// triangle or cross another piece's solid edge, or whose solid edges run along or end on
+// another's, until none do; a piece already within `flatTolerance` of its chord becomes a line
+// instead. Lines with a vertex of a curve's solid edge on them are cut there. Returns the
+// rounds used, or an Error after `maxRounds`.
 Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTolerance, int maxRounds);
 
 // ---- resolve.cpp ----------------------------------------------------------------------------
