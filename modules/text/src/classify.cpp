@@ -188,13 +188,13 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
               else mark[e->owner] = 1;
             }
           }
-          // Two solid edges along one line (a convex chord over a line of another contour):
-          // the same near-collinear constraints.
           if (junction) {
             any = true;
             continue;
           }
-          // (The same edge twice, as a D's chord and line, is one constraint: no sliver.)
+          // Two solid edges along one line (a convex chord over a line of another contour) give
+          // the CDT the same near-collinear constraints. The same edge twice (a D's chord and
+          // line) is one constraint, though: no sliver.
           if (sameEdge(a.p, b.p) || !collinearOverlap(a.p, b.p, tol)) continue;
         } else if (!boxesOverlap(a.box, b.box) || !convexOverlap(a.p, a.n, b.p, b.n, tol)) {
           continue;
