@@ -64,6 +64,9 @@ Box boxOf(const Vec2* p, int n) {
   return b;
 }
 bool boxesOverlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+bool boxesNear(const Box& a, const Box& b, double d) {
+  return a.x0 <= b.x1 + d && b.x0 <= a.x1 + d && a.y0 <= b.y1 + d && b.y0 <= a.y1 + d;
+}
 
 bool samePoint(Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; }
 bool sameEdge(const Vec2 e[2], const Vec2 f[2]) {
@@ -173,8 +176,9 @@ Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTole
         const Item& b = items[order[y]];
         if (a.owner == b.owner) continue;
         if (a.n == 2 && b.n == 2) {
-          const bool bothLines = pieces[a.owner].line && pieces[b.owner].line;
-          if (bothLines) continue;  // resolution already met lines with lines
+          // Resolution already met lines with lines; edges apart by more than junctionTol
+          // can neither meet nor run along each other.
+          if ((pieces[a.owner].line && pieces[b.owner].line) || !boxesNear(a.box, b.box, junctionTol)) continue;
           // A vertex of one on the other's interior (a concave control point on a line, a line's
           // end on a chord): the CDT must see that vertex on the edge exactly, not a rounding
           // away, or it leaves slivers it cannot classify. Lines are cut there; curves split.
