@@ -51,3 +51,32 @@ if(TARGET meshtext-scene-labels)
   target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
   add_dependencies(test_scene_labels meshtext-scene-labels)
 endif()
+meshtext_test(test_glyphs SOURCES test_glyphs.cpp LABELS cpu)
+
+# Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
+# glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,
+# Latin, kana and ideographs). Sample counts keep the suite around a minute on 2 cores.
+function(meshtext_glyphcheck name font)
+  add_test(NAME glyphcheck_${name} COMMAND meshtext-glyphcheck ${font} ${ARGN})
+  set_tests_properties(glyphcheck_${name} PROPERTIES LABELS "fonts;cpu")
+endfunction()
+set(FONTS /usr/share/fonts)
+meshtext_glyphcheck(DejaVuSans ${FONTS}/truetype/dejavu/DejaVuSans.ttf --samples 512)
+meshtext_glyphcheck(DejaVuSerif ${FONTS}/truetype/dejavu/DejaVuSerif.ttf --samples 1024)
+meshtext_glyphcheck(DejaVuSansMono ${FONTS}/truetype/dejavu/DejaVuSansMono.ttf --samples 1024)
+meshtext_glyphcheck(LiberationSans ${FONTS}/truetype/liberation/LiberationSans-Regular.ttf --samples 1024)
+meshtext_glyphcheck(LiberationSerif ${FONTS}/truetype/liberation/LiberationSerif-Regular.ttf --samples 1024)
+meshtext_glyphcheck(NotoSans ${FONTS}/truetype/noto/NotoSans-Regular.ttf --samples 1024)
+meshtext_glyphcheck(SourceSans3 ${FONTS}/opentype/sourcesans3/SourceSans3-Regular.otf --samples 1024)
+meshtext_glyphcheck(InterVariable ${FONTS}/truetype/inter-vf/Inter.var.ttf --samples 1024)
+meshtext_glyphcheck(InterVariableBold ${FONTS}/truetype/inter-vf/Inter.var.ttf --instance Bold --samples 256)
+meshtext_glyphcheck(NotoSansCJK ${FONTS}/opentype/noto/NotoSansCJK-Regular.ttc --face 0
+                    --glyphs 0-1500,14000-15000,30000-31000,60000-60500 --samples 256)
+# The tool's contract: the exact summary line, and non-zero exits with a message for bad input.
+add_test(NAME glyphcheck_summary_line
+         COMMAND meshtext-glyphcheck ${FONTS}/truetype/dejavu/DejaVuSans.ttf --glyphs 36,37,40-45 --samples 64)
+set_tests_properties(glyphcheck_summary_line PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
+  "glyphs=8 built=8 failed=0 mismatched=0 points=[0-9]+ mismatch_rate=0 us_per_glyph=[0-9.]+\n$")
+add_test(NAME glyphcheck_unreadable_font COMMAND meshtext-glyphcheck ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+add_test(NAME glyphcheck_bad_arguments COMMAND meshtext-glyphcheck ${FONTS}/truetype/dejavu/DejaVuSans.ttf --glyphs x)
+set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERTIES LABELS cpu WILL_FAIL TRUE)

@@ -7,16 +7,17 @@
 //
 // One line per failed (not built) or mismatched glyph, then the summary line
 //   glyphs=N built=B failed=F mismatched=M points=P mismatch_rate=R us_per_glyph=T
-// (T: load + mesh + glyphlets, per built glyph, one core). Exit 0 only when F = 0 and M = 0.
-#include <chrono>
+// (T: load + mesh + glyphlets, per built glyph, thread CPU time). Exit 0 only when F = 0 and M = 0.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "../cpu_time.h"
 #include "meshtext/text.h"
 
 using namespace meshtext;
+
 
 namespace {
 
@@ -35,7 +36,7 @@ bool parseUint(const std::string& s, uint32_t& out) {
   return true;
 }
 
-// "all" or comma-separated ids and inclusive ranges A-B.
+// "all" or comma-separated ids and inclusive ranges A-B (ranges are clipped to the font).
 bool parseGlyphs(const std::string& spec, uint32_t glyphCount, std::vector<uint32_t>& out) {
   if (spec == "all") {
     for (uint32_t g = 0; g < glyphCount; ++g) out.push_back(g);
@@ -49,7 +50,7 @@ bool parseGlyphs(const std::string& spec, uint32_t glyphCount, std::vector<uint3
     const size_t dash = item.find('-');
     uint32_t a, b;
     if (dash == std::string::npos) {
-      if (!parseUint(item, a)) return false;
+      if (!parseUint(item, a) || a >= glyphCount) return false;  // a single id must exist
       b = a;
     } else if (!parseUint(item.substr(0, dash), a) || !parseUint(item.substr(dash + 1), b) || b < a) {
       return false;
@@ -92,7 +93,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<uint32_t> glyphs;
-  if (!parseGlyphs(glyphSpec, font->glyphCount, glyphs)) return usage(("bad --glyphs '" + glyphSpec + "'").c_str());
+  if (!parseGlyphs(glyphSpec, font->glyphCount, glyphs))
+    return usage(("bad --glyphs '" + glyphSpec + "' (the font has glyphs 0-" + std::to_string(font->glyphCount - 1) + ")").c_str());
 
   const double upem = font->unitsPerEm;
   MeshOptions meshOptions;
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
   uint64_t points = 0, mismatches = 0;
   double buildSeconds = 0;
   for (uint32_t id : glyphs) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuSeconds();
     Expected<GlyphOutline> outline = loadGlyphOutline(*font, id);
     if (!outline) {
       ++failed;
@@ -120,7 +122,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const GlyphletMesh glyphlets = buildGlyphlets(*mesh);
-    buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    buildSeconds += (cpuSeconds() - t0);
     ++built;
     check.seed = id + 1;
     const GlyphCheck r = checkGlyph(outline->outline, glyphlets, check);

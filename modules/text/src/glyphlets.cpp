@@ -9,7 +9,6 @@
 // repeated in the next glyphlet. When a connected piece is done and room is left, the glyphlet
 // goes on with the next unassigned triangle. Most Latin glyphs fit one glyphlet.
 #include <algorithm>
-#include <unordered_map>
 
 #include "meshtext/text.h"
 
@@ -19,13 +18,37 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
   GlyphletMesh out;
   const size_t nt = mesh.triangles.size();
   if (nt == 0) return out;
+  if (mesh.vertices.size() <= MT_GLYPHLET_MAX_VERTICES && nt <= MT_GLYPHLET_MAX_TRIANGLES) {
+    // The common case (most Latin glyphs): the whole mesh is one glyphlet.
+    out.vertices = mesh.vertices;
+    for (const MeshTriangle& t : mesh.triangles) out.triangles.push_back(gpu::packTriangle(t.v[0], t.v[1], t.v[2], uint32_t(t.type)));
+    out.glyphlets.push_back({0, 0, uint32_t(mesh.vertices.size()), uint32_t(nt)});
+    return out;
+  }
 
-  // Triangle adjacency through shared edges (undirected vertex pairs).
-  std::unordered_map<uint64_t, std::vector<uint32_t>> byEdge;
-  byEdge.reserve(nt * 3);
-  auto edgeKey = [](uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
-  for (uint32_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) byEdge[edgeKey(mesh.triangles[t].v[k], mesh.triangles[t].v[(k + 1) % 3])].push_back(t);
+  // Triangle adjacency through shared edges: triangles by vertex (counting sort), then for each
+  // edge (a, b) of t the other triangles at a that also hold b.
+  const size_t nv = mesh.vertices.size();
+  std::vector<uint32_t> atStart(nv + 1, 0), at(nt * 3);
+  for (const MeshTriangle& t : mesh.triangles)
+    for (uint32_t v : t.v) ++atStart[v + 1];
+  for (size_t v = 0; v < nv; ++v) atStart[v + 1] += atStart[v];
+  {
+    std::vector<uint32_t> fill(atStart.begin(), atStart.end() - 1);
+    for (uint32_t t = 0; t < nt; ++t)
+      for (uint32_t v : mesh.triangles[t].v) at[fill[v]++] = t;
+  }
+  auto forNeighbours = [&](uint32_t t, auto&& f) {
+    const MeshTriangle& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = tri.v[k], b = tri.v[(k + 1) % 3];
+      for (uint32_t i = atStart[a]; i < atStart[a + 1]; ++i) {
+        const uint32_t n = at[i];
+        const MeshTriangle& o = mesh.triangles[n];
+        if (n != t && (o.v[0] == b || o.v[1] == b || o.v[2] == b)) f(n);
+      }
+    }
+  };
 
   std::vector<uint8_t> assigned(nt, 0);
   std::vector<uint32_t> localOf(mesh.vertices.size(), UINT32_MAX);  // global -> local, this glyphlet
@@ -69,9 +92,9 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
       out.triangles.push_back(gpu::packTriangle(local[0], local[1], local[2], uint32_t(tri.type)));
       ++g.triangleCount;
       assigned[t] = 1;
-      for (int k = 0; k < 3; ++k)
-        for (uint32_t n : byEdge[edgeKey(tri.v[k], tri.v[(k + 1) % 3])])
-          if (!assigned[n]) queue.push_back(n);
+      forNeighbours(t, [&](uint32_t n) {
+        if (!assigned[n]) queue.push_back(n);
+      });
     }
     g.vertexCount = uint32_t(locals.size());
     for (uint32_t v : locals) localOf[v] = UINT32_MAX;

@@ -31,27 +31,39 @@ namespace {
 struct PointSet {
   double eps;
   std::vector<Vec2> pos;
-  std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+  std::vector<uint32_t> next;   // chain of points in the same hash slot
+  std::vector<uint32_t> heads;  // open hash of grid cells (size a power of two), UINT32_MAX = empty
+  uint32_t mask = 0;
 
-  uint64_t key(int64_t cx, int64_t cy) const { return (uint64_t(cx) << 32) ^ uint64_t(uint32_t(cy)); }
+  PointSet(double e, size_t expected) : eps(e) {
+    size_t size = 64;
+    while (size < 4 * expected) size *= 2;
+    heads.assign(size, UINT32_MAX);
+    mask = uint32_t(size - 1);
+    pos.reserve(expected);
+    next.reserve(expected);
+  }
+  uint32_t slot(int64_t cx, int64_t cy) const {
+    return uint32_t((uint64_t(cx) * 0x9E3779B97F4A7C15ull ^ uint64_t(cy) * 0xC2B2AE3D27D4EB4Full) >> 40) & mask;
+  }
   uint32_t add(Vec2 p) {
-    const double cell = 2 * eps;
+    const double cell = 2 * eps;  // a point within eps lies in this cell or a neighbour
     const int64_t cx = int64_t(std::floor(p.x / cell)), cy = int64_t(std::floor(p.y / cell));
     uint32_t best = UINT32_MAX;
     double bestD = eps;
     for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = grid.find(key(cx + dx, cy + dy));
-        if (it == grid.end()) continue;
-        for (uint32_t id : it->second) {
-          const double d = length(pos[id] - p);
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (uint32_t id = heads[slot(cx + dx, cy + dy)]; id != UINT32_MAX; id = next[id]) {
+          const double d = length(pos[id] - p);  // slots may mix cells: compare distances only
           if (d <= bestD) bestD = d, best = id;
         }
-      }
     if (best != UINT32_MAX) return best;
+    const uint32_t id = uint32_t(pos.size());
     pos.push_back(p);
-    grid[key(cx, cy)].push_back(uint32_t(pos.size() - 1));
-    return uint32_t(pos.size() - 1);
+    uint32_t& head = heads[slot(cx, cy)];
+    next.push_back(head);
+    head = id;
+    return id;
   }
 };
 
@@ -245,7 +257,9 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   for (int i = 0; i + 1 < nb; ++i) {
     const double t0 = breaks[i], t1 = breaks[i + 1];
     if (skipMid && t0 <= 0.5 && 0.5 <= t1) continue;
-    const double y0 = at(p, t0).y, y1 = at(p, t1).y;
+    // End points exactly (a + 1 (b - a) need not round to b): pieces that meet must agree on
+    // their shared point's y, or the half-open rule counts a vertex twice or never.
+    const double y0 = t0 == 0 ? p.a.y : at(p, t0).y, y1 = t1 == 1 ? p.b.y : at(p, t1).y;
     if (y0 == y1) continue;
     const bool up = y1 > y0;
     if (!(o.y >= std::min(y0, y1) && o.y < std::max(y0, y1))) continue;
@@ -268,6 +282,8 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   return w;
 }
 
+bool inBox(const std::array<double, 4>& b, Vec2 p) { return p.x >= b[0] && p.y >= b[1] && p.x <= b[2] && p.y <= b[3]; }
+
 bool filled(int w, FillRule rule) { return rule == FillRule::NonZero ? w != 0 : (w & 1) != 0; }
 
 }  // namespace
@@ -276,7 +292,7 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   const size_t n = input.size();
   Resolved result;
   if (n == 0) return result;
-  PointSet points{eps, {}, {}};
+  PointSet points(eps, 2 * n + 16);
   std::vector<uint32_t> startId(n), endId(n);
   for (size_t i = 0; i < n; ++i) {
     startId[i] = points.add(input[i].a);
@@ -285,10 +301,11 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
 
   // 1. Pairwise intersections, with a box sweep over x.
   struct Split {
-    double t;
+    uint32_t piece;
     uint32_t id;
+    double t;
   };
-  std::vector<std::vector<Split>> splits(n);
+  std::vector<Split> splits;
   std::vector<std::array<double, 4>> box(n);
   for (size_t i = 0; i < n; ++i) {
     const Piece& p = input[i];
@@ -302,9 +319,8 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   std::vector<Hit> hits;
   auto record = [&](uint32_t i, uint32_t j, const Hit& h) {
     const uint32_t id = points.add(h.p);
-    splits[i].push_back({h.t, id});
-    splits[j].push_back({h.u, id});
-    ++result.intersections;
+    if (id != startId[i] && id != endId[i]) splits.push_back({i, id, h.t});
+    if (id != startId[j] && id != endId[j]) splits.push_back({j, id, h.u});
   };
   for (size_t oi = 0; oi < n; ++oi) {
     const uint32_t i = order[oi];
@@ -316,13 +332,20 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
       const int na = hull(A, ha), nb = hull(B, hb);
       if (!convexOverlap(ha, na, hb, nb, -eps)) continue;  // farther apart than eps
       // End points on the other piece (T-junctions, touches, coincident stretches).
+      // An end point shared with the other piece's end needs no split; one outside the other's
+      // box (widened by eps) cannot lie on it.
+      const uint32_t ea[2] = {startId[i], endId[i]}, eb[2] = {startId[j], endId[j]};
       for (int e = 0; e < 2; ++e) {
         const Vec2 pa = e ? A.b : A.a;
-        const double u = closestParam(B, pa);
-        if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        if (ea[e] != eb[0] && ea[e] != eb[1] && inBox(box[j], pa)) {
+          const double u = closestParam(B, pa);
+          if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        }
         const Vec2 pb = e ? B.b : B.a;
-        const double t = closestParam(A, pb);
-        if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+        if (eb[e] != ea[0] && eb[e] != ea[1] && inBox(box[i], pb)) {
+          const double t = closestParam(A, pb);
+          if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+        }
       }
       // Hulls that only touch: the pieces can meet only at those end points.
       if (!convexOverlap(ha, na, hb, nb, 1e-12 * (std::abs(A.a.x) + std::abs(A.a.y) + 1))) continue;
@@ -360,10 +383,13 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   };
   std::vector<Cut> cuts;
   cuts.reserve(n * 2);
-  for (size_t i = 0; i < n; ++i) {
-    std::vector<Split>& s = splits[i];
-    std::erase_if(s, [&](const Split& x) { return x.id == startId[i] || x.id == endId[i]; });
-    std::sort(s.begin(), s.end(), [](const Split& x, const Split& y) { return x.t < y.t; });
+  std::sort(splits.begin(), splits.end(), [](const Split& x, const Split& y) {
+    return x.piece != y.piece ? x.piece < y.piece : x.t < y.t;
+  });
+  std::vector<uint8_t> splitsSomething(points.pos.size(), 0);
+  for (const Split& x : splits) result.intersections += !splitsSomething[x.id], splitsSomething[x.id] = 1;
+  size_t next = 0;
+  for (uint32_t i = 0; i < n; ++i) {
     double t0 = 0;
     uint32_t id0 = startId[i];
     auto emit = [&](double t1, uint32_t id1) {
@@ -377,7 +403,7 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
       t0 = t1;
       id0 = id1;
     };
-    for (const Split& x : s) emit(x.t, x.id);
+    for (; next < splits.size() && splits[next].piece == i; ++next) emit(splits[next].t, splits[next].id);
     emit(1, endId[i]);
   }
 
@@ -387,41 +413,48 @@ Expected<Resolved> resolveFillRegion(const std::vector<Piece>& input, FillRule f
   std::vector<int> groupD;         // net count of pieces along the representative
   std::vector<uint32_t> groupRep;  // representative cut
   {
-    std::unordered_map<uint64_t, std::vector<uint32_t>> byEnds;  // key -> groups
-    for (uint32_t k = 0; k < m; ++k) {
-      const Cut& c = cuts[k];
-      const uint64_t key = (uint64_t(std::min(c.a, c.b)) << 32) | std::max(c.a, c.b);
-      auto& gs = byEnds[key];
-      uint32_t g = UINT32_MAX;
-      for (uint32_t cand : gs) {
-        const Cut& r = cuts[groupRep[cand]];
-        if (r.p.line != c.p.line) continue;
-        if (c.p.line || length(r.p.c - c.p.c) <= 4 * eps) {
-          g = cand;
-          break;
+    // Cuts sorted by their (unordered) end points; coincident ones are neighbours in the order.
+    auto endsKey = [&](uint32_t k) {
+      return (uint64_t(std::min(cuts[k].a, cuts[k].b)) << 32) | std::max(cuts[k].a, cuts[k].b);
+    };
+    std::vector<uint32_t> byEnds(m);
+    for (uint32_t k = 0; k < m; ++k) byEnds[k] = k;
+    std::sort(byEnds.begin(), byEnds.end(), [&](uint32_t x, uint32_t y) { return endsKey(x) < endsKey(y); });
+    for (size_t r0 = 0; r0 < m;) {
+      size_t r1 = r0;
+      while (r1 < m && endsKey(byEnds[r1]) == endsKey(byEnds[r0])) ++r1;
+      const size_t firstGroup = groupRep.size();
+      for (size_t x = r0; x < r1; ++x) {
+        const uint32_t k = byEnds[x];
+        const Cut& c = cuts[k];
+        uint32_t g = UINT32_MAX;
+        for (size_t cand = firstGroup; cand < groupRep.size(); ++cand) {
+          const Cut& r = cuts[groupRep[cand]];
+          if (r.p.line == c.p.line && (c.p.line || length(r.p.c - c.p.c) <= 4 * eps)) {
+            g = uint32_t(cand);
+            break;
+          }
         }
+        if (g == UINT32_MAX) {
+          g = uint32_t(groupRep.size());
+          groupRep.push_back(k);
+          groupD.push_back(0);
+        }
+        groupOf[k] = g;
+        groupD[g] += cuts[groupRep[g]].a == c.a ? 1 : -1;
       }
-      if (g == UINT32_MAX) {
-        g = uint32_t(groupRep.size());
-        groupRep.push_back(k);
-        groupD.push_back(0);
-        gs.push_back(g);
-      }
-      groupOf[k] = g;
-      groupD[g] += cuts[groupRep[g]].a == c.a ? 1 : -1;
+      r0 = r1;
     }
   }
   const size_t ng = groupRep.size();
 
   // Degree of each point over groups, for chains.
   std::vector<uint32_t> degree(points.pos.size(), 0);
-  std::vector<std::vector<uint32_t>> groupsAt(points.pos.size());
+  std::vector<std::array<uint32_t, 2>> groupsAt(points.pos.size());  // the first two groups
   for (uint32_t g = 0; g < ng; ++g) {
     const Cut& r = cuts[groupRep[g]];
-    ++degree[r.a];
-    ++degree[r.b];
-    groupsAt[r.a].push_back(g);
-    groupsAt[r.b].push_back(g);
+    for (uint32_t v : {r.a, r.b})
+      if (degree[v]++ < 2) groupsAt[v][degree[v] - 1] = g;
   }
 
   // 5. Winding numbers beside each group (left, right of its representative).

@@ -45,16 +45,17 @@ std::vector<Piece> piecesFromOutline(const Outline& outline, double eps);
 // For a piece with the fill on its left: a control point on the fill side is concave.
 CurveClass classify(const Piece& piece);
 // Splits curve pieces (t = 1/2, de Casteljau) whose triangles (a, c, b) overlap another curve
-// triangle or cross another piece's solid edge, until none do; a piece that is already within
-// `flatTolerance` of its chord becomes a line instead. Returns the rounds used, or an Error
-// after `maxRounds`.
+// triangle or cross another piece's solid edge, or whose solid edges run along or end on
+// another's, until none do; a piece already within `flatTolerance` of its chord becomes a line
+// instead. Lines with a vertex of a curve's solid edge on them are cut there. Returns the
+// rounds used, or an Error after `maxRounds`.
 Expected<int> splitOverlappingCurves(std::vector<Piece>& pieces, double flatTolerance, int maxRounds);
 
 // ---- resolve.cpp ----------------------------------------------------------------------------
 
 struct Resolved {
   std::vector<Piece> pieces;  // non-crossing, fill on the left
-  uint32_t intersections = 0;
+  uint32_t intersections = 0;  // points that split a piece in its interior
 };
 // DESIGN.md §1 "resolve the fill region". `eps` (font units): points closer than this are
 // one point; curves closer than this touch.
@@ -82,7 +83,8 @@ inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double length(Vec2 a) { return std::sqrt(dot(a, a)); }
-inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
+// (1 - t) a + t b: exactly a at t = 0 and exactly b at t = 1 (a + t (b - a) is not, at t = 1).
+inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {(1 - t) * a.x + t * b.x, (1 - t) * a.y + t * b.y}; }
 inline Vec2 quadAt(Vec2 a, Vec2 c, Vec2 b, double t) { return lerp(lerp(a, c, t), lerp(c, b, t), t); }
 inline Vec2 perp(Vec2 a) { return {-a.y, a.x}; }
 

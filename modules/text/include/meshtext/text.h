@@ -93,6 +93,8 @@ struct FontOptions {
   std::string instance;
 };
 
+// A loaded face. Copies share one FreeType face, which is not thread-safe: use a Font and its
+// copies from one thread at a time (load the font once per thread to build in parallel).
 struct Font {
   std::shared_ptr<FontFace> face;  // shared: copies of a Font use the same FreeType face
   std::string name;                // the file path, or the name given for memory fonts
@@ -107,6 +109,10 @@ Expected<Font> loadFont(const std::string& path, const FontOptions& options = {}
 // The bytes are kept alive by the Font. `name` is used in error messages.
 Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions& options = {},
                                   const std::string& name = "<memory>");
+
+// The glyph id of a Unicode code point through the font's character map; 0 (.notdef) where
+// the font has none.
+uint32_t glyphForCodepoint(const Font& font, char32_t codepoint);
 
 // Unhinted metrics in font units (y up): advance, bearings from the glyph origin, exact bounds
 // of the outline (curve extrema, FT_Outline_Get_BBox). Empty glyphs have zero bounds.
@@ -136,17 +142,17 @@ struct CurveTolerance {
 // The tolerance in font units for a font of `unitsPerEm`.
 double curveToleranceUnits(double unitsPerEm, const CurveTolerance& tolerance = {});
 
-// Replaces every cubic by quadratics within `tolerance` font units (parametric distance, so
-// also Hausdorff distance), keeping end points; tangent directions are kept except where a
-// piece holds an inflection. Lines and quadratics are copied.
+// Replaces every cubic by quadratics within `tolerance` font units, keeping end points and
+// end tangents (cubics are first cut at their inflections; the fewest equal pieces that fit
+// are used; outline.cpp says how the error is bounded). Lines and quadratics are copied.
 Outline cubicsToQuadratics(const Outline& outline, double tolerance);
 
 // ---- Glyph meshes from outlines (classify.cpp, resolve.cpp, triangulate.cpp, mesh.cpp) -----
 
 struct MeshOptions {
-  // Font units. Cubics are approximated within it; curve pieces that still overlap after
-  // splitting become lines once they are this flat (see classify.cpp). Set from the font:
-  // curveToleranceUnits(unitsPerEm).
+  // Font units. Cubics are approximated within it; curve pieces whose triangles still overlap
+  // after splitting become lines once within tolerance / 8 of their chord (classify.cpp). Set
+  // it from the font: curveToleranceUnits(unitsPerEm).
   double tolerance = 0.125;
   int maxSplitRounds = 24;  // bound on the t = 1/2 splitting of overlapping curve triangles
 };
@@ -154,7 +160,7 @@ struct MeshOptions {
 // Counts of what was built, for tools and tests.
 struct MeshStats {
   uint32_t resolvedPieces = 0;  // boundary pieces kept by fill-region resolution
-  uint32_t intersections = 0;   // split points found between segments
+  uint32_t intersections = 0;   // points where resolution split a segment (crossings, touches)
   uint32_t splitRounds = 0;     // rounds of t = 1/2 splitting that were needed
 };
 
@@ -178,6 +184,18 @@ double outlineArea(const Outline& outline);
 // across shared edges) so neighbouring triangles stay together. Triangle words:
 // gpu::packTriangle(local a, c, b, type), paint index 0 (bits 26-31, shaders/shared.h).
 GlyphletMesh buildGlyphlets(const GlyphMesh& mesh);
+
+// ---- One glyph of a font, all stages (mesh.cpp) ---------------------------------------------
+
+struct Glyph {
+  GlyphMetrics metrics;    // font units
+  GlyphMesh mesh;          // font units
+  GlyphletMesh glyphlets;  // what goes into the GPU glyph tables
+};
+// loadGlyphOutline, buildGlyphMesh with the font's tolerance (curveToleranceUnits), and
+// buildGlyphlets. Errors name the font and the glyph.
+Expected<Glyph> buildGlyph(const Font& font, uint32_t glyphId, const CurveTolerance& tolerance = {},
+                           MeshStats* stats = nullptr);
 
 // ---- GPU glyph tables (glyph_tables.cpp, DESIGN.md §2) --------------------------------------
 
