@@ -3,7 +3,8 @@ add_library(meshtext_engine
   src/resources.cpp
   src/frames.cpp
   src/pipelines.cpp
-  src/png.cpp)
+  src/png.cpp
+  src/textures.cpp)
 add_library(meshtext::engine ALIAS meshtext_engine)
 target_include_directories(meshtext_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

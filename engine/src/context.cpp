@@ -266,6 +266,10 @@ Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) 
   F.pipelineStatistics = f2Q.features.pipelineStatisticsQuery;
   F.meshShaderQueries = F.pipelineStatistics && meshQ.meshShaderQueries;
   F.barycentrics = options.enableBarycentrics && chosen->barycentrics && baryQ.fragmentShaderBarycentric;
+  // The indirect vertex baseline (modules/text/src/indirect_baseline.cpp): one
+  // vkCmdDrawIndexedIndirect with a command per character and firstInstance = character.
+  F.multiDrawIndirect = f2Q.features.multiDrawIndirect && f2Q.features.drawIndirectFirstInstance;
+  L.maxDrawIndirectCount = ctx->properties.limits.maxDrawIndirectCount;
   F.timestamps = qs[ctx->queueFamily].timestampValidBits > 0 && ctx->properties.limits.timestampPeriod > 0;
 
   // Logical device.
@@ -293,6 +297,8 @@ Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) 
   VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
   f2.features.sampleRateShading = VK_TRUE;
   f2.features.pipelineStatisticsQuery = F.pipelineStatistics ? VK_TRUE : VK_FALSE;
+  f2.features.multiDrawIndirect = F.multiDrawIndirect ? VK_TRUE : VK_FALSE;
+  f2.features.drawIndirectFirstInstance = F.multiDrawIndirect ? VK_TRUE : VK_FALSE;
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -73,6 +73,12 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
   return b;
 }
 
+Buffer createBufferWithData(const Context& ctx, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  Buffer b = createBuffer(ctx, bytes < 16 ? 16 : bytes, usage, MemoryUse::DeviceLocal);
+  uploadToBuffer(ctx, b, 0, data, bytes);
+  return b;
+}
+
 void destroyBuffer(const Context& ctx, Buffer& b) {
   if (b.buffer) ctx.vk.DestroyBuffer(ctx.device, b.buffer, nullptr);
   if (b.memory) ctx.vk.FreeMemory(ctx.device, b.memory, nullptr);
@@ -147,8 +153,6 @@ void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffse
 
 // ---- images ---------------------------------------------------------------------------------
 
-namespace {
-
 Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, VkSampleCountFlagBits samples,
                   VkImageUsageFlags usage, VkImageAspectFlags aspect) {
   const VulkanFunctions& vk = ctx.vk;
@@ -167,6 +171,7 @@ Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, V
   VK_CHECK(vk.CreateImage(ctx.device, &info, nullptr, &img.image));
   VkMemoryRequirements req;
   vk.GetImageMemoryRequirements(ctx.device, img.image, &req);
+  img.bytes = req.size;
   img.memory = allocate(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, false, nullptr);
   VK_CHECK(vk.BindImageMemory(ctx.device, img.image, img.memory, 0));
   VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -184,8 +189,6 @@ void destroyImage(const Context& ctx, Image& img) {
   if (img.memory) ctx.vk.FreeMemory(ctx.device, img.memory, nullptr);
   img = Image{};
 }
-
-}  // namespace
 
 void imageBarrier(const Context& ctx, VkCommandBuffer cmd, Image& image, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,

@@ -74,6 +74,7 @@ struct DeviceFeatures {
   bool sampleRateShading = false;
   bool timestamps = false;          // graphics queue has timestampValidBits > 0
   bool swapchain = false;
+  bool multiDrawIndirect = false;   // multiDrawIndirect + drawIndirectFirstInstance enabled
 };
 
 struct DeviceLimits {
@@ -95,6 +96,7 @@ struct DeviceLimits {
   VkDeviceSize maxStorageBufferRange = 0;
   uint32_t maxPushConstantsSize = 0;
   bool standardSampleLocations = false;
+  uint32_t maxDrawIndirectCount = 1;  // commands per vkCmdDraw*Indirect
 };
 
 struct Context {
@@ -145,6 +147,9 @@ void destroyBuffer(const Context& ctx, Buffer& buffer);
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits for the copy.
 void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffset, const void* data,
                     VkDeviceSize size);
+// A DeviceLocal buffer holding `bytes` of `data` (at least 16 bytes, so empty tables still
+// bind), filled by uploadToBuffer.
+Buffer createBufferWithData(const Context& ctx, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage);
 // Makes host writes of a mapped buffer visible to the device (no-op when coherent).
 void flushBuffer(const Context& ctx, const Buffer& buffer, VkDeviceSize offset, VkDeviceSize size);
 void invalidateBuffer(const Context& ctx, const Buffer& buffer);
@@ -163,7 +168,28 @@ struct Image {
   VkImageView view = VK_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // tracked by the functions below
+  VkDeviceSize bytes = 0;                            // device memory it holds
 };
+
+// A 2D image with one mip level and its view (layout UNDEFINED).
+Image createImage(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkSampleCountFlagBits samples,
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect);
+void destroyImage(const Context& ctx, Image& image);
+
+// A sampled texture: `pixels` (tightly packed rows, top first, texel size of `format`)
+// copied in and left in SHADER_READ_ONLY_OPTIMAL, a linear clamp-to-edge sampler, and a
+// descriptor set with the combined image sampler at binding 0 for `stages`. The
+// descriptor-set path works everywhere (no descriptor indexing).
+struct Texture {
+  Image image;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+};
+Texture createTexture(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, const void* pixels,
+                      VkDeviceSize bytes, VkShaderStageFlags stages);
+void destroyTexture(const Context& ctx, Texture& texture);
 
 struct RenderTargetDesc {
   uint32_t width = 0, height = 0;

@@ -69,6 +69,13 @@
   X(DestroyPipeline)                       \
   X(CreateDescriptorSetLayout)             \
   X(DestroyDescriptorSetLayout)            \
+  X(CreateDescriptorPool)                  \
+  X(DestroyDescriptorPool)                 \
+  X(AllocateDescriptorSets)                \
+  X(UpdateDescriptorSets)                  \
+  X(CmdBindDescriptorSets)                 \
+  X(CreateSampler)                         \
+  X(DestroySampler)                        \
   X(CreateCommandPool)                     \
   X(DestroyCommandPool)                    \
   X(ResetCommandPool)                      \
