@@ -23,11 +23,11 @@ layout(location = 0) in vec2 inLocal;
 layout(location = 0) sample in vec2 inLocal;
 #endif
 #endif
-layout(location = 1) perprimitiveEXT flat in uint inType;
-layout(location = 2) perprimitiveEXT flat in vec4 inU;
-layout(location = 3) perprimitiveEXT flat in vec4 inV;
-layout(location = 4) perprimitiveEXT flat in vec4 inColor;
-layout(location = 5) perprimitiveEXT flat in vec4 inClip;  // pixels; x0 < -1e29: no clip
+// Layout of text.mesh.glsl's outputs (why colour and clip are per-vertex: see there).
+layout(location = 1) flat in vec4 inColor;
+layout(location = 2) flat in vec4 inClip;  // pixels; x0 < -1e29: no clip
+layout(location = 3) perprimitiveEXT flat in vec4 inU;  // w: the triangle type
+layout(location = 4) perprimitiveEXT flat in vec4 inV;
 
 layout(location = 0) out vec4 outColor;
 
@@ -55,6 +55,7 @@ vec2 interpolatedUV() {
 }
 
 void main() {
+  const uint inType = uint(inU.w);
   vec2 uv = interpolatedUV();
 #ifdef MT_SAMPLE_MASK
   vec2 dx = dFdx(uv), dy = dFdy(uv);  // before any discard: helpers still run here

@@ -15,13 +15,17 @@ layout(triangles, max_vertices = MT_GLYPHLET_MAX_VERTICES, max_primitives = MT_G
 
 taskPayloadSharedEXT TextPayload payload;
 
+// Outputs are kept few: an implementation reserves the declared maxima for every workgroup
+// (lavapipe allocates and clears them per draw), and a per-primitive slot costs 124 entries
+// where a per-vertex one costs 64. Colour and clip rectangle are the run's, the same on
+// every vertex of a glyphlet, so they are flat per-vertex outputs (any provoking vertex
+// gives the same value); the triangle type rides in U.w. Measured on lavapipe (Mesa 25.0.7,
+// meshtext-bench): 5 per-primitive slots -> 2 took 1,000 characters from 62 to 16 ms GPU.
 layout(location = 0) out vec2 outLocal[];  // glyph-local position, font units: (u,v) source
-layout(location = 1) perprimitiveEXT out uint outType[];
-layout(location = 2) perprimitiveEXT out vec4 outU[];  // u = dot(xy, local) + z
-layout(location = 3) perprimitiveEXT out vec4 outV[];  // v = dot(xy, local) + z
-layout(location = 4) perprimitiveEXT out vec4 outColor[];
-
-layout(location = 5) perprimitiveEXT out vec4 outClip[];  // pixels (x0, y0, x1, y1)
+layout(location = 1) flat out vec4 outColor[];  // premultiplied linear RGBA of the run
+layout(location = 2) flat out vec4 outClip[];   // pixels (x0, y0, x1, y1)
+layout(location = 3) perprimitiveEXT out vec4 outU[];  // u = dot(xy, local) + z; w = float(type)
+layout(location = 4) perprimitiveEXT out vec4 outV[];  // v = dot(xy, local) + z
 
 void main() {
   uint meshIndex = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
@@ -54,15 +58,14 @@ void main() {
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;
     outLocal[i] = local;
+    outColor[i] = run.color;
+    outClip[i] = clipRect;
   }
   for (uint i = gl_LocalInvocationIndex; i < g.triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint w = TriangleRef(pc.triangles).t[g.triangleBase + i];
     uvec3 idx = uvec3(bitfieldExtract(w, 0, 8), bitfieldExtract(w, 8, 8), bitfieldExtract(w, 16, 8));
     uint type = bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
     gl_PrimitiveTriangleIndicesEXT[i] = idx;
-    outType[i] = type;
-    outColor[i] = run.color;
-    outClip[i] = clipRect;
     vec4 U = vec4(0.0), V = vec4(0.0);
 #ifndef MT_BARYCENTRIC
     if (type != MT_TRI_SOLID) {
@@ -77,6 +80,7 @@ void main() {
       V = vec4(kv, -dot(kv, a), 0.0);
     }
 #endif
+    U.w = float(type);  // a small whole number: exact as a float (bits could be flushed as denormals)
     outU[i] = U;
     outV[i] = V;
   }
