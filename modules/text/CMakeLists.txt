@@ -41,3 +41,11 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag
 # Shaping and layout.
 target_sources(meshtext_text PRIVATE src/shaping.cpp)
 target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz)
+
+# Comparison paths for meshtext-bench (docs/PERFORMANCE.md): (c) one indirect vertex-pipeline
+# draw, (d) a FreeType coverage atlas.
+target_sources(meshtext_text PRIVATE src/indirect_baseline.cpp src/atlas_text.cpp)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.vert.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.frag.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.vert.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.frag.glsl)

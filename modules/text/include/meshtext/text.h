@@ -416,6 +416,113 @@ void destroyVertexBaseline(const Context& ctx, VertexBaseline& baseline);
 uint32_t recordVertexBaseline(const Context& ctx, VkCommandBuffer cmd, const VertexBaseline& baseline,
                               std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs);
 
+// ---- Path (c): the vertex pipeline in one indirect draw (indirect_baseline.cpp) ------------------
+//
+// The strongest vertex-pipeline version: every glyph's mesh once in shared vertex and index
+// buffers (vertices duplicated where (u,v) differ, as in the baseline; the triangle type per
+// vertex, so solid, convex and concave triangles share one index range; 16-bit local
+// indices with a per-glyph vertexOffset), and all characters of a frame in ONE
+// vkCmdDrawIndexedIndirect: one VkDrawIndexedIndirectCommand per character with
+// firstInstance = the character's index, by which the vertex shader reads its pen and run.
+// Same image as the mesh path (clip rectangles are not supported, as in the baseline).
+struct IndirectVertex {
+  float x, y;     // font units
+  float u, v;     // canonical (u,v); (0,0) on solid-only vertices
+  uint32_t type;  // MT_TRI_*
+};
+struct IndirectGlyph {
+  uint32_t firstIndex = 0, indexCount = 0;  // 0: empty glyph, no command is written
+  int32_t vertexOffset = 0;
+  float invUnitsPerEm = 0;
+};
+struct IndirectTables {
+  std::vector<IndirectVertex> vertices;
+  std::vector<uint16_t> indices;       // local to the glyph's vertexOffset
+  std::vector<IndirectGlyph> glyphs;   // by the same global glyph index as GlyphTables
+};
+// Appends the glyph's data and makes it glyph `index` (growing `glyphs` with empty ones).
+// Error when the glyph needs more than 65,536 vertices (16-bit local indices).
+Status setIndirectGlyph(IndirectTables& tables, uint32_t index, const GlyphMesh& mesh, float invUnitsPerEm);
+
+struct IndirectBaseline {
+  TextPipelineDesc desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  Buffer vertices, indices;
+  std::vector<IndirectGlyph> glyphs;
+  uint32_t maxDrawCount = 1;  // the device's maxDrawIndirectCount
+  VkDeviceSize bytes() const { return vertices.size + indices.size; }  // GPU glyph data
+};
+// Error when the device lacks multiDrawIndirect / drawIndirectFirstInstance or the sample count.
+Expected<IndirectBaseline> createIndirectBaseline(const Context& ctx, const TextPipelineDesc& desc,
+                                                  const IndirectTables& tables);
+void destroyIndirectBaseline(const Context& ctx, IndirectBaseline& baseline);
+
+// One frame's indirect commands and character data, in the frame's upload arena.
+struct IndirectFrame {
+  VkBuffer commands = VK_NULL_HANDLE;
+  VkDeviceSize commandsOffset = 0;  // bytes
+  uint32_t drawCount = 0;           // characters with a non-empty glyph
+  VkDeviceAddress characters = 0, runs = 0;
+};
+// Writes one VkDrawIndexedIndirectCommand per non-empty character and a GpuIndirectCharacter
+// per character (CPU work: a few ns per character, measured by meshtext-bench).
+IndirectFrame buildIndirectFrame(const Context& ctx, Frame& frame, const IndirectBaseline& baseline,
+                                 std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs);
+// Inside rendering. Records one vkCmdDrawIndexedIndirect (more only past maxDrawIndirectCount
+// commands); returns the number of draw calls recorded.
+uint32_t recordIndirect(const Context& ctx, VkCommandBuffer cmd, const IndirectBaseline& baseline,
+                        const IndirectFrame& frame);
+
+// ---- Path (d): textured quads from a FreeType coverage atlas (atlas_text.cpp) ------------------
+//
+// What most engines ship, and the lower bound of the comparison (not resolution independent:
+// each glyph is rasterized once per size it is drawn at). FreeType FT_Render_Glyph
+// (FT_RENDER_MODE_NORMAL, 8-bit exact-area coverage) of every (glyph, size) into one R8
+// atlas (shelf packing, glyphs sorted by height, a blank border of `padding` texels), one
+// indexed draw of quads for all characters, bilinear sampling, premultiplied "over".
+struct AtlasOptions {
+  bool hinting = false;    // false: FT_LOAD_NO_HINTING (the same outlines as the mesh path)
+  uint32_t width = 2048;   // atlas width in texels; the height grows to fit
+  uint32_t padding = 1;    // blank texels around each bitmap (bilinear footprint)
+};
+
+struct GlyphAtlas {
+  TextPipelineDesc desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  Texture texture;                   // R8 coverage
+  Buffer entries;                    // GpuAtlasEntry[], device local
+  Buffer quadIndices;                // 6 per quad, grown on demand
+  uint32_t quadCapacity = 0;
+  uint32_t fontBase = 0, glyphCount = 0;
+  std::vector<float> sizesPx;        // pixels per em, one atlas "size slot" each
+  std::vector<uint32_t> entryIndex;  // [slot * glyphCount + glyph id] -> entry, UINT32_MAX: none
+  uint32_t width = 0, height = 0;    // atlas texels
+  uint32_t bitmaps = 0;              // non-empty glyph bitmaps in the atlas
+  VkDeviceSize bytes() const { return texture.image.bytes + entries.size; }  // GPU glyph data
+};
+// Rasterizes every glyph of `glyphIds` (ids of `font`, whose global index base is fontBase)
+// at every size of `sizesPx`. Errors: FreeType cannot open the font, a glyph cannot be
+// rendered, or the atlas would exceed the device's largest image.
+Expected<GlyphAtlas> createGlyphAtlas(const Context& ctx, const TextPipelineDesc& desc, const Font& font,
+                                      uint32_t fontBase, std::span<const uint32_t> glyphIds,
+                                      std::span<const float> sizesPx, const AtlasOptions& options = {});
+void destroyGlyphAtlas(const Context& ctx, GlyphAtlas& atlas);
+
+struct AtlasFrame {
+  VkDeviceAddress quads = 0, runs = 0;
+  uint32_t quadCount = 0;  // characters with a non-empty bitmap
+};
+// runSlots[run] is the size slot (index into atlas.sizesPx) the run is drawn at; a
+// character whose (glyph, size) is not in the atlas is skipped. Grows the quad index buffer
+// when needed (waiting for the queue to idle, as the glyph tables do).
+AtlasFrame buildAtlasFrame(const Context& ctx, Frame& frame, GlyphAtlas& atlas,
+                           std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                           std::span<const uint32_t> runSlots);
+// Inside rendering. One vkCmdDrawIndexed for all quads; returns the draws recorded (0 or 1).
+uint32_t recordAtlas(const Context& ctx, VkCommandBuffer cmd, const GlyphAtlas& atlas, const AtlasFrame& frame);
+
 // ---- Shaping (HarfBuzz) ----------------------------------------------------------------------
 
 // A HarfBuzz face and font over font bytes the caller keeps alive, positions in font units.
