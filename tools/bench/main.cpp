@@ -1,0 +1,544 @@
+// meshtext-bench: frames of N characters through the four paths of docs/PERFORMANCE.md,
+//   (a) mesh      one vkCmdDrawMeshTasksEXT for all text (modules/text/src/text_renderer.cpp)
+//   (b) baseline  three vkCmdDrawIndexed per character (vertex_baseline.cpp, the seed's)
+//   (c) indirect  one vkCmdDrawIndexedIndirect, a command per character (indirect_baseline.cpp)
+//   (d) atlas     one indexed draw of textured quads from a FreeType coverage atlas (atlas_text.cpp)
+// with GPU time (timestamps around the text draw), CPU time (building the per-frame buffers,
+// recording, submitting), the pipelined frame time (2 frames in flight), the GPU memory of
+// the glyph data and the ratio to (a); a table on stdout, --json and --chart files.
+//
+//   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
+//                  [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]
+//                  [--font FILE] [--hinting] [--validation] [--json PATH] [--chart PATH]
+//
+// Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
+// 2 bad arguments.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "chart.h"
+#include "meshtext/text.h"
+
+using namespace meshtext;
+
+namespace {
+
+struct Args {
+  std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  std::string paths = "abcd";
+  std::vector<uint64_t> n = {1000, 10000, 100000, 1000000};
+  std::vector<float> sizes = {8, 11, 14, 18, 24, 32, 48, 64};
+  uint32_t frames = 30, warmup = 5;
+  uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
+  uint32_t width = 1920, height = 1080, msaa = 4;
+  bool hinting = false, validation = false;
+  std::string json, chart, command;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "meshtext-bench: %s\n"
+               "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
+               "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
+               "       [--font FILE] [--hinting] [--validation] [--json PATH] [--chart PATH]\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+template <class T>
+std::vector<T> parseList(const std::string& flag, const std::string& v, double lo, double hi) {
+  std::vector<T> out;
+  size_t start = 0;
+  while (start <= v.size()) {
+    const size_t comma = std::min(v.find(',', start), v.size());
+    const std::string item = v.substr(start, comma - start);
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !(x >= lo && x <= hi))
+      usage(flag + " wants numbers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + item + "'");
+    out.push_back(T(x));
+    start = comma + 1;
+  }
+  return out;
+}
+
+uint32_t parseUint(const std::string& flag, const char* v, uint32_t lo, uint32_t hi) {
+  return parseList<uint32_t>(flag, v, lo, hi).at(0);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage(f + " needs a value");
+      return argv[++i];
+    };
+    if (f == "--quick") {
+      a.n = {1000, 10000};
+      a.frames = 10;
+      a.warmup = 4;  // 2 per frame slot: the upload arena grows, then merges once
+    } else if (f == "--paths") {
+      std::string v = value(), p;
+      for (char c : v)
+        if (c != ',') {
+          if (c < 'a' || c > 'd' || p.find(c) != std::string::npos) usage("--paths wants letters of a,b,c,d, got '" + v + "'");
+          p += c;
+        }
+      if (p.empty()) usage("--paths is empty");
+      std::sort(p.begin(), p.end());
+      a.paths = p;
+    } else if (f == "--n") a.n = parseList<uint64_t>(f, value(), 1, 1e8);
+    else if (f == "--sizes") a.sizes = parseList<float>(f, value(), 1, 1024);
+    else if (f == "--frames") a.frames = parseUint(f, value(), 1, 100000);
+    else if (f == "--warmup") a.warmup = parseUint(f, value(), 0, 100000);
+    else if (f == "--b-max-n") a.bMaxN = parseList<uint64_t>(f, value(), 0, 1e8).at(0);
+    else if (f == "--width") a.width = parseUint(f, value(), 16, 16384);
+    else if (f == "--height") a.height = parseUint(f, value(), 16, 16384);
+    else if (f == "--msaa") a.msaa = parseUint(f, value(), 1, 8);
+    else if (f == "--font") a.font = value();
+    else if (f == "--hinting") a.hinting = true;
+    else if (f == "--validation") a.validation = true;
+    else if (f == "--json") a.json = value();
+    else if (f == "--chart") a.chart = value();
+    else usage("unknown argument '" + f + "'");
+  }
+  if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
+  return a;
+}
+
+// Latin running text: pangrams, digits and punctuation, kerned pairs (AV, To, Wa), ligature
+// candidates (fi, fl, ffi), so the glyph mix looks like a page of prose and a HUD.
+const char* kCorpus =
+    "The quick brown fox jumps over the lazy dog. Sphinx of black quartz, judge my vow! "
+    "AVAWAY To Wa Ye: office, flour, affine; 0123456789 (42.7%) - Pack my box with five dozen "
+    "liquor jugs. How vexingly quick daft zebras jump? Jackdaws love my big sphinx of quartz. "
+    "Lorem ipsum dolor sit amet, consectetur adipiscing elit, sed do eiusmod tempor incididunt "
+    "ut labore et dolore magna aliqua. Score 12,345 / Level 7 / HP 98 [x3] {ok} #1 @home ";
+
+// The frame's text: lines of the corpus (cycled) broken at the canvas width, one run per
+// line, the size cycling through `sizes`; lines wrap back to the top when the canvas is full
+// (overdraw, as a page scrolled over itself).
+struct Scene {
+  std::vector<gpu::GpuCharacter> characters;
+  std::vector<gpu::GpuRun> runs;
+  std::vector<uint32_t> runSlots;  // size index of each run (path (d))
+  uint64_t emptyCharacters = 0;    // spaces: characters without outline
+};
+
+Scene buildScene(const LaidOutText& corpus, uint64_t n, const std::vector<float>& sizes, uint32_t width,
+                 uint32_t height, const std::vector<uint8_t>& emptyGlyph) {
+  Scene s;
+  s.characters.reserve(n);
+  const size_t m = corpus.characters.size();
+  std::vector<double> advance(m);
+  for (size_t i = 0; i < m; ++i)
+    advance[i] = i + 1 < m ? corpus.characters[i + 1].pen.x - corpus.characters[i].pen.x : 0.3;
+  const double margin = 8;
+  double baseline = margin;
+  uint32_t line = 0;
+  size_t k = 0;
+  while (s.characters.size() < n) {
+    const uint32_t slot = line % uint32_t(sizes.size());
+    const float size = sizes[slot];
+    baseline += size * 1.2;
+    if (baseline > height - margin) baseline = margin + size + 3.0 * (line % 7);  // wrap to the top
+    const float grey = 0.1f * float(line % 3);
+    const float color[4] = {grey, grey, grey, 1};
+    s.runs.push_back(hudRun(float(margin), float(baseline), size, width, height, color, 0.5f));
+    s.runSlots.push_back(slot);
+    const double limit = (width - 2 * margin) / size;
+    double x = 0;
+    while (s.characters.size() < n) {
+      const gpu::GpuCharacter& c = corpus.characters[k % m];
+      if (x + advance[k % m] > limit && x > 0) break;
+      s.characters.push_back({{float(x), c.pen.y}, c.glyph, line});
+      s.emptyCharacters += emptyGlyph[k % m];
+      x += advance[k % m];
+      k++;
+    }
+    line++;
+  }
+  return s;
+}
+
+struct Stats {
+  double median = 0, p10 = 0, p90 = 0, min = 0, max = 0;
+};
+Stats stats(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[size_t(std::lround(q * (v.size() - 1)))]; };
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  s.p10 = at(0.1), s.p90 = at(0.9), s.min = v.front(), s.max = v.back();
+  return s;
+}
+nlohmann::json toJson(const Stats& s) {
+  return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}, {"min", s.min}, {"max", s.max}};
+}
+
+struct Result {
+  char path;
+  uint64_t n = 0;
+  bool skipped = false;
+  std::string note;
+  Stats gpu, cpu, build, record, submit, wall;
+  double frameMs = 0;  // max(median CPU, median GPU): the pipelined frame time
+  uint32_t draws = 0;  // draw calls recorded per frame
+  VkDeviceSize glyphBytes = 0;
+};
+
+const char* pathName(char p) {
+  switch (p) {
+    case 'a': return "mesh";
+    case 'b': return "baseline";
+    case 'c': return "indirect";
+    default: return "atlas";
+  }
+}
+
+double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+
+  Expected<Font> font = loadFont(args.font);
+  if (!font) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", font.error().c_str());
+    return 1;
+  }
+  Expected<ShapingFont> shaping = createShapingFont(fontBytes(*font), 0, args.font);
+  if (!shaping) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", shaping.error().c_str());
+    return 1;
+  }
+  ContextOptions co;
+  co.validation = args.validation;
+  auto ctxResult = createContext(co);
+  if (!ctxResult) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", ctxResult.error().c_str());
+    return 1;
+  }
+  Context& ctx = **ctxResult;
+  if (!ctx.features.timestamps) {
+    std::fprintf(stderr, "meshtext-bench: %s has no timestamp queries on its graphics queue\n", ctx.properties.deviceName);
+    return 1;
+  }
+
+  // Glyphs: the corpus's, built once for every path (setup, not timed).
+  GlyphTables tables;
+  FontSlot slot = addFont(tables, *font);
+  LaidOutText corpus;
+  layoutText(*shaping, slot.base, kCorpus, 0, corpus);
+  std::vector<GlyphBuildError> errors;
+  buildGlyphs(tables, slot, corpus.glyphIds, &errors);
+  for (const GlyphBuildError& e : errors) std::fprintf(stderr, "meshtext-bench: %s (drawn as .notdef)\n", e.message.c_str());
+  const float invUnitsPerEm = 1.0f / float(font->unitsPerEm);
+  BaselineTables baselineTables;
+  IndirectTables indirectTables;
+  baselineTables.glyphs.resize(slot.base + font->glyphCount);
+  indirectTables.glyphs.resize(slot.base + font->glyphCount);
+  std::vector<uint32_t> distinct = corpus.glyphIds;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::vector<uint8_t> emptyById(font->glyphCount, 1);
+  for (uint32_t id : distinct) {
+    Expected<GlyphOutline> o = loadGlyphOutline(slot.font, id);
+    Expected<GlyphMesh> mesh = o ? buildGlyphMesh(o->outline, slot.options) : Expected<GlyphMesh>(Error{o.error()});
+    if (!mesh) continue;  // reported by buildGlyphs
+    emptyById[id] = mesh->triangles.empty();
+    setBaselineGlyph(baselineTables, slot.base + id, *mesh, invUnitsPerEm);
+    const Status st = setIndirectGlyph(indirectTables, slot.base + id, *mesh, invUnitsPerEm);
+    if (!st) std::fprintf(stderr, "meshtext-bench: %s\n", st.error().c_str());
+  }
+  std::vector<uint8_t> emptyGlyph(corpus.glyphIds.size());
+  for (size_t i = 0; i < emptyGlyph.size(); ++i) emptyGlyph[i] = emptyById[corpus.glyphIds[i]];
+
+  RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa), VK_FORMAT_R8G8B8A8_UNORM};
+  auto target = createRenderTarget(ctx, rd);
+  if (!target) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", target.error().c_str());
+    return 1;
+  }
+  TextPipelineDesc pd;
+  pd.colorFormat = rd.colorFormat;
+  pd.depthFormat = rd.depthFormat;
+  pd.samples = rd.samples;
+  pd.path = BarycentricPath::Emulated;  // both paths give the same image; emulated runs everywhere
+  pd.antiAliasing = AntiAliasing::SampleShading;  // per-sample f, as (b) and (c)
+
+  GpuGlyphTables gpuTables;
+  syncGlyphTables(ctx, gpuTables, tables);
+  TextPipeline mesh;
+  VertexBaseline baseline;
+  IndirectBaseline indirect;
+  GlyphAtlas atlas;
+  std::string setupError;
+  if (args.paths.find('a') != std::string::npos) {
+    auto p = createTextPipeline(ctx, pd);
+    if (p) mesh = *p; else setupError = p.error();
+  }
+  if (args.paths.find('b') != std::string::npos) {
+    auto p = createVertexBaseline(ctx, pd, baselineTables);
+    if (p) baseline = *p; else setupError = p.error();
+  }
+  if (args.paths.find('c') != std::string::npos) {
+    auto p = createIndirectBaseline(ctx, pd, indirectTables);
+    if (p) indirect = *p; else setupError = p.error();
+  }
+  if (args.paths.find('d') != std::string::npos) {
+    AtlasOptions ao;
+    ao.hinting = args.hinting;
+    auto p = createGlyphAtlas(ctx, pd, *font, slot.base, distinct, args.sizes, ao);
+    if (p) atlas = std::move(*p); else setupError = p.error();
+  }
+  if (!setupError.empty()) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", setupError.c_str());
+    return 1;
+  }
+
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight\n",
+              ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
+              args.warmup);
+  if (args.paths.find('d') != std::string::npos)
+    std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
+                args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
+
+  std::vector<Result> results;
+  const uint32_t ringSize = 2;
+  for (uint64_t n : args.n) {
+    const Scene scene = buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph);
+    for (char p : args.paths) {
+      Result r;
+      r.path = p;
+      r.n = n;
+      if (p == 'b' && n > args.bMaxN) {
+        r.skipped = true;
+        r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (" + std::to_string(3 * n) + " draws)";
+        results.push_back(r);
+        std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
+        continue;
+      }
+      FrameRing ring = createFrameRing(ctx, ringSize);
+      const uint32_t total = args.warmup + args.frames;
+      std::vector<double> gpu(total, -1), cpu(total), build(total), record(total), submit(total), wall;
+      std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
+      auto last = std::chrono::steady_clock::now();
+      for (uint32_t f = 0; f < total; ++f) {
+        const uint32_t slotIndex = ring.current;
+        Frame& frame = beginFrame(ctx, ring);
+        // Frame interval in the steady state: beginFrame waits for the slot's previous
+        // submission, so this is max(CPU, GPU) when pipelined.
+        const auto now = std::chrono::steady_clock::now();
+        if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+        if (slotFrame[slotIndex] != UINT32_MAX && !frame.lastGpuTimes.empty())
+          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
+        slotFrame[slotIndex] = f;
+        const auto t0 = std::chrono::steady_clock::now();
+        beginRendering(ctx, frame.cmd, *target, ClearValues{});
+        const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
+        double b = 0, rec = 0;
+        uint32_t draws = 0;
+        auto tb = std::chrono::steady_clock::now();
+        switch (p) {
+          case 'a':
+            // Building = copying characters and runs into the arena; the same call records
+            // its three commands (bind, push, draw), well under a microsecond.
+            draws = recordText(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.width, args.height)
+                            .characters
+                        ? 1
+                        : 0;
+            b = msSince(tb);
+            break;
+          case 'b':
+            // Nothing to build: every character is push constants + draws, all recording.
+            draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
+            rec = msSince(tb);
+            break;
+          case 'c': {
+            const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
+            b = msSince(tb);
+            tb = std::chrono::steady_clock::now();
+            draws = recordIndirect(ctx, frame.cmd, indirect, fr);
+            rec = msSince(tb);
+            break;
+          }
+          default: {
+            const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
+            b = msSince(tb);
+            tb = std::chrono::steady_clock::now();
+            draws = recordAtlas(ctx, frame.cmd, atlas, fr);
+            rec = msSince(tb);
+          }
+        }
+        endGpuRegion(ctx, frame, region);
+        endRendering(ctx, frame.cmd, *target);
+        const double beforeSubmit = msSince(t0);
+        submitFrame(ctx, ring, frame);
+        build[f] = b;
+        record[f] = beforeSubmit - b;  // the path's commands + begin/end rendering + timestamps
+        submit[f] = frame.cpuSubmitMs;
+        cpu[f] = beforeSubmit + frame.cpuSubmitMs;
+        r.draws = draws;
+        (void)rec;
+      }
+      waitFrames(ctx, ring);
+      for (uint32_t s = 0; s < ringSize; ++s)
+        if (slotFrame[s] != UINT32_MAX && !ring.frames[s].lastGpuTimes.empty())
+          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
+      destroyFrameRing(ctx, ring);
+      auto measured = [&](const std::vector<double>& v) {
+        std::vector<double> out;
+        for (uint32_t f = args.warmup; f < total; ++f)
+          if (v[f] >= 0) out.push_back(v[f]);
+        return out;
+      };
+      r.gpu = stats(measured(gpu));
+      r.cpu = stats(measured(cpu));
+      r.build = stats(measured(build));
+      r.record = stats(measured(record));
+      r.submit = stats(measured(submit));
+      r.wall = stats(wall);
+      r.frameMs = std::max(r.cpu.median, r.gpu.median);
+      r.glyphBytes = p == 'a'   ? gpuTables.bytes()
+                     : p == 'b' ? baseline.vertices.size + baseline.indices.size
+                     : p == 'c' ? indirect.bytes()
+                                : atlas.bytes();
+      results.push_back(r);
+      std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms\n", p, (unsigned long long)n, r.gpu.median, r.cpu.median);
+    }
+  }
+
+  const bool validationFailed = ctx.validation && ctx.validation->count > 0;
+
+  // Table and JSON.
+  auto find = [&](char p, uint64_t n) -> const Result* {
+    for (const Result& r : results)
+      if (r.path == p && r.n == n && !r.skipped) return &r;
+    return nullptr;
+  };
+  std::printf("\n%-12s %9s %10s %19s %10s %9s %9s %10s %6s %10s %8s %8s\n", "path", "N", "gpu ms", "gpu p10..p90",
+              "cpu ms", "build ms", "ns/char", "frame ms", "draws", "glyph KiB", "gpu a/x", "frame a/x");
+  nlohmann::json jr = nlohmann::json::array();
+  for (const Result& r : results) {
+    nlohmann::json j{{"path", std::string(1, r.path)}, {"name", pathName(r.path)}, {"n", r.n}, {"skipped", r.skipped}};
+    if (r.skipped) {
+      j["note"] = r.note;
+      jr.push_back(j);
+      std::printf("(%c) %-8s %9llu   %s\n", r.path, pathName(r.path), (unsigned long long)r.n, r.note.c_str());
+      continue;
+    }
+    const Result* a = find('a', r.n);
+    // Speed-up of (a) over this path: this path's time / (a)'s (> 1: the mesh path is faster).
+    const double gpuRatio = a && a->gpu.median > 0 ? r.gpu.median / a->gpu.median : 0;
+    const double frameRatio = a && a->frameMs > 0 ? r.frameMs / a->frameMs : 0;
+    const double nsPerChar = r.build.median * 1e6 / double(r.n);
+    char range[64];
+    std::snprintf(range, sizeof(range), "%.3f..%.3f", r.gpu.p10, r.gpu.p90);
+    std::printf("(%c) %-8s %9llu %10.3f %19s %10.3f %9.3f %9.2f %10.3f %6u %10.1f %8.2f %8.2f\n", r.path,
+                pathName(r.path), (unsigned long long)r.n, r.gpu.median, range, r.cpu.median, r.build.median, nsPerChar,
+                r.frameMs, r.draws, r.glyphBytes / 1024.0, gpuRatio, frameRatio);
+    j["gpu_ms"] = toJson(r.gpu);
+    j["cpu_ms"] = toJson(r.cpu);
+    j["build_ms"] = toJson(r.build);
+    j["record_ms"] = toJson(r.record);
+    j["submit_ms"] = toJson(r.submit);
+    j["wall_frame_ms"] = toJson(r.wall);
+    j["build_ns_per_char"] = nsPerChar;
+    j["frame_ms"] = r.frameMs;
+    j["draws_per_frame"] = r.draws;
+    j["glyph_bytes"] = r.glyphBytes;
+    j["gpu_ratio_to_a"] = gpuRatio;
+    j["frame_ratio_to_a"] = frameRatio;
+    jr.push_back(j);
+  }
+  std::printf("gpu a/x, frame a/x: this path's time over (a)'s (> 1: the mesh path is faster). frame ms = "
+              "max(median cpu, median gpu); N counts spaces too (no geometry on any path).\n");
+
+  if (!args.json.empty()) {
+    const std::time_t now = std::time(nullptr);
+    char date[32];
+    std::strftime(date, sizeof(date), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    nlohmann::json j{{"tool", "meshtext-bench"},
+                     {"command", args.command},
+                     {"date", date},
+                     {"device", ctx.properties.deviceName},
+                     {"driver", ctx.driverName},
+                     {"width", args.width},
+                     {"height", args.height},
+                     {"msaa", args.msaa},
+                     {"frames", args.frames},
+                     {"warmup", args.warmup},
+                     {"frames_in_flight", ringSize},
+                     {"font", args.font},
+                     {"sizes_px", args.sizes},
+                     {"atlas",
+                      {{"hinting", args.hinting},
+                       {"width", atlas.width},
+                       {"height", atlas.height},
+                       {"bitmaps", atlas.bitmaps},
+                       {"texture_bytes", atlas.texture.image.bytes}}},
+                     {"validation_messages", ctx.validation ? ctx.validation->count : 0},
+                     {"results", jr}};
+    std::ofstream out(args.json);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "meshtext-bench: cannot write %s\n", args.json.c_str());
+      return 1;
+    }
+  }
+  if (!args.chart.empty()) {
+    const std::array<uint8_t, 3> colors[4] = {{220, 40, 40}, {90, 90, 90}, {30, 90, 220}, {40, 160, 60}};
+    std::vector<bench::Series> series;
+    for (char p : args.paths) {
+      bench::Series frame{std::string("(") + p + ") " + pathName(p) + " frame", colors[p - 'a'], false, {}, {}};
+      bench::Series cpu{std::string("(") + p + ") " + pathName(p) + " cpu", colors[p - 'a'], true, {}, {}};
+      for (uint64_t n : args.n)
+        if (const Result* r = find(p, n)) {
+          frame.x.push_back(double(n)), frame.y.push_back(r->frameMs);
+          cpu.x.push_back(double(n)), cpu.y.push_back(r->cpu.median);
+        }
+      series.push_back(frame);
+      series.push_back(cpu);
+    }
+    const std::string title = std::string("MESHTEXT-BENCH: ") + ctx.properties.deviceName + ", " +
+                              std::to_string(args.width) + "X" + std::to_string(args.height) + " MSAA " +
+                              std::to_string(args.msaa) + "X";
+    const Status st = writePng(args.chart, bench::drawChart(title, "CHARACTERS PER FRAME (N)", "MS: FRAME = MAX(CPU, GPU), DASHED = CPU", series));
+    if (!st) {
+      std::fprintf(stderr, "meshtext-bench: %s\n", st.error().c_str());
+      return 1;
+    }
+  }
+
+  destroyGlyphAtlas(ctx, atlas);
+  destroyIndirectBaseline(ctx, indirect);
+  destroyVertexBaseline(ctx, baseline);
+  destroyTextPipeline(ctx, mesh);
+  destroyGpuGlyphTables(ctx, gpuTables);
+  destroyRenderTarget(ctx, *target);
+  destroyShapingFont(*shaping);
+  destroyContext(ctx);
+  if (validationFailed) {
+    std::fprintf(stderr, "meshtext-bench: validation messages were reported\n");
+    return 1;
+  }
+  return 0;
+}
