@@ -29,3 +29,7 @@ add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
 meshtext_test(test_text_quality SOURCES test_text_quality.cpp LABELS gpu)
+# Frame-capture performance tests and the bench's --quick run (docs/PERFORMANCE.md).
+meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
+add_dependencies(test_perf meshtext-bench)
+target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")
