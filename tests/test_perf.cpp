@@ -199,13 +199,43 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
   destroyTextScene(s);
 }
 
+// Path (c) gives the same image as path (a), as tests/test_text_quality.cpp's
+// VertexBaselineGivesTheSameImage checks for (b): Latin with kerning and ligatures, accents,
+// CFF digits, CJK glyphs of several glyphlets.
+TEST_F(PerfCapture, IndirectGivesTheSameImageAsMesh) {
+  struct Case {
+    const char* font;
+    const char* text;
+  };
+  const Case cases[] = {
+      {kSans, "AVAWAY Ta office fi"},
+      {"/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf", "\xC3\x87\x61 \xC3\xA9t\xC3\xA9 d\xC3\xA9j\xC3\xA0"},
+      {"/usr/share/fonts/opentype/sourcesans3/SourceSans3-Regular.otf", "0123456789"},
+      {"/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc", "\xE9\xAC\xB1\xE9\xA9\xAB\xE8\xAE\x80\xE6\xBC\xA2"},
+  };
+  for (const Case& c : cases) {
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
+    placeHud(s, 40);
+    const Capture mesh = renderPath(s, 'a'), indirect = renderPath(s, 'c');
+    ASSERT_EQ(mesh.red.size(), indirect.red.size());
+    uint32_t differ = 0;
+    for (size_t i = 0; i < mesh.red.size(); ++i) differ += std::abs(int(mesh.red[i]) - int(indirect.red[i])) > 1;
+    std::printf("[indirect %s] %u of %zu pixels differ from the mesh path\n", c.font, differ, mesh.red.size());
+    EXPECT_LE(differ, mesh.red.size() / 1000) << c.font;
+    destroyTextScene(s);
+  }
+}
+
 // meshtext-bench --quick end to end: every path at every N, values that make sense, and the
 // draw counts of the one-draw paths.
 TEST(PerfBench, QuickRunReportsEveryPathAndN) {
   const std::string json = outputDir() + "/bench_quick.json";
   const std::string chart = outputDir() + "/bench_quick.png";
   std::remove(json.c_str());
-  const std::string cmd = std::string(MESHTEXT_BENCH_EXE) + " --quick --validation --json " + json + " --chart " +
+  // $MESHTEXT_BENCH overrides the build's path (the device pack has bin/meshtext-bench).
+  const char* bench = std::getenv("MESHTEXT_BENCH");
+  const std::string cmd = std::string(bench ? bench : MESHTEXT_BENCH_EXE) + " --quick --validation --json " + json + " --chart " +
                           chart + " > " + outputDir() + "/bench_quick.txt 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (output in bench_quick.txt)";
   std::ifstream in(json);
