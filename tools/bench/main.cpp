@@ -330,7 +330,7 @@ int main(int argc, char** argv) {
       r.n = n;
       if (p == 'b' && n > args.bMaxN) {
         r.skipped = true;
-        r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (" + std::to_string(3 * n) + " draws)";
+        r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (up to " + std::to_string(3 * n) + " draws)";
         results.push_back(r);
         std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
         continue;
@@ -354,9 +354,9 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         beginRendering(ctx, frame.cmd, *target, ClearValues{});
         const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
-        double b = 0, rec = 0;
+        double b = 0;
         uint32_t draws = 0;
-        auto tb = std::chrono::steady_clock::now();
+        const auto tb = std::chrono::steady_clock::now();
         switch (p) {
           case 'a':
             // Building = copying characters and runs into the arena; the same call records
@@ -370,22 +370,17 @@ int main(int argc, char** argv) {
           case 'b':
             // Nothing to build: every character is push constants + draws, all recording.
             draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
-            rec = msSince(tb);
             break;
           case 'c': {
             const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
             b = msSince(tb);
-            tb = std::chrono::steady_clock::now();
             draws = recordIndirect(ctx, frame.cmd, indirect, fr);
-            rec = msSince(tb);
             break;
           }
           default: {
             const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
             b = msSince(tb);
-            tb = std::chrono::steady_clock::now();
             draws = recordAtlas(ctx, frame.cmd, atlas, fr);
-            rec = msSince(tb);
           }
         }
         endGpuRegion(ctx, frame, region);
@@ -397,7 +392,6 @@ int main(int argc, char** argv) {
         submit[f] = frame.cpuSubmitMs;
         cpu[f] = beforeSubmit + frame.cpuSubmitMs;
         r.draws = draws;
-        (void)rec;
       }
       waitFrames(ctx, ring);
       for (uint32_t s = 0; s < ringSize; ++s)
