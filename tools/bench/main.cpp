@@ -9,7 +9,8 @@
 //
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]
-//                  [--font FILE] [--hinting] [--validation] [--json PATH] [--chart PATH]
+//                  [--font FILE] [--hinting] [--aa shading|mask] [--validation] [--json PATH]
+//                  [--chart PATH]
 //
 // Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
 // 2 bad arguments.
@@ -42,6 +43,7 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
+  bool sampleMask = false;  // (a) only: one invocation per pixel with gl_SampleMask
   std::string json, chart, command;
 };
 
@@ -50,7 +52,7 @@ struct Args {
                "meshtext-bench: %s\n"
                "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
                "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
-               "       [--font FILE] [--hinting] [--validation] [--json PATH] [--chart PATH]\n",
+               "       [--font FILE] [--hinting] [--aa shading|mask] [--validation] [--json PATH] [--chart PATH]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -109,6 +111,11 @@ Args parse(int argc, char** argv) {
     else if (f == "--msaa") a.msaa = parseUint(f, value(), 1, 8);
     else if (f == "--font") a.font = value();
     else if (f == "--hinting") a.hinting = true;
+    else if (f == "--aa") {
+      const std::string v = value();
+      if (v != "shading" && v != "mask") usage("--aa is shading or mask, got '" + v + "'");
+      a.sampleMask = v == "mask";
+    }
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
     else if (f == "--chart") a.chart = value();
@@ -291,7 +298,11 @@ int main(int argc, char** argv) {
   GlyphAtlas atlas;
   std::string setupError;
   if (args.paths.find('a') != std::string::npos) {
-    auto p = createTextPipeline(ctx, pd);
+    // --aa mask: the mesh path's other anti-aliasing mode (DESIGN.md §1 asks to measure
+    // both); (b) and (c) shade per sample either way.
+    TextPipelineDesc meshDesc = pd;
+    if (args.sampleMask) meshDesc.antiAliasing = AntiAliasing::SampleMask;
+    auto p = createTextPipeline(ctx, meshDesc);
     if (p) mesh = *p; else setupError = p.error();
   }
   if (args.paths.find('b') != std::string::npos) {
@@ -313,9 +324,9 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight\n",
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a) AA %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.warmup);
+              args.warmup, args.sampleMask ? "sample mask" : "sample shading");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -481,6 +492,7 @@ int main(int argc, char** argv) {
                      {"frames", args.frames},
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
+                     {"mesh_anti_aliasing", args.sampleMask ? "mask" : "shading"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},
                      {"atlas",
