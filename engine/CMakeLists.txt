@@ -8,7 +8,8 @@ add_library(meshtext_engine
   src/transforms.cpp
   src/gltf.cpp
   src/scene_renderer.cpp
-  src/window.cpp)
+  src/window.cpp
+  src/textures.cpp)
 add_library(meshtext::engine ALIAS meshtext_engine)
 target_include_directories(meshtext_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -35,5 +35,13 @@ for msaa in 4 8; do
   bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --path vertex \
     --frames 30 --stats --text "$text" -o "$out/aa_${msaa}_vertex.png"
 done
+# The four-path benchmark (tools/bench, docs/PERFORMANCE.md); (b) stops at 1e5 characters
+# (3 draws per character: 3 million draws a frame at 1e6 would outlast the device call).
+if [ -x bin/meshtext-bench ]; then
+  bin/meshtext-bench --b-max-n 100000 --json "$out/h100.json" --chart "$out/h100.png" > "$out/h100.txt" 2> "$out/h100.err"
+  echo "meshtext-bench exit=$?"; cat "$out/h100.txt"
+  bin/meshtext-bench --paths a --aa mask --json "$out/h100_mask.json" > "$out/h100_mask.txt" 2>&1
+  echo "meshtext-bench --aa mask exit=$?"; cat "$out/h100_mask.txt"
+fi
 tar -C "$out" -czf "$final/results.tgz" .
 echo "results: $final/results.tgz"

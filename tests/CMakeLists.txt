@@ -80,3 +80,7 @@ set_tests_properties(glyphcheck_summary_line PROPERTIES LABELS cpu PASS_REGULAR_
 add_test(NAME glyphcheck_unreadable_font COMMAND meshtext-glyphcheck ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 add_test(NAME glyphcheck_bad_arguments COMMAND meshtext-glyphcheck ${FONTS}/truetype/dejavu/DejaVuSans.ttf --glyphs x)
 set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERTIES LABELS cpu WILL_FAIL TRUE)
+# Frame-capture performance tests and the bench's --quick run (docs/PERFORMANCE.md).
+meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
+add_dependencies(test_perf meshtext-bench)
+target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")

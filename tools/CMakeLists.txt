@@ -5,3 +5,6 @@ add_executable(meshtext-glyphbench glyphbench/main.cpp)
 target_link_libraries(meshtext-glyphbench PRIVATE meshtext::text)
 add_executable(meshtext-textbench textbench/main.cpp)
 target_link_libraries(meshtext-textbench PRIVATE meshtext::text)
+# The four-path frame benchmark (docs/PERFORMANCE.md).
+add_executable(meshtext-bench bench/main.cpp bench/chart.cpp)
+target_link_libraries(meshtext-bench PRIVATE meshtext::text)

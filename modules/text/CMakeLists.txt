@@ -44,3 +44,11 @@ target_sources(meshtext_text PRIVATE src/shaping.cpp src/layout.cpp src/text_sys
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
 target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz PRIVATE PkgConfig::FRIBIDI PkgConfig::UNIBREAK)
+
+# Comparison paths for meshtext-bench (docs/PERFORMANCE.md): (c) one indirect vertex-pipeline
+# draw, (d) a FreeType coverage atlas.
+target_sources(meshtext_text PRIVATE src/indirect_baseline.cpp src/atlas_text.cpp)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.vert.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.frag.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.vert.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.frag.glsl)
