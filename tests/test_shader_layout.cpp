@@ -8,17 +8,14 @@
 #include <string>
 
 #include "shared.h"
+#include "support/vk_test.h"
 
 namespace meshtext {
 namespace {
 
 nlohmann::json reflect(const std::string& spv) {
   const std::string cmd = "spirv-cross " + std::string(MESHTEXT_SPIRV_DIR) + "/" + spv + " --reflect 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, n);
+  const std::string out = test::runCommand(cmd);
   auto j = nlohmann::json::parse(out, nullptr, false);
   EXPECT_FALSE(j.is_discarded()) << cmd << " printed:\n" << out;
   return j;

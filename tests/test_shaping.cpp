@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "meshtext/text.h"
+#include "support/vk_test.h"
 
 namespace meshtext {
 namespace {
@@ -15,15 +16,6 @@ namespace {
 std::vector<uint8_t> readFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(f), {}};
-}
-
-std::string run(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, n);
-  return out;
 }
 
 // hb-shape's "gid=cluster+advance" records, with offsets as "@x,y" when non-zero.
@@ -51,7 +43,7 @@ TEST(Shaping, MatchesHbShape) {
   for (const char* text : {"AVATAR Wolf", "office fi", "e\xCC\x81t\xC3\xA9", "12:30"}) {
     shapeLine(*font, text, glyphs);
     const std::string expected =
-        run("hb-shape --no-glyph-names --utf8-clusters --font-size=upem " + path + " '" + std::string(text) + "'");
+        test::runCommand("hb-shape --no-glyph-names --utf8-clusters --font-size=upem " + path + " '" + std::string(text) + "'");
     EXPECT_EQ(describe(glyphs) + "\n", expected) << text;
   }
   // Kerning: "AV" is narrower than A + V apart.

@@ -22,15 +22,6 @@ const char* kCjk = "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc";
 const char* kArabic = "/usr/share/fonts/truetype/noto/NotoSansArabic-Regular.ttf";
 const char* kDevanagari = "/usr/share/fonts/truetype/noto/NotoSansDevanagari-Regular.ttf";
 
-std::string run(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, n);
-  return out;
-}
-
 struct Fonts {
   std::vector<Font> fonts;
   std::vector<ShapingFont> shaping;
@@ -124,7 +115,7 @@ TEST(Layout, InvalidUtf8ShowsReplacementCharacter) {
 
 // hb-shape's record of a single-direction string: "gid=cluster@dx,dy+advance|...".
 std::string hbShape(const char* font, const std::string& text, const char* direction) {
-  return run(std::string("hb-shape --no-glyph-names --utf8-clusters --font-size=upem --direction=") + direction +
+  return test::runCommand(std::string("hb-shape --no-glyph-names --utf8-clusters --font-size=upem --direction=") + direction +
              " " + font + " '" + text + "'");
 }
 

@@ -1,5 +1,6 @@
 #include "vk_test.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -135,6 +136,15 @@ Context* context() {
   }
   if (!g_context) ADD_FAILURE() << "no Vulkan context: " << g_contextError;
   return g_context.get();
+}
+
+std::string runCommand(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while (pipe && (n = fread(buf, 1, sizeof buf, pipe.get())) > 0) out.append(buf, n);
+  return out;
 }
 
 std::string outputDir() {

@@ -28,6 +28,9 @@ CommandCounts recordedCommands(VkCommandBuffer cmd);
 // Wraps the draw/dispatch entries of ctx.vk (idempotent). context() does this.
 void installCommandCounter(Context& ctx);
 
+// Runs a shell command and returns what it printed on stdout.
+std::string runCommand(const std::string& command);
+
 // Where tests write images (diffs on failure): $MESHTEXT_TEST_OUTPUT or build/test-output.
 std::string outputDir();
 
