@@ -17,9 +17,12 @@ cp -r "$work/files/." /   # fonts and other files, back at their absolute paths
 export LD_LIBRARY_PATH="$work/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export VK_LAYER_PATH="$work/layers"
 export MESHTEXT_TEST_OUTPUT="${OUT:-$work/out}"
-if ! ls /usr/share/vulkan/icd.d/nvidia_icd.json /etc/vulkan/icd.d/nvidia_icd.json >/dev/null 2>&1 &&
-   [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
+# The image's own ICD manifest names libGLX_nvidia.so.0, which the loader cannot start
+# ("Could not get vkCreateInstance ... Found no drivers!", seen 2026-12-13); the driver's
+# mounted folder has a manifest that works.
+if [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
   export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+  export __EGL_VENDOR_LIBRARY_FILENAMES=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
 fi
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader || true
 export MESHTEXT_REPO=$PWD
