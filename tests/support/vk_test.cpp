@@ -156,7 +156,9 @@ std::string outputDir() {
 
 void VulkanTest::SetUp() {
   ctx = context();
-  if (!ctx) GTEST_SKIP() << "no context (already reported as a failure)";
+  // A fatal failure, so the test body does not run without a device (a skip would not
+  // stop it: gtest runs the body of a skipped test that also has a failure).
+  if (!ctx) GTEST_FAIL() << "no Vulkan context";
   validationBefore_ = ctx->validation->count;
 }
 
