@@ -20,11 +20,8 @@ struct PreviewPush {
 static_assert(sizeof(PreviewPush) == 104);
 
 Buffer uploadArray(const Context& ctx, const void* data, size_t bytes) {
-  Buffer b = createBuffer(ctx, bytes ? bytes : 16,
-                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
-                          MemoryUse::DeviceLocal);
-  uploadToBuffer(ctx, b, 0, data, bytes);
-  return b;
+  return createBufferWithData(ctx, data, bytes,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT);
 }
 }  // namespace
 

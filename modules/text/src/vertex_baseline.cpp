@@ -80,10 +80,8 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
   b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(baseline_vert), shaderCode(baseline_frag));
   const VkDeviceSize vbytes = tables.vertices.size() * sizeof(BaselineVertex);
   const VkDeviceSize ibytes = tables.indices.size() * sizeof(uint32_t);
-  b.vertices = createBuffer(ctx, vbytes ? vbytes : 16, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::DeviceLocal);
-  b.indices = createBuffer(ctx, ibytes ? ibytes : 16, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::DeviceLocal);
-  uploadToBuffer(ctx, b.vertices, 0, tables.vertices.data(), vbytes);
-  uploadToBuffer(ctx, b.indices, 0, tables.indices.data(), ibytes);
+  b.vertices = createBufferWithData(ctx, tables.vertices.data(), vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  b.indices = createBufferWithData(ctx, tables.indices.data(), ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   return b;
 }
 
