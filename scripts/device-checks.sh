@@ -8,7 +8,22 @@ set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
 out=$(mktemp -d)
 export MESHTEXT_TEST_OUTPUT=$out
-for t in test_device test_golden_paren test_frames test_text_renderer test_text_quality test_scene_render test_text_system; do
+# First what the device offers and the foundation's golden, then the benchmark (the
+# numbers that need this machine most), then the suites and the AA timings.
+for t in test_device test_golden_paren; do
+  echo "== $t"; bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"
+  grep -E '^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage)|^\[(emulated|extension)|emulated vs|FAILED|PASSED|validation' "$out/$t.log"
+done
+# The four-path benchmark (tools/bench, docs/PERFORMANCE.md); (b) stops at 1e5 characters
+# (3 draws per character: 3 million draws a frame at 1e6 would outlast the device call).
+if [ -x bin/meshtext-bench ]; then
+  bin/meshtext-bench --b-max-n 100000 --json "$out/h100.json" --chart "$out/h100.png" > "$out/h100.txt" 2> "$out/h100.err"
+  echo "meshtext-bench exit=$?"; cat "$out/h100.txt"
+  bin/meshtext-bench --paths a --aa mask --json "$out/h100_mask.json" > "$out/h100_mask.txt" 2>&1
+  echo "meshtext-bench --aa mask exit=$?"; cat "$out/h100_mask.txt"
+  cp "$out/h100.json" "$out/h100.png" "$out/h100.txt" "$out/h100_mask.json" "$final/" 2>/dev/null  # back even if later steps time out
+fi
+for t in test_frames test_text_renderer test_text_quality test_scene_render test_text_system; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""
@@ -28,20 +43,12 @@ for msaa in 4 8; do
     for bary in off on; do
       printf 'msaa=%s aa=%s barycentrics=%s ' $msaa $aa $bary
       bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --aa $aa \
-        --barycentrics $bary --frames 30 --stats --text "$text" -o "$out/aa_${msaa}_${aa}_${bary}.png"
+        --barycentrics $bary --frames 15 --stats --text "$text" -o "$out/aa_${msaa}_${aa}_${bary}.png"
     done
   done
   printf 'msaa=%s vertex-baseline ' $msaa
   bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --path vertex \
-    --frames 30 --stats --text "$text" -o "$out/aa_${msaa}_vertex.png"
+    --frames 15 --stats --text "$text" -o "$out/aa_${msaa}_vertex.png"
 done
-# The four-path benchmark (tools/bench, docs/PERFORMANCE.md); (b) stops at 1e5 characters
-# (3 draws per character: 3 million draws a frame at 1e6 would outlast the device call).
-if [ -x bin/meshtext-bench ]; then
-  bin/meshtext-bench --b-max-n 100000 --json "$out/h100.json" --chart "$out/h100.png" > "$out/h100.txt" 2> "$out/h100.err"
-  echo "meshtext-bench exit=$?"; cat "$out/h100.txt"
-  bin/meshtext-bench --paths a --aa mask --json "$out/h100_mask.json" > "$out/h100_mask.txt" 2>&1
-  echo "meshtext-bench --aa mask exit=$?"; cat "$out/h100_mask.txt"
-fi
 tar -C "$out" -czf "$final/results.tgz" .
 echo "results: $final/results.tgz"
