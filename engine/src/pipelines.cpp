@@ -139,6 +139,13 @@ VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, co
   return build(ctx, desc, s, &vi, &ia);
 }
 
+void destroyPipeline(const Context& ctx, VkPipeline& pipeline, VkPipelineLayout& layout) {
+  if (pipeline) ctx.vk.DestroyPipeline(ctx.device, pipeline, nullptr);
+  if (layout) ctx.vk.DestroyPipelineLayout(ctx.device, layout, nullptr);
+  pipeline = VK_NULL_HANDLE;
+  layout = VK_NULL_HANDLE;
+}
+
 VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantBytes, VkShaderStageFlags pushStages,
                                       std::span<const VkDescriptorSetLayout> setLayouts) {
   VkPushConstantRange range{pushStages, 0, pushConstantBytes};

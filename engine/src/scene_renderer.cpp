@@ -69,8 +69,7 @@ SceneGpu createSceneGpu(const Context& ctx, const SceneData& data, const RenderT
 }
 
 void destroySceneGpu(const Context& ctx, SceneGpu& s) {
-  if (s.pipeline) ctx.vk.DestroyPipeline(ctx.device, s.pipeline, nullptr);
-  if (s.layout) ctx.vk.DestroyPipelineLayout(ctx.device, s.layout, nullptr);
+  destroyPipeline(ctx, s.pipeline, s.layout);
   destroyBuffer(ctx, s.vertices);
   destroyBuffer(ctx, s.indices);
   s = SceneGpu{};

@@ -385,6 +385,9 @@ struct VertexInput {
 VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, const VertexInput& input,
                                 ShaderCode vertex, ShaderCode fragment);
 
+// Destroys a pipeline and its layout (either may be null) and nulls both.
+void destroyPipeline(const Context& ctx, VkPipeline& pipeline, VkPipelineLayout& layout);
+
 VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantBytes,
                                       VkShaderStageFlags pushStages,
                                       std::span<const VkDescriptorSetLayout> setLayouts = {});

@@ -182,8 +182,7 @@ void destroyGlyphAtlas(const Context& ctx, GlyphAtlas& a) {
   destroyTexture(ctx, a.texture);
   destroyBuffer(ctx, a.entries);
   destroyBuffer(ctx, a.quadIndices);
-  if (a.pipeline) ctx.vk.DestroyPipeline(ctx.device, a.pipeline, nullptr);
-  if (a.layout) ctx.vk.DestroyPipelineLayout(ctx.device, a.layout, nullptr);
+  destroyPipeline(ctx, a.pipeline, a.layout);
   a = GlyphAtlas{};
 }
 

@@ -53,8 +53,7 @@ void destroyGlyphPreview(const Context& ctx, GlyphPreview& p) {
   destroyBuffer(ctx, p.vertices);
   destroyBuffer(ctx, p.triangles);
   destroyBuffer(ctx, p.glyphlets);
-  if (p.pipeline) ctx.vk.DestroyPipeline(ctx.device, p.pipeline, nullptr);
-  if (p.layout) ctx.vk.DestroyPipelineLayout(ctx.device, p.layout, nullptr);
+  destroyPipeline(ctx, p.pipeline, p.layout);
   p = GlyphPreview{};
 }
 

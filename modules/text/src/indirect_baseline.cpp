@@ -82,8 +82,7 @@ Expected<IndirectBaseline> createIndirectBaseline(const Context& ctx, const Text
 void destroyIndirectBaseline(const Context& ctx, IndirectBaseline& b) {
   destroyBuffer(ctx, b.vertices);
   destroyBuffer(ctx, b.indices);
-  if (b.pipeline) ctx.vk.DestroyPipeline(ctx.device, b.pipeline, nullptr);
-  if (b.layout) ctx.vk.DestroyPipelineLayout(ctx.device, b.layout, nullptr);
+  destroyPipeline(ctx, b.pipeline, b.layout);
   b = IndirectBaseline{};
 }
 

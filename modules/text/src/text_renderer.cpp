@@ -112,8 +112,7 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
 }
 
 void destroyTextPipeline(const Context& ctx, TextPipeline& p) {
-  if (p.pipeline) ctx.vk.DestroyPipeline(ctx.device, p.pipeline, nullptr);
-  if (p.layout) ctx.vk.DestroyPipelineLayout(ctx.device, p.layout, nullptr);
+  destroyPipeline(ctx, p.pipeline, p.layout);
   p = TextPipeline{};
 }
 

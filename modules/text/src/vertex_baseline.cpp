@@ -88,8 +88,7 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
 void destroyVertexBaseline(const Context& ctx, VertexBaseline& b) {
   destroyBuffer(ctx, b.vertices);
   destroyBuffer(ctx, b.indices);
-  if (b.pipeline) ctx.vk.DestroyPipeline(ctx.device, b.pipeline, nullptr);
-  if (b.layout) ctx.vk.DestroyPipelineLayout(ctx.device, b.layout, nullptr);
+  destroyPipeline(ctx, b.pipeline, b.layout);
   b = VertexBaseline{};
 }
 
