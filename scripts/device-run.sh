@@ -17,9 +17,8 @@ cp -r "$work/files/." /   # fonts and other files, back at their absolute paths
 export LD_LIBRARY_PATH="$work/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export VK_LAYER_PATH="$work/layers"
 export MESHTEXT_TEST_OUTPUT="${OUT:-$work/out}"
-# The image's own ICD manifest names libGLX_nvidia.so.0, which the loader cannot start
-# ("Could not get vkCreateInstance ... Found no drivers!", seen 2026-12-13); the driver's
-# mounted folder has a manifest that works.
+# The driver's mounted folder has its own manifest; the device README says to name it when
+# the loader finds no driver.
 if [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
   export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
   export __EGL_VENDOR_LIBRARY_FILENAMES=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
@@ -31,6 +30,13 @@ nvidia-smi --query-gpu=name,driver_version --format=csv,noheader || true
 ls -l /usr/local/nvidia/share/vulkan/icd.d /usr/share/vulkan/icd.d /etc/vulkan/icd.d 2>&1 | head -20
 echo "VK_DRIVER_FILES=${VK_DRIVER_FILES:-}"
 ls /dev/nvidia* 2>&1 | head -5
+ldconfig -p | grep -E 'libGLX_nvidia|libGLdispatch|libvulkan|libnvidia-glcore|libnvidia-glvkspirv' || true
+# If instance creation fails, the loader's own account of why (short: errors and warnings).
+if ! "$work/bin/test_device" --gtest_filter='*Offers*:*Device*' >/tmp/meshtext-probe.log 2>&1; then
+  echo "device-run: the device test failed; the loader says:"
+  VK_LOADER_DEBUG=error,warn,driver "$work/bin/test_device" 2>&1 | grep -v '^\[' | head -40
+  find / -xdev \( -name 'nvidia_icd*.json' -o -name 'libGLX_nvidia.so*' \) 2>/dev/null | head
+fi
 export MESHTEXT_REPO=$PWD
 cd "$work"
 bash -c "$1"
