@@ -32,6 +32,7 @@ find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)        # libglm-dev: glm::glm
 find_package(glfw3 3.3 REQUIRED)  # libglfw3-dev: glfw
 find_package(TinyGLTF REQUIRED)   # libtinygltf-dev: TinyGLTF::TinyGLTF (the library holds the implementation)
+find_package(tinyxml2 REQUIRED)   # libtinyxml2-dev: tinyxml2::tinyxml2 (SVG import)
 add_subdirectory(third_party)
 add_subdirectory(engine)
 add_subdirectory(modules/text)

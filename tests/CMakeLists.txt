@@ -52,6 +52,8 @@ if(TARGET meshtext-scene-labels)
   add_dependencies(test_scene_labels meshtext-scene-labels)
 endif()
 meshtext_test(test_glyphs SOURCES test_glyphs.cpp LABELS cpu)
+# Vector art (issue 7): SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
+meshtext_test(test_vector SOURCES test_vector.cpp LABELS gpu)
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,

@@ -52,3 +52,7 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.vert
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.frag.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.vert.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.frag.glsl)
+
+# Vector art (meshtext/vector.h): SVG import (tinyxml2), arcs, strokes, drawings in the tables.
+target_sources(meshtext_text PRIVATE src/arc.cpp src/stroke.cpp src/svg_values.cpp src/svg_import.cpp src/vector_art.cpp)
+target_link_libraries(meshtext_text PRIVATE tinyxml2::tinyxml2)

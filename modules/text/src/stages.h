@@ -5,6 +5,7 @@
 //   resolve.cpp      fill-region resolution (split at intersections, keep one-sided pieces)
 //   triangulate.cpp  CGAL constrained Delaunay triangulation of the solid region (only CGAL user)
 //   mesh.cpp         the stages in order -> GlyphMesh
+//   arc.cpp          elliptical arcs -> quadratics (SVG paths, strokes)
 //
 // All coordinates are font units (y up).
 #pragma once
@@ -74,6 +75,14 @@ struct SolidTriangulation {
 // Constrained Delaunay triangulation of the region bounded by `edges`; faces are kept where
 // the winding number of the directed edges at their centroid is positive.
 Expected<SolidTriangulation> triangulateSolid(const SolidRegion& region);
+
+// ---- arc.cpp ----------------------------------------------------------------------------------
+
+// Appends the arc of the ellipse (centre, radii rx and ry, x axis rotated by phi radians) from
+// parameter angle theta1 through dtheta (radians, signed) as quadratics of at most 45 degrees
+// each, within `tolerance` of the ellipse (arc.cpp says how the error is bounded).
+void appendEllipseArc(std::vector<Segment>& out, Vec2 centre, double rx, double ry, double phi, double theta1,
+                      double dtheta, double tolerance);
 
 // ---- shared small geometry ----------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 // (y up, as in the font), unhinted; scale lives in the run transform (DESIGN.md §4).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -695,6 +696,7 @@ struct TextStats {
   uint32_t draws = 0;              // text draws recorded this frame (1, or 0 without text)
   uint32_t shapedThisFrame = 0;    // layouts computed (cache misses)
   uint32_t glyphsBuiltThisFrame = 0;
+  uint32_t shapes = 0;             // vector-art shapes drawn (one run each)
 };
 
 struct SystemFont {
@@ -715,8 +717,17 @@ struct CachedLayout {
   TextAlign align = TextAlign::Left;
 };
 
+// A drawing in the glyph tables (meshtext/vector.h): shape k is global glyph base + k.
+struct ArtSlot {
+  uint32_t base = 0;
+  std::vector<std::array<float, 4>> colors;  // per shape: sRGB, straight alpha
+  std::vector<uint32_t> glyphlets;           // per shape (0: empty, nothing drawn)
+  std::array<double, 4> viewBox{0, 0, 0, 0}; // x, y, width, height, user units (y down)
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
+  std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
   GlyphTables tables;
   GpuGlyphTables gpu;
   TextPipeline pipeline;
@@ -728,6 +739,7 @@ struct TextSystem {
   std::vector<gpu::GpuCharacter> characters;
   std::vector<gpu::GpuRun> runs;
   std::vector<std::pair<uint32_t, Entity>> worldOrder, worldScratch;  // (distance key, label): radix sort
+  std::vector<std::pair<uint32_t, Entity>> artOrder;  // (distance key, world vector art), likewise
   std::vector<uint32_t> pendingGlyphs;
   std::string key;
   TextStats stats;

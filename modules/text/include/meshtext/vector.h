@@ -1,0 +1,163 @@
+// meshtext vector art — SVG import (svg_import.cpp), elliptical arcs (arc.cpp), strokes
+// (stroke.cpp), drawings in the glyph tables and the VectorArt components (vector_art.cpp).
+//
+// A drawing is a list of shapes in document order; each fill or stroke of an SVG element is
+// one shape: a closed Outline built by the glyph builder (cubics to quadratics, fill-region
+// resolution with the shape's fill rule, CDT, glyphlets) into glyph tables entries of its own,
+// with one flat colour. In the text system every shape is one character of one run of its own
+// (the run carries the shape's colour and its own depth slice), so shapes blend in document
+// order inside the frame's single text draw (DESIGN.md §2: the depth slice of a run lets its
+// first write win; one run per shape keeps different shapes from merging).
+//
+// Coordinate spaces: a Drawing's outlines are in the user units of the SVG's root (the
+// viewBox space: every transform applied), y down as in SVG. Glyph-table vertices are the same
+// units with y negated (y up, like font units), unitsPerEm 1.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "meshtext/text.h"
+
+namespace meshtext {
+
+// ---- Paths and strokes (stroke.cpp, arc.cpp) --------------------------------------------------
+
+// One subpath of an SVG path: segments as in Segment (lines, quadratics, cubics), each starting
+// where the previous one ends. `start` is where it begins (a subpath may have no segments:
+// "M x y" alone, which round and square caps still draw). Closed: ends with a join back to
+// the start ("Z"); the closing line, if any, is among the segments.
+struct Subpath {
+  Vec2 start;
+  std::vector<Segment> segments;
+  bool closed = false;
+};
+using Path = std::vector<Subpath>;
+
+enum class LineJoin : uint8_t { Miter, Round, Bevel };
+enum class LineCap : uint8_t { Butt, Round, Square };
+
+struct StrokeStyle {
+  double width = 1;        // user units
+  LineJoin join = LineJoin::Miter;
+  LineCap cap = LineCap::Butt;
+  double miterLimit = 4;   // SVG: miter length / stroke width above which a miter is bevelled
+};
+
+// Appends the elliptical arc from `from` to `to` (SVG path "A", endpoint parameterization) as
+// quadratics within `tolerance` (user units), per SVG 1.1 implementation notes F.6.5 (endpoint
+// to centre conversion) and F.6.6 (out-of-range radii scaled up; a zero radius gives a line).
+// Each quadratic spans at most 45 degrees of the ellipse's parameter.
+void appendArc(std::vector<Segment>& out, Vec2 from, double rx, double ry, double xAxisRotationDegrees,
+               bool largeArc, bool sweep, Vec2 to, double tolerance);
+
+// The filled outline of a stroke (SVG 1.1 §11.4, "stroke shape"): per segment the region swept
+// by the normal line of half the width on each side, joins at inner vertices (and the start of
+// closed subpaths), caps at the ends of open ones, each as a closed counter-clockwise contour of
+// lines and quadratics; their union is the fill of the result under the nonzero rule (the
+// builder's fill-region resolution merges the overlaps). Offsets of quadratics are not
+// quadratics: each is approximated by quadratics with the same end points and end tangents,
+// halving the source curve until the approximation is within `tolerance` (user units) of the
+// true offset at every checked parameter. Round joins and caps are circular arcs of quadratics
+// of at most 45 degrees. Cubics in `path` are converted first (cubicsToQuadratics).
+Outline strokePath(const Path& path, const StrokeStyle& style, double tolerance);
+
+// ---- Drawings (svg_import.cpp) ------------------------------------------------------------------
+
+struct VectorShape {
+  Outline outline;        // root user units, y down; fill rule from the SVG (strokes: nonzero)
+  float color[4] = {0, 0, 0, 1};  // sRGB, straight alpha; the element's opacities multiplied in
+  bool stroke = false;    // a stroke outline (else a fill)
+  int line = 0;           // line of the element in the file
+};
+
+struct Drawing {
+  std::vector<VectorShape> shapes;  // document order
+  std::array<double, 4> viewBox{0, 0, 0, 0};  // x, y, width, height (user units)
+  double width = 0, height = 0;     // intrinsic size in px (width/height, else the viewBox's)
+  double tolerance = 0;             // user units, what curves were converted with
+  std::vector<std::string> warnings;  // "name: feature not supported, skipped", each feature once
+};
+
+struct SvgOptions {
+  // Curve tolerance in root user units; 0: the largest side of the viewBox / 8000 (1/8 px when
+  // the drawing is shown 1000 px across, as CurveTolerance does for fonts).
+  double tolerance = 0;
+};
+
+// What is supported: path (every command), rect (rounded), circle, ellipse, line, polyline,
+// polygon; g, nested transforms, viewBox (preserveAspectRatio xMidYMid meet); fill, stroke,
+// opacity, fill-opacity, stroke-opacity, fill-rule, stroke-width, stroke-linejoin,
+// stroke-linecap, stroke-miterlimit as attributes or in `style`, inherited as SVG does; colours
+// by name, #rgb, #rrggbb, rgb(r,g,b) / rgb(r%,g%,b%). Gradients, patterns, filters, text,
+// masks, clip paths, images, use, markers and nested svg are reported once in warnings and
+// skipped. Group opacity is applied per shape (overlapping children of a translucent group
+// blend with each other, which a renderer with offscreen groups would not do).
+// Errors: "name:line: what" for malformed XML and bad attribute values; bad path data names
+// the character position in the d attribute.
+Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const SvgOptions& options = {});
+Expected<Drawing> loadSvg(const std::string& path, const SvgOptions& options = {});
+
+// ---- Drawings in the glyph tables (vector_art.cpp) ----------------------------------------------
+
+// Builds every shape (y negated, tolerance drawing.tolerance) and appends them as consecutive
+// glyph entries (unitsPerEm 1). A shape the builder cannot resolve stays empty and is reported
+// in `errors` ("name:line: ..."); the rest of the drawing and everything already in the tables
+// is kept.
+ArtSlot addDrawing(GlyphTables& tables, const Drawing& drawing, const std::string& name,
+                   std::vector<std::string>* errors);
+
+// The placement that fits the viewBox into a width x height pixel canvas (xMidYMid meet):
+// pixel = (x, y) + scale * user point.
+struct ArtPlacement {
+  float x = 0, y = 0, scale = 1;
+};
+ArtPlacement fitViewBox(const ArtSlot& art, uint32_t width, uint32_t height);
+
+// Appends one character and one HUD run per non-empty shape of `art`, in document order,
+// placed by `placement` (pixels, y down); shape k gets depth `depth - k * depthStep` (later
+// shapes nearer, so they blend over earlier ones). Colours: straight sRGB times `opacity`,
+// made premultiplied, linear when `linearColor` (sRGB targets).
+void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, float opacity, bool linearColor, uint32_t width,
+                  uint32_t height, float depth, float depthStep, std::vector<gpu::GpuCharacter>& characters,
+                  std::vector<gpu::GpuRun>& runs);
+
+// ---- Components (text_system.cpp) -------------------------------------------------------------------
+
+struct ArtId {
+  uint32_t index = UINT32_MAX;  // into TextSystem::arts
+  bool valid() const { return index != UINT32_MAX; }
+};
+
+// HUD vector art, framebuffer pixels (y down). Drawn before HUD text, components in order.
+struct VectorArt {
+  ArtId art;
+  float positionPx[2] = {0, 0};   // where the anchor point of the viewBox goes
+  float scale = 1;                // pixels per user unit
+  TextAnchor anchor = TextAnchor::TopLeft;
+  float opacity = 1;
+  bool visible = true;
+};
+
+// Vector art in the world: the drawing in its entity's XY plane (Transform::world), user
+// y down along the entity's -Y, the anchor point of the viewBox at the entity's origin plus
+// the offset. Sorted back to front with the world labels.
+struct VectorArt3D {
+  ArtId art;
+  glm::vec3 offsetWorld{0.0f};    // metres
+  float metresPerUnit = 0.01f;
+  TextAnchor anchor = TextAnchor::Center;
+  float opacity = 1;
+  bool depthTested = true;        // hidden behind scene geometry; else always visible
+};
+
+// Adds a drawing to the system's glyph tables. Warnings and shapes that could not be built go
+// to `warnings`; nothing already loaded changes.
+ArtId addSystemArt(TextSystem& system, const Drawing& drawing, const std::string& name,
+                   std::vector<std::string>* warnings = nullptr);
+// loadSvg + addSystemArt; a malformed file is an Error ("path:line: what") and adds nothing.
+Expected<ArtId> addSystemSvg(TextSystem& system, const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+}  // namespace meshtext

@@ -1,0 +1,64 @@
+// Drawings in the glyph tables and as HUD runs (vector.h): every shape is built like a glyph
+// and drawn as one character of a run of its own (its colour, its depth slice).
+#include <algorithm>
+#include <cmath>
+
+#include "meshtext/vector.h"
+
+namespace meshtext {
+
+ArtSlot addDrawing(GlyphTables& tables, const Drawing& drawing, const std::string& name,
+                   std::vector<std::string>* errors) {
+  ArtSlot art;
+  art.viewBox = drawing.viewBox;
+  MeshOptions options;
+  options.tolerance = drawing.tolerance > 0 ? drawing.tolerance
+                                            : std::max(drawing.viewBox[2], drawing.viewBox[3]) / 8000;
+  std::vector<GlyphletMesh> meshes;
+  meshes.reserve(drawing.shapes.size());
+  for (const VectorShape& shape : drawing.shapes) {
+    // y up in the tables, like font units (the run transforms of text expect it).
+    Outline flipped = shape.outline;
+    for (Contour& c : flipped.contours)
+      for (Segment& s : c.segments)
+        for (Vec2& p : s.p) p.y = -p.y;
+    Expected<GlyphMesh> mesh = buildGlyphMesh(flipped, options);
+    if (!mesh) {
+      if (errors) errors->push_back(name + ":" + std::to_string(shape.line) + ": " +
+                                    (shape.stroke ? "stroke" : "fill") + " not drawn: " + mesh.error());
+      meshes.emplace_back();
+    } else {
+      meshes.push_back(buildGlyphlets(*mesh));
+    }
+    art.colors.push_back({shape.color[0], shape.color[1], shape.color[2], shape.color[3]});
+    art.glyphlets.push_back(uint32_t(meshes.back().glyphlets.size()));
+  }
+  art.base = appendFont(tables, meshes, uint32_t(meshes.size()), 1.0);
+  return art;
+}
+
+ArtPlacement fitViewBox(const ArtSlot& art, uint32_t width, uint32_t height) {
+  const auto& vb = art.viewBox;
+  ArtPlacement p;
+  p.scale = float(std::min(width / vb[2], height / vb[3]));
+  p.x = float((width - p.scale * vb[2]) / 2 - p.scale * vb[0]);
+  p.y = float((height - p.scale * vb[3]) / 2 - p.scale * vb[1]);
+  return p;
+}
+
+void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, float opacity, bool linearColor, uint32_t width,
+                  uint32_t height, float depth, float depthStep, std::vector<gpu::GpuCharacter>& characters,
+                  std::vector<gpu::GpuRun>& runs) {
+  for (uint32_t k = 0; k < art.colors.size(); ++k) {
+    if (art.glyphlets[k] == 0) continue;
+    const auto& c = art.colors[k];
+    const float a = c[3] * opacity;
+    auto channel = [&](float v) { return (linearColor ? srgbToLinear(v) : v) * a; };
+    const float color[4] = {channel(c[0]), channel(c[1]), channel(c[2]), a};
+    // The run's origin is user point (0, 0); its y is up, the tables' y is the SVG's negated.
+    characters.push_back({{0, 0}, art.base + k, uint32_t(runs.size())});
+    runs.push_back(hudRun(placement.x, placement.y, placement.scale, width, height, color, depth - float(k) * depthStep));
+  }
+}
+
+}  // namespace meshtext
