@@ -11,13 +11,15 @@
 // differs from the pixel by more than 2/255 in some channel). Flat areas (background and
 // the inside of fills) are checked apart: at most 0.5% of them may differ by more than 3/255.
 // 4x MSAA against exact area coverage differs by about 7% of a pixel's coverage on edges
-// (DESIGN.md §1) times the contrast of the edge, so the tolerance is 0.06 at 1x (measured
-// 0.01-0.03) and the same at 8x, where curves that were flattened or offset badly would show
-// as runs of wrong pixels along every edge.
+// (DESIGN.md §1) times the contrast of the edge: the tolerance is 0.04 at 1x and 8x (measured
+// 0.007-0.023 on lavapipe); at 8x, curves flattened or offset badly would show as runs of
+// wrong pixels along every edge. The references are made at run time from the committed
+// SVG files (nothing hand-made is committed; rsvg-convert comes with scripts/setup.sh).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 
@@ -242,6 +244,256 @@ TEST(Stroke, CurvesStayQuadraticWithinTheTolerance) {
   MeshOptions mo;
   mo.tolerance = 1e-3;
   EXPECT_TRUE(buildGlyphMesh(t, mo));
+}
+
+}  // namespace
+}  // namespace meshtext::test
+
+namespace meshtext::test {
+namespace {
+
+// ---- images against rsvg-convert -------------------------------------------------------------------
+
+constexpr uint32_t kCanvas = 160;  // pixels; the test files are 100 x 100 user units
+constexpr double kTolerance = 0.04;  // mean absolute error per channel over edge pixels, 0..1
+
+struct Rendered {
+  ImageRGBA8 image;
+  TextStats stats;
+  CommandCounts commands;
+};
+
+// One frame of the text system with `registry`, into an R8G8B8A8_UNORM 4x MSAA target on white.
+Rendered renderFrame(Context& ctx, TextSystem& sys, Registry& registry, uint32_t width, uint32_t height,
+                     PipelineStatsQuery* query = nullptr, PipelineStats* stats = nullptr) {
+  Rendered out;
+  RenderTargetDesc desc{width, height, VK_SAMPLE_COUNT_4_BIT, VK_FORMAT_R8G8B8A8_UNORM};
+  auto target = createRenderTarget(ctx, desc);
+  EXPECT_TRUE(target) << target.error();
+  if (!target) return out;
+  FrameRing ring = createFrameRing(ctx, 1);
+  TextView view;
+  view.width = width;
+  view.height = height;
+  view.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+  view.projection = perspectiveVulkan(0.9f, float(width) / float(height), 0.1f, 100.0f);
+  view.cameraPosition = glm::vec3(0, 0, 5);
+  Frame& f = beginFrame(ctx, ring);
+  prepareText(ctx, sys, registry, view);
+  if (query) resetPipelineStats(ctx, f.cmd, *query);
+  beginRendering(ctx, f.cmd, *target, ClearValues{});
+  if (query) beginPipelineStats(ctx, f.cmd, *query);
+  recordTextSystem(ctx, f, sys, view);
+  if (query) endPipelineStats(ctx, f.cmd, *query);
+  endRendering(ctx, f.cmd, *target);
+  recordReadback(ctx, f.cmd, *target);
+  out.commands = recordedCommands(f.cmd);
+  submitFrame(ctx, ring, f);
+  waitFrames(ctx, ring);
+  if (query && stats) *stats = readPipelineStats(ctx, *query);
+  out.image = {width, height, readPixels(ctx, *target)};
+  out.stats = sys.stats;
+  destroyFrameRing(ctx, ring);
+  destroyRenderTarget(ctx, *target);
+  return out;
+}
+
+struct EdgeError {
+  double mean = 0;       // 0..1 per channel
+  uint32_t edgePixels = 0;
+  double flatBad = 0;    // fraction of flat pixels off by more than 3/255
+};
+
+// Edge pixels: the 3x3 neighbourhood is not flat (a neighbour more than 2/255 away in some
+// channel) in either image. RGB only (both are opaque on white).
+EdgeError compareImages(const ImageRGBA8& a, const ImageRGBA8& b) {
+  const uint32_t w = a.width, h = a.height;
+  auto px = [&](const ImageRGBA8& im, uint32_t x, uint32_t y, int c) { return int(im.pixels[(size_t(y) * w + x) * 4 + c]); };
+  auto notFlat = [&](const ImageRGBA8& im, uint32_t x, uint32_t y) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = int(x) + dx, ny = int(y) + dy;
+        if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
+        for (int c = 0; c < 3; ++c)
+          if (std::abs(px(im, nx, ny, c) - px(im, x, y, c)) > 2) return true;
+      }
+    return false;
+  };
+  EdgeError e;
+  double sum = 0;
+  uint32_t flat = 0, flatBad = 0;
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      int d[3], worst = 0;
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, d[c] = std::abs(px(a, x, y, c) - px(b, x, y, c)));
+      if (notFlat(a, x, y) || notFlat(b, x, y)) {
+        e.edgePixels++;
+        sum += (d[0] + d[1] + d[2]) / (3 * 255.0);
+      } else {
+        flat++;
+        flatBad += worst > 3;
+      }
+    }
+  e.mean = e.edgePixels ? sum / e.edgePixels : 0;
+  e.flatBad = flat ? double(flatBad) / flat : 0;
+  return e;
+}
+
+void writeDiff(const std::string& base, const ImageRGBA8& got, const ImageRGBA8& ref) {
+  ImageRGBA8 diff = got;
+  for (size_t i = 0; i < diff.pixels.size(); ++i)
+    diff.pixels[i] = i % 4 == 3 ? 255 : uint8_t(255 - std::min(255, 4 * std::abs(int(got.pixels[i]) - int(ref.pixels[i]))));
+  (void)writePng(base + "_rendered.png", got);
+  (void)writePng(base + "_reference.png", ref);
+  (void)writePng(base + "_diff.png", diff);
+}
+
+// rsvg-convert of the whole document at `zoom` times the 160 px canvas, placed with its
+// top-left corner at canvas pixel (left, top) and cropped to the canvas.
+Expected<ImageRGBA8> rsvgReference(const std::string& file, double zoom, double left, double top) {
+  const std::string out = outputDir() + "/svg_ref_" + std::to_string(std::hash<std::string>{}(file + std::to_string(zoom))) + ".png";
+  const uint32_t size = uint32_t(std::lround(kCanvas * zoom));
+  char cmd[1024];
+  std::snprintf(cmd, sizeof(cmd),
+                "rsvg-convert -b white -w %u -h %u --left=%.4fpx --top=%.4fpx --page-width=%upx --page-height=%upx '%s' -o '%s'",
+                size, size, left, top, kCanvas, kCanvas, file.c_str(), out.c_str());
+  if (std::system(cmd) != 0) return Error{std::string("rsvg-convert failed: ") + cmd};
+  return readPng(out);
+}
+
+struct SvgCase {
+  const char* file;
+  double zoomX, zoomY;  // user point at the centre of the 8x view: a curved, busy spot
+};
+
+class SvgGolden : public VulkanTest, public ::testing::WithParamInterface<SvgCase> {};
+
+TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
+  const SvgCase& c = GetParam();
+  const std::string path = kSvgDir + c.file;
+  TextPipelineDesc pd;
+  pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // blend in sRGB-encoded values, as cairo does
+  auto sys = createTextSystem(*ctx, pd);
+  ASSERT_TRUE(sys) << sys.error();
+  std::vector<std::string> warnings;
+  auto art = addSystemSvg(**sys, path, &warnings);
+  ASSERT_TRUE(art) << art.error();
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  const ArtSlot& slot = (*sys)->arts[art->index];
+  const ArtPlacement fit = fitViewBox(slot, kCanvas, kCanvas);
+  for (double zoom : {1.0, 8.0}) {
+    ArtPlacement p = fit;
+    if (zoom > 1) {
+      p.scale = float(fit.scale * zoom);
+      p.x = float(kCanvas / 2.0 - p.scale * c.zoomX);
+      p.y = float(kCanvas / 2.0 - p.scale * c.zoomY);
+    }
+    Registry registry;
+    VectorArt& va = add<VectorArt>(registry, createEntity(registry));
+    va.art = *art;
+    va.scale = p.scale;
+    va.positionPx[0] = float(p.x + p.scale * slot.viewBox[0]);  // the viewBox's top-left corner
+    va.positionPx[1] = float(p.y + p.scale * slot.viewBox[1]);
+    const Rendered got = renderFrame(*ctx, **sys, registry, kCanvas, kCanvas);
+    EXPECT_EQ(got.commands.meshDraws, 1u);
+    auto ref = rsvgReference(path, zoom, va.positionPx[0], va.positionPx[1]);
+    ASSERT_TRUE(ref) << ref.error();
+    ASSERT_EQ(ref->width, kCanvas);
+    const EdgeError e = compareImages(got.image, *ref);
+    std::printf("svg_mae file=%s zoom=%gx mae=%.4f edge_pixels=%u flat_off=%.4f%% shapes=%u\n", c.file, zoom, e.mean,
+                e.edgePixels, 100 * e.flatBad, got.stats.shapes);
+    const bool ok = e.mean <= kTolerance && e.flatBad <= 0.005 && e.edgePixels > 0;
+    EXPECT_TRUE(ok) << c.file << " at " << zoom << "x: mean edge error " << e.mean << " (tolerance " << kTolerance
+                    << "), flat pixels off " << e.flatBad;
+    if (!ok || std::getenv("MESHTEXT_SVG_IMAGES")) writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + std::to_string(int(zoom)) + "x", got.image, *ref);
+  }
+  destroyTextSystem(*ctx, **sys);
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, SvgGolden,
+                         ::testing::Values(SvgCase{"shapes.svg", 60, 72}, SvgCase{"holes.svg", 50, 44},
+                                           SvgCase{"transforms.svg", 24, 24}, SvgCase{"arcs.svg", 24, 40},
+                                           SvgCase{"strokes.svg", 48, 12}, SvgCase{"layers.svg", 50, 50}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
+
+// ---- the text system ------------------------------------------------------------------------------
+
+class VectorArtSystem : public VulkanTest {};
+
+TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
+  TextPipelineDesc pd;
+  auto sys = createTextSystem(*ctx, pd);
+  ASSERT_TRUE(sys) << sys.error();
+  auto font = addSystemFont(**sys, "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  ASSERT_TRUE(font) << font.error();
+  auto shapes = addSystemSvg(**sys, kSvgDir + "shapes.svg");
+  auto strokes = addSystemSvg(**sys, kSvgDir + "strokes.svg");
+  ASSERT_TRUE(shapes && strokes);
+  auto query = createPipelineStatsQuery(*ctx);
+  ASSERT_TRUE(query) << query.error();
+  Registry registry;
+  Text& t = add<Text>(registry, createEntity(registry));
+  t.utf8 = "Score 42";
+  t.font = *font;
+  t.sizePx = 24;
+  t.positionPx[0] = 10;
+  t.positionPx[1] = 10;
+  VectorArt& hud = add<VectorArt>(registry, createEntity(registry));
+  hud.art = *shapes;
+  hud.scale = 1.2f;
+  hud.positionPx[0] = 100;
+  const Entity world = createEntity(registry);
+  add<Transform>(registry, world).world = glm::translate(glm::mat4(1), glm::vec3(-1, 0, 0));
+  VectorArt3D& w = add<VectorArt3D>(registry, world);
+  w.art = *strokes;
+  w.metresPerUnit = 0.02f;
+  Label3D& label = add<Label3D>(registry, world);
+  label.utf8 = "Town Hall";
+  label.font = *font;
+  PipelineStats ps;
+  const Rendered r = renderFrame(*ctx, **sys, registry, 320, 240, &*query, &ps);
+  std::printf("components=%u runs=%u characters=%u shapes=%u glyphlets=%llu draws=%u mesh invocations=%llu\n",
+              r.stats.components, r.stats.runs, r.stats.characters, r.stats.shapes,
+              (unsigned long long)r.stats.glyphlets, r.commands.total(), (unsigned long long)ps.meshInvocations);
+  EXPECT_EQ(r.stats.components, 4u);
+  EXPECT_EQ(r.stats.shapes, 10u + 13u);
+  EXPECT_EQ(r.commands.meshDraws, 1u) << "text and art in one draw";
+  EXPECT_EQ(r.commands.total(), 1u);
+  EXPECT_EQ(r.stats.draws, 1u);
+  // All in view: every glyphlet of the text and of both drawings launched, nothing lost.
+  EXPECT_EQ(ps.meshInvocations, r.stats.glyphlets * MT_MESH_WORKGROUP_SIZE);
+  // The world drawing is there: some pixels left of the centre are the strokes' dark blue.
+  uint32_t dark = 0;
+  for (size_t i = 0; i < r.image.pixels.size(); i += 4) dark += r.image.pixels[i + 2] < 128;
+  EXPECT_GT(dark, 200u);
+  destroyPipelineStatsQuery(*ctx, *query);
+  destroyTextSystem(*ctx, **sys);
+}
+
+TEST_F(VectorArtSystem, MalformedSvgKeepsWhatIsLoaded) {
+  auto sys = createTextSystem(*ctx, TextPipelineDesc{});
+  ASSERT_TRUE(sys) << sys.error();
+  auto good = addSystemSvg(**sys, kSvgDir + "holes.svg");
+  ASSERT_TRUE(good) << good.error();
+  const GlyphTablesSize before = glyphTablesSize((*sys)->tables);
+  const std::string bad = outputDir() + "/malformed.svg";
+  std::ofstream(bad) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>\n"
+                        "<rect width='5' height='5'/>\n<path d='M 1 1 L 2 2 Q'/>\n</svg>\n";
+  auto failed = addSystemSvg(**sys, bad);
+  ASSERT_FALSE(failed);
+  EXPECT_NE(failed.error().find("malformed.svg:3: d: bad path data"), std::string::npos) << failed.error();
+  EXPECT_EQ((*sys)->arts.size(), 1u);
+  const GlyphTablesSize after = glyphTablesSize((*sys)->tables);
+  EXPECT_EQ(after.entries, before.entries);
+  EXPECT_EQ(after.vertices, before.vertices);
+  Registry registry;
+  add<VectorArt>(registry, createEntity(registry)).art = *good;
+  const Rendered r = renderFrame(*ctx, **sys, registry, 100, 100);
+  EXPECT_EQ(r.stats.shapes, 5u) << "the drawing loaded before is still drawn";
+  destroyTextSystem(*ctx, **sys);
 }
 
 }  // namespace

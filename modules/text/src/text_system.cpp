@@ -1,11 +1,15 @@
-// The text system: Text (HUD) and Label3D (world) components -> per-frame characters and
-// runs -> one mesh-shader draw (DESIGN.md §2). World labels come first, sorted back to
-// front (translucent labels blend correctly), then HUD text at the near plane.
+// The text system: Text (HUD) and Label3D (world) components, and the vector art components
+// VectorArt (HUD) and VectorArt3D (world) -> per-frame characters and runs -> one
+// mesh-shader draw (DESIGN.md §2). World labels and world art come first, sorted back to
+// front (translucent ones blend correctly), then HUD art and HUD text at the near plane.
+// Every vector-art shape is a run of its own: its colour, and a depth slice nearer than the
+// shape before it, so shapes blend in document order (vector.h).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "meshtext/text.h"
+#include "meshtext/vector.h"
 
 namespace meshtext {
 
@@ -17,6 +21,8 @@ namespace {
 constexpr float kHudDepth = 1e-3f;
 constexpr float kAlwaysVisibleDepth = 2e-3f;
 constexpr float kLabelDepthBias = 1e-6f;  // towards the camera, so a label at a wall stays in front
+// Always-visible world art: shape slices between kAlwaysVisibleDepth and this (behind HUD).
+constexpr float kAlwaysVisibleArtNear = 1.5e-3f;
 constexpr uint64_t kCacheKeepFrames = 600;
 
 void fontChain(const TextSystem& sys, FontId font, std::vector<LayoutFont>& chain, std::vector<uint32_t>& ids) {
@@ -128,6 +134,33 @@ void appendCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t run) {
     sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
 }
 
+// A plane in the world: run-space point (x, y) -> p + s ((x - ax) right + (y - ay) up).
+glm::mat4 planeToWorld(glm::vec3 p, glm::vec3 right, glm::vec3 up, float s, double ax, double ay) {
+  glm::mat4 model(1.0f);
+  model[0] = glm::vec4(right * s, 0);
+  model[1] = glm::vec4(up * s, 0);
+  model[2] = glm::vec4(glm::cross(right, up), 0);
+  model[3] = glm::vec4(p - right * (s * float(ax)) - up * (s * float(ay)), 1);
+  return model;
+}
+
+// The anchor point of a drawing's viewBox in table space (user units, y up).
+void artAnchor(const ArtSlot& art, TextAnchor a, double& x, double& y) {
+  const int col = int(a) % 3, row = int(a) / 3;
+  x = art.viewBox[0] + art.viewBox[2] * col / 2;
+  y = -(art.viewBox[1] + art.viewBox[3] * row / 2);
+}
+
+uint64_t artGlyphlets(const ArtSlot& art) {
+  uint64_t n = 0;
+  for (uint32_t g : art.glyphlets) n += g;
+  return n;
+}
+
+const ArtSlot* artFor(const TextSystem& sys, ArtId id) {
+  return id.valid() && id.index < sys.arts.size() ? &sys.arts[id.index] : nullptr;
+}
+
 }  // namespace
 
 Expected<std::unique_ptr<TextSystem>> createTextSystem(const Context& ctx, const TextPipelineDesc& desc) {
@@ -161,6 +194,18 @@ Expected<FontId> addSystemFont(TextSystem& sys, const std::string& path, const F
   return FontId{uint32_t(sys.fonts.size() - 1)};
 }
 
+ArtId addSystemArt(TextSystem& sys, const Drawing& drawing, const std::string& name, std::vector<std::string>* warnings) {
+  if (warnings) warnings->insert(warnings->end(), drawing.warnings.begin(), drawing.warnings.end());
+  sys.arts.push_back(addDrawing(sys.tables, drawing, name, warnings));
+  return ArtId{uint32_t(sys.arts.size() - 1)};
+}
+
+Expected<ArtId> addSystemSvg(TextSystem& sys, const std::string& path, std::vector<std::string>* warnings) {
+  Expected<Drawing> drawing = loadSvg(path);
+  if (!drawing) return Error{drawing.error()};
+  return addSystemArt(sys, *drawing, path, warnings);
+}
+
 const TextLayout& measureText(TextSystem& sys, FontId font, std::string_view utf8, float sizePx, float wrapWidthPx,
                               TextAlign align) {
   return layoutFor(sys, font, utf8, wrapWidthPx > 0 ? wrapWidthPx / sizePx : 0.0, align).layout;
@@ -192,26 +237,37 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     labels.push_back({key, e});
   });
   radixSortDescending(labels, sys.worldScratch);
+  std::vector<std::pair<uint32_t, Entity>>& arts = sys.artOrder;
+  arts.clear();
+  ::meshtext::view<VectorArt3D, Transform>(registry).each([&](Entity e, VectorArt3D& art, Transform& t) {
+    sys.stats.components++;
+    if (!artFor(sys, art.art) || art.opacity <= 0) return;
+    const float dist = glm::length(glm::vec3(t.world[3]) + art.offsetWorld - view.cameraPosition);
+    uint32_t key;
+    std::memcpy(&key, &dist, sizeof(key));
+    arts.push_back({key, e});
+  });
+  radixSortDescending(arts, sys.worldScratch);
 
-  for (const auto& [key, e] : labels) {
+  auto emitLabel = [&](uint32_t key, Entity e) {
     float dist;
     std::memcpy(&dist, &key, sizeof(dist));
     Label3D& label = get<Label3D>(registry, e);
     const Transform& t = get<Transform>(registry, e);
     const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
     const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
-    if (clip.w <= 0) continue;  // behind the camera
+    if (clip.w <= 0) return;  // behind the camera
     float fade = 1.0f;
     if (dist > label.fadeStartMeters)
       fade = std::clamp((label.fadeEndMeters - dist) / (label.fadeEndMeters - label.fadeStartMeters), 0.0f, 1.0f);
-    if (fade <= 0) continue;
+    if (fade <= 0) return;
     glm::vec3 right = cameraRight, up = cameraUp;
     if (!label.billboard) {
       right = glm::normalize(glm::vec3(t.world[0]));
       up = glm::normalize(glm::vec3(t.world[1]));
       const glm::vec3 normal = glm::cross(right, up);
       if (glm::dot(normal, view.cameraPosition - p) < 0) {  // seen from behind
-        if (label.hideFromBehind) continue;
+        if (label.hideFromBehind) return;
         right = -right;  // turned to read correctly
       }
     }
@@ -221,12 +277,7 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     const CachedLayout& cl = componentLayout(sys, label, 0.0, TextAlign::Center);
     double ax, ay;
     anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
-    glm::mat4 model(1.0f);
-    model[0] = glm::vec4(right * s, 0);
-    model[1] = glm::vec4(up * s, 0);
-    model[2] = glm::vec4(glm::cross(right, up), 0);
-    model[3] = glm::vec4(p - right * (s * float(ax)) - up * (s * float(ay)), 1);
-    const glm::mat4 m = viewProj * model;
+    const glm::mat4 m = viewProj * planeToWorld(p, right, up, s, ax, ay);
     gpu::GpuRun run{};
     std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
     run.color = runColor(sys, label.color, fade);
@@ -236,11 +287,68 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     appendCharacters(sys, cl, uint32_t(sys.runs.size()));
     sys.stats.glyphlets += cl.glyphlets;
     sys.runs.push_back(run);
+  };
+
+  // World art in its entity's XY plane; depth from the transform, each shape nudged nearer
+  // than the one before (in NDC, by (k + 1) kLabelDepthBias) so that they blend in order.
+  auto emitArt = [&](Entity e) {
+    const VectorArt3D& a = get<VectorArt3D>(registry, e);
+    const Transform& t = get<Transform>(registry, e);
+    const ArtSlot& art = *artFor(sys, a.art);
+    const glm::vec3 p = glm::vec3(t.world[3]) + a.offsetWorld;
+    const glm::vec3 right = glm::normalize(glm::vec3(t.world[0])), up = glm::normalize(glm::vec3(t.world[1]));
+    const float s = a.metresPerUnit;
+    double ax, ay;
+    artAnchor(art, a.anchor, ax, ay);
+    const glm::mat4 m = viewProj * planeToWorld(p, right, up, s, ax, ay);
+    const size_t first = sys.runs.size();
+    appendHudArt(art, {}, a.opacity, sys.linearColor, view.width, view.height, kAlwaysVisibleDepth,
+                 (kAlwaysVisibleDepth - kAlwaysVisibleArtNear) / float(art.colors.size() + 1), sys.characters, sys.runs);
+    for (size_t r = first; r < sys.runs.size(); ++r) {
+      gpu::GpuRun& run = sys.runs[r];
+      const float bias = float(r - first + 1) * kLabelDepthBias;
+      glm::mat4 biased = m;
+      for (int c = 0; c < 4; ++c) biased[c][2] -= bias * biased[c][3];
+      std::memcpy(run.transform.m, &biased[0][0], sizeof(run.transform.m));
+      run.flags = MT_RUN_WORLD | (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
+    }
+    sys.stats.shapes += uint32_t(sys.runs.size() - first);
+    sys.stats.glyphlets += artGlyphlets(art);
+  };
+
+  // Labels and art merged back to front (both lists are sorted by distance, descending).
+  for (size_t li = 0, ai = 0; li < labels.size() || ai < arts.size();) {
+    if (ai < arts.size() && (li == labels.size() || arts[ai].first > labels[li].first)) emitArt(arts[ai++].second);
+    else {
+      emitLabel(labels[li].first, labels[li].second);
+      ++li;
+    }
   }
 
-  // HUD text, in component order, each later run nearer.
-  const size_t hudCount = componentCount<Text>(registry);
+  // HUD: vector art first (components in order, shapes in document order), then text in
+  // component order; every run a depth slice of its own, each later one nearer.
+  size_t hudSlices = componentCount<Text>(registry);
+  ::meshtext::view<VectorArt>(registry).each([&](Entity, VectorArt& a) {
+    if (const ArtSlot* art = artFor(sys, a.art)) hudSlices += art->colors.size();
+  });
+  auto sliceDepth = [&](size_t slice) { return kHudDepth * float(hudSlices - slice) / float(hudSlices + 1); };
   size_t hudIndex = 0;
+  ::meshtext::view<VectorArt>(registry).each([&](Entity, VectorArt& a) {
+    sys.stats.components++;
+    const ArtSlot* art = artFor(sys, a.art);
+    if (!art) return;
+    const size_t first = hudIndex;
+    hudIndex += art->colors.size();
+    if (!a.visible || a.opacity <= 0) return;
+    double ax, ay;
+    artAnchor(*art, a.anchor, ax, ay);  // y up: the pixel y of the anchor is position + scale * (-ay)
+    const ArtPlacement placement{float(a.positionPx[0] - a.scale * ax), float(a.positionPx[1] + a.scale * ay), a.scale};
+    const size_t before = sys.runs.size();
+    appendHudArt(*art, placement, a.opacity, sys.linearColor, view.width, view.height, sliceDepth(first),
+                 kHudDepth / float(hudSlices + 1), sys.characters, sys.runs);
+    sys.stats.shapes += uint32_t(sys.runs.size() - before);
+    sys.stats.glyphlets += artGlyphlets(*art);
+  });
   ::meshtext::view<Text>(registry).each([&](Entity, Text& text) {
     sys.stats.components++;
     const size_t k = hudIndex++;
@@ -249,7 +357,7 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
     const CachedLayout& cl = componentLayout(sys, text, wrapEm, text.align);
     double ax, ay;
     anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
-    const float depth = kHudDepth * float(hudCount - k) / float(hudCount + 1);
+    const float depth = sliceDepth(k);
     gpu::GpuRun run = hudRun(float(text.positionPx[0] - ax * text.sizePx), float(text.positionPx[1] + ay * text.sizePx),
                              text.sizePx, view.width, view.height, text.color, depth);
     run.color = runColor(sys, text.color, 1.0f);
