@@ -54,6 +54,16 @@ endif()
 meshtext_test(test_glyphs SOURCES test_glyphs.cpp LABELS cpu)
 # Vector art (issue 7): SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES test_vector.cpp LABELS gpu)
+# meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line.
+add_test(NAME render_svg_with_text
+         COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/strokes.svg --width 200 --height 200
+                 --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 24 --text Strokes --stats --validation
+                 -o ${CMAKE_BINARY_DIR}/test-output/render_svg.png)
+set_tests_properties(render_svg_with_text PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 characters=20 ")
+add_test(NAME render_svg_malformed
+         COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/malformed.svg -o ${CMAKE_BINARY_DIR}/test-output/x.png)
+set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu
+                     PASS_REGULAR_EXPRESSION "malformed.svg:5: d: bad path data at the end: expected a number for .C.")
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,

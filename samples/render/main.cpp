@@ -1,9 +1,15 @@
 // meshtext-render: shapes a string with HarfBuzz, builds its glyphs, draws it in one
-// mesh-shader draw (or through the vertex baseline) and writes a PNG.
+// mesh-shader draw (or through the vertex baseline) and writes a PNG; and/or draws an SVG
+// drawing in the same draw, under the text.
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask]
 //                   [--stats] [--validation] -o out.png
+//   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
+//
+// --svg fits the drawing's viewBox to the canvas (xMidYMid meet; the canvas is the SVG's own
+// width x height unless --width/--height), white background; unsupported SVG features are
+// listed on stderr and skipped; a malformed file exits 1 with "file:line: what".
 //
 // The pen starts at (16, 16 + ascender) px; '\n' breaks lines (line advance = ascender -
 // descender + line gap); black on white unless --color; the canvas fits the text plus
@@ -19,13 +25,14 @@
 #include <vector>
 
 #include "meshtext/text.h"
+#include "meshtext/vector.h"
 
 using namespace meshtext;
 
 namespace {
 
 struct Args {
-  std::string font, text, output;
+  std::string font, text, output, svg;
   uint32_t face = 0;
   double size = 0;
   uint32_t width = 0, height = 0;
@@ -42,7 +49,7 @@ struct Args {
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr,
                "meshtext-render: %s\n"
-               "usage: meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]\n"
+               "usage: meshtext-render [--font FILE [--face N] --size PX --text UTF8] [--svg FILE] [--width W --height H]\n"
                "       [--msaa 1|4|8] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask] [--stats]\n"
                "       [--frames N] [--barycentrics auto|on|off] [--validation] -o out.png\n",
                problem.c_str());
@@ -65,6 +72,7 @@ Args parse(int argc, char** argv) {
       return argv[++i];
     };
     if (f == "--font") a.font = value();
+    else if (f == "--svg") a.svg = value();
     else if (f == "--face") a.face = parseUint(f, value());
     else if (f == "--size") {
       const char* v = value();
@@ -99,8 +107,9 @@ Args parse(int argc, char** argv) {
     else if (f == "-o") a.output = value();
     else usage("unknown argument '" + f + "'");
   }
-  if (a.font.empty()) usage("--font is required");
-  if (a.size <= 0) usage("--size is required");
+  if (a.font.empty() && a.svg.empty()) usage("--font or --svg is required");
+  if (!a.font.empty() && a.size <= 0) usage("--size is required");
+  if (!a.svg.empty() && a.vertexPath) usage("--svg draws with --path mesh only");
   if (a.output.empty()) usage("-o is required");
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
@@ -115,35 +124,54 @@ int main(int argc, char** argv) {
   if (bad != std::string::npos)
     std::fprintf(stderr, "meshtext-render: --text has invalid UTF-8 at byte %zu; it is drawn as U+FFFD\n", bad);
 
-  FontOptions fo;
-  fo.faceIndex = args.face;
-  Expected<Font> font = loadFont(args.font, fo);
-  if (!font) {
-    std::fprintf(stderr, "meshtext-render: %s\n", font.error().c_str());
-    return 1;
-  }
-  Expected<ShapingFont> shaping = createShapingFont(fontBytes(*font), args.face, args.font);
-  if (!shaping) {
-    std::fprintf(stderr, "meshtext-render: %s\n", shaping.error().c_str());
-    return 1;
+  // The drawing first: a malformed file is reported before any device work.
+  Drawing drawing;
+  if (!args.svg.empty()) {
+    Expected<Drawing> d = loadSvg(args.svg);
+    if (!d) {
+      std::fprintf(stderr, "meshtext-render: %s\n", d.error().c_str());
+      return 1;
+    }
+    drawing = std::move(*d);
+    for (const std::string& w : drawing.warnings) std::fprintf(stderr, "meshtext-render: %s\n", w.c_str());
   }
 
-  const double em = 1.0 / shaping->unitsPerEm;
   GlyphTables tables;
-  FontSlot slot = addFont(tables, *font);
+  FontSlot slot;
+  ShapingFont shaping;
   LaidOutText text;
-  layoutText(*shaping, slot.base, args.text, 0, text);
-  const std::vector<gpu::GpuCharacter>& chars = text.characters;
+  if (!args.font.empty()) {
+    FontOptions fo;
+    fo.faceIndex = args.face;
+    Expected<Font> font = loadFont(args.font, fo);
+    if (!font) {
+      std::fprintf(stderr, "meshtext-render: %s\n", font.error().c_str());
+      return 1;
+    }
+    Expected<ShapingFont> s = createShapingFont(fontBytes(*font), args.face, args.font);
+    if (!s) {
+      std::fprintf(stderr, "meshtext-render: %s\n", s.error().c_str());
+      return 1;
+    }
+    shaping = *s;
+    slot = addFont(tables, *font);
+    layoutText(shaping, slot.base, args.text, 0, text);
+    std::vector<GlyphBuildError> errors;
+    buildGlyphs(tables, slot, text.glyphIds, &errors);
+    for (const GlyphBuildError& e : errors)
+      std::fprintf(stderr, "meshtext-render: %s (drawn as .notdef)\n", e.message.c_str());
+  }
+  const double em = shaping.unitsPerEm ? 1.0 / shaping.unitsPerEm : 1.0;
   const std::vector<uint32_t>& ids = text.glyphIds;
-  std::vector<GlyphBuildError> errors;
-  buildGlyphs(tables, slot, ids, &errors);
-  for (const GlyphBuildError& e : errors)
-    std::fprintf(stderr, "meshtext-render: %s (drawn as .notdef)\n", e.message.c_str());
 
-  const uint32_t width = args.width ? args.width : uint32_t(std::ceil(32 + text.width * args.size));
+  const bool textOnly = args.svg.empty();
+  const uint32_t width = args.width     ? args.width
+                         : textOnly ? uint32_t(std::ceil(32 + text.width * args.size))
+                                    : uint32_t(std::ceil(drawing.width));
   const uint32_t height =
       args.height ? args.height
-                  : uint32_t(std::ceil(32 + ((text.lines - 1) * text.lineAdvance + text.ascender - text.descender) * args.size));
+      : textOnly  ? uint32_t(std::ceil(32 + ((text.lines - 1) * text.lineAdvance + text.ascender - text.descender) * args.size))
+                  : uint32_t(std::ceil(drawing.height));
 
   ContextOptions co;
   co.validation = args.validation;
@@ -174,7 +202,19 @@ int main(int argc, char** argv) {
   const float a = args.color[3];
   const float linear[4] = {srgbToLinear(args.color[0]) * a, srgbToLinear(args.color[1]) * a,
                            srgbToLinear(args.color[2]) * a, a};
-  const gpu::GpuRun run = hudRun(16.0f, float(16 + text.ascender * args.size), float(args.size), width, height, linear, 0.5f);
+  // Run 0 is the text; the drawing's shapes follow, one run each, drawn first and farther
+  // (depths 0.9 down to 0.6), so the text lies on top and every shape blends over the last.
+  std::vector<gpu::GpuRun> runs = {
+      hudRun(16.0f, float(16 + text.ascender * args.size), float(args.size), width, height, linear, 0.5f)};
+  std::vector<gpu::GpuCharacter> chars;
+  if (!args.svg.empty()) {
+    std::vector<std::string> errors;
+    const ArtSlot art = addDrawing(tables, drawing, args.svg, &errors);
+    for (const std::string& e : errors) std::fprintf(stderr, "meshtext-render: %s\n", e.c_str());
+    appendHudArt(art, fitViewBox(art, width, height), 1.0f, true, width, height, 0.9f,
+                 0.3f / float(art.colors.size() + 1), chars, runs);
+  }
+  chars.insert(chars.end(), text.characters.begin(), text.characters.end());
 
   GpuGlyphTables gpuTables;
   TextPipeline pipeline;
@@ -214,8 +254,8 @@ int main(int argc, char** argv) {
     Frame& frame = beginFrame(c, ring);
     beginRendering(c, frame.cmd, *target, ClearValues{});
     const uint32_t region = beginGpuRegion(c, frame, "text");
-    if (args.vertexPath) draws = recordVertexBaseline(c, frame.cmd, baseline, chars, {&run, 1});
-    else draws = recordText(c, frame, pipeline, gpuTables, chars, {&run, 1}, width, height).characters ? 1 : 0;
+    if (args.vertexPath) draws = recordVertexBaseline(c, frame.cmd, baseline, chars, runs);
+    else draws = recordText(c, frame, pipeline, gpuTables, chars, runs, width, height).characters ? 1 : 0;
     endGpuRegion(c, frame, region);
     endRendering(c, frame.cmd, *target);
     if (i + 1 == args.frames) recordReadback(c, frame.cmd, *target);
@@ -240,7 +280,7 @@ int main(int argc, char** argv) {
   else destroyTextPipeline(c, pipeline);
   destroyGpuGlyphTables(c, gpuTables);
   destroyRenderTarget(c, *target);
-  destroyShapingFont(*shaping);
+  if (shaping.font) destroyShapingFont(shaping);
   destroyContext(c);
   if (!written) {
     std::fprintf(stderr, "meshtext-render: %s\n", written.error().c_str());

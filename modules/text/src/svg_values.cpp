@@ -236,6 +236,7 @@ Expected<Path> parsePathData(std::string_view d, double tolerance) {
   size_t at = 0;
   char command = 0;
   auto fail = [&](size_t where, const std::string& what) {
+    if (where >= d.size()) return Error{"bad path data at the end: " + what};
     return Error{"bad path data at character " + std::to_string(where + 1) + ": " + what};
   };
   // A drawing command after Z (no moveto) starts a new subpath at the closed one's start.
