@@ -366,6 +366,8 @@ struct SvgCase {
   double zoomX, zoomY;  // user point at the centre of the 8x view: a curved, busy spot
 };
 
+void PrintTo(const SvgCase& c, std::ostream* os) { *os << c.file; }
+
 class SvgGolden : public VulkanTest, public ::testing::WithParamInterface<SvgCase> {};
 
 TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
@@ -441,6 +443,7 @@ TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
   t.sizePx = 24;
   t.positionPx[0] = 10;
   t.positionPx[1] = 10;
+  t.color[0] = t.color[1] = t.color[2] = 0;  // black on the white target
   VectorArt& hud = add<VectorArt>(registry, createEntity(registry));
   hud.art = *shapes;
   hud.scale = 1.2f;
@@ -453,6 +456,7 @@ TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
   Label3D& label = add<Label3D>(registry, world);
   label.utf8 = "Town Hall";
   label.font = *font;
+  label.color[1] = label.color[2] = 0;  // red
   PipelineStats ps;
   const Rendered r = renderFrame(*ctx, **sys, registry, 320, 240, &*query, &ps);
   std::printf("components=%u runs=%u characters=%u shapes=%u glyphlets=%llu draws=%u mesh invocations=%llu\n",
@@ -469,6 +473,7 @@ TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
   uint32_t dark = 0;
   for (size_t i = 0; i < r.image.pixels.size(); i += 4) dark += r.image.pixels[i + 2] < 128;
   EXPECT_GT(dark, 200u);
+  if (std::getenv("MESHTEXT_SVG_IMAGES")) (void)writePng(outputDir() + "/svg_text_and_art.png", r.image);
   destroyPipelineStatsQuery(*ctx, *query);
   destroyTextSystem(*ctx, **sys);
 }
