@@ -1,6 +1,6 @@
 // Single-glyph preview fragment shader: the f = u^2 - v test per sample.
-// MT_BARYCENTRIC: (u,v) from VK_KHR_fragment_shader_barycentric (evaluated per sample when
-// the pipeline has minSampleShading = 1); otherwise from the per-primitive uv matrix and the
+// MT_BARYCENTRIC: (u,v) from VK_KHR_fragment_shader_barycentric (at the pixel centre, moved
+// to this invocation's sample: curve_test.glsl); otherwise from the per-primitive uv matrix and the
 // glyph-local position, declared `sample` so every MSAA sample is evaluated (lavapipe).
 #version 460
 #extension GL_EXT_mesh_shader : require
@@ -23,7 +23,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
 #ifdef MT_BARYCENTRIC
-  vec2 uv = uvFromBarycentrics(gl_BaryCoordEXT);
+  vec2 uv = uvAtThisSample(uvFromBarycentrics(gl_BaryCoordEXT));
 #else
   vec2 uv = vec2(dot(inU.xy, inLocal) + inU.z, dot(inV.xy, inLocal) + inV.z);
 #endif

@@ -74,6 +74,9 @@ void main() {
   }
 #else
   // Per-sample invocation: gl_FragCoord is this invocation's sample position.
+#ifdef MT_BARYCENTRIC
+  uv = uvAtThisSample(uv);
+#endif
   if (!curveKeeps(inType, uv) || !insideClip(gl_FragCoord.xy)) discard;
 #endif
   outColor = inColor;
