@@ -62,13 +62,18 @@ void compareWithReference(Context& ctx, VkSampleCountFlagBits samples, Barycentr
   const std::vector<uint8_t> ref = exactCoverage(kWidth, kHeight, samples, {{&outline, pl.scale, pl.originX, pl.originY}});
   const std::vector<uint8_t> got = render(ctx, samples, path);
   ASSERT_EQ(got.size(), ref.size());
-  CoverageDiff d = compareCoverage(got, ref, kWidth, kHeight, samples, "", false);
-  std::printf("[%s] %ux MSAA: edge pixels %u, full pixels %u, one-sample differences %u (%.3f%%), worse %u\n", name,
-              unsigned(samples), d.edgePixels, d.inkPixels, d.oneSample, 100.0 * d.oneSample / std::max(1u, d.edgePixels),
-              d.worse);
+  const std::vector<uint8_t> near =
+      samplesNearOutline(kWidth, kHeight, samples, ref, {{&outline, pl.scale, pl.originX, pl.originY}});
+  CoverageDiff d = compareCoverage(got, ref, kWidth, kHeight, samples, "", false, &near);
+  std::printf("[%s] %ux MSAA: edge pixels %u, full pixels %u, one-sample differences %u (%.3f%%), worse %u, "
+              "not on the outline %u\n",
+              name, unsigned(samples), d.edgePixels, d.inkPixels, d.oneSample,
+              100.0 * d.oneSample / std::max(1u, d.edgePixels), d.worse, d.unexplained);
   ASSERT_GT(d.edgePixels, 200u) << "the glyph should have a long anti-aliased edge";
   ASSERT_GT(d.inkPixels, 2000u);
-  if (d.worse != 0 || d.oneSample > d.edgePixels / 200) {
+  // Tolerance: every sample that differs lies within 1/64 px of the outline (where the
+  // rasterizer's 1/256-px vertex snapping and tie rule decide), and 99.9% of samples agree.
+  if (!samplesExact(d, kWidth, kHeight, samples)) {
     compareCoverage(got, ref, kWidth, kHeight, samples, std::string("golden_paren_") + name, true);
     ADD_FAILURE() << "rendered ')' differs from the exact reference; images at " << outputDir() << "/golden_paren_"
                   << name << "_*.png";
@@ -106,6 +111,31 @@ TEST_F(GoldenParen, BothPathsAgree) {
   for (size_t i = 0; i < a.size(); ++i) differ += std::abs(int(a[i]) - int(b[i])) > 1;
   std::printf("emulated vs extension, 4x: %u of %zu pixels differ\n", differ, a.size());
   EXPECT_LE(differ, a.size() / 1000) << "the two barycentric paths must give the same image";
+}
+
+
+// The tolerance itself can fail: the exact image of the glyph moved by 1/1000 px passes (its
+// changed samples lie on the outline), moved by 1/8 px it does not.
+TEST(GoldenTolerance, AcceptsSamplesOnTheOutlineOnly) {
+  const Outline outline = parenOutline();
+  const Placement pl = placement();
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_8_BIT}) {
+    const std::vector<PlacedOutline> placed = {{&outline, pl.scale, pl.originX, pl.originY}};
+    const auto ref = exactCoverage(kWidth, kHeight, samples, placed);
+    const auto near = samplesNearOutline(kWidth, kHeight, samples, ref, placed);
+    for (double shift : {0.001, 0.125}) {
+      const auto moved = exactCoverage(kWidth, kHeight, samples, {{&outline, pl.scale, pl.originX + shift, pl.originY}});
+      const CoverageDiff d = compareCoverage(moved, ref, kWidth, kHeight, samples, "", false, &near);
+      SCOPED_TRACE(std::to_string(unsigned(samples)) + "x, moved " + std::to_string(shift) + " px");
+      if (shift < kOutlineTolerancePx) {
+        EXPECT_EQ(d.unexplained, 0u);
+        EXPECT_TRUE(samplesExact(d, kWidth, kHeight, samples));
+      } else {
+        EXPECT_GT(d.unexplained, 10u);
+        EXPECT_FALSE(samplesExact(d, kWidth, kHeight, samples));
+      }
+    }
+  }
 }
 
 }  // namespace

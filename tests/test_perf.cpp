@@ -157,6 +157,7 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
   ASSERT_TRUE(loadTextScene(*ctx, s, kSans, kText));
   placeHud(s, kSizePx);
   const auto exact = exactSceneCoverage(s, VK_SAMPLE_COUNT_4_BIT);
+  const auto near = sceneSamplesNearOutline(s, VK_SAMPLE_COUNT_4_BIT, exact);
   const auto freetype = freetypeCoverage(s);
   const auto [perfectVsFreetype, edges] = meanEdgeError(exact, freetype);
   nlohmann::json timings{{"scene", kText}, {"size_px", kSizePx}, {"width", s.width}, {"height", s.height},
@@ -174,12 +175,14 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
                                      {"indirect_draws", cap.counts.indirectDraws},
                                      {"mesh_draws", cap.counts.meshDraws}};
     if (path != 'd') {
-      // The exact per-sample coverage: samples on the outline itself may fall either way, at
-      // most 0.1% of all samples one sample off, none worse (as tests/test_text_quality.cpp).
-      const CoverageDiff d = compareCoverage(cap.red, exact, s.width, s.height, VK_SAMPLE_COUNT_4_BIT, name, false);
-      const uint64_t allSamples = uint64_t(s.width) * s.height * 4;
-      std::printf("[capture %c] %u of %u edge px one sample off, %u worse\n", path, d.oneSample, d.edgePixels, d.worse);
-      const bool pass = d.worse == 0 && d.oneSample <= allSamples / 1000;
+      // The exact per-sample coverage: samples on the outline itself may fall either way:
+      // 99.9% of all samples agree, every disagreement within 1/64 px of the outline
+      // (as tests/test_text_quality.cpp).
+      const CoverageDiff d =
+          compareCoverage(cap.red, exact, s.width, s.height, VK_SAMPLE_COUNT_4_BIT, name, false, &near);
+      std::printf("[capture %c] %u of %u edge px one sample off, %u worse, %u not on the outline\n", path, d.oneSample,
+                  d.edgePixels, d.worse, d.unexplained);
+      const bool pass = samplesExact(d, s.width, s.height, VK_SAMPLE_COUNT_4_BIT);
       if (!pass) compareCoverage(cap.red, exact, s.width, s.height, VK_SAMPLE_COUNT_4_BIT, name, true);
       EXPECT_TRUE(pass) << "images in " << outputDir();
     } else {

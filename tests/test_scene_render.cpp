@@ -69,10 +69,11 @@ TEST_F(SceneRender, TownShowsGroundBuildingsAndSky) {
   (void)writePng(outputDir() + "/scene_town.png", r.image);
   EXPECT_EQ(r.counts.draws, 15u);  // one per primitive (15 meshes, one primitive each)
 
-  // Sky at the top row, exactly the clear colour.
+  // Sky at the top row: the clear colour, within the one step the float-to-UNORM conversion
+  // may round either way (0.9 * 255 = 229.5: lavapipe stores 230, NVIDIA 229).
   const uint8_t* top = pixel(r.image, desc.width / 2, 0);
-  EXPECT_EQ(top[0], uint8_t(std::lround(kSky[0] * 255)));
-  EXPECT_EQ(top[2], uint8_t(std::lround(kSky[2] * 255)));
+  EXPECT_NEAR(top[0], kSky[0] * 255, 1.0);
+  EXPECT_NEAR(top[2], kSky[2] * 255, 1.0);
   // Ground (grass: green dominant) at the bottom centre.
   const uint8_t* bottom = pixel(r.image, desc.width / 2, desc.height - 2);
   EXPECT_GT(bottom[1], bottom[0]);

@@ -143,18 +143,20 @@ TEST_P(TextQualityModes, ResolveMatchesExactSamplesAndFreeType) {
       const auto ft = freetypeCoverage(s);
       const std::string name = std::string("quality_") + c.name + "_" + std::to_string(int(size)) + "px_" +
                                std::to_string(samples) + "x";
-      const CoverageDiff d = compareCoverage(gpu, exact, s.width, s.height, count, name, false);
+      const auto near = sceneSamplesNearOutline(s, count, exact);
+      const CoverageDiff d = compareCoverage(gpu, exact, s.width, s.height, count, name, false, &near);
       const auto [floor, edges] = meanEdgeError(exact, ft);
       const auto [err, edges2] = meanEdgeError(gpu, ft);
-      std::printf("[resolve %s%s %s %gpx %dx] vs exact: %u one-sample of %u edge px, %u worse | vs FreeType: "
-                  "%.2f%% (perfect %dx MSAA: %.2f%%) over %u edge px\n",
+      std::printf("[resolve %s%s %s %gpx %dx] vs exact: %u one-sample of %u edge px, %u worse, %u not on the "
+                  "outline | vs FreeType: %.2f%% (perfect %dx MSAA: %.2f%%) over %u edge px\n",
                   path == BarycentricPath::Extension ? "bary" : "emulated",
                   aa == AntiAliasing::SampleMask ? "+mask" : "+shading", c.name, size, samples, d.oneSample,
-                  d.edgePixels, d.worse, 100 * err, samples, 100 * floor, edges2);
-      // Samples on the outline itself (straight stems at sample positions) may fall either
-      // way: at most 0.1% of all samples, as the per-sample test allows, none off by two.
-      const uint64_t allSamples = uint64_t(s.width) * s.height * samples;
-      const bool pass = d.worse == 0 && d.oneSample <= allSamples / 1000 && err <= floor + 0.01;
+                  d.edgePixels, d.worse, d.unexplained, 100 * err, samples, 100 * floor, edges2);
+      // Samples on the outline itself may fall either way (at 128 px one font unit of a
+      // 2048-unit font is 1/16 px, so straight stems run exactly through 8x sample positions,
+      // and the rasterizer's tie rule decides): 99.9% of all samples agree and every
+      // disagreement lies within 1/64 px of the outline.
+      const bool pass = samplesExact(d, s.width, s.height, count) && err <= floor + 0.01;
       if (!pass) compareCoverage(gpu, exact, s.width, s.height, count, name, true);
       EXPECT_TRUE(pass) << name << ": images in " << outputDir();
       destroyTextScene(s);

@@ -151,14 +151,16 @@ TEST_P(TextRendererModes, SamplesMatchTheExactOutlineTest) {
   const auto got = redChannel(r.rgba);
   const std::string name = std::string("text_") + (path == BarycentricPath::Extension ? "bary" : "emulated") +
                            (aa == AntiAliasing::SampleMask ? "_mask_" : "_shading_") + std::to_string(samples) + "x";
-  CoverageDiff d = compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, false);
+  const auto near = samplesNearOutline(W, H, VkSampleCountFlagBits(samples), ref, placed);
+  CoverageDiff d = compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, false, &near);
   const double rate = 100.0 * d.oneSample / std::max(1u, d.edgePixels);
-  std::printf("[%s] glyphs %zu, edge pixels %u, one-sample differences %u (%.3f%%), worse %u\n", name.c_str(),
-              placed.size(), d.edgePixels, d.oneSample, rate, d.worse);
+  std::printf("[%s] glyphs %zu, edge pixels %u, one-sample differences %u (%.3f%%), worse %u, not on the outline %u\n",
+              name.c_str(), placed.size(), d.edgePixels, d.oneSample, rate, d.worse, d.unexplained);
   EXPECT_GT(d.edgePixels + d.inkPixels, 5000u);
   // Per-sample evaluation from (u,v) derivatives is a first-order expansion: under affine
-  // (HUD) transforms it is exact up to rounding, so both modes share one bound.
-  const bool pass = d.worse == 0 && d.oneSample <= d.edgePixels / 200;
+  // (HUD) transforms it is exact up to rounding, so both modes share one bound: 99.9% of
+  // samples agree, every disagreement within 1/64 px of the outline.
+  const bool pass = samplesExact(d, W, H, VkSampleCountFlagBits(samples));
   if (!pass) compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, true);
   EXPECT_TRUE(pass) << "images at " << outputDir() << "/" << name << "_*.png";
   EXPECT_EQ(r.counts.meshDraws, 1u);

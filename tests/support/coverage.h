@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,39 @@ struct PlacedOutline {
 std::vector<uint8_t> exactCoverage(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
                                    const std::vector<PlacedOutline>& placed);
 
+// Per pixel, how many of its samples lie within `epsilon` px of an outline: the inside test
+// changes within epsilon of the sample (checked at 8 points around it). A rasterizer snaps
+// vertices to its sub-pixel grid (1/256 px on NVIDIA and lavapipe) and breaks ties on the
+// edge its own way, so such a sample may fall either way. Computed only in the band of
+// pixels next to the reference's edge pixels or a change of its value (`ref` from
+// exactCoverage); 0 elsewhere.
+constexpr double kOutlineTolerancePx = 1.0 / 64;  // issue 4: "within 1/64 px of the outline"
+std::vector<uint8_t> samplesNearOutline(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+                                        const std::vector<uint8_t>& ref,
+                                        const std::function<bool(double, double)>& insideAt,
+                                        double epsilon = kOutlineTolerancePx);
+// The same for outlines placed as exactCoverage places them.
+std::vector<uint8_t> samplesNearOutline(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+                                        const std::vector<uint8_t>& ref, const std::vector<PlacedOutline>& placed,
+                                        double epsilon = kOutlineTolerancePx);
+
 struct CoverageDiff {
   uint32_t edgePixels = 0;       // reference pixels neither empty nor full
   uint32_t oneSample = 0;        // pixels off by exactly one sample
   uint32_t worse = 0;            // pixels off by more than one sample
   uint32_t inkPixels = 0;        // reference pixels fully covered
+  uint32_t unexplained = 0;      // pixels off by more samples than lie near the outline there
+  uint64_t samplesOff = 0;       // sum over pixels of the samples they are off by
 };
 // Compares grey images (value 255 = background). Writes rendered, reference and diff PNGs
-// as <outputDir>/<name>_*.png when `writeImages`.
+// as <outputDir>/<name>_*.png when `writeImages`. With `near` (samplesNearOutline), counts
+// the pixels whose difference is not explained by samples on the outline itself.
 CoverageDiff compareCoverage(const std::vector<uint8_t>& got, const std::vector<uint8_t>& ref, uint32_t width,
-                             uint32_t height, VkSampleCountFlagBits samples, const std::string& name, bool writeImages);
+                             uint32_t height, VkSampleCountFlagBits samples, const std::string& name, bool writeImages,
+                             const std::vector<uint8_t>* near = nullptr);
+// The exactness criterion of the renderer tests (issue 4): at least 99.9% of all samples
+// agree with the exact test and every disagreement lies within 1/64 px of the outline.
+bool samplesExact(const CoverageDiff& d, uint32_t width, uint32_t height, VkSampleCountFlagBits samples);
 void writeGray(const std::string& path, const std::vector<uint8_t>& gray, uint32_t width, uint32_t height);
 
 // Red channel of an RGBA8 readback.

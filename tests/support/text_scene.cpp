@@ -245,6 +245,12 @@ std::vector<uint8_t> exactSceneCoverage(const TextScene& s, VkSampleCountFlagBit
   return out;
 }
 
+std::vector<uint8_t> sceneSamplesNearOutline(const TextScene& s, VkSampleCountFlagBits samples,
+                                             const std::vector<uint8_t>& exact) {
+  return samplesNearOutline(s.width, s.height, samples, exact,
+                            [&](double x, double y) { return exactlyCovered(s, x, y); });
+}
+
 namespace {
 struct SpanTarget {
   std::vector<uint8_t>* coverage;

@@ -60,6 +60,9 @@ double distanceToOutline(const TextScene& scene, double x, double y);
 // Exact resolved coverage at the standard sample locations (255 = background), like
 // exactCoverage in coverage.h but for the scene's glyphs and transform.
 std::vector<uint8_t> exactSceneCoverage(const TextScene& scene, VkSampleCountFlagBits samples);
+// samplesNearOutline (coverage.h) for the scene's glyphs and transform.
+std::vector<uint8_t> sceneSamplesNearOutline(const TextScene& scene, VkSampleCountFlagBits samples,
+                                             const std::vector<uint8_t>& exact);
 
 // FreeType's anti-aliased rendering (exact area coverage) of the scene's glyphs at the same
 // positions, 255 = background; overlapping glyphs take the larger coverage. HUD runs only.
