@@ -19,9 +19,16 @@ done
 if [ -x bin/meshtext-bench ]; then
   bin/meshtext-bench --b-max-n 100000 --json "$out/h100.json" --chart "$out/h100.png" > "$out/h100.txt" 2> "$out/h100.err"
   echo "meshtext-bench exit=$?"; cat "$out/h100.txt"
-  bin/meshtext-bench --paths a --aa mask --json "$out/h100_mask.json" > "$out/h100_mask.txt" 2>&1
-  echo "meshtext-bench --aa mask exit=$?"; cat "$out/h100_mask.txt"
-  cp "$out/h100.json" "$out/h100.png" "$out/h100.txt" "$out/h100_mask.json" "$final/" 2>/dev/null  # back even if later steps time out
+  # The mesh path's other modes (the default is gl_SampleMask with barycentrics where offered):
+  # sample-rate shading, and the per-primitive (u,v) matrix.
+  for v in "shading auto" "mask off" "shading off"; do
+    set -- $v
+    bin/meshtext-bench --paths a --aa $1 --barycentrics $2 --json "$out/h100_a_$1_$2.json" > "$out/h100_a_$1_$2.txt" 2>&1
+    echo "meshtext-bench --aa $1 --barycentrics $2 exit=$?"; grep -E '^\(a\)|^meshtext' "$out/h100_a_$1_$2.txt"
+  done
+  # Back even if later steps time out; the device tool returns at most 8 files, so the rest
+  # travel in results.tgz.
+  cp "$out/h100.json" "$out/h100.png" "$out/h100.txt" "$final/" 2>/dev/null
 fi
 for t in test_frames test_text_renderer test_text_quality test_scene_render test_text_system; do
   [ -x bin/$t ] || continue

@@ -39,7 +39,7 @@ struct Args {
   uint32_t msaa = 4;
   float color[4] = {0, 0, 0, 1};  // sRGB-encoded RGBA
   bool vertexPath = false;
-  bool sampleMask = false;
+  bool sampleMask = true;
   bool stats = false;
   bool validation = false;
   uint32_t frames = 1;  // > 1: render that many frames, --stats reports the median GPU time

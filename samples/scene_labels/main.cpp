@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
   textDesc.colorFormat = desc.colorFormat;
   textDesc.depthFormat = desc.depthFormat;
   textDesc.samples = desc.samples;
-  textDesc.path = ctx.features.barycentrics ? BarycentricPath::Extension : BarycentricPath::Emulated;
+  textDesc.path = defaultBarycentricPath(ctx);
   auto text = createTextSystem(ctx, textDesc);
   if (!text) return fail(text.error());
   app.text = std::move(*text);

@@ -9,7 +9,8 @@
 //
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]
-//                  [--font FILE] [--hinting] [--aa shading|mask] [--validation] [--json PATH]
+//                  [--font FILE] [--hinting] [--aa shading|mask] [--barycentrics auto|on|off]
+//                  [--validation] [--json PATH]
 //                  [--chart PATH]
 //
 // Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
@@ -43,7 +44,8 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  bool sampleMask = false;  // (a) only: one invocation per pixel with gl_SampleMask
+  bool sampleMask = true;  // (a) only: one invocation per pixel with gl_SampleMask
+  std::string barycentrics = "auto";  // (a) only: VK_KHR_fragment_shader_barycentric where offered
   std::string json, chart, command;
 };
 
@@ -52,7 +54,8 @@ struct Args {
                "meshtext-bench: %s\n"
                "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
                "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
-               "       [--font FILE] [--hinting] [--aa shading|mask] [--validation] [--json PATH] [--chart PATH]\n",
+               "       [--font FILE] [--hinting] [--aa shading|mask] [--barycentrics auto|on|off] [--validation]\n"
+               "       [--json PATH] [--chart PATH]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -115,6 +118,11 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "shading" && v != "mask") usage("--aa is shading or mask, got '" + v + "'");
       a.sampleMask = v == "mask";
+    }
+    else if (f == "--barycentrics") {
+      a.barycentrics = value();
+      if (a.barycentrics != "auto" && a.barycentrics != "on" && a.barycentrics != "off")
+        usage("--barycentrics is auto, on or off, got '" + a.barycentrics + "'");
     }
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
@@ -287,7 +295,7 @@ int main(int argc, char** argv) {
   pd.colorFormat = rd.colorFormat;
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
-  pd.path = BarycentricPath::Emulated;  // both paths give the same image; emulated runs everywhere
+  pd.path = BarycentricPath::Emulated;  // (b)-(d) have their own u,v attributes
   pd.antiAliasing = AntiAliasing::SampleShading;  // per-sample f, as (b) and (c)
 
   GpuGlyphTables gpuTables;
@@ -297,11 +305,21 @@ int main(int argc, char** argv) {
   IndirectBaseline indirect;
   GlyphAtlas atlas;
   std::string setupError;
+  bool meshBarycentrics = false;
   if (args.paths.find('a') != std::string::npos) {
     // --aa mask: the mesh path's other anti-aliasing mode (DESIGN.md §1 asks to measure
     // both); (b) and (c) shade per sample either way.
     TextPipelineDesc meshDesc = pd;
     if (args.sampleMask) meshDesc.antiAliasing = AntiAliasing::SampleMask;
+    // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
+    // extension where the device offers it, as the text system and meshtext-render do.
+    if (args.barycentrics == "on" && !ctx.features.barycentrics) {
+      std::fprintf(stderr, "meshtext-bench: --barycentrics on: %s has no VK_KHR_fragment_shader_barycentric\n",
+                   ctx.properties.deviceName);
+      return 1;
+    }
+    meshDesc.path = args.barycentrics == "off" ? BarycentricPath::Emulated : defaultBarycentricPath(ctx);
+    meshBarycentrics = meshDesc.path == BarycentricPath::Extension;
     auto p = createTextPipeline(ctx, meshDesc);
     if (p) mesh = *p; else setupError = p.error();
   }
@@ -324,9 +342,11 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a) AA %s\n",
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a) AA %s, "
+              "(u,v) from %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.warmup, args.sampleMask ? "sample mask" : "sample shading");
+              args.warmup, args.sampleMask ? "sample mask" : "sample shading",
+              meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -493,6 +513,7 @@ int main(int argc, char** argv) {
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
                      {"mesh_anti_aliasing", args.sampleMask ? "mask" : "shading"},
+                     {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},
                      {"atlas",

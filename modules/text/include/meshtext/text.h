@@ -315,6 +315,11 @@ bool insideOutline(const Outline& outline, Vec2 p);
 // per-primitive uv matrix. Used by the demo and the golden test until the full renderer
 // (one draw for a whole frame of text) exists.
 enum class BarycentricPath : uint8_t { Emulated, Extension };
+// The extension where the device offers it (both give the same image; on NVIDIA the
+// extension is the faster: docs/PERFORMANCE.md), the per-primitive matrix elsewhere.
+inline BarycentricPath defaultBarycentricPath(const Context& ctx) {
+  return ctx.features.barycentrics ? BarycentricPath::Extension : BarycentricPath::Emulated;
+}
 
 struct GlyphPreview {
   VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -349,6 +354,9 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 
 // ---- The text pipeline: all text of a frame in one mesh-shader draw ---------------------------
 
+// Both give the same samples (tests/test_text_quality.cpp). SampleMask is the default: on
+// the H100 (meshtext-bench, 1e5 characters, 4x) it took 10.8 ms where SampleShading took 12.4
+// (barycentrics; 14.1 vs 16.1 with the per-primitive matrix); on lavapipe the two tie.
 enum class AntiAliasing : uint8_t {
   SampleShading,  // per-sample invocations, interpolated input declared `sample`
   SampleMask,     // one invocation per pixel, f at each sample from (u,v) derivatives
@@ -359,7 +367,7 @@ struct TextPipelineDesc {
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
   BarycentricPath path = BarycentricPath::Emulated;
-  AntiAliasing antiAliasing = AntiAliasing::SampleShading;
+  AntiAliasing antiAliasing = AntiAliasing::SampleMask;
 };
 
 struct TextPipeline {
