@@ -84,3 +84,4 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
 add_dependencies(test_perf meshtext-bench)
 target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")
+meshtext_test(test_limits SOURCES test_limits.cpp LABELS "gpu;limits")

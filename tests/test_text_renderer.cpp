@@ -67,8 +67,6 @@ struct Scene {
   Result render(const TextPipelineDesc& desc, std::span<const gpu::GpuCharacter> chars,
                 std::span<const gpu::GpuRun> runs, bool baseline = false) {
     Result r;
-    auto stats = createPipelineStatsQuery(ctx);
-    EXPECT_TRUE(stats) << stats.error();
     TextPipeline pipeline;
     VertexBaseline vb;
     if (baseline) {
@@ -80,21 +78,13 @@ struct Scene {
       EXPECT_TRUE(p) << p.error();
       pipeline = *p;
     }
-    Frame& f = beginFrame(ctx, ring);
-    resetPipelineStats(ctx, f.cmd, *stats);
-    beginRendering(ctx, f.cmd, target, ClearValues{});
-    beginPipelineStats(ctx, f.cmd, *stats);
-    if (baseline) recordVertexBaseline(ctx, f.cmd, vb, chars, runs);
-    else r.info = recordText(ctx, f, pipeline, gpu, chars, runs, target.desc.width, target.desc.height);
-    endPipelineStats(ctx, f.cmd, *stats);
-    endRendering(ctx, f.cmd, target);
-    recordReadback(ctx, f.cmd, target);
-    r.counts = recordedCommands(f.cmd);
-    submitFrame(ctx, ring, f);
-    waitFrames(ctx, ring);
-    r.rgba = readPixels(ctx, target);
-    r.stats = readPipelineStats(ctx, *stats);
-    destroyPipelineStatsQuery(ctx, *stats);
+    CapturedFrame frame = captureFrame(ctx, ring, target, [&](Frame& f) {
+      if (baseline) recordVertexBaseline(ctx, f.cmd, vb, chars, runs);
+      else r.info = recordText(ctx, f, pipeline, gpu, chars, runs, target.desc.width, target.desc.height);
+    });
+    r.rgba = std::move(frame.rgba);
+    r.counts = frame.counts;
+    r.stats = frame.stats;
     if (baseline) destroyVertexBaseline(ctx, vb);
     else destroyTextPipeline(ctx, pipeline);
     return r;

@@ -7,21 +7,29 @@
 
 namespace meshtext::test {
 
+PixelBounds pixelBounds(const PlacedOutline& p) {
+  PixelBounds b{1e300, 1e300, -1e300, -1e300};
+  for (const Contour& c : p.outline->contours)
+    for (const Segment& s : c.segments)
+      for (int k = 0; k <= (s.kind == Segment::Line ? 1 : s.kind == Segment::Quadratic ? 2 : 3); ++k) {
+        const double px = p.originX + p.scale * s.p[k].x, py = p.originY - p.scale * s.p[k].y;
+        b = {std::min(b.x0, px), std::min(b.y0, py), std::max(b.x1, px), std::max(b.y1, py)};
+      }
+  return b;
+}
+
+double distanceToOutline(const PlacedOutline& p, double x, double y) {
+  return distanceToOutline(
+      *p.outline, [&](Vec2 l) { return Vec2{p.originX + p.scale * l.x, p.originY - p.scale * l.y}; }, x, y);
+}
+
 std::vector<uint8_t> exactCoverage(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
                                    const std::vector<PlacedOutline>& placed) {
   const auto locations = standardSampleLocations(samples);
   const uint32_t n = uint32_t(locations.size());
   std::vector<uint32_t> masks(size_t(width) * height, 0);
   for (const PlacedOutline& p : placed) {
-    // Pixel bounds of the outline's control points (they contain the curves).
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const Contour& c : p.outline->contours)
-      for (const Segment& s : c.segments)
-        for (int k = 0; k < 4; ++k) {
-          if (k > 0 && k > (s.kind == Segment::Line ? 1 : s.kind == Segment::Quadratic ? 2 : 3)) break;
-          const double px = p.originX + p.scale * s.p[k].x, py = p.originY - p.scale * s.p[k].y;
-          x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
-        }
+    const auto [x0, y0, x1, y1] = pixelBounds(p);
     const int ix0 = std::max(0, int(std::floor(x0))), ix1 = std::min(int(width) - 1, int(std::ceil(x1)));
     const int iy0 = std::max(0, int(std::floor(y0))), iy1 = std::min(int(height) - 1, int(std::ceil(y1)));
     for (int y = iy0; y <= iy1; ++y)

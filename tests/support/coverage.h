@@ -2,6 +2,8 @@
 // the original outlines (modules/text/src/winding.cpp), averaged as a box resolve does.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +17,18 @@ struct PlacedOutline {
   const Outline* outline;
   double scale, originX, originY;
 };
+
+// Pixel bounds of a placed outline's control points (they contain its curves).
+struct PixelBounds {
+  double x0, y0, x1, y1;
+};
+PixelBounds pixelBounds(const PlacedOutline& placed);
+
+// Distance from pixel position (x, y) to an outline whose font-unit points reach pixels by
+// `toPixel` (Vec2 -> Vec2); curves are flattened into 512 chords each.
+template <class ToPixel>
+double distanceToOutline(const Outline& outline, const ToPixel& toPixel, double x, double y);
+double distanceToOutline(const PlacedOutline& placed, double x, double y);
 
 // 0..255 "background" per pixel: 255 where no sample is inside any outline, 0 where all are.
 std::vector<uint8_t> exactCoverage(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
@@ -34,5 +48,36 @@ void writeGray(const std::string& path, const std::vector<uint8_t>& gray, uint32
 
 // Red channel of an RGBA8 readback.
 std::vector<uint8_t> redChannel(const std::vector<uint8_t>& rgba);
+
+// ---- inline ------------------------------------------------------------------------------
+
+template <class ToPixel>
+double distanceToOutline(const Outline& outline, const ToPixel& toPixel, double x, double y) {
+  double best = 1e300;
+  for (const Contour& contour : outline.contours)
+    for (const Segment& seg : contour.segments) {
+      const int steps = seg.kind == Segment::Line ? 1 : 512;
+      Vec2 prev = toPixel(seg.p[0]);
+      for (int k = 1; k <= steps; ++k) {
+        const double t = double(k) / steps, u = 1 - t;
+        Vec2 l;
+        if (seg.kind == Segment::Line) l = seg.p[1];
+        else if (seg.kind == Segment::Quadratic)
+          l = {u * u * seg.p[0].x + 2 * u * t * seg.p[1].x + t * t * seg.p[2].x,
+               u * u * seg.p[0].y + 2 * u * t * seg.p[1].y + t * t * seg.p[2].y};
+        else
+          l = {u * u * u * seg.p[0].x + 3 * u * u * t * seg.p[1].x + 3 * u * t * t * seg.p[2].x + t * t * t * seg.p[3].x,
+               u * u * u * seg.p[0].y + 3 * u * u * t * seg.p[1].y + 3 * u * t * t * seg.p[2].y + t * t * t * seg.p[3].y};
+        const Vec2 p = toPixel(l);
+        // Distance from (x, y) to the chord prev-p.
+        const double dx = p.x - prev.x, dy = p.y - prev.y, len2 = dx * dx + dy * dy;
+        const double tt = std::clamp(len2 > 0 ? ((x - prev.x) * dx + (y - prev.y) * dy) / len2 : 0.0, 0.0, 1.0);
+        const double ex = prev.x + tt * dx - x, ey = prev.y + tt * dy - y;
+        best = std::min(best, std::sqrt(ex * ex + ey * ey));
+        prev = p;
+      }
+    }
+  return best;
+}
 
 }  // namespace meshtext::test

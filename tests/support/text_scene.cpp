@@ -203,32 +203,8 @@ double distanceToOutline(const TextScene& s, double x, double y) {
   const double inv = invUnitsPerEm(s);
   for (size_t i = 0; i < s.text.characters.size(); ++i) {
     const gpu::GpuCharacter& c = s.text.characters[i];
-    const GlyphOutline& g = s.outlines[s.text.glyphIds[i]];
     auto toPixel = [&](Vec2 l) { return runToPixel(s, {c.pen.x + l.x * inv, c.pen.y + l.y * inv}); };
-    for (const Contour& contour : g.outline.contours)
-      for (const Segment& seg : contour.segments) {
-        const int steps = seg.kind == Segment::Line ? 1 : 512;
-        Vec2 prev = toPixel(seg.p[0]);
-        for (int k = 1; k <= steps; ++k) {
-          const double t = double(k) / steps, u = 1 - t;
-          Vec2 l;
-          if (seg.kind == Segment::Line) l = seg.p[1];
-          else if (seg.kind == Segment::Quadratic)
-            l = {u * u * seg.p[0].x + 2 * u * t * seg.p[1].x + t * t * seg.p[2].x,
-                 u * u * seg.p[0].y + 2 * u * t * seg.p[1].y + t * t * seg.p[2].y};
-          else
-            l = {u * u * u * seg.p[0].x + 3 * u * u * t * seg.p[1].x + 3 * u * t * t * seg.p[2].x + t * t * t * seg.p[3].x,
-                 u * u * u * seg.p[0].y + 3 * u * u * t * seg.p[1].y + 3 * u * t * t * seg.p[2].y + t * t * t * seg.p[3].y};
-          const Vec2 p = toPixel(l);
-          // Distance from (x, y) to the chord prev-p.
-          const double dx = p.x - prev.x, dy = p.y - prev.y, len2 = dx * dx + dy * dy;
-          double tt = len2 > 0 ? ((x - prev.x) * dx + (y - prev.y) * dy) / len2 : 0;
-          tt = std::clamp(tt, 0.0, 1.0);
-          const double ex = prev.x + tt * dx - x, ey = prev.y + tt * dy - y;
-          best = std::min(best, std::sqrt(ex * ex + ey * ey));
-          prev = p;
-        }
-      }
+    best = std::min(best, distanceToOutline(s.outlines[s.text.glyphIds[i]].outline, toPixel, x, y));
   }
   return best;
 }

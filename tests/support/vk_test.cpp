@@ -138,6 +138,32 @@ Context* context() {
   return g_context.get();
 }
 
+CapturedFrame captureFrame(Context& ctx, FrameRing& ring, RenderTarget& target,
+                           const std::function<void(Frame&)>& record, const ClearValues& clear) {
+  CapturedFrame r;
+  auto query = createPipelineStatsQuery(ctx);
+  EXPECT_TRUE(query) << query.error();
+  Frame& f = beginFrame(ctx, ring);
+  if (query) resetPipelineStats(ctx, f.cmd, *query);
+  beginRendering(ctx, f.cmd, target, clear);
+  if (query) beginPipelineStats(ctx, f.cmd, *query);
+  record(f);
+  if (query) endPipelineStats(ctx, f.cmd, *query);
+  endRendering(ctx, f.cmd, target);
+  recordReadback(ctx, f.cmd, target);
+  r.counts = recordedCommands(f.cmd);
+  const CpuTimer timer;
+  submitFrame(ctx, ring, f);
+  waitFrames(ctx, ring);
+  r.submitToFenceMs = timer.elapsedMs();
+  r.rgba = readPixels(ctx, target);
+  if (query) {
+    r.stats = readPipelineStats(ctx, *query);
+    destroyPipelineStatsQuery(ctx, *query);
+  }
+  return r;
+}
+
 std::string runCommand(const std::string& command) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::string out;

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "meshtext/engine.h"
 
@@ -27,6 +29,17 @@ struct CommandCounts {
 CommandCounts recordedCommands(VkCommandBuffer cmd);
 // Wraps the draw/dispatch entries of ctx.vk (idempotent). context() does this.
 void installCommandCounter(Context& ctx);
+
+// One frame into `target`: cleared, `record(frame)` inside rendering between the begin and
+// end of a pipeline-statistics query, the resolved image read back after the frame's fence.
+struct CapturedFrame {
+  std::vector<uint8_t> rgba;  // RGBA8, top row first
+  CommandCounts counts;       // recorded into the frame's command buffer
+  PipelineStats stats;
+  double submitToFenceMs = 0;  // CPU clock: the GPU's work on a CPU device such as lavapipe
+};
+CapturedFrame captureFrame(Context& ctx, FrameRing& ring, RenderTarget& target,
+                           const std::function<void(Frame&)>& record, const ClearValues& clear = {});
 
 // Runs a shell command and returns what it printed on stdout.
 std::string runCommand(const std::string& command);

@@ -132,11 +132,14 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
 
   // Task grid: one workgroup per MT_TASK_WORKGROUP_SIZE characters, linearized over 2D
   // within maxTaskWorkGroupCount (10 million characters need 312,500 workgroups, more than
-  // one dimension's 65,535 on the H100).
+  // one dimension's 65,535 on the H100). The fewest rows, then the narrowest width that
+  // holds them, so padding workgroups (which exit at once) are fewer than the rows:
+  // 312,500 = 62,500 x 5 exactly, where a full-width 65,536 x 5 grid would launch 15,180 more.
   const uint64_t groups = (characters.size() + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
-  const uint32_t maxX = ctx.limits.maxTaskWorkGroupCount[0];
-  info.taskGroupsX = uint32_t(std::min<uint64_t>(groups, maxX));
-  info.taskGroupsY = uint32_t((groups + info.taskGroupsX - 1) / info.taskGroupsX);
+  const uint64_t maxX = ctx.limits.maxTaskWorkGroupCount[0];
+  const uint64_t rows = (groups + maxX - 1) / maxX;
+  info.taskGroupsY = uint32_t(rows);
+  info.taskGroupsX = uint32_t((groups + rows - 1) / rows);
   if (info.taskGroupsY > ctx.limits.maxTaskWorkGroupCount[1] ||
       uint64_t(info.taskGroupsX) * info.taskGroupsY > ctx.limits.maxTaskWorkGroupTotalCount)
     vkCheckFailed("recordText: more characters than one draw can launch on this device", VK_ERROR_TOO_MANY_OBJECTS,

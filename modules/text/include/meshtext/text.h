@@ -373,7 +373,9 @@ void destroyTextPipeline(const Context& ctx, TextPipeline& pipeline);
 
 struct TextDrawInfo {
   uint32_t characters = 0;
-  uint32_t taskGroupsX = 0, taskGroupsY = 0;  // the launch grid
+  // The launch grid: taskGroupsX * taskGroupsY task workgroups of MT_TASK_WORKGROUP_SIZE
+  // invocations; fewer than taskGroupsY of them are padding past the last character.
+  uint32_t taskGroupsX = 0, taskGroupsY = 0;
 };
 
 // Copies the characters and runs into the frame's upload arena and records exactly one
