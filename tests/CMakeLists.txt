@@ -9,14 +9,22 @@ target_compile_definitions(meshtext_test_support PRIVATE
 
 # One executable per test file; ctest sees each gtest case (gtest_discover_tests).
 include(GoogleTest)
+# CASES: one ctest per listed gtest case instead of discovery; they can carry several LABELS
+# (gtest_discover_tests splits a label list into separate properties).
 function(meshtext_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LABELS;CASES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE meshtext::text meshtext_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MESHTEXT_SPIRV_DIR="${CMAKE_BINARY_DIR}/spirv"
     MESHTEXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  if(NOT T_CASES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  endif()
+  foreach(case IN LISTS T_CASES)
+    add_test(NAME ${case} COMMAND ${name} --gtest_filter=${case})
+    set_tests_properties(${case} PROPERTIES LABELS "${T_LABELS}")
+  endforeach()
 endfunction()
 
 meshtext_test(test_device SOURCES test_device.cpp LABELS gpu)
@@ -84,4 +92,8 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
 add_dependencies(test_perf meshtext-bench)
 target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")
-meshtext_test(test_limits SOURCES test_limits.cpp LABELS "gpu;limits")
+# Limits (issue 8, label `limits`, in the default run): each case in a process of its own, so
+# the host RSS peak it prints is its own; about 15 s in all on lavapipe.
+meshtext_test(test_limits SOURCES test_limits.cpp LABELS "gpu;limits"
+  CASES Limits.TenMillionCharactersInOneFrame Limits.HundredThousandLabels Limits.TenThousandCjkGlyphs
+        Limits.GlyphOfFiveThousandTriangles)
