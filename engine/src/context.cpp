@@ -331,10 +331,14 @@ Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) 
   return ctx;
 }
 
+void waitIdleForTeardown(const Context& ctx) {
+  if (ctx.device) ctx.vk.DeviceWaitIdle(ctx.device);  // result ignored: a lost device answers at once
+}
+
 void destroyContext(Context& ctx) {
   VulkanFunctions& vk = ctx.vk;
   if (ctx.device) {
-    vk.DeviceWaitIdle(ctx.device);
+    waitIdleForTeardown(ctx);
     if (ctx.transientPool) vk.DestroyCommandPool(ctx.device, ctx.transientPool, nullptr);
     vk.DestroyDevice(ctx.device, nullptr);
   }
@@ -425,7 +429,36 @@ const char* vkResultName(VkResult result) {
   }
 }
 
-void vkCheckFailed(const char* call, VkResult result, const char* file, int line) {
+void deviceCallFailed(const Context& ctx, const char* call, VkResult result, const char* file, int line,
+                      const std::string& doing) {
+  if (result == VK_ERROR_DEVICE_LOST && ctx.deviceLost.empty())
+    ctx.deviceLost = vkFailureMessage(call, result, file, line, doing);
+  vkCheckFailed(call, result, file, line, doing);
+}
+
+void deviceLostError(const Context& ctx, const char* cannot) {
+  throw VulkanError(VK_ERROR_DEVICE_LOST, std::string("the Vulkan device was lost, cannot ") + cannot +
+                                              " (first failure: " + ctx.deviceLost + ")");
+}
+
+bool isRuntimeFailure(VkResult result) {
+  return result == VK_ERROR_DEVICE_LOST || result == VK_ERROR_OUT_OF_DEVICE_MEMORY ||
+         result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_MEMORY_MAP_FAILED;
+}
+
+std::string vkFailureMessage(const char* call, VkResult result, const char* file, int line, const std::string& doing) {
+  // "ctx.vk.QueueSubmit(ctx.queue, ...)" -> "vkQueueSubmit".
+  std::string name(call, std::strcspn(call, "("));
+  const size_t dot = name.rfind('.');
+  if (dot != std::string::npos) name = "vk" + name.substr(dot + 1);
+  const char* base = std::strrchr(file, '/');
+  std::string m = name + " failed: " + vkResultName(result);
+  if (!doing.empty()) m += " while " + doing;
+  return m + " (" + (base ? base + 1 : file) + ":" + std::to_string(line) + ")";
+}
+
+void vkCheckFailed(const char* call, VkResult result, const char* file, int line, const std::string& doing) {
+  if (isRuntimeFailure(result)) throw VulkanError(result, vkFailureMessage(call, result, file, line, doing));
   std::fprintf(stderr, "meshtext: Vulkan call failed: %s returned %s (%d) at %s:%d\n", call, vkResultName(result),
                static_cast<int>(result), file, line);
   std::fflush(stderr);

@@ -1,5 +1,6 @@
 // Frames in flight, the per-frame upload arena, GPU timestamps and pipeline statistics.
 #include <algorithm>
+#include <string>
 
 #include "meshtext/engine.h"
 
@@ -20,10 +21,11 @@ void collectGpuTimes(const Context& ctx, Frame& f) {
   if (!f.timestamps || f.regionNames.empty()) return;
   const uint32_t n = static_cast<uint32_t>(f.regionNames.size()) * 2;
   uint64_t ticks[kMaxGpuRegionsPerFrame * 4] = {};
-  VkResult r = ctx.vk.GetQueryPoolResults(ctx.device, f.timestamps, 0, n, sizeof(uint64_t) * 2 * n, ticks,
+  VK_CHECK_CTX(ctx,
+               ctx.vk.GetQueryPoolResults(ctx.device, f.timestamps, 0, n, sizeof(uint64_t) * 2 * n, ticks,
                                           sizeof(uint64_t) * 2,
-                                          VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
-  VK_CHECK(r);
+                                          VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT),
+               "reading the GPU times of frame " + std::to_string(f.frameNumber));
   for (uint32_t i = 0; i < f.regionNames.size(); ++i) {
     const uint64_t* b = ticks + 4 * i;  // value, availability, value, availability
     GpuRegionTime t{f.regionNames[i], -1.0};
@@ -39,7 +41,8 @@ UploadSlice allocateUpload(const Context& ctx, UploadArena& a, VkDeviceSize size
   if (a.blocks.empty() || offset + size > a.blocks.back().size) {
     VkDeviceSize last = a.blocks.empty() ? kInitialUploadBytes / 2 : a.blocks.back().size;
     VkDeviceSize bytes = std::max(last * 2, alignUp(size, kInitialUploadBytes));
-    a.blocks.push_back(createBuffer(ctx, bytes, kUploadUsage, MemoryUse::Upload));
+    // Created before anything changes: out of memory leaves the arena and its slices as they were.
+    a.blocks.push_back(createBuffer(ctx, bytes, kUploadUsage, MemoryUse::Upload, "a block of the per-frame upload arena"));
     offset = 0;
   }
   Buffer& b = a.blocks.back();
@@ -62,7 +65,13 @@ void resetUploadArena(const Context& ctx, UploadArena& a) {
       destroyBuffer(ctx, b);
     }
     a.blocks.clear();
-    a.blocks.push_back(createBuffer(ctx, total, kUploadUsage, MemoryUse::Upload));
+    // The merge is an optimisation: out of memory here leaves the arena empty, and the next
+    // allocateUpload asks for what it needs (and reports it if that fails too).
+    try {
+      a.blocks.push_back(createBuffer(ctx, total, kUploadUsage, MemoryUse::Upload, "the per-frame upload arena"));
+    } catch (const VulkanError& e) {
+      if (e.result == VK_ERROR_DEVICE_LOST) throw;
+    }
   }
   a.used = 0;
   a.peak = 0;
@@ -100,7 +109,10 @@ FrameRing createFrameRing(const Context& ctx, uint32_t framesInFlight) {
 }
 
 void destroyFrameRing(const Context& ctx, FrameRing& ring) {
-  waitFrames(ctx, ring);
+  // Never throws: a lost device answers these waits at once (VK_ERROR_DEVICE_LOST, ignored);
+  // frames whose submission failed were never marked submitted, so nothing waits for them.
+  for (Frame& f : ring.frames)
+    if (f.submitted) ctx.vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX);
   for (Frame& f : ring.frames) {
     destroyUploadArena(ctx, f.upload);
     if (f.timestamps) ctx.vk.DestroyQueryPool(ctx.device, f.timestamps, nullptr);
@@ -112,18 +124,22 @@ void destroyFrameRing(const Context& ctx, FrameRing& ring) {
 
 Frame& beginFrame(const Context& ctx, FrameRing& ring) {
   const VulkanFunctions& vk = ctx.vk;
+  throwIfDeviceLost(ctx, "begin a frame");
   Frame& f = ring.frames[ring.current];
   if (f.submitted) {
-    VK_CHECK(vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK_CTX(ctx, vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX),
+                 "waiting for frame " + std::to_string(f.frameNumber) + " (frame slot " +
+                     std::to_string(ring.current) + ")");
     collectGpuTimes(ctx, f);
     f.submitted = false;
   }
-  VK_CHECK(vk.ResetFences(ctx.device, 1, &f.fence));
+  const std::string beginning = "beginning frame " + std::to_string(ring.frameCounter);
+  VK_CHECK_CTX(ctx, vk.ResetFences(ctx.device, 1, &f.fence), beginning);
   resetUploadArena(ctx, f.upload);
-  VK_CHECK(vk.ResetCommandPool(ctx.device, f.pool, 0));
+  VK_CHECK_CTX(ctx, vk.ResetCommandPool(ctx.device, f.pool, 0), beginning);
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vk.BeginCommandBuffer(f.cmd, &bi));
+  VK_CHECK_CTX(ctx, vk.BeginCommandBuffer(f.cmd, &bi), beginning);
   f.regionNames.clear();
   if (f.timestamps) vk.CmdResetQueryPool(f.cmd, f.timestamps, 0, kMaxGpuRegionsPerFrame * 2);
   f.frameNumber = ring.frameCounter++;
@@ -132,9 +148,10 @@ Frame& beginFrame(const Context& ctx, FrameRing& ring) {
 }
 
 void submitFrame(const Context& ctx, FrameRing& ring, Frame& f, const SubmitSemaphores& sem) {
+  throwIfDeviceLost(ctx, "submit a frame");
   f.cpuRecordMs = f.recordTimer.elapsedMs();
   const CpuTimer submitTimer;
-  VK_CHECK(ctx.vk.EndCommandBuffer(f.cmd));
+  VK_CHECK_CTX(ctx, ctx.vk.EndCommandBuffer(f.cmd), "ending frame " + std::to_string(f.frameNumber));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &f.cmd;
@@ -147,16 +164,18 @@ void submitFrame(const Context& ctx, FrameRing& ring, Frame& f, const SubmitSema
     si.signalSemaphoreCount = 1;
     si.pSignalSemaphores = &sem.signal;
   }
-  VK_CHECK(ctx.vk.QueueSubmit(ctx.queue, 1, &si, f.fence));
+  VK_CHECK_CTX(ctx, ctx.vk.QueueSubmit(ctx.queue, 1, &si, f.fence), "submitting frame " + std::to_string(f.frameNumber));
   f.cpuSubmitMs = submitTimer.elapsedMs();
   f.submitted = true;
   ring.current = (ring.current + 1) % static_cast<uint32_t>(ring.frames.size());
 }
 
 void waitFrames(const Context& ctx, FrameRing& ring) {
+  throwIfDeviceLost(ctx, "wait for frames");
   for (Frame& f : ring.frames) {
     if (!f.submitted) continue;
-    VK_CHECK(ctx.vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK_CTX(ctx, ctx.vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX),
+                 "waiting for frame " + std::to_string(f.frameNumber));
     collectGpuTimes(ctx, f);
     f.submitted = false;
   }
@@ -219,10 +238,14 @@ void endPipelineStats(const Context& ctx, VkCommandBuffer cmd, const PipelineSta
 PipelineStats readPipelineStats(const Context& ctx, const PipelineStatsQuery& q) {
   // Results come in the order of the flag bits (Vulkan spec, "Pipeline Statistics Queries"):
   // clipping primitives (bit 6), fragment invocations (bit 7), task (bit 11), mesh (bit 12).
+  // A lost device never makes the query available: do not wait for it.
+  throwIfDeviceLost(ctx, "read pipeline statistics");
   uint64_t v[4] = {};
   const uint32_t n = q.mesh ? 4 : 2;
-  VK_CHECK(ctx.vk.GetQueryPoolResults(ctx.device, q.pool, 0, 1, sizeof(uint64_t) * n, v, sizeof(uint64_t) * n,
-                                      VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  VK_CHECK_CTX(ctx,
+               ctx.vk.GetQueryPoolResults(ctx.device, q.pool, 0, 1, sizeof(uint64_t) * n, v, sizeof(uint64_t) * n,
+                                          VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+               "reading pipeline statistics");
   PipelineStats s;
   s.clippingPrimitives = v[0];
   s.fragmentInvocations = v[1];

@@ -1,5 +1,7 @@
 // Buffers, images, one-shot submissions and offscreen render targets.
+#include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "meshtext/engine.h"
 
@@ -18,8 +20,18 @@ uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, VkMemoryPropertyF
   vkCheckFailed("findMemoryType (no memory type fits)", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
 }
 
+// "4.0 MiB", for messages.
+std::string sizeText(VkDeviceSize bytes) {
+  char text[32];
+  if (bytes >= (1u << 20)) std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1 << 20));
+  else if (bytes >= 1024) std::snprintf(text, sizeof text, "%.1f KiB", double(bytes) / 1024);
+  else std::snprintf(text, sizeof text, "%llu bytes", (unsigned long long)bytes);
+  return text;
+}
+
 VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
-                        VkMemoryPropertyFlags preferred, bool deviceAddress, VkMemoryPropertyFlags* gotFlags) {
+                        VkMemoryPropertyFlags preferred, bool deviceAddress, VkMemoryPropertyFlags* gotFlags,
+                        const char* purpose) {
   VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
   flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, deviceAddress ? &flags : nullptr};
@@ -27,22 +39,14 @@ VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkM
   info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, preferred);
   if (gotFlags) *gotFlags = ctx.memory.memoryTypes[info.memoryTypeIndex].propertyFlags;
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(ctx.vk.AllocateMemory(ctx.device, &info, nullptr, &memory));
+  VK_CHECK_CTX(ctx, ctx.vk.AllocateMemory(ctx.device, &info, nullptr, &memory),
+               "allocating " + sizeText(req.size) + " for " + purpose);
   return memory;
 }
 
-}  // namespace
-
-Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use) {
+// Memory, binding, mapping and address of a created buffer.
+void fillBuffer(const Context& ctx, Buffer& b, VkBufferUsageFlags usage, MemoryUse use, const char* purpose) {
   const VulkanFunctions& vk = ctx.vk;
-  Buffer b;
-  b.size = size;
-  if (use == MemoryUse::DeviceLocal) usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = size;
-  info.usage = usage;
-  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vk.CreateBuffer(ctx.device, &info, nullptr, &b.buffer));
   VkMemoryRequirements req;
   vk.GetBufferMemoryRequirements(ctx.device, b.buffer, &req);
 
@@ -61,21 +65,50 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
   }
   const bool address = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
   VkMemoryPropertyFlags got = 0;
-  b.memory = allocate(ctx, req, required, preferred, address, &got);
-  VK_CHECK(vk.BindBufferMemory(ctx.device, b.buffer, b.memory, 0));
+  b.memory = allocate(ctx, req, required, preferred, address, &got, purpose);
+  VK_CHECK_CTX(ctx, vk.BindBufferMemory(ctx.device, b.buffer, b.memory, 0), std::string("binding memory for ") + purpose);
   b.coherent = (got & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
-  if (use != MemoryUse::DeviceLocal) VK_CHECK(vk.MapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  if (use != MemoryUse::DeviceLocal)
+    VK_CHECK_CTX(ctx, vk.MapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped),
+                 std::string("mapping the memory of ") + purpose);
   if (address) {
     VkBufferDeviceAddressInfo ai{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
     ai.buffer = b.buffer;
     b.address = vk.GetBufferDeviceAddress(ctx.device, &ai);
+  }
+}
+
+}  // namespace
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+                    const char* purpose) {
+  const VulkanFunctions& vk = ctx.vk;
+  Buffer b;
+  b.size = size;
+  if (use == MemoryUse::DeviceLocal) usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VK_CHECK_CTX(ctx, vk.CreateBuffer(ctx.device, &info, nullptr, &b.buffer),
+               "creating a buffer of " + sizeText(size) + " for " + purpose);
+  try {
+    fillBuffer(ctx, b, usage, use, purpose);
+  } catch (...) {
+    destroyBuffer(ctx, b);  // nothing stays allocated
+    throw;
   }
   return b;
 }
 
 Buffer createBufferWithData(const Context& ctx, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
   Buffer b = createBuffer(ctx, bytes < 16 ? 16 : bytes, usage, MemoryUse::DeviceLocal);
-  uploadToBuffer(ctx, b, 0, data, bytes);
+  try {
+    uploadToBuffer(ctx, b, 0, data, bytes);
+  } catch (...) {
+    destroyBuffer(ctx, b);
+    throw;
+  }
   return b;
 }
 
@@ -103,36 +136,56 @@ void invalidateBuffer(const Context& ctx, const Buffer& b) {
 }
 
 VkCommandBuffer beginOneShot(const Context& ctx) {
+  throwIfDeviceLost(ctx, "record a one-shot command buffer");
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = ctx.transientPool;
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
   VkCommandBuffer cmd;
-  VK_CHECK(ctx.vk.AllocateCommandBuffers(ctx.device, &ai, &cmd));
+  VK_CHECK_CTX(ctx, ctx.vk.AllocateCommandBuffers(ctx.device, &ai, &cmd), "beginning a one-shot command buffer");
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(ctx.vk.BeginCommandBuffer(cmd, &bi));
+  const VkResult r = ctx.vk.BeginCommandBuffer(cmd, &bi);
+  if (r < 0) ctx.vk.FreeCommandBuffers(ctx.device, ctx.transientPool, 1, &cmd);
+  VK_CHECK_CTX(ctx, r, "beginning a one-shot command buffer");
   return cmd;
 }
 
 void endOneShot(const Context& ctx, VkCommandBuffer cmd) {
-  VK_CHECK(ctx.vk.EndCommandBuffer(cmd));
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence;
-  VK_CHECK(ctx.vk.CreateFence(ctx.device, &fi, nullptr, &fence));
-  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  si.commandBufferCount = 1;
-  si.pCommandBuffers = &cmd;
-  VK_CHECK(ctx.vk.QueueSubmit(ctx.queue, 1, &si, fence));
-  VK_CHECK(ctx.vk.WaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX));
-  ctx.vk.DestroyFence(ctx.device, fence, nullptr);
-  ctx.vk.FreeCommandBuffers(ctx.device, ctx.transientPool, 1, &cmd);
+  // The fence and the command buffer are released whatever fails (a failed submission is
+  // never waited for; a failed wait means the device is lost and will not run it).
+  VkFence fence = VK_NULL_HANDLE;
+  auto release = [&] {
+    if (fence) ctx.vk.DestroyFence(ctx.device, fence, nullptr);
+    ctx.vk.FreeCommandBuffers(ctx.device, ctx.transientPool, 1, &cmd);
+  };
+  try {
+    throwIfDeviceLost(ctx, "submit a one-shot command buffer");
+    VK_CHECK_CTX(ctx, ctx.vk.EndCommandBuffer(cmd), "ending a one-shot command buffer");
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_CHECK_CTX(ctx, ctx.vk.CreateFence(ctx.device, &fi, nullptr, &fence), "creating a one-shot fence");
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cmd;
+    VK_CHECK_CTX(ctx, ctx.vk.QueueSubmit(ctx.queue, 1, &si, fence), "submitting a one-shot upload or copy");
+    VK_CHECK_CTX(ctx, ctx.vk.WaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX),
+                 "waiting for a one-shot upload or copy");
+  } catch (...) {
+    release();
+    throw;
+  }
+  release();
 }
 
 void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffset, const void* data,
                     VkDeviceSize size) {
   if (size == 0) return;
-  Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+  Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload, "a staging buffer");
+  struct Release {  // the staging buffer goes whatever fails
+    const Context& ctx;
+    Buffer& b;
+    ~Release() { destroyBuffer(ctx, b); }
+  } release{ctx, staging};
   std::memcpy(staging.mapped, data, size);
   flushBuffer(ctx, staging, 0, VK_WHOLE_SIZE);
   submitOneShot(ctx, [&](VkCommandBuffer cmd) {
@@ -148,7 +201,6 @@ void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffse
     dep.pMemoryBarriers = &mb;
     ctx.vk.CmdPipelineBarrier2(cmd, &dep);
   });
-  destroyBuffer(ctx, staging);
 }
 
 // ---- images ---------------------------------------------------------------------------------
@@ -168,18 +220,24 @@ Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, V
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vk.CreateImage(ctx.device, &info, nullptr, &img.image));
+  VK_CHECK_CTX(ctx, vk.CreateImage(ctx.device, &info, nullptr, &img.image),
+               "creating a " + std::to_string(w) + "x" + std::to_string(h) + " image");
   VkMemoryRequirements req;
   vk.GetImageMemoryRequirements(ctx.device, img.image, &req);
   img.bytes = req.size;
-  img.memory = allocate(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, false, nullptr);
-  VK_CHECK(vk.BindImageMemory(ctx.device, img.image, img.memory, 0));
-  VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vi.image = img.image;
-  vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vi.format = format;
-  vi.subresourceRange = {aspect, 0, 1, 0, 1};
-  VK_CHECK(vk.CreateImageView(ctx.device, &vi, nullptr, &img.view));
+  try {
+    img.memory = allocate(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, false, nullptr, "an image");
+    VK_CHECK_CTX(ctx, vk.BindImageMemory(ctx.device, img.image, img.memory, 0), "binding memory for an image");
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = img.image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = format;
+    vi.subresourceRange = {aspect, 0, 1, 0, 1};
+    VK_CHECK_CTX(ctx, vk.CreateImageView(ctx.device, &vi, nullptr, &img.view), "creating an image view");
+  } catch (...) {
+    destroyImage(ctx, img);  // nothing stays allocated
+    throw;
+  }
   return img;
 }
 
@@ -211,6 +269,25 @@ void imageBarrier(const Context& ctx, VkCommandBuffer cmd, Image& image, VkImage
   image.layout = newLayout;
 }
 
+namespace {
+// The images and readback buffer of t.desc (createRenderTarget checked it).
+void fillRenderTarget(const Context& ctx, RenderTarget& t) {
+  const RenderTargetDesc& desc = t.desc;
+  const VkImageUsageFlags resolveUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (desc.samples != VK_SAMPLE_COUNT_1_BIT)
+    t.color = createImage(ctx, desc.width, desc.height, desc.colorFormat, desc.samples,
+                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                          VK_IMAGE_ASPECT_COLOR_BIT);
+  t.resolve = createImage(ctx, desc.width, desc.height, desc.colorFormat, VK_SAMPLE_COUNT_1_BIT, resolveUsage,
+                          VK_IMAGE_ASPECT_COLOR_BIT);
+  if (desc.depthFormat != VK_FORMAT_UNDEFINED)
+    t.depth = createImage(ctx, desc.width, desc.height, desc.depthFormat, desc.samples,
+                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  t.readback = createBuffer(ctx, VkDeviceSize(desc.width) * desc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            MemoryUse::Readback, "the render target's readback buffer");
+}
+}  // namespace
+
 Expected<RenderTarget> createRenderTarget(const Context& ctx, const RenderTargetDesc& desc) {
   if (desc.width == 0 || desc.height == 0)
     return Error{"render target size must be positive, got " + std::to_string(desc.width) + "x" +
@@ -224,20 +301,15 @@ Expected<RenderTarget> createRenderTarget(const Context& ctx, const RenderTarget
   }
   RenderTarget t;
   t.desc = desc;
-  const VkImageUsageFlags resolveUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  if (desc.samples != VK_SAMPLE_COUNT_1_BIT)
-    t.color = createImage(ctx, desc.width, desc.height, desc.colorFormat, desc.samples,
-                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                          VK_IMAGE_ASPECT_COLOR_BIT);
-  t.resolve = createImage(ctx, desc.width, desc.height, desc.colorFormat, VK_SAMPLE_COUNT_1_BIT, resolveUsage,
-                          VK_IMAGE_ASPECT_COLOR_BIT);
-  if (desc.depthFormat != VK_FORMAT_UNDEFINED)
-    t.depth = createImage(ctx, desc.width, desc.height, desc.depthFormat, desc.samples,
-                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
-  t.readback = createBuffer(ctx, VkDeviceSize(desc.width) * desc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            MemoryUse::Readback);
+  try {
+    fillRenderTarget(ctx, t);
+  } catch (...) {
+    destroyRenderTarget(ctx, t);  // what was created so far
+    throw;
+  }
   return t;
 }
+
 
 void destroyRenderTarget(const Context& ctx, RenderTarget& t) {
   destroyImage(ctx, t.color);

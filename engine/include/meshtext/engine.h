@@ -115,12 +115,38 @@ struct Context {
   DeviceLimits limits;
   std::unique_ptr<ValidationLog> validation;  // non-null when validation is on
   VkCommandPool transientPool = VK_NULL_HANDLE;  // one-shot uploads
+  // Empty while the device works; else the message of the first call that met
+  // VK_ERROR_DEVICE_LOST. From then on frame calls throw at once instead of touching the
+  // device, and teardown does not throw. Mutable: any call on a const Context& may be the
+  // one that finds the loss.
+  mutable std::string deviceLost;
 };
 
 // Creates instance, device and queue. A missing loader, layer or a device without
 // VK_EXT_mesh_shader is an Error naming what is missing (and which devices were seen).
 Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options);
 void destroyContext(Context& ctx);
+// Waits until the device has finished all its work, for teardown: never throws (a lost
+// device answers at once with VK_ERROR_DEVICE_LOST, which is ignored). Destroy functions of
+// objects frames may still use (the text system) call it first.
+void waitIdleForTeardown(const Context& ctx);
+
+// The runtime tier on a Context (VulkanError, vk_functions.h): as VK_CHECK_DOING, and a
+// VK_ERROR_DEVICE_LOST is remembered in ctx.deviceLost before the throw.
+#define VK_CHECK_CTX(ctx, call, doing)                                                               \
+  do {                                                                                               \
+    VkResult vk_check_result_ = (call);                                                              \
+    if (vk_check_result_ < 0)                                                                        \
+      ::meshtext::deviceCallFailed((ctx), #call, vk_check_result_, __FILE__, __LINE__, (doing));     \
+  } while (0)
+[[noreturn]] void deviceCallFailed(const Context& ctx, const char* call, VkResult result, const char* file, int line,
+                                   const std::string& doing);
+// Throws VulkanError(VK_ERROR_DEVICE_LOST) saying what cannot be done and naming the first
+// loss, when the device is lost (no wait ever starts on a lost device).
+[[noreturn]] void deviceLostError(const Context& ctx, const char* cannot);
+inline void throwIfDeviceLost(const Context& ctx, const char* cannot) {
+  if (!ctx.deviceLost.empty()) deviceLostError(ctx, cannot);
+}
 
 // One line per fact: device, driver, mesh/task limits, barycentrics, sample counts.
 std::string describeDevice(const Context& ctx);
@@ -142,7 +168,10 @@ struct Buffer {
   bool coherent = true;
 };
 
-Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+// `purpose` names the buffer in the message of a VulkanError (out of memory), e.g. "the glyph
+// vertex table". On failure nothing is left allocated.
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+                    const char* purpose = "a buffer");
 void destroyBuffer(const Context& ctx, Buffer& buffer);
 // Copies bytes into a DeviceLocal buffer through a staging buffer and waits for the copy.
 void uploadToBuffer(const Context& ctx, const Buffer& dst, VkDeviceSize dstOffset, const void* data,
@@ -259,6 +288,7 @@ struct UploadSlice {
 // Per-frame bump allocator. When a frame needs more than the current block it opens another
 // (nothing is dropped, earlier slices stay valid); when the frame slot comes round again the
 // blocks are merged into one block of the summed size, so a steady state allocates nothing.
+// Out of memory for a new block: VulkanError, and the arena and its slices stay as they were.
 struct UploadArena {
   std::vector<Buffer> blocks;  // blocks.back() is the one being filled
   VkDeviceSize used = 0;       // in blocks.back()
@@ -304,6 +334,8 @@ struct FrameRing {
 };
 
 FrameRing createFrameRing(const Context& ctx, uint32_t framesInFlight = 2);
+// Waits for the submitted frames without throwing (a lost device answers its waits at once,
+// with VK_ERROR_DEVICE_LOST, which is ignored here), then destroys. Clean after a VulkanError.
 void destroyFrameRing(const Context& ctx, FrameRing& ring);
 // Waits for the slot's previous submission, collects its GPU times, resets its upload arena
 // and begins its command buffer.
@@ -314,7 +346,8 @@ struct SubmitSemaphores {
   VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
   VkSemaphore signal = VK_NULL_HANDLE;
 };
-// Ends and submits the frame's command buffer (signalling its fence).
+// Ends and submits the frame's command buffer (signalling its fence). On a VulkanError the
+// frame counts as not submitted (nothing waits for it) and the ring stays on its slot.
 void submitFrame(const Context& ctx, FrameRing& ring, Frame& frame, const SubmitSemaphores& semaphores = {});
 // Waits for every submitted frame and collects their GPU times.
 void waitFrames(const Context& ctx, FrameRing& ring);

@@ -11,6 +11,9 @@
 #endif
 #include <vulkan/vulkan.h>
 
+#include <stdexcept>
+#include <string>
+
 // Functions reached before an instance exists.
 #define MT_VK_GLOBAL_FUNCTIONS(X)          \
   X(CreateInstance)                        \
@@ -140,15 +143,40 @@ struct VulkanFunctions {
 
 const char* vkResultName(VkResult result);
 
-// Programming-error tier (STYLE.md §6): prints the call, the VkResult name and file:line,
-// then aborts. Input the user controls never goes through this.
-[[noreturn]] void vkCheckFailed(const char* call, VkResult result, const char* file, int line);
+// A failure a correct program can meet at any frame: the device lost (driver reset, GPU
+// hang, removal), out of device or host memory (also a failed map). Thrown, not returned:
+// the call that meets it is usually deep inside a frame. what() names the Vulkan call, the
+// result and what the engine was doing, e.g.
+//   "vkQueueSubmit failed: VK_ERROR_DEVICE_LOST while submitting frame 12 (frames.cpp:171)".
+// After a device loss the Context is unusable (Context::deviceLost): destroy it; teardown
+// does not throw. After an out-of-memory error everything created before is intact.
+class VulkanError : public std::runtime_error {
+ public:
+  VulkanError(VkResult result, const std::string& message) : std::runtime_error(message), result(result) {}
+  VkResult result;
+};
+
+// True for the results VulkanError carries (the runtime tier).
+bool isRuntimeFailure(VkResult result);
+
+// "vkQueueSubmit failed: VK_ERROR_DEVICE_LOST while <doing> (file:line)" for a call written
+// as in the source ("ctx.vk.QueueSubmit(...)"); `doing` may be empty.
+std::string vkFailureMessage(const char* call, VkResult result, const char* file, int line, const std::string& doing);
+
+// Two tiers (STYLE.md §6): a runtime failure (isRuntimeFailure) throws VulkanError; any other
+// failing result is a programming error: prints the call, the VkResult name and file:line,
+// then aborts.
+[[noreturn]] void vkCheckFailed(const char* call, VkResult result, const char* file, int line,
+                                const std::string& doing = {});
 
 }  // namespace meshtext
 
-#define VK_CHECK(call)                                                            \
-  do {                                                                            \
-    VkResult vk_check_result_ = (call);                                           \
-    if (vk_check_result_ < 0)                                                     \
-      ::meshtext::vkCheckFailed(#call, vk_check_result_, __FILE__, __LINE__);     \
+// `doing` (a std::string expression: what the engine was doing) is evaluated only when the
+// call fails, so it costs nothing on the hot path.
+#define VK_CHECK_DOING(call, doing)                                                    \
+  do {                                                                                 \
+    VkResult vk_check_result_ = (call);                                                \
+    if (vk_check_result_ < 0)                                                          \
+      ::meshtext::vkCheckFailed(#call, vk_check_result_, __FILE__, __LINE__, (doing)); \
   } while (0)
+#define VK_CHECK(call) VK_CHECK_DOING(call, std::string())

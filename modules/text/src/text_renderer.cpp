@@ -25,43 +25,59 @@ constexpr VkBufferUsageFlags kTableUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                            VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-// Brings one table up to date: grows (GPU copy of the old contents) and uploads the tail.
-void syncTable(const Context& ctx, Buffer& buffer, size_t& uploaded, const std::vector<uint8_t>& bytes) {
-  if (bytes.size() == uploaded) return;
-  const VkDeviceSize need = bytes.size();
-  if (need > buffer.size) {
-    Buffer grown = createBuffer(ctx, std::max<VkDeviceSize>({need, buffer.size * 2, 4096}), kTableUsage,
-                                MemoryUse::DeviceLocal);
-    if (buffer.buffer) {
-      VK_CHECK(ctx.vk.QueueWaitIdle(ctx.queue));  // frames in flight may read the old buffer
+// Makes `buffer` hold at least `need` bytes: a new buffer twice as large (or more) filled by a
+// GPU copy of the `uploaded` bytes already there. The new buffer is created before anything
+// changes, so out of memory (VulkanError) leaves the old one, and all it held, in place.
+void growTable(const Context& ctx, Buffer& buffer, size_t uploaded, size_t need, const char* name) {
+  if (need <= buffer.size) return;
+  Buffer grown =
+      createBuffer(ctx, std::max<VkDeviceSize>({need, buffer.size * 2, 4096}), kTableUsage, MemoryUse::DeviceLocal, name);
+  if (buffer.buffer) {
+    try {
+      // Frames in flight may read the old buffer.
+      VK_CHECK_CTX(ctx, ctx.vk.QueueWaitIdle(ctx.queue), std::string("growing ") + name);
       submitOneShot(ctx, [&](VkCommandBuffer cmd) {
         VkBufferCopy copy{0, 0, VkDeviceSize(uploaded)};
         if (copy.size) ctx.vk.CmdCopyBuffer(cmd, buffer.buffer, grown.buffer, 1, &copy);
       });
-      destroyBuffer(ctx, buffer);
+    } catch (...) {
+      destroyBuffer(ctx, grown);
+      throw;
     }
-    buffer = grown;
+    destroyBuffer(ctx, buffer);
   }
-  const VkDeviceSize offset = uploaded;
-  uploadToBuffer(ctx, buffer, offset, bytes.data() + offset, need - offset);
+  buffer = grown;
+}
+
+// Uploads the bytes past `uploaded` and counts them as uploaded once they are there.
+void uploadTail(const Context& ctx, const Buffer& buffer, size_t& uploaded, const std::vector<uint8_t>& bytes) {
+  if (bytes.size() == uploaded) return;
+  uploadToBuffer(ctx, buffer, uploaded, bytes.data() + uploaded, bytes.size() - uploaded);
   uploaded = bytes.size();
 }
 
 }  // namespace
 
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
+  // Out of memory or device loss part way leaves the GPU tables consistent: all four grow
+  // first, then the glyph data goes up, and the entries last, since only an entry makes new
+  // data reachable. What was not uploaded stays pending for the next call.
+  growTable(ctx, g.entries, g.uploaded.entries, t.entries.size(), "the glyph entry table");
+  growTable(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets.size(), "the glyphlet table");
+  growTable(ctx, g.vertices, g.uploaded.vertices, t.vertices.size(), "the glyph vertex table");
+  growTable(ctx, g.triangles, g.uploaded.triangles, t.triangles.size(), "the glyph triangle table");
+  uploadTail(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
+  uploadTail(ctx, g.vertices, g.uploaded.vertices, t.vertices);
+  uploadTail(ctx, g.triangles, g.uploaded.triangles, t.triangles);
   // Entries rewritten in place within what the GPU already has.
   if (t.dirtyBegin < t.dirtyEnd && t.dirtyBegin < g.uploaded.entries) {
     const size_t end = std::min(t.dirtyEnd, g.uploaded.entries);
-    VK_CHECK(ctx.vk.QueueWaitIdle(ctx.queue));  // frames in flight may read the old entries
+    VK_CHECK_CTX(ctx, ctx.vk.QueueWaitIdle(ctx.queue), "updating glyph entries");  // frames in flight read them
     uploadToBuffer(ctx, g.entries, t.dirtyBegin, t.entries.data() + t.dirtyBegin, end - t.dirtyBegin);
   }
   t.dirtyBegin = SIZE_MAX;
   t.dirtyEnd = 0;
-  syncTable(ctx, g.entries, g.uploaded.entries, t.entries);
-  syncTable(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
-  syncTable(ctx, g.vertices, g.uploaded.vertices, t.vertices);
-  syncTable(ctx, g.triangles, g.uploaded.triangles, t.triangles);
+  uploadTail(ctx, g.entries, g.uploaded.entries, t.entries);
 }
 
 void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {

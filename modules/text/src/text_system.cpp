@@ -140,6 +140,7 @@ Expected<std::unique_ptr<TextSystem>> createTextSystem(const Context& ctx, const
 }
 
 void destroyTextSystem(const Context& ctx, TextSystem& sys) {
+  waitIdleForTeardown(ctx);  // frames in flight may still read the tables (also after a VulkanError)
   destroyTextPipeline(ctx, sys.pipeline);
   destroyGpuGlyphTables(ctx, sys.gpu);
   for (auto& f : sys.fonts) destroyShapingFont(f->shaping);
@@ -259,7 +260,15 @@ void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const 
   });
 
   // Glyphs built this frame reach the GPU before the draw; old layouts leave the cache.
-  syncGlyphTables(ctx, sys.gpu, sys.tables);
+  try {
+    syncGlyphTables(ctx, sys.gpu, sys.tables);
+  } catch (const VulkanError&) {
+    // The characters may name glyphs the GPU does not have yet: this frame draws nothing.
+    sys.characters.clear();
+    sys.runs.clear();
+    sys.stats.runs = sys.stats.characters = 0;
+    throw;
+  }
   // Evict layouts unused for a while; when strings change every frame the cache would
   // otherwise grow by one entry per component per frame, so past twice the components it
   // keeps only what the last two frames used.

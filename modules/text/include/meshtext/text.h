@@ -343,6 +343,9 @@ struct GpuGlyphTables {
 // twice as large, filled by a GPU copy of the old one (after waiting for the queue to idle,
 // since frames in flight may still read the old buffer).
 // Entries rewritten in place (tables.dirtyBegin/End) are uploaded too, and the range cleared.
+// Out of memory or device loss (VulkanError): every table grows before any data moves and
+// the entries go up last, so the GPU tables stay as they were or consistent with part of the
+// new data; nothing uploaded before is lost, and the rest is retried by the next call.
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& gpu, GlyphTables& tables);
 void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 
@@ -736,6 +739,7 @@ struct TextSystem {
 };
 
 Expected<std::unique_ptr<TextSystem>> createTextSystem(const Context& ctx, const TextPipelineDesc& pipeline);
+// Waits for the device first (waitIdleForTeardown: never throws, also after a device loss).
 void destroyTextSystem(const Context& ctx, TextSystem& system);
 // Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file.
 Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, const FontOptions& options = {},
@@ -751,6 +755,9 @@ struct TextView {
 // changed, builds glyphs not built yet (all of a frame's new glyphs in one batch, uploaded
 // before the draw: a new glyph never shows late, and one frame stalls for that one batch),
 // and fills the per-frame buffers. Then recordTextSystem records the one draw.
+// When the glyph tables cannot reach the GPU (VulkanError: out of memory, device lost) the
+// frame's characters are dropped (recordTextSystem then records nothing) and the error is
+// rethrown; the new glyphs stay pending and the next prepareText uploads them again.
 void prepareText(const Context& ctx, TextSystem& system, Registry& registry, const TextView& view);
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
 
