@@ -133,13 +133,14 @@ Frame& beginFrame(const Context& ctx, FrameRing& ring) {
     collectGpuTimes(ctx, f);
     f.submitted = false;
   }
-  const std::string beginning = "beginning frame " + std::to_string(ring.frameCounter);
-  VK_CHECK_CTX(ctx, vk.ResetFences(ctx.device, 1, &f.fence), beginning);
+  // The message is only made on failure: a frame allocates nothing.
+  auto beginning = [&] { return "beginning frame " + std::to_string(ring.frameCounter); };
+  VK_CHECK_CTX(ctx, vk.ResetFences(ctx.device, 1, &f.fence), beginning());
   resetUploadArena(ctx, f.upload);
-  VK_CHECK_CTX(ctx, vk.ResetCommandPool(ctx.device, f.pool, 0), beginning);
+  VK_CHECK_CTX(ctx, vk.ResetCommandPool(ctx.device, f.pool, 0), beginning());
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK_CTX(ctx, vk.BeginCommandBuffer(f.cmd, &bi), beginning);
+  VK_CHECK_CTX(ctx, vk.BeginCommandBuffer(f.cmd, &bi), beginning());
   f.regionNames.clear();
   if (f.timestamps) vk.CmdResetQueryPool(f.cmd, f.timestamps, 0, kMaxGpuRegionsPerFrame * 2);
   f.frameNumber = ring.frameCounter++;
