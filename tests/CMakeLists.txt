@@ -23,7 +23,7 @@ function(meshtext_test name)
   endif()
   foreach(case IN LISTS T_CASES)
     add_test(NAME ${case} COMMAND ${name} --gtest_filter=${case})
-    set_tests_properties(${case} PROPERTIES LABELS "${T_LABELS}")
+    set_tests_properties(${case} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 300)
   endforeach()
 endfunction()
 
@@ -97,3 +97,9 @@ target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:m
 meshtext_test(test_limits SOURCES test_limits.cpp LABELS "gpu;limits"
   CASES Limits.TenMillionCharactersInOneFrame Limits.HundredThousandLabels Limits.TenThousandCjkGlyphs
         Limits.GlyphOfFiveThousandTriangles)
+# Device loss and out-of-memory injected through the function table (label `faults`); a
+# hang fails by the timeout.
+meshtext_test(test_faults SOURCES test_faults.cpp LABELS "gpu;faults"
+  CASES Faults.DeviceLostAtSubmitIsReportedAndNothingWaits Faults.DeviceLostWhileWaitingForAFrameShutsDownCleanly
+        Faults.OutOfMemoryGrowingTheUploadArenaKeepsTheFrameUsable
+        Faults.OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded Faults.DeviceLostGrowingTheGlyphTablesLeaksNothing)
