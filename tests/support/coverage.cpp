@@ -7,23 +7,21 @@
 
 namespace meshtext::test {
 
-namespace {
-struct Box {
-  double x0, y0, x1, y1;
-};
-// Pixel bounds of a placed outline's control points (they contain the curves).
-Box pixelBounds(const PlacedOutline& p) {
-  Box b{1e300, 1e300, -1e300, -1e300};
+PixelBounds pixelBounds(const PlacedOutline& p) {
+  PixelBounds b{1e300, 1e300, -1e300, -1e300};
   for (const Contour& c : p.outline->contours)
     for (const Segment& s : c.segments)
-      for (int k = 0; k < 4; ++k) {
-        if (k > 0 && k > (s.kind == Segment::Line ? 1 : s.kind == Segment::Quadratic ? 2 : 3)) break;
+      for (int k = 0; k <= (s.kind == Segment::Line ? 1 : s.kind == Segment::Quadratic ? 2 : 3); ++k) {
         const double px = p.originX + p.scale * s.p[k].x, py = p.originY - p.scale * s.p[k].y;
         b = {std::min(b.x0, px), std::min(b.y0, py), std::max(b.x1, px), std::max(b.y1, py)};
       }
   return b;
 }
-}  // namespace
+
+double distanceToOutline(const PlacedOutline& p, double x, double y) {
+  return distanceToOutline(
+      *p.outline, [&](Vec2 l) { return Vec2{p.originX + p.scale * l.x, p.originY - p.scale * l.y}; }, x, y);
+}
 
 std::vector<uint8_t> exactCoverage(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
                                    const std::vector<PlacedOutline>& placed) {
@@ -91,11 +89,11 @@ std::vector<uint8_t> samplesNearOutline(uint32_t width, uint32_t height, VkSampl
 std::vector<uint8_t> samplesNearOutline(uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
                                         const std::vector<uint8_t>& ref, const std::vector<PlacedOutline>& placed,
                                         double epsilon) {
-  std::vector<Box> boxes;
+  std::vector<PixelBounds> boxes;
   for (const PlacedOutline& p : placed) boxes.push_back(pixelBounds(p));
   const auto insideAt = [&](double px, double py) {
     for (size_t i = 0; i < placed.size(); ++i) {
-      const Box& b = boxes[i];
+      const PixelBounds& b = boxes[i];
       if (px < b.x0 - 1 || px > b.x1 + 1 || py < b.y0 - 1 || py > b.y1 + 1) continue;
       const PlacedOutline& p = placed[i];
       if (insideOutline(*p.outline, Vec2{(px - p.originX) / p.scale, (p.originY - py) / p.scale})) return true;
