@@ -3,7 +3,7 @@
 // drawing in the same draw, under the text.
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
-//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask]
+//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask]
 //                   [--stats] [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //
@@ -39,7 +39,7 @@ struct Args {
   uint32_t msaa = 4;
   float color[4] = {0, 0, 0, 1};  // sRGB-encoded RGBA
   bool vertexPath = false;
-  bool sampleMask = true;
+  std::string aa = "auto";
   bool stats = false;
   bool validation = false;
   uint32_t frames = 1;  // > 1: render that many frames, --stats reports the median GPU time
@@ -50,7 +50,7 @@ struct Args {
   std::fprintf(stderr,
                "meshtext-render: %s\n"
                "usage: meshtext-render [--font FILE [--face N] --size PX --text UTF8] [--svg FILE] [--width W --height H]\n"
-               "       [--msaa 1|4|8] [--color RRGGBBAA] [--path mesh|vertex] [--aa shading|mask] [--stats]\n"
+               "       [--msaa 1|4|8] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask] [--stats]\n"
                "       [--frames N] [--barycentrics auto|on|off] [--validation] -o out.png\n",
                problem.c_str());
   std::exit(2);
@@ -94,8 +94,8 @@ Args parse(int argc, char** argv) {
       a.vertexPath = v == "vertex";
     } else if (f == "--aa") {
       const std::string v = value();
-      if (v != "shading" && v != "mask") usage("--aa is shading or mask, got '" + v + "'");
-      a.sampleMask = v == "mask";
+      if (v != "auto" && v != "shading" && v != "mask") usage("--aa is auto, shading or mask, got '" + v + "'");
+      a.aa = v;
     } else if (f == "--stats") a.stats = true;
     else if (f == "--validation") a.validation = true;
     else if (f == "--frames") a.frames = std::max(1u, parseUint(f, value()));
@@ -191,7 +191,9 @@ int main(int argc, char** argv) {
   pd.colorFormat = rd.colorFormat;
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
-  pd.antiAliasing = args.sampleMask ? AntiAliasing::SampleMask : AntiAliasing::SampleShading;
+  pd.antiAliasing = args.aa == "auto"      ? defaultAntiAliasing(c)
+                   : args.aa == "mask"    ? AntiAliasing::SampleMask
+                                          : AntiAliasing::SampleShading;
   if (args.barycentrics == "on" && !c.features.barycentrics) {
     std::fprintf(stderr, "meshtext-render: %s has no VK_KHR_fragment_shader_barycentric\n", c.properties.deviceName);
     return 1;

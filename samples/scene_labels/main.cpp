@@ -288,6 +288,7 @@ int main(int argc, char** argv) {
   textDesc.depthFormat = desc.depthFormat;
   textDesc.samples = desc.samples;
   textDesc.path = defaultBarycentricPath(ctx);
+  textDesc.antiAliasing = defaultAntiAliasing(ctx);
   auto text = createTextSystem(ctx, textDesc);
   if (!text) return fail(text.error());
   app.text = std::move(*text);

@@ -9,7 +9,7 @@
 //
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]
-//                  [--font FILE] [--hinting] [--aa shading|mask] [--barycentrics auto|on|off]
+//                  [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off]
 //                  [--validation] [--json PATH]
 //                  [--chart PATH]
 //
@@ -44,7 +44,7 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  bool sampleMask = true;  // (a) only: one invocation per pixel with gl_SampleMask
+  std::string aa = "auto";  // (a) only: one invocation per pixel with gl_SampleMask
   std::string barycentrics = "auto";  // (a) only: VK_KHR_fragment_shader_barycentric where offered
   std::string json, chart, command;
 };
@@ -54,7 +54,7 @@ struct Args {
                "meshtext-bench: %s\n"
                "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
                "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
-               "       [--font FILE] [--hinting] [--aa shading|mask] [--barycentrics auto|on|off] [--validation]\n"
+               "       [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off] [--validation]\n"
                "       [--json PATH] [--chart PATH]\n",
                problem.c_str());
   std::exit(2);
@@ -116,8 +116,8 @@ Args parse(int argc, char** argv) {
     else if (f == "--hinting") a.hinting = true;
     else if (f == "--aa") {
       const std::string v = value();
-      if (v != "shading" && v != "mask") usage("--aa is shading or mask, got '" + v + "'");
-      a.sampleMask = v == "mask";
+      if (v != "auto" && v != "shading" && v != "mask") usage("--aa is auto, shading or mask, got '" + v + "'");
+      a.aa = v;
     }
     else if (f == "--barycentrics") {
       a.barycentrics = value();
@@ -305,12 +305,15 @@ int main(int argc, char** argv) {
   IndirectBaseline indirect;
   GlyphAtlas atlas;
   std::string setupError;
-  bool meshBarycentrics = false;
+  bool meshBarycentrics = false, meshSampleMask = false;
   if (args.paths.find('a') != std::string::npos) {
     // --aa mask: the mesh path's other anti-aliasing mode (DESIGN.md §1 asks to measure
     // both); (b) and (c) shade per sample either way.
     TextPipelineDesc meshDesc = pd;
-    if (args.sampleMask) meshDesc.antiAliasing = AntiAliasing::SampleMask;
+    meshDesc.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(ctx)
+                            : args.aa == "mask" ? AntiAliasing::SampleMask
+                                                : AntiAliasing::SampleShading;
+    meshSampleMask = meshDesc.antiAliasing == AntiAliasing::SampleMask;
     // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
     // extension where the device offers it, as the text system and meshtext-render do.
     if (args.barycentrics == "on" && !ctx.features.barycentrics) {
@@ -345,7 +348,7 @@ int main(int argc, char** argv) {
   std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a) AA %s, "
               "(u,v) from %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.warmup, args.sampleMask ? "sample mask" : "sample shading",
+              args.warmup, meshSampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
@@ -512,7 +515,7 @@ int main(int argc, char** argv) {
                      {"frames", args.frames},
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
-                     {"mesh_anti_aliasing", args.sampleMask ? "mask" : "shading"},
+                     {"mesh_anti_aliasing", meshSampleMask ? "mask" : "shading"},
                      {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},

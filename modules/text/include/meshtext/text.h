@@ -357,20 +357,26 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 
 // ---- The text pipeline: all text of a frame in one mesh-shader draw ---------------------------
 
-// Both give the same samples (tests/test_text_quality.cpp). SampleMask is the default: on
-// the H100 (meshtext-bench, 1e5 characters, 4x) it took 10.8 ms where SampleShading took 12.4
-// (barycentrics; 14.1 vs 16.1 with the per-primitive matrix); on lavapipe the two tie.
+// Both give the same samples (tests/test_text_quality.cpp); which is faster depends on the
+// device (docs/PERFORMANCE.md): on the H100 (meshtext-bench, 1e5 characters, 4x) SampleMask
+// took 10.8 ms where SampleShading took 12.4 (barycentrics; 14.1 vs 16.1 with the
+// per-primitive matrix); on lavapipe SampleMask was the slower (16.4 vs 12.6 ms at 1e3).
 enum class AntiAliasing : uint8_t {
   SampleShading,  // per-sample invocations, interpolated input declared `sample`
   SampleMask,     // one invocation per pixel, f at each sample from (u,v) derivatives
 };
+// The faster mode as measured: SampleMask on GPUs, SampleShading on CPU devices (lavapipe).
+inline AntiAliasing defaultAntiAliasing(const Context& ctx) {
+  return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? AntiAliasing::SampleShading
+                                                                   : AntiAliasing::SampleMask;
+}
 
 struct TextPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
-  BarycentricPath path = BarycentricPath::Emulated;
-  AntiAliasing antiAliasing = AntiAliasing::SampleMask;
+  BarycentricPath path = BarycentricPath::Emulated;       // defaultBarycentricPath(ctx): the faster
+  AntiAliasing antiAliasing = AntiAliasing::SampleShading;  // defaultAntiAliasing(ctx): the faster
 };
 
 struct TextPipeline {
