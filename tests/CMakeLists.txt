@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
-add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp)
+add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp
+            support/font_file.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshtext_test_support PUBLIC meshtext::text GTest::gtest PRIVATE Freetype::Freetype)
 target_compile_definitions(meshtext_test_support PRIVATE

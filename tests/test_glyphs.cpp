@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <random>
 
 #include "meshtext/text.h"
+#include "support/font_file.h"
 
 namespace meshtext {
 namespace {
@@ -378,10 +377,7 @@ TEST(GlyphTables, AppendOnlyAcrossFonts) {
 
 // ---- fonts and broken input ----------------------------------------------------------------
 
-std::vector<uint8_t> readFile(const char* path) {
-  std::ifstream f(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using test::readFile;
 
 TEST(Fonts, MemoryFontsAndMetrics) {
   Expected<Font> font = loadFontFromMemory(readFile(kDejaVuSans), {}, "DejaVuSans (memory)");
@@ -471,6 +467,19 @@ TEST(Fonts, BrokenInputGivesErrors) {
       if (m) buildGlyphlets(*m);
     }
   }
+  // FreeType's errors come with their text (Debian's FreeType has no FT_Error_String).
+  std::vector<uint8_t> noHmtx = bytes;
+  const size_t directoryEnd = test::mapFont(bytes).directory.end;
+  const auto tag = std::search(noHmtx.begin(), noHmtx.begin() + directoryEnd, std::begin("hmtx"), std::end("hmtx") - 1);
+  ASSERT_NE(tag - noHmtx.begin(), std::ptrdiff_t(directoryEnd));
+  *tag = 'x';
+  Expected<Font> broken = loadFontFromMemory(noHmtx, {}, "no hmtx");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error(), "no hmtx: opening face 0 failed: horizontal metrics (hmtx) table missing (FreeType error 0x93)");
+  // A font without glyphs (maxp.numGlyphs = 0) has not even the .notdef fallback.
+  Expected<Font> none = loadFontFromMemory(test::withGlyphCount(bytes, 0), {}, "no glyphs");
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error(), "no glyphs: the font has no glyphs");
   // A non-finite coordinate is an error, not a mesh.
   Outline o;
   o.contours = {square(0, 0, 1, NAN)};

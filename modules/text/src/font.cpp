@@ -45,8 +45,23 @@ struct FontFace {
 
 namespace {
 
+// FreeType's own error texts, from fterrors.h the way its comment shows: Debian's FreeType
+// is built without FT_CONFIG_OPTION_ERROR_STRINGS, so FT_Error_String gives NULL, and
+// "FreeType error 0x8e" alone tells a user nothing.
+#undef FTERRORS_H_
+#define FT_ERRORDEF(e, v, s) {e, s},
+#define FT_ERROR_START_LIST {
+#define FT_ERROR_END_LIST {0, nullptr}};
+const struct {
+  int code;
+  const char* message;
+} kFreeTypeErrors[] =
+#include FT_ERRORS_H
+
 std::string ftError(FT_Error e) {
-  const char* s = FT_Error_String(e);  // NULL unless FreeType was built with error strings
+  const char* s = FT_Error_String(e);
+  for (size_t i = 0; !s && kFreeTypeErrors[i].message; ++i)
+    if (kFreeTypeErrors[i].code == e) s = kFreeTypeErrors[i].message;
   char buf[64];
   std::snprintf(buf, sizeof buf, "FreeType error 0x%02x", unsigned(e));
   return s ? std::string(s) + " (" + buf + ")" : std::string(buf);
@@ -170,6 +185,8 @@ Expected<Font> openFace(std::shared_ptr<FontFace> f, const std::string& path, co
   font.cubic = format && (std::strcmp(format, "CFF") == 0 || std::strcmp(format, "Type 1") == 0 ||
                           std::strcmp(format, "CID Type 1") == 0);
   if (font.unitsPerEm == 0) return Error{name + ": unitsPerEm is 0"};
+  // Not even a .notdef: nothing could be drawn, and glyph 0 (the fallback) would not exist.
+  if (font.glyphCount == 0) return Error{name + ": the font has no glyphs"};
   if (!options.instance.empty()) {
     Status s = applyInstance(*f, options.instance, name);
     if (!s) return Error{s.error()};
