@@ -3,20 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <memory>
 
 #include "meshtext/text.h"
+#include "support/font_file.h"
 #include "support/vk_test.h"
 
 namespace meshtext {
 namespace {
 
-std::vector<uint8_t> readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
+using test::readFile;
 
 // hb-shape's "gid=cluster+advance" records, with offsets as "@x,y" when non-zero.
 std::string describe(const std::vector<ShapedGlyph>& glyphs) {
@@ -83,6 +79,25 @@ TEST(Shaping, InvalidUtf8BecomesReplacementCharacter) {
   ASSERT_EQ(bad.size(), 3u);
   EXPECT_EQ(bad[1].glyphId, good[1].glyphId);
   EXPECT_EQ(bad[0].glyphId, good[0].glyphId);
+  destroyShapingFont(*font);
+}
+
+// A broken cmap or GSUB (here: maxp.numGlyphs cut to 40, so 'z' = glyph 93 lies past it)
+// must not hand out glyph ids the face does not have: they index the GPU glyph tables.
+TEST(Shaping, GlyphIdsPastTheFaceBecomeNotdef) {
+  const auto bytes = test::withGlyphCount(readFile("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"), 40);
+  auto font = createShapingFont(bytes, 0, "DejaVuSans.ttf (40 glyphs)");
+  ASSERT_TRUE(font) << font.error();
+  std::vector<ShapedGlyph> shaped;
+  shapeLine(*font, "Az", shaped);
+  ASSERT_EQ(shaped.size(), 2u);
+  EXPECT_EQ(shaped[0].glyphId, 36u);  // 'A'
+  EXPECT_EQ(shaped[1].glyphId, 0u);   // 'z': .notdef
+  TextLayout layout;
+  const LayoutFont chain[] = {{&*font}};
+  layoutParagraphs(chain, "Az", {}, layout);
+  ASSERT_EQ(layout.glyphs.size(), 2u);
+  EXPECT_EQ(layout.glyphs[1].glyphId, 0u);
   destroyShapingFont(*font);
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "meshtext/text.h"
+#include "support/font_file.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -401,6 +402,34 @@ TEST_F(TextSystemTest, DepthFadeAndBackFaces) {
   destroyFrameRing(*ctx, ring);
   destroyTextSystem(*ctx, **sys);
   destroyRenderTarget(*ctx, *target);
+}
+
+// A font whose cmap names glyphs it does not have (maxp.numGlyphs cut to 40; 'z' is glyph 93):
+// they show the .notdef, and nothing reads past the font's glyph entries (which the CPU's
+// statistics and the GPU's task shader would; ASan sees it in the sanitize preset).
+TEST_F(TextSystemTest, GlyphIdsPastTheFontShowNotdef) {
+  const std::string path = outputDir() + "/DejaVuSans-40-glyphs.ttf";
+  {
+    const std::vector<uint8_t> bytes = withGlyphCount(readFile(kSans), 40);
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+  TextPipelineDesc pd;
+  auto sys = createTextSystem(*ctx, pd);
+  ASSERT_TRUE(sys);
+  auto font = addSystemFont(**sys, path);
+  ASSERT_TRUE(font) << font.error();
+  const TextLayout& layout = measureText(**sys, *font, "Az", 16);
+  ASSERT_EQ(layout.glyphs.size(), 2u);
+  EXPECT_EQ(layout.glyphs[1].glyphId, 0u);
+  Registry registry;
+  Text& t = add<Text>(registry, createEntity(registry));
+  t.utf8 = "zz Az";
+  t.font = *font;
+  TextView view;
+  view.width = view.height = 64;
+  prepareText(*ctx, **sys, registry, view);
+  EXPECT_EQ((*sys)->stats.characters, 5u);
+  destroyTextSystem(*ctx, **sys);
 }
 
 TEST_F(TextSystemTest, MissingFontIsAClearError) {

@@ -156,8 +156,8 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
       // RTL buffers come out in visual order; store logical order (reverse) for line breaking.
       const size_t first = shaped.size();
       for (unsigned g = 0; g < count; ++g)
-        shaped.push_back({info[g].cluster, info[g].codepoint, it.font, pos[g].x_advance * em, pos[g].x_offset * em,
-                          pos[g].y_offset * em, it.level});
+        shaped.push_back({info[g].cluster, faceGlyph(f, info[g].codepoint), it.font, pos[g].x_advance * em,
+                          pos[g].x_offset * em, pos[g].y_offset * em, it.level});
       if (it.level & 1) std::reverse(shaped.begin() + first, shaped.end());
     }
 

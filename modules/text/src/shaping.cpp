@@ -38,6 +38,11 @@ void destroyShapingFont(ShapingFont& f) {
   f = ShapingFont{};
 }
 
+uint32_t faceGlyph(const ShapingFont& font, uint32_t glyphId) {
+  // HarfBuzz passes on what cmap and GSUB say, even past maxp.numGlyphs in a broken font.
+  return glyphId < hb_face_get_glyph_count(font.face) ? glyphId : 0;
+}
+
 void shapeLine(const ShapingFont& font, std::string_view utf8, std::vector<ShapedGlyph>& out) {
   out.clear();
   hb_buffer_t* buf = hb_buffer_create();
@@ -50,8 +55,8 @@ void shapeLine(const ShapingFont& font, std::string_view utf8, std::vector<Shape
   const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
   out.reserve(n);
   for (unsigned i = 0; i < n; ++i)
-    out.push_back({info[i].codepoint, info[i].cluster, pos[i].x_advance, pos[i].y_advance, pos[i].x_offset,
-                   pos[i].y_offset});
+    out.push_back({faceGlyph(font, info[i].codepoint), info[i].cluster, pos[i].x_advance, pos[i].y_advance,
+                   pos[i].x_offset, pos[i].y_offset});
   hb_buffer_destroy(buf);
 }
 

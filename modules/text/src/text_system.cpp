@@ -69,8 +69,13 @@ const CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf
     if (!sys.pendingGlyphs.empty())
       sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, f.slot, sys.pendingGlyphs, nullptr);
   }
-  for (const GlyphPlacement& g : entry.layout.glyphs)
-    entry.globalGlyphs.push_back(sys.fonts[ids[g.font]]->slot.base + g.glyphId);
+  // Glyph ids past the font's entries would read another font's glyphs or past the tables
+  // (here and in the task shader): HarfBuzz's glyph count (maxp) can exceed FreeType's (a
+  // CFF font's charstrings), so those show the .notdef too.
+  for (const GlyphPlacement& g : entry.layout.glyphs) {
+    const FontSlot& slot = sys.fonts[ids[g.font]]->slot;
+    entry.globalGlyphs.push_back(slot.base + (g.glyphId < slot.state.size() ? g.glyphId : 0));
+  }
   for (uint32_t g : entry.globalGlyphs) {
     gpu::GpuGlyphEntry e;
     std::memcpy(&e, sys.tables.entries.data() + size_t(g) * sizeof(e), sizeof(e));

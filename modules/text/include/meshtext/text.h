@@ -565,6 +565,10 @@ struct ShapedGlyph {
   int32_t xAdvance, yAdvance, xOffset, yOffset;  // font units
 };
 
+// `glyphId` when the face has it, else 0 (.notdef): a broken cmap or GSUB can name glyphs past
+// maxp.numGlyphs, and HarfBuzz passes them on. Shaping and layout give only such ids.
+uint32_t faceGlyph(const ShapingFont& font, uint32_t glyphId);
+
 // Shapes one line (no '\n' handling) with script, direction and language guessed from the
 // text, default features (kerning, ligatures, marks). Invalid UTF-8 becomes U+FFFD.
 // `out` is the caller's, reused (STYLE.md §7).
