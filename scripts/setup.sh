@@ -4,7 +4,9 @@
 # second. Run as root (or with sudo available).
 set -euo pipefail
 
-# Packages from Debian 12 itself.
+# Packages from Debian 12 itself. clang, libclang-rt-14-dev (libFuzzer and the ASan/UBSan
+# runtimes of clang 14) and llvm (llvm-symbolizer, for sanitizer stack traces) serve the
+# sanitize and fuzz presets; python3 writes the fuzz seed corpus (tests/fuzz/make_corpus.py).
 MAIN_PKGS=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools spirv-cross
@@ -15,6 +17,7 @@ MAIN_PKGS=(
   xvfb x11-apps librsvg2-bin
   fonts-dejavu-core fonts-dejavu-extra fonts-liberation fonts-liberation2
   fonts-noto-core fonts-noto-cjk fonts-inter-variable
+  clang libclang-rt-14-dev llvm python3
 )
 # Packages taken from bookworm-backports: Mesa >= 25 (lavapipe with VK_EXT_mesh_shader;
 # Debian 12's own Mesa 22.3 has none) and fonts that exist only there.

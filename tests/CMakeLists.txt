@@ -85,3 +85,12 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
 add_dependencies(test_perf meshtext-bench)
 target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")
+
+# The fuzz targets' checks on their committed regression inputs (tests/fuzz/replay.cpp), in
+# every build; the fuzzers themselves are the fuzz preset's (tests/fuzz/CMakeLists.txt).
+foreach(target font shaping)
+  meshtext_test(test_fuzz_replay_${target} SOURCES fuzz/replay.cpp fuzz/fuzz_${target}.cpp LABELS cpu)
+  target_compile_definitions(test_fuzz_replay_${target} PRIVATE
+    MESHTEXT_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}"
+    MESHTEXT_FONT_DIR="/usr/share/fonts")
+endforeach()

@@ -1,0 +1,88 @@
+// libFuzzer target: font bytes -> FreeType face -> the first glyphs built (outline, fill-region
+// resolution, CDT, glyphlets), and the same bytes through HarfBuzz (createShapingFont, a
+// line laid out). The input is a font file as it is, so a crashing input opens in
+// meshtext-glyphcheck too.
+//
+// Expected outcomes: a font or glyph rejected with an Error that names the font. Bugs (the
+// process stops, libFuzzer keeps the input): a crash or sanitizer report, an Error that does
+// not name the font, glyphlets the GPU could not read safely (glyphlet_invariants.h), a run
+// over libFuzzer's -timeout.
+//
+// Work per input is bounded so one stays fast: the first kFirstGlyphs glyph ids and a few
+// mapped characters, each only when its outline has at most kMaxSegments segments (real Latin
+// glyphs have under 200; resolution is quadratic in the worst case).
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz/glyphlet_invariants.h"
+#include "meshtext/text.h"
+
+namespace {
+
+using namespace meshtext;
+
+constexpr uint32_t kFirstGlyphs = 6;
+constexpr size_t kMaxSegments = 400;
+const char* const kName = "fuzz-font";
+
+[[noreturn]] void bug(const std::string& what) {
+  std::fprintf(stderr, "fuzz_font: %s\n", what.c_str());
+  std::abort();
+}
+
+void expectNamed(const std::string& error) {
+  if (error.rfind(kName, 0) != 0) bug("error does not name the font: " + error);
+}
+
+size_t segmentCount(const Outline& o) {
+  size_t n = 0;
+  for (const Contour& c : o.contours) n += c.segments.size();
+  return n;
+}
+
+void buildOne(const Font& font, uint32_t id) {
+  Expected<GlyphOutline> outline = loadGlyphOutline(font, id);
+  if (!outline) return expectNamed(outline.error());
+  if (segmentCount(outline->outline) > kMaxSegments) return;
+  Expected<Glyph> glyph = buildGlyph(font, id);
+  if (!glyph) return expectNamed(glyph.error());
+  const std::string problem = test::glyphletProblem(glyph->glyphlets);
+  if (!problem.empty()) bug("glyph " + std::to_string(id) + ": " + problem);
+}
+
+void buildFirstGlyphs(const Font& font) {
+  for (uint32_t id = 0; id < font.glyphCount && id < kFirstGlyphs; ++id) buildOne(font, id);
+  for (char32_t c : {U'A', U'g', U'\u00E9', U'\u0628'}) {
+    const uint32_t id = glyphForCodepoint(font, c);
+    if (id >= kFirstGlyphs) buildOne(font, id);
+  }
+}
+
+void shape(const Font& font) {
+  Expected<ShapingFont> shaping = createShapingFont(fontBytes(font), 0, kName);
+  if (!shaping) return expectNamed(shaping.error());
+  LaidOutText text;
+  layoutText(*shaping, 0, "Office AVAWAY \xC3\xA9\xCC\x81 \xD8\xA8\xD9\x90\xD8\xB3\xD9\x92\n12", 0, text);
+  destroyShapingFont(*shaping);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  Expected<Font> font = loadFontFromMemory(std::vector<uint8_t>(data, data + size), {}, kName);
+  if (!font) {
+    expectNamed(font.error());
+    return 0;
+  }
+  buildFirstGlyphs(*font);
+  shape(*font);
+  if (font->variable) {
+    // An instance away from the default: gvar / CFF2 blending, HVAR.
+    FontOptions bold;
+    bold.instance = "wght=700";
+    Expected<Font> instance = loadFontFromMemory(std::vector<uint8_t>(data, data + size), bold, kName);
+    if (instance) buildFirstGlyphs(*instance);
+    else expectNamed(instance.error());
+  }
+  return 0;
+}
