@@ -86,6 +86,10 @@ meshtext_test(test_perf SOURCES test_perf.cpp LABELS perf)
 add_dependencies(test_perf meshtext-bench)
 target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:meshtext-bench>")
 
+# Robustness (issue 8): about 1,000 truncated and bit-flipped variants of real fonts, each
+# rendered or rejected with a clear error, all accepted glyphs in one validated frame.
+meshtext_test(test_malformed_fonts SOURCES test_malformed_fonts.cpp LABELS gpu)
+
 # The fuzz targets' checks on their committed regression inputs (tests/fuzz/replay.cpp), in
 # every build; the fuzzers themselves are the fuzz preset's (tests/fuzz/CMakeLists.txt).
 foreach(target font shaping)

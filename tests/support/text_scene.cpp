@@ -138,8 +138,13 @@ void placePerspective(TextScene& s, uint32_t width, uint32_t height) {
 }
 
 std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
-  Context& ctx = *s.ctx;
-  RenderTargetDesc desc{s.width, s.height, o.samples};
+  return renderText(*s.ctx, s.gpu, s.baseline, s.text.characters, s.runs, s.width, s.height, o);
+}
+
+std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const BaselineTables& baselineTables,
+                                std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> sceneRuns,
+                                uint32_t width, uint32_t height, const RenderOptions& o) {
+  RenderTargetDesc desc{width, height, o.samples};
   auto target = createRenderTarget(ctx, desc);
   EXPECT_TRUE(target) << target.error();
   if (!target) return {};
@@ -149,11 +154,11 @@ std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
   pd.samples = desc.samples;
   pd.path = o.path;
   pd.antiAliasing = o.antiAliasing;
-  std::vector<gpu::GpuRun> runs = s.runs;
+  std::vector<gpu::GpuRun> runs(sceneRuns.begin(), sceneRuns.end());
   for (gpu::GpuRun& r : runs) {
     std::memcpy(&r.color, o.color, sizeof(o.color));
     // Shift the image: NDC translation applied after the transform.
-    const float tx = 2 * o.shiftX / s.width, ty = 2 * o.shiftY / s.height;
+    const float tx = 2 * o.shiftX / width, ty = 2 * o.shiftY / height;
     for (int c = 0; c < 4; ++c) {
       r.transform.m[c * 4 + 0] += tx * r.transform.m[c * 4 + 3];
       r.transform.m[c * 4 + 1] += ty * r.transform.m[c * 4 + 3];
@@ -162,7 +167,7 @@ std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
   TextPipeline pipeline;
   VertexBaseline baseline;
   if (o.vertexBaseline) {
-    auto b = createVertexBaseline(ctx, pd, s.baseline);
+    auto b = createVertexBaseline(ctx, pd, baselineTables);
     EXPECT_TRUE(b) << b.error();
     baseline = *b;
   } else {
@@ -173,8 +178,8 @@ std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
   FrameRing ring = createFrameRing(ctx, 1);
   Frame& f = beginFrame(ctx, ring);
   beginRendering(ctx, f.cmd, *target, ClearValues{});
-  if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, s.text.characters, runs);
-  else recordText(ctx, f, pipeline, s.gpu, s.text.characters, runs, s.width, s.height);
+  if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, characters, runs);
+  else recordText(ctx, f, pipeline, gpu, characters, runs, width, height);
   endRendering(ctx, f.cmd, *target);
   recordReadback(ctx, f.cmd, *target);
   submitFrame(ctx, ring, f);

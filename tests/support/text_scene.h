@@ -50,6 +50,11 @@ struct RenderOptions {
 };
 // Black text on white into an UNORM target; returns the red channel (255 = background).
 std::vector<uint8_t> renderTextScene(TextScene& scene, const RenderOptions& options);
+// The same for any characters and runs over glyph tables already on the GPU (the baseline
+// tables are read only with options.vertexBaseline).
+std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const BaselineTables& baseline,
+                                std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                                uint32_t width, uint32_t height, const RenderOptions& options);
 
 // Exact: is the sample at pixel position (x, y) (y down, pixel centres at +0.5) inside any
 // glyph of the scene?
