@@ -104,7 +104,7 @@ meshtext_test(test_malformed_fonts SOURCES test_malformed_fonts.cpp LABELS gpu)
 
 # The fuzz targets' checks on their committed regression inputs (tests/fuzz/replay.cpp), in
 # every build; the fuzzers themselves are the fuzz preset's (tests/fuzz/CMakeLists.txt).
-foreach(target font shaping)
+foreach(target font shaping svg)
   meshtext_test(test_fuzz_replay_${target} SOURCES fuzz/replay.cpp fuzz/fuzz_${target}.cpp LABELS cpu)
   target_compile_definitions(test_fuzz_replay_${target} PRIVATE
     MESHTEXT_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}"

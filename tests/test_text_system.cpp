@@ -47,13 +47,21 @@ struct Fonts {
 
 // ---- layout ---------------------------------------------------------------------------------
 
+// `text` in DejaVu Sans alone, wrapped at `wrapEm`.
+TextLayout layoutWrapped(Fonts& f, std::string_view text, double wrapEm) {
+  TextLayout l;
+  LayoutOptions o;
+  o.wrapWidthEm = wrapEm;
+  layoutParagraphs(f.chain({kSans}), text, o, l);
+  return l;
+}
+
 TEST(Layout, WrapsAtBreakOpportunitiesAndAligns) {
   Fonts f;
   auto chain = f.chain({kSans});
-  TextLayout l;
   LayoutOptions o;
   o.wrapWidthEm = 6;
-  layoutParagraphs(chain, "The quick brown fox jumps over the lazy dog", o, l);
+  const TextLayout l = layoutWrapped(f, "The quick brown fox jumps over the lazy dog", 6);
   ASSERT_GE(l.lines.size(), 3u);
   for (const LayoutLine& line : l.lines) EXPECT_LE(line.width, 6.0 + 1e-9);
   // Every line starts at a word (break after a space).
@@ -67,6 +75,16 @@ TEST(Layout, WrapsAtBreakOpportunitiesAndAligns) {
   ASSERT_EQ(r.lines.size(), 2u);
   EXPECT_NEAR(r.lines[0].x, (6.0 - r.lines[0].width) / 2, 1e-9);
   EXPECT_NEAR(r.lines[1].baselineY, -r.lineAdvance, 1e-12);
+}
+
+// U+FFFF (a noncharacter, valid UTF-8) is libunibreak's end-of-string marker (EOS in
+// linebreakdef.h): passed on as text it made set_linebreaks fail its assertion and abort the
+// process (found by fuzz_shaping; tests/fuzz/regressions/shaping/ holds the input).
+TEST(Layout, NoncharacterFFFFDoesNotEndLineBreaking) {
+  Fonts f;
+  const TextLayout l = layoutWrapped(f, "ab\xEF\xBF\xBF cd ef\xEF\xBF\xBF", 2);
+  ASSERT_GE(l.lines.size(), 2u);
+  EXPECT_EQ(l.lines.back().byteEnd, 14u);
 }
 
 TEST(Layout, CaretsAndHitTesting) {

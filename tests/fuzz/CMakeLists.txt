@@ -12,4 +12,5 @@ endfunction()
 
 meshtext_fuzzer(fuzz_font)
 meshtext_fuzzer(fuzz_shaping)
+meshtext_fuzzer(fuzz_svg)
 target_compile_definitions(fuzz_shaping PRIVATE MESHTEXT_FONT_DIR="/usr/share/fonts")

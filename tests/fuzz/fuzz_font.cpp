@@ -11,9 +11,7 @@
 // Work per input is bounded so one stays fast: the first kFirstGlyphs glyph ids and a few
 // mapped characters, each only when its outline has at most kMaxSegments segments (real Latin
 // glyphs have under 200; resolution is quadratic in the worst case).
-#include <cstdio>
-#include <cstdlib>
-
+#include "fuzz/fuzz_checks.h"
 #include "fuzz/glyphlet_invariants.h"
 #include "meshtext/text.h"
 
@@ -25,14 +23,9 @@ constexpr uint32_t kFirstGlyphs = 6;
 constexpr size_t kMaxSegments = 400;
 const char* const kName = "fuzz-font";
 
-[[noreturn]] void bug(const std::string& what) {
-  std::fprintf(stderr, "fuzz_font: %s\n", what.c_str());
-  std::abort();
-}
+using fuzz::bug;
 
-void expectNamed(const std::string& error) {
-  if (error.rfind(kName, 0) != 0) bug("error does not name the font: " + error);
-}
+void expectNamed(const std::string& error) { fuzz::expectNamed(error, std::string(kName) + ": "); }
 
 size_t segmentCount(const Outline& o) {
   size_t n = 0;

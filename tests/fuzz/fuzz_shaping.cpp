@@ -10,16 +10,14 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "fuzz/fuzz_checks.h"
 #include "meshtext/text.h"
 
 namespace {
 
 using namespace meshtext;
 
-[[noreturn]] void bug(const char* what) {
-  std::fprintf(stderr, "fuzz_shaping: %s\n", what);
-  std::abort();
-}
+using fuzz::bug;
 
 // The fonts of the layout tests: Latin, Arabic, Hebrew, Devanagari, CJK (fallback order).
 struct Chain {

@@ -1,17 +1,19 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of the fuzz targets from the project's test data (README "Fuzzing").
 
-    tests/fuzz/make_corpus.py OUT    ->  OUT/font/*  OUT/shaping/*
+    tests/fuzz/make_corpus.py OUT    ->  OUT/font/*  OUT/shaping/*  OUT/svg/*
 
 font/: small subsets (hb-subset, a few glyphs each) of the fonts the tests use, one of each
 kind the loader meets: TrueType glyf with composites, CFF, CID-keyed CFF from a collection,
 a variable font (gvar), Arabic (GSUB/GPOS), and a two-face .ttc packed here from two subsets.
 Subsets keep each input a few KB, so libFuzzer mutates tables rather than copying 700 KB.
 shaping/: the strings of the shaping, layout and text-system tests, valid and invalid UTF-8,
-each behind the options byte fuzz_shaping reads first. Deterministic: the same fonts give
-the same files.
+each behind the options byte fuzz_shaping reads first.
+svg/: the SVG files of the vector-art tests (tests/svg), the malformed one included.
+Deterministic: the same fonts give the same files.
 """
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -84,6 +86,11 @@ def main():
     font_dir, shaping_dir = os.path.join(out, "font"), os.path.join(out, "shaping")
     os.makedirs(font_dir, exist_ok=True)
     os.makedirs(shaping_dir, exist_ok=True)
+    svg_dir = os.path.join(out, "svg")
+    os.makedirs(svg_dir, exist_ok=True)
+    tests_svg = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "svg")
+    for name in sorted(os.listdir(tests_svg)):
+        shutil.copy(os.path.join(tests_svg, name), svg_dir)
     for name, font, face, text in SUBSETS:
         subset(font_dir, name, font, face, text)
     pack_ttc([os.path.join(font_dir, n) for n in TTC_FROM], os.path.join(font_dir, "two-faces.ttc"))

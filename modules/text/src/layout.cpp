@@ -93,6 +93,7 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
   std::vector<FriBidiBracketType> brackets;
   std::vector<FriBidiLevel> levels;
   std::vector<char> breaks;
+  std::vector<uint32_t> breakText;  // the paragraph as libunibreak may read it
   std::vector<Item> items;
   std::vector<Shaped> shaped;
   std::vector<double> cpWidth;  // advance of each codepoint's cluster (on its first codepoint)
@@ -166,8 +167,12 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
     for (const Shaped& s : shaped) cpWidth[s.cp] += s.advance;
 
     // UAX #14 break opportunities; greedy wrapping.
+    // libunibreak reads U+FFFF as its end of string (EOS, linebreakdef.h) and fails an
+    // assertion when one comes before the end: it gets U+FFFD (also class AL) there.
+    breakText.assign(cps, cps + n);
+    std::replace(breakText.begin(), breakText.end(), uint32_t(0xFFFF), uint32_t(0xFFFD));
     breaks.assign(n, LINEBREAK_NOBREAK);
-    if (n) set_linebreaks_utf32(cps, n, nullptr, breaks.data());
+    if (n) set_linebreaks_utf32(breakText.data(), n, nullptr, breaks.data());
     std::vector<std::pair<uint32_t, uint32_t>> lineRanges;  // codepoint ranges
     {
       uint32_t lineStart = 0, lastBreak = 0;
