@@ -8,7 +8,9 @@ target_link_libraries(meshtext_test_support PUBLIC meshtext::text GTest::gtest P
 target_compile_definitions(meshtext_test_support PRIVATE
   MESHTEXT_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
 
-# One executable per test file; ctest sees each gtest case (gtest_discover_tests).
+# One executable per test file; ctest sees each gtest case (gtest_discover_tests). Labels: cpu,
+# gpu, fonts, perf; sanitize-ci marks what CI runs under ASan + UBSan (README "Sanitizers and
+# fuzzing": the glyph builder, shaping and layout, SVG import, GPU tests, the fuzz replays).
 include(GoogleTest)
 function(meshtext_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
@@ -20,7 +22,7 @@ function(meshtext_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-meshtext_test(test_device SOURCES test_device.cpp LABELS gpu)
+meshtext_test(test_device SOURCES test_device.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_golden_paren SOURCES test_golden_paren.cpp LABELS gpu)
 meshtext_test(test_frames SOURCES test_frames.cpp LABELS gpu)
 meshtext_test(test_png SOURCES test_png.cpp LABELS cpu)
@@ -28,7 +30,7 @@ meshtext_test(test_winding SOURCES test_winding.cpp LABELS cpu)
 meshtext_test(test_shader_layout SOURCES test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES test_text_renderer.cpp LABELS gpu)
-meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu)
+meshtext_test(test_shaping SOURCES test_shaping.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_text_quality SOURCES test_text_quality.cpp LABELS gpu)
 
 # ECS, transforms, cameras, glTF scenes, the scene renderer, the window (issue #5, engine half).
@@ -41,7 +43,7 @@ if(TARGET meshtext-scene-labels)
     MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
   add_dependencies(test_scene_window meshtext-scene-labels)
 endif()
-meshtext_test(test_text_system SOURCES test_text_system.cpp LABELS gpu)
+meshtext_test(test_text_system SOURCES test_text_system.cpp LABELS gpu sanitize-ci)
 
 # cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
 add_test(NAME InstallAndConsume
@@ -52,9 +54,9 @@ if(TARGET meshtext-scene-labels)
   target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
   add_dependencies(test_scene_labels meshtext-scene-labels)
 endif()
-meshtext_test(test_glyphs SOURCES test_glyphs.cpp LABELS cpu)
+meshtext_test(test_glyphs SOURCES test_glyphs.cpp LABELS cpu sanitize-ci)
 # Vector art (issue 7): SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
-meshtext_test(test_vector SOURCES test_vector.cpp LABELS gpu)
+meshtext_test(test_vector SOURCES test_vector.cpp LABELS gpu sanitize-ci)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line.
 add_test(NAME render_svg_with_text
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/strokes.svg --width 200 --height 200
@@ -100,12 +102,12 @@ target_compile_definitions(test_perf PRIVATE MESHTEXT_BENCH_EXE="$<TARGET_FILE:m
 
 # Robustness (issue 8): about 1,000 truncated and bit-flipped variants of real fonts, each
 # rendered or rejected with a clear error, all accepted glyphs in one validated frame.
-meshtext_test(test_malformed_fonts SOURCES test_malformed_fonts.cpp LABELS gpu)
+meshtext_test(test_malformed_fonts SOURCES test_malformed_fonts.cpp LABELS gpu sanitize-ci)
 
 # The fuzz targets' checks on their committed regression inputs (tests/fuzz/replay.cpp), in
 # every build; the fuzzers themselves are the fuzz preset's (tests/fuzz/CMakeLists.txt).
 foreach(target font shaping svg)
-  meshtext_test(test_fuzz_replay_${target} SOURCES fuzz/replay.cpp fuzz/fuzz_${target}.cpp LABELS cpu)
+  meshtext_test(test_fuzz_replay_${target} SOURCES fuzz/replay.cpp fuzz/fuzz_${target}.cpp LABELS cpu sanitize-ci)
   target_compile_definitions(test_fuzz_replay_${target} PRIVATE
     MESHTEXT_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}"
     MESHTEXT_FONT_DIR="/usr/share/fonts")

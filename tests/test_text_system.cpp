@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -25,7 +26,7 @@ const char* kDevanagari = "/usr/share/fonts/truetype/noto/NotoSansDevanagari-Reg
 
 struct Fonts {
   std::vector<Font> fonts;
-  std::vector<ShapingFont> shaping;
+  std::deque<ShapingFont> shaping;  // a deque: chains point at its elements, which must not move
   ~Fonts() {
     for (auto& s : shaping) destroyShapingFont(s);
   }
