@@ -67,8 +67,6 @@ struct Scene {
   Result render(const TextPipelineDesc& desc, std::span<const gpu::GpuCharacter> chars,
                 std::span<const gpu::GpuRun> runs, bool baseline = false) {
     Result r;
-    auto stats = createPipelineStatsQuery(ctx);
-    EXPECT_TRUE(stats) << stats.error();
     TextPipeline pipeline;
     VertexBaseline vb;
     if (baseline) {
@@ -80,21 +78,13 @@ struct Scene {
       EXPECT_TRUE(p) << p.error();
       pipeline = *p;
     }
-    Frame& f = beginFrame(ctx, ring);
-    resetPipelineStats(ctx, f.cmd, *stats);
-    beginRendering(ctx, f.cmd, target, ClearValues{});
-    beginPipelineStats(ctx, f.cmd, *stats);
-    if (baseline) recordVertexBaseline(ctx, f.cmd, vb, chars, runs);
-    else r.info = recordText(ctx, f, pipeline, gpu, chars, runs, target.desc.width, target.desc.height);
-    endPipelineStats(ctx, f.cmd, *stats);
-    endRendering(ctx, f.cmd, target);
-    recordReadback(ctx, f.cmd, target);
-    r.counts = recordedCommands(f.cmd);
-    submitFrame(ctx, ring, f);
-    waitFrames(ctx, ring);
-    r.rgba = readPixels(ctx, target);
-    r.stats = readPipelineStats(ctx, *stats);
-    destroyPipelineStatsQuery(ctx, *stats);
+    CapturedFrame frame = captureFrame(ctx, ring, target, [&](Frame& f) {
+      if (baseline) recordVertexBaseline(ctx, f.cmd, vb, chars, runs);
+      else r.info = recordText(ctx, f, pipeline, gpu, chars, runs, target.desc.width, target.desc.height);
+    });
+    r.rgba = std::move(frame.rgba);
+    r.counts = frame.counts;
+    r.stats = frame.stats;
     if (baseline) destroyVertexBaseline(ctx, vb);
     else destroyTextPipeline(ctx, pipeline);
     return r;
@@ -151,14 +141,16 @@ TEST_P(TextRendererModes, SamplesMatchTheExactOutlineTest) {
   const auto got = redChannel(r.rgba);
   const std::string name = std::string("text_") + (path == BarycentricPath::Extension ? "bary" : "emulated") +
                            (aa == AntiAliasing::SampleMask ? "_mask_" : "_shading_") + std::to_string(samples) + "x";
-  CoverageDiff d = compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, false);
+  const auto near = samplesNearOutline(W, H, VkSampleCountFlagBits(samples), ref, placed);
+  CoverageDiff d = compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, false, &near);
   const double rate = 100.0 * d.oneSample / std::max(1u, d.edgePixels);
-  std::printf("[%s] glyphs %zu, edge pixels %u, one-sample differences %u (%.3f%%), worse %u\n", name.c_str(),
-              placed.size(), d.edgePixels, d.oneSample, rate, d.worse);
+  std::printf("[%s] glyphs %zu, edge pixels %u, one-sample differences %u (%.3f%%), worse %u, not on the outline %u\n",
+              name.c_str(), placed.size(), d.edgePixels, d.oneSample, rate, d.worse, d.unexplained);
   EXPECT_GT(d.edgePixels + d.inkPixels, 5000u);
   // Per-sample evaluation from (u,v) derivatives is a first-order expansion: under affine
-  // (HUD) transforms it is exact up to rounding, so both modes share one bound.
-  const bool pass = d.worse == 0 && d.oneSample <= d.edgePixels / 200;
+  // (HUD) transforms it is exact up to rounding, so both modes share one bound: 99.9% of
+  // samples agree, every disagreement within 1/64 px of the outline.
+  const bool pass = samplesExact(d, W, H, VkSampleCountFlagBits(samples));
   if (!pass) compareCoverage(got, ref, W, H, VkSampleCountFlagBits(samples), name, true);
   EXPECT_TRUE(pass) << "images at " << outputDir() << "/" << name << "_*.png";
   EXPECT_EQ(r.counts.meshDraws, 1u);
