@@ -12,8 +12,7 @@ target_compile_definitions(meshtext_test_support PRIVATE
 # gpu, fonts, perf; sanitize-ci marks what CI runs under ASan + UBSan (README "Sanitizers and
 # fuzzing": the glyph builder, shaping and layout, SVG import, GPU tests, the fuzz replays).
 include(GoogleTest)
-# CASES: one ctest per listed gtest case instead of discovery; they can carry several LABELS
-# (gtest_discover_tests splits a label list into separate properties).
+# CASES: one ctest per listed gtest case instead of discovery.
 function(meshtext_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LABELS;CASES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -22,7 +21,11 @@ function(meshtext_test name)
     MESHTEXT_SPIRV_DIR="${CMAKE_BINARY_DIR}/spirv"
     MESHTEXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(NOT T_CASES)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+    # One label "gpu,sanitize-ci": CMake 3.25's gtest_discover_tests splits a list into separate
+    # properties, and ctest -L matches a regular expression, so -L gpu and -L sanitize-ci both
+    # find it.
+    string(REPLACE ";" "," label "${T_LABELS}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
   endif()
   foreach(case IN LISTS T_CASES)
     add_test(NAME ${case} COMMAND ${name} --gtest_filter=${case})
