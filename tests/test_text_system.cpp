@@ -6,11 +6,13 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 #include "meshtext/text.h"
+#include "support/font_file.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -24,7 +26,7 @@ const char* kDevanagari = "/usr/share/fonts/truetype/noto/NotoSansDevanagari-Reg
 
 struct Fonts {
   std::vector<Font> fonts;
-  std::vector<ShapingFont> shaping;
+  std::deque<ShapingFont> shaping;  // a deque: chains point at its elements, which must not move
   ~Fonts() {
     for (auto& s : shaping) destroyShapingFont(s);
   }
@@ -46,13 +48,21 @@ struct Fonts {
 
 // ---- layout ---------------------------------------------------------------------------------
 
+// `text` in DejaVu Sans alone, wrapped at `wrapEm`.
+TextLayout layoutWrapped(Fonts& f, std::string_view text, double wrapEm) {
+  TextLayout l;
+  LayoutOptions o;
+  o.wrapWidthEm = wrapEm;
+  layoutParagraphs(f.chain({kSans}), text, o, l);
+  return l;
+}
+
 TEST(Layout, WrapsAtBreakOpportunitiesAndAligns) {
   Fonts f;
   auto chain = f.chain({kSans});
-  TextLayout l;
   LayoutOptions o;
   o.wrapWidthEm = 6;
-  layoutParagraphs(chain, "The quick brown fox jumps over the lazy dog", o, l);
+  const TextLayout l = layoutWrapped(f, "The quick brown fox jumps over the lazy dog", 6);
   ASSERT_GE(l.lines.size(), 3u);
   for (const LayoutLine& line : l.lines) EXPECT_LE(line.width, 6.0 + 1e-9);
   // Every line starts at a word (break after a space).
@@ -66,6 +76,16 @@ TEST(Layout, WrapsAtBreakOpportunitiesAndAligns) {
   ASSERT_EQ(r.lines.size(), 2u);
   EXPECT_NEAR(r.lines[0].x, (6.0 - r.lines[0].width) / 2, 1e-9);
   EXPECT_NEAR(r.lines[1].baselineY, -r.lineAdvance, 1e-12);
+}
+
+// U+FFFF (a noncharacter, valid UTF-8) is libunibreak's end-of-string marker (EOS in
+// linebreakdef.h): passed on as text it made set_linebreaks fail its assertion and abort the
+// process (found by fuzz_shaping; tests/fuzz/regressions/shaping/ holds the input).
+TEST(Layout, NoncharacterFFFFDoesNotEndLineBreaking) {
+  Fonts f;
+  const TextLayout l = layoutWrapped(f, "ab\xEF\xBF\xBF cd ef\xEF\xBF\xBF", 2);
+  ASSERT_GE(l.lines.size(), 2u);
+  EXPECT_EQ(l.lines.back().byteEnd, 14u);
 }
 
 TEST(Layout, CaretsAndHitTesting) {
@@ -401,6 +421,34 @@ TEST_F(TextSystemTest, DepthFadeAndBackFaces) {
   destroyFrameRing(*ctx, ring);
   destroyTextSystem(*ctx, **sys);
   destroyRenderTarget(*ctx, *target);
+}
+
+// A font whose cmap names glyphs it does not have (maxp.numGlyphs cut to 40; 'z' is glyph 93):
+// they show the .notdef, and nothing reads past the font's glyph entries (which the CPU's
+// statistics and the GPU's task shader would; ASan sees it in the sanitize preset).
+TEST_F(TextSystemTest, GlyphIdsPastTheFontShowNotdef) {
+  const std::string path = outputDir() + "/DejaVuSans-40-glyphs.ttf";
+  {
+    const std::vector<uint8_t> bytes = withGlyphCount(readFile(kSans), 40);
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+  TextPipelineDesc pd;
+  auto sys = createTextSystem(*ctx, pd);
+  ASSERT_TRUE(sys);
+  auto font = addSystemFont(**sys, path);
+  ASSERT_TRUE(font) << font.error();
+  const TextLayout& layout = measureText(**sys, *font, "Az", 16);
+  ASSERT_EQ(layout.glyphs.size(), 2u);
+  EXPECT_EQ(layout.glyphs[1].glyphId, 0u);
+  Registry registry;
+  Text& t = add<Text>(registry, createEntity(registry));
+  t.utf8 = "zz Az";
+  t.font = *font;
+  TextView view;
+  view.width = view.height = 64;
+  prepareText(*ctx, **sys, registry, view);
+  EXPECT_EQ((*sys)->stats.characters, 5u);
+  destroyTextSystem(*ctx, **sys);
 }
 
 TEST_F(TextSystemTest, MissingFontIsAClearError) {

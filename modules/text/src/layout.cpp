@@ -93,6 +93,7 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
   std::vector<FriBidiBracketType> brackets;
   std::vector<FriBidiLevel> levels;
   std::vector<char> breaks;
+  std::vector<uint32_t> breakText;  // the paragraph as libunibreak may read it
   std::vector<Item> items;
   std::vector<Shaped> shaped;
   std::vector<double> cpWidth;  // advance of each codepoint's cluster (on its first codepoint)
@@ -156,8 +157,8 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
       // RTL buffers come out in visual order; store logical order (reverse) for line breaking.
       const size_t first = shaped.size();
       for (unsigned g = 0; g < count; ++g)
-        shaped.push_back({info[g].cluster, info[g].codepoint, it.font, pos[g].x_advance * em, pos[g].x_offset * em,
-                          pos[g].y_offset * em, it.level});
+        shaped.push_back({info[g].cluster, faceGlyph(f, info[g].codepoint), it.font, pos[g].x_advance * em,
+                          pos[g].x_offset * em, pos[g].y_offset * em, it.level});
       if (it.level & 1) std::reverse(shaped.begin() + first, shaped.end());
     }
 
@@ -166,8 +167,12 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
     for (const Shaped& s : shaped) cpWidth[s.cp] += s.advance;
 
     // UAX #14 break opportunities; greedy wrapping.
+    // libunibreak reads U+FFFF as its end of string (EOS, linebreakdef.h) and fails an
+    // assertion when one comes before the end: it gets U+FFFD (also class AL) there.
+    breakText.assign(cps, cps + n);
+    std::replace(breakText.begin(), breakText.end(), uint32_t(0xFFFF), uint32_t(0xFFFD));
     breaks.assign(n, LINEBREAK_NOBREAK);
-    if (n) set_linebreaks_utf32(cps, n, nullptr, breaks.data());
+    if (n) set_linebreaks_utf32(breakText.data(), n, nullptr, breaks.data());
     std::vector<std::pair<uint32_t, uint32_t>> lineRanges;  // codepoint ranges
     {
       uint32_t lineStart = 0, lastBreak = 0;
