@@ -34,7 +34,7 @@ function(meshtext_test name)
 endfunction()
 
 meshtext_test(test_device SOURCES test_device.cpp LABELS gpu sanitize-ci)
-meshtext_test(test_golden_paren SOURCES test_golden_paren.cpp LABELS gpu)
+meshtext_test(test_golden_paren SOURCES test_golden_paren.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_frames SOURCES test_frames.cpp LABELS gpu)
 meshtext_test(test_png SOURCES test_png.cpp LABELS cpu)
 meshtext_test(test_winding SOURCES test_winding.cpp LABELS cpu)
@@ -117,7 +117,7 @@ meshtext_test(test_limits SOURCES test_limits.cpp LABELS "gpu;limits"
         Limits.GlyphOfFiveThousandTriangles)
 # Device loss and out-of-memory injected through the function table (label `faults`); a
 # hang fails by the timeout.
-meshtext_test(test_faults SOURCES test_faults.cpp LABELS "gpu;faults"
+meshtext_test(test_faults SOURCES test_faults.cpp LABELS "gpu;faults;sanitize-ci"
   CASES Faults.DeviceLostAtSubmitIsReportedAndNothingWaits Faults.DeviceLostWhileWaitingForAFrameShutsDownCleanly
         Faults.OutOfMemoryGrowingTheUploadArenaKeepsTheFrameUsable
         Faults.OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded Faults.DeviceLostGrowingTheGlyphTablesLeaksNothing)
