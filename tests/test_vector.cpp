@@ -88,6 +88,20 @@ TEST(SvgPath, ArcsFollowTheImplementationNotes) {
   EXPECT_NEAR(std::abs(large0) + std::abs(small0), std::numbers::pi * 50, 0.05) << "the two halves make the ellipse";
 }
 
+// Radii whose squares overflow a double leave no centre (UBSan: NaN to int, found by
+// fuzz_svg): the arc is drawn as its chord, with finite points only.
+TEST(SvgPath, ArcsWithOverflowingRadiiBecomeTheirChord) {
+  std::vector<Segment> out;
+  appendArc(out, {1, 1}, 1e30, 1e-310, 45, false, false, {9, 9}, 1e-3);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].kind, Segment::Line);
+  EXPECT_EQ(out[0].p[1].x, 9);
+  EXPECT_EQ(out[0].p[1].y, 9);
+  const Drawing d = parseOk(svg("<path d='M1 1 A1e30 1e-310 45 0 0 9 9 L1 9 Z'/>"));
+  ASSERT_EQ(d.shapes.size(), 1u);
+  EXPECT_NEAR(std::abs(outlineArea(d.shapes[0].outline)), 32, 1e-9);
+}
+
 TEST(SvgStyle, ColoursOpacityAndInheritance) {
   const Drawing d = parseOk(svg(
       "<g fill='red' opacity='0.5'>\n"

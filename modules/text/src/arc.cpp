@@ -27,8 +27,8 @@ namespace detail {
 void appendEllipseArc(std::vector<Segment>& out, Vec2 centre, double rx, double ry, double phi, double theta1,
                       double dtheta, double tolerance) {
   const double span = std::abs(dtheta);
-  if (span == 0) return;
   const double r = std::max(rx, ry);
+  if (!(span > 0) || !std::isfinite(span) || !std::isfinite(r)) return;  // nothing drawable
   int n = std::max(1, int(std::ceil(span / (std::numbers::pi / 4) - 1e-9)));
   auto error = [&](int pieces) {
     const double h = span / (2 * pieces);
@@ -89,6 +89,13 @@ void appendArc(std::vector<Segment>& out, Vec2 from, double rx, double ry, doubl
   double dtheta = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
   if (!sweep && dtheta > 0) dtheta -= 2 * std::numbers::pi;
   if (sweep && dtheta < 0) dtheta += 2 * std::numbers::pi;
+  // Radii whose squares overflow or underflow a double (1e30 by 1e-310, found by fuzz_svg)
+  // leave no centre: such an arc is drawn as its chord, like a zero radius.
+  if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(rx) || !std::isfinite(ry) ||
+      !std::isfinite(theta1) || !std::isfinite(dtheta)) {
+    out.push_back({Segment::Line, {from, to, {}, {}}});
+    return;
+  }
   const size_t first = out.size();
   appendEllipseArc(out, centre, rx, ry, phi, theta1, dtheta, tolerance);
   // The exact end points (the mapped angles are off by rounding): segments chain exactly.
