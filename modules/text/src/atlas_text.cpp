@@ -18,6 +18,7 @@
 #include "atlas_frag.h"
 #include "atlas_vert.h"
 #include "meshtext/text.h"
+#include "pipeline_state.h"
 
 namespace meshtext {
 
@@ -161,18 +162,11 @@ Expected<GlyphAtlas> createGlyphAtlas(const Context& ctx, const TextPipelineDesc
   a.entries = createBufferWithData(ctx, entries.data(), entries.size() * sizeof(gpu::GpuAtlasEntry),
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT);
   a.layout = createPipelineLayout(ctx, sizeof(gpu::AtlasPush), VK_SHADER_STAGE_VERTEX_BIT, {&a.texture.setLayout, 1});
-  PipelineDesc pd;
-  pd.layout = a.layout;
-  pd.colorFormat = desc.colorFormat;
-  pd.depthFormat = desc.depthFormat;
-  pd.samples = desc.samples;
-  pd.minSampleShading = 0.0f;  // coverage comes from the texture: one invocation per pixel
-  pd.blend = BlendMode::PremultipliedAlpha;
+  // Coverage comes from the texture: one invocation per pixel.
+  PipelineDesc pd = detail::textPipelineState(desc, a.layout, 0.0f);
   // Depth tested in the run's slice but not written: the blank border and the empty parts
   // of overlapping quads must not hide their neighbours (as engines draw atlas text).
-  pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
   pd.depthWrite = false;
-  pd.depthCompare = VK_COMPARE_OP_LESS;
   VertexInput none;
   a.pipeline = createVertexPipeline(ctx, pd, none, shaderCode(atlas_vert), shaderCode(atlas_frag));
   return a;

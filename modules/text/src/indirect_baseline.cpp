@@ -10,6 +10,7 @@
 #include "indirect_frag.h"
 #include "indirect_vert.h"
 #include "meshtext/text.h"
+#include "pipeline_state.h"
 
 namespace meshtext {
 
@@ -56,16 +57,7 @@ Expected<IndirectBaseline> createIndirectBaseline(const Context& ctx, const Text
   b.glyphs = tables.glyphs;
   b.maxDrawCount = std::max(1u, ctx.limits.maxDrawIndirectCount);
   b.layout = createPipelineLayout(ctx, sizeof(gpu::IndirectPush), VK_SHADER_STAGE_VERTEX_BIT);
-  PipelineDesc pd;
-  pd.layout = b.layout;
-  pd.colorFormat = desc.colorFormat;
-  pd.depthFormat = desc.depthFormat;
-  pd.samples = desc.samples;
-  pd.minSampleShading = 1.0f;  // per-sample f, as the mesh path's default
-  pd.blend = BlendMode::PremultipliedAlpha;
-  pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
-  pd.depthWrite = pd.depthTest;  // strict LESS in the run's slice: first write wins
-  pd.depthCompare = VK_COMPARE_OP_LESS;
+  const PipelineDesc pd = detail::textPipelineState(desc, b.layout, 1.0f);  // per-sample f
   VertexInput input;
   input.bindings = {{0, sizeof(IndirectVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(IndirectVertex, x)},

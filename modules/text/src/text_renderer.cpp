@@ -7,6 +7,7 @@
 
 // SPIR-V arrays written by glslang --vn (cmake/MeshtextShaders.cmake).
 #include "meshtext/text.h"
+#include "pipeline_state.h"
 #include "text_frag.h"
 #include "text_frag_bary.h"
 #include "text_frag_mask.h"
@@ -102,19 +103,8 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
   TextPipeline p;
   p.desc = desc;
   p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT);
-  PipelineDesc pd;
-  pd.layout = p.layout;
-  pd.colorFormat = desc.colorFormat;
-  pd.depthFormat = desc.depthFormat;
-  pd.samples = desc.samples;
   // Sample-rate shading runs the fragment shader per sample; the mask path once per pixel.
-  pd.minSampleShading = mask ? 0.0f : 1.0f;
-  pd.blend = BlendMode::PremultipliedAlpha;
-  // Strict LESS with depth writes: in a run (one depth slice) the first write wins, so
-  // overlapping glyphs of translucent text are blended once (DESIGN.md §2).
-  pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
-  pd.depthWrite = pd.depthTest;
-  pd.depthCompare = VK_COMPARE_OP_LESS;
+  PipelineDesc pd = detail::textPipelineState(desc, p.layout, mask ? 0.0f : 1.0f);
   const uint32_t samples = uint32_t(desc.samples);
   pd.specialization = {{0, 0, sizeof(uint32_t)}};
   pd.specializationData.resize(sizeof(uint32_t));

@@ -6,6 +6,7 @@
 #include "baseline_frag.h"
 #include "baseline_vert.h"
 #include "meshtext/text.h"
+#include "pipeline_state.h"
 
 namespace meshtext {
 
@@ -64,16 +65,7 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
   b.desc = desc;
   b.glyphs = tables.glyphs;
   b.layout = createPipelineLayout(ctx, sizeof(BaselinePush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
-  PipelineDesc pd;
-  pd.layout = b.layout;
-  pd.colorFormat = desc.colorFormat;
-  pd.depthFormat = desc.depthFormat;
-  pd.samples = desc.samples;
-  pd.minSampleShading = 1.0f;  // per-sample f, as the mesh path's default
-  pd.blend = BlendMode::PremultipliedAlpha;
-  pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
-  pd.depthWrite = pd.depthTest;
-  pd.depthCompare = VK_COMPARE_OP_LESS;
+  const PipelineDesc pd = detail::textPipelineState(desc, b.layout, 1.0f);  // per-sample f
   VertexInput input;
   input.bindings = {{0, sizeof(BaselineVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32_SFLOAT, 8}};
