@@ -29,6 +29,13 @@
 #define MT_TRI_PAINT_SHIFT 26
 #define MT_TRI_PAINT_BITS 6
 
+// ---- Per-primitive word from the text mesh shader to its fragment shader: bits 0-1 the
+// triangle type, bit 2 set when the run has a clip rectangle (the fragment shader reads it
+// from the run table), bits 3-31 the run index.
+#define MT_PRIM_CLIP 4u
+#define MT_PRIM_RUN_SHIFT 3
+#define MT_MAX_RUNS (1u << (32 - MT_PRIM_RUN_SHIFT))
+
 #ifdef __cplusplus
 #include <cstddef>
 #include <cstdint>
@@ -57,7 +64,7 @@ MT_STRUCT(GpuGlyphEntry) {
   uint firstGlyphlet;
   uint glyphletCount;   // 0 = empty glyph (space): the task shader launches nothing
   float invUnitsPerEm;  // 1 / the font's unitsPerEm: font units -> em
-  uint flags;           // reserved
+  uint firstGlyphletSize;  // the first glyphlet's vertexCount | triangleCount << 8 (task-shader packing)
   vec4 bounds;          // xMin, yMin, xMax, yMax of the glyph's vertices, font units (culling)
 };
 

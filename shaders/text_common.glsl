@@ -13,12 +13,17 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Tri
 
 layout(push_constant) uniform PushBlock { TextPush pc; };
 
-// Payload from a task workgroup to its mesh workgroups: the workgroup's first character and
-// the exclusive prefix sum of its characters' launched glyphlet counts (prefix[i] = first
-// mesh workgroup of character i; prefix[MT_TASK_WORKGROUP_SIZE] = total).
+// Payload from a task workgroup to its mesh workgroups (text.task.glsl): the workgroup's
+// first character and its segments in character order. Segment s starts at mesh workgroup
+// segmentStart[s] (segmentStart[segments] = the total launched) and holds the characters
+// whose bits are set in segmentMask[s] (bit i = character firstCharacter + i): either a pack
+// of one-glyphlet characters drawn by one mesh workgroup, or one character of several
+// glyphlets, one mesh workgroup each.
 struct TextPayload {
   uint firstCharacter;
-  uint prefix[MT_TASK_WORKGROUP_SIZE + 1];
+  uint segments;
+  uint segmentStart[MT_TASK_WORKGROUP_SIZE + 1];
+  uint segmentMask[MT_TASK_WORKGROUP_SIZE];
 };
 
 #endif

@@ -160,12 +160,6 @@ uint64_t glyphTriangles(const GlyphTables& tables, uint32_t globalIndex) {
   return n;
 }
 
-uint64_t expectedTriangles(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters) {
-  uint64_t n = 0;
-  for (const gpu::GpuCharacter& c : characters) n += glyphTriangles(tables, c.glyph);
-  return n;
-}
-
 // Where hudRun(x, y, sizePx) places a character's glyph, for the exact coverage reference.
 PlacedOutline placeHud(const Outline& o, double x, double y, double sizePx, double unitsPerEm, gpu::vec2 pen) {
   return {&o, sizePx / unitsPerEm, x + sizePx * pen.x, y - sizePx * pen.y};
@@ -251,7 +245,11 @@ TEST_F(Limits, TenMillionCharactersInOneFrame) {
   TextDrawInfo info;
   const CapturedFrame all = canvas.draw(tables.gpu, chars, {&run, 1}, &info);
   const uint64_t task = expectedTaskInvocations(*ctx, kCharacters);
-  const uint64_t mesh = expectedGlyphlets(tables.cpu, inView) * MT_MESH_WORKGROUP_SIZE;
+  // The task shader packs one-glyphlet characters per task workgroup: the culled ones in
+  // between change how, so the count is taken over the whole frame with what is drawn.
+  const std::vector<uint8_t> drawn = expectedDrawn(tables.cpu, chars, {&run, 1}, 256, 256);
+  ASSERT_EQ(uint64_t(std::count(drawn.begin(), drawn.end(), 1)), uint64_t(kInView));
+  const uint64_t mesh = expectedMeshWorkgroups(tables.cpu, chars, true, drawn) * MT_MESH_WORKGROUP_SIZE;
   const uint64_t primitives = expectedTriangles(tables.cpu, inView);
   reportLimit("10M characters in one frame", timer, tables.gpu.bytes(), uploadBytes(canvas.ring),
               targetBytes(canvas.target), all.stats, task, mesh, primitives);
@@ -266,7 +264,8 @@ TEST_F(Limits, TenMillionCharactersInOneFrame) {
   expectLaunchWithinLimits(*ctx, tables.cpu, chars, info.taskGroupsX, info.taskGroupsY);
 
   const CapturedFrame alone = canvas.draw(tables.gpu, inView, {&run, 1});
-  EXPECT_EQ(alone.stats.meshInvocations, mesh);
+  EXPECT_EQ(alone.stats.meshInvocations, expectedMeshWorkgroups(tables.cpu, inView) * MT_MESH_WORKGROUP_SIZE);
+  EXPECT_EQ(alone.stats.clippingPrimitives, primitives);
   EXPECT_GT(inkPixels(all.rgba), 5000u);
   EXPECT_TRUE(all.rgba == alone.rgba) << "the characters out of view change nothing in view";
 }
@@ -345,7 +344,15 @@ TEST_F(Limits, HundredThousandLabels) {
     primitives += inViewDigits[d] * glyphTriangles((*sys)->tables, glyph);
   }
   const uint64_t task = expectedTaskInvocations(*ctx, characters);
-  const uint64_t mesh = glyphlets * MT_MESH_WORKGROUP_SIZE;
+  // What the task shader draws, by its culling repeated on the CPU, agrees with the labels
+  // placed in view; the mesh workgroups are its packs of those.
+  const TextSystem& ts = **sys;
+  const std::vector<uint8_t> drawn = expectedDrawn(ts.tables, ts.characters, ts.runs, kSize, kSize);
+  uint64_t drawnGlyphlets = 0;
+  for (size_t i = 0; i < drawn.size(); ++i)
+    if (drawn[i]) drawnGlyphlets += glyphEntry(ts.tables, ts.characters[i].glyph).glyphletCount;
+  EXPECT_EQ(drawnGlyphlets, glyphlets);
+  const uint64_t mesh = expectedMeshWorkgroups(ts.tables, ts.characters, true, drawn) * MT_MESH_WORKGROUP_SIZE;
   reportLimit("100,000 labels", timer, (*sys)->gpu.bytes(), uploadBytes(ring), targetBytes(*target), frame.stats, task,
               mesh, primitives);
   std::printf("100k labels: runs %u, characters %u, prepareText %.0f ms (first frame, shaping) / %.0f ms (cached), "
@@ -392,7 +399,7 @@ TEST_F(Limits, TenThousandCjkGlyphs) {
   const CapturedFrame frame = canvas.draw(tables.gpu, chars, {&run, 1}, &info);
 
   const uint64_t tableGlyphlets = tables.cpu.glyphlets.size() / sizeof(gpu::GpuGlyphlet);
-  const uint64_t mesh = expectedGlyphlets(tables.cpu, chars) * MT_MESH_WORKGROUP_SIZE;
+  const uint64_t mesh = expectedMeshWorkgroups(tables.cpu, chars) * MT_MESH_WORKGROUP_SIZE;
   const uint64_t task = expectedTaskInvocations(*ctx, chars.size());
   const uint64_t primitives = expectedTriangles(tables.cpu, chars);
   reportLimit("10,000 CJK glyphs", timer, tables.gpu.bytes(), uploadBytes(canvas.ring), targetBytes(canvas.target),
@@ -402,7 +409,7 @@ TEST_F(Limits, TenThousandCjkGlyphs) {
               (unsigned long long)tableGlyphlets, tables.cpu.vertices.size() / sizeof(gpu::vec2),
               tables.cpu.triangles.size() / sizeof(uint32_t), buildMs, buildMs * 1000.0 / double(ids.size()),
               frame.submitToFenceMs);
-  EXPECT_EQ(mesh, tableGlyphlets * MT_MESH_WORKGROUP_SIZE) << "each glyph drawn once: every glyphlet of the tables";
+  EXPECT_EQ(expectedGlyphlets(tables.cpu, chars), tableGlyphlets) << "each glyph drawn once: every glyphlet of the tables";
   EXPECT_EQ(frame.counts.total(), 1u);
   EXPECT_EQ(frame.stats.taskInvocations, task);
   EXPECT_EQ(frame.stats.meshInvocations, mesh);

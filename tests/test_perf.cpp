@@ -8,6 +8,7 @@
 //    one mesh draw, (c) one indirect draw, (d) one draw.
 //  - meshtext-bench --quick: its JSON has every path and N with sane values and the draw
 //    counts above.
+#include <cctype>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,8 +36,9 @@ struct Capture {
   CommandCounts counts;      // of the last frame
 };
 
-// Renders kFrames frames of the scene through `path` ('a'..'d'), 2 frames in flight.
-Capture renderPath(TextScene& s, char path) {
+// Renders kFrames frames of the scene through `path` ('a'..'d'; (a)-(c) in anti-aliasing
+// mode `aa`), 2 frames in flight.
+Capture renderPath(TextScene& s, char path, AntiAliasing aa = AntiAliasing::SampleShading) {
   Context& ctx = *s.ctx;
   Capture cap;
   RenderTargetDesc desc{s.width, s.height, VK_SAMPLE_COUNT_4_BIT};
@@ -47,6 +49,7 @@ Capture renderPath(TextScene& s, char path) {
   pd.colorFormat = desc.colorFormat;
   pd.depthFormat = desc.depthFormat;
   pd.samples = desc.samples;
+  pd.antiAliasing = aa;
 
   TextPipeline mesh;
   VertexBaseline baseline;
@@ -162,13 +165,18 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
   const auto [perfectVsFreetype, edges] = meanEdgeError(exact, freetype);
   nlohmann::json timings{{"scene", kText}, {"size_px", kSizePx}, {"width", s.width}, {"height", s.height},
                          {"msaa", 4}, {"device", ctx->properties.deviceName}, {"frames", kFrames}};
-  for (char path : std::string("abcd")) {
-    SCOPED_TRACE(std::string("path ") + path);
-    const Capture cap = renderPath(s, path);
+  // (a)-(c) in both anti-aliasing modes (meshtext-bench runs them in the same one), "A"-"C"
+  // with gl_SampleMask; (d) once.
+  for (char run : std::string("abcdABC")) {
+    const char path = char(std::tolower(run));
+    const bool mask = run != path;
+    SCOPED_TRACE(std::string("path ") + path + (mask ? " sample mask" : ""));
+    const Capture cap = renderPath(s, path, mask ? AntiAliasing::SampleMask : AntiAliasing::SampleShading);
     ASSERT_EQ(cap.red.size(), size_t(s.width) * s.height);
-    const std::string name = std::string("perf_capture_") + path;
+    const std::string key = std::string(1, path) + (mask ? "_mask" : "");
+    const std::string name = "perf_capture_" + key;
     writeGray(outputDir() + "/" + name + ".png", cap.red, s.width, s.height);
-    timings[std::string(1, path)] = {{"gpu_ms_median", median(cap.gpuMs)},
+    timings[key] = {{"gpu_ms_median", median(cap.gpuMs)},
                                      {"cpu_ms_median", median(cap.cpuMs)},
                                      {"gpu_ms", cap.gpuMs},
                                      {"draws", cap.counts.draws},
@@ -180,8 +188,8 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
       // (as tests/test_text_quality.cpp).
       const CoverageDiff d =
           compareCoverage(cap.red, exact, s.width, s.height, VK_SAMPLE_COUNT_4_BIT, name, false, &near);
-      std::printf("[capture %c] %u of %u edge px one sample off, %u worse, %u not on the outline\n", path, d.oneSample,
-                  d.edgePixels, d.worse, d.unexplained);
+      std::printf("[capture %s] %u of %u edge px one sample off, %u worse, %u not on the outline\n", key.c_str(),
+                  d.oneSample, d.edgePixels, d.worse, d.unexplained);
       const bool pass = samplesExact(d, s.width, s.height, VK_SAMPLE_COUNT_4_BIT);
       if (!pass) compareCoverage(cap.red, exact, s.width, s.height, VK_SAMPLE_COUNT_4_BIT, name, true);
       EXPECT_TRUE(pass) << "images in " << outputDir();

@@ -208,6 +208,37 @@ TEST_F(TextQuality, VertexBaselineGivesTheSameImage) {
   }
 }
 
+// Runs `body(c, scene, options)` on every case in both anti-aliasing modes, the scene
+// placed at `sizePx` per em.
+template <class F>
+void forCasesAndModes(Context& ctx, float sizePx, F&& body) {
+  for (const Case& c : kCases)
+    for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::SampleMask}) {
+      TextScene s;
+      ASSERT_TRUE(loadTextScene(ctx, s, c.font, c.text));
+      placeHud(s, sizePx);
+      RenderOptions o;
+      o.antiAliasing = aa;
+      body(c, s, o);
+      destroyTextScene(s);
+    }
+}
+
+// Glyphlets packed several to a mesh workgroup or one each: the same triangles in the same
+// order, so the same image, pixel for pixel (in both anti-aliasing modes).
+TEST_F(TextQuality, PackedGlyphletsGiveTheSameImage) {
+  forCasesAndModes(*ctx, 27, [&](const Case& c, TextScene& s, RenderOptions o) {
+    o.path = defaultBarycentricPath(*ctx);
+    const auto packed = renderTextScene(s, o);
+    o.packGlyphlets = false;
+    const auto single = renderTextScene(s, o);
+    uint32_t differ = 0;
+    for (size_t i = 0; i < packed.size(); ++i) differ += packed[i] != single[i];
+    std::printf("[packed %s aa=%d] %u of %zu pixels differ\n", c.name, int(o.antiAliasing), differ, packed.size());
+    EXPECT_EQ(differ, 0u) << c.name;
+  });
+}
+
 }  // namespace
 }  // namespace meshtext::test
 
@@ -219,28 +250,21 @@ namespace {
 // barycentrics).
 TEST_F(TextQuality, BarycentricPathsGiveTheSameImage) {
   if (!ctx->features.barycentrics) GTEST_SKIP() << "device has no VK_KHR_fragment_shader_barycentric";
-  for (const Case& c : kCases)
-    for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::SampleMask}) {
-      TextScene s;
-      ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
-      placeHud(s, 33);
-      RenderOptions o;
-      o.antiAliasing = aa;
-      const auto emulated = renderTextScene(s, o);
-      o.path = BarycentricPath::Extension;
-      const auto bary = renderTextScene(s, o);
-      uint32_t oneSample = 0, worse = 0;
-      for (size_t i = 0; i < emulated.size(); ++i) {
-        const int d = std::abs(int(emulated[i]) - int(bary[i]));
-        if (d > 65) worse++;
-        else if (d > 1) oneSample++;
-      }
-      std::printf("[paths %s %s] %u pixels one sample apart, %u more, of %zu\n", c.name,
-                  aa == AntiAliasing::SampleMask ? "mask" : "shading", oneSample, worse, emulated.size());
-      EXPECT_EQ(worse, 0u);
-      EXPECT_LE(oneSample, emulated.size() / 1000);
-      destroyTextScene(s);
+  forCasesAndModes(*ctx, 33, [&](const Case& c, TextScene& s, RenderOptions o) {
+    const auto emulated = renderTextScene(s, o);
+    o.path = BarycentricPath::Extension;
+    const auto bary = renderTextScene(s, o);
+    uint32_t oneSample = 0, worse = 0;
+    for (size_t i = 0; i < emulated.size(); ++i) {
+      const int d = std::abs(int(emulated[i]) - int(bary[i]));
+      if (d > 65) worse++;
+      else if (d > 1) oneSample++;
     }
+    std::printf("[paths %s %s] %u pixels one sample apart, %u more, of %zu\n", c.name,
+                o.antiAliasing == AntiAliasing::SampleMask ? "mask" : "shading", oneSample, worse, emulated.size());
+    EXPECT_EQ(worse, 0u);
+    EXPECT_LE(oneSample, emulated.size() / 1000);
+  });
 }
 
 // sRGB targets: blending and the resolve happen in linear space, so 50% black over white is

@@ -178,16 +178,26 @@ TEST_F(TextRenderer, OneDrawAndNothingLost) {
     std::vector<gpu::GpuCharacter> chars(n);
     for (uint32_t i = 0; i < n; ++i)  // inside the view: a 80 x 40 grid, repeated
       chars[i] = {{(i % 80) * 0.5f, -float((i / 80) % 40)}, i % 7 == 3 ? s.space : s.paren, 0};
-    auto r = s.render(s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleShading), chars, {&run, 1});
-    const uint64_t glyphlets = expectedGlyphlets(s.tables, chars);
-    std::printf("n=%u draws=%u task=%llu mesh=%llu glyphlets=%llu\n", n, r.counts.total(),
-                (unsigned long long)r.stats.taskInvocations, (unsigned long long)r.stats.meshInvocations,
-                (unsigned long long)glyphlets);
-    EXPECT_EQ(r.counts.meshDraws, 1u);
-    EXPECT_EQ(r.counts.total(), 1u);
-    const uint64_t groups = (n + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
-    EXPECT_EQ(r.stats.taskInvocations, groups * MT_TASK_WORKGROUP_SIZE);
-    EXPECT_EQ(r.stats.meshInvocations, glyphlets * MT_MESH_WORKGROUP_SIZE) << "n=" << n;
+    // Packed (the default) and one workgroup per glyphlet: the same triangles either way.
+    for (bool pack : {true, false}) {
+      TextPipelineDesc desc = s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleShading);
+      desc.packGlyphlets = pack;
+      auto r = s.render(desc, chars, {&run, 1});
+      const uint64_t workgroups = expectedMeshWorkgroups(s.tables, chars, pack);
+      std::printf("n=%u pack=%d draws=%u task=%llu mesh=%llu workgroups=%llu glyphlets=%llu primitives=%llu\n", n,
+                  int(pack), r.counts.total(), (unsigned long long)r.stats.taskInvocations,
+                  (unsigned long long)r.stats.meshInvocations, (unsigned long long)workgroups,
+                  (unsigned long long)expectedGlyphlets(s.tables, chars),
+                  (unsigned long long)r.stats.clippingPrimitives);
+      EXPECT_EQ(r.counts.meshDraws, 1u);
+      EXPECT_EQ(r.counts.total(), 1u);
+      const uint64_t groups = (n + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
+      EXPECT_EQ(r.stats.taskInvocations, groups * MT_TASK_WORKGROUP_SIZE);
+      EXPECT_EQ(r.stats.meshInvocations, workgroups * MT_MESH_WORKGROUP_SIZE) << "n=" << n << " pack=" << pack;
+      EXPECT_EQ(r.stats.clippingPrimitives, expectedTriangles(s.tables, chars)) << "n=" << n << " pack=" << pack;
+      if (!pack) EXPECT_EQ(workgroups, expectedGlyphlets(s.tables, chars));
+      if (pack && n > 1) EXPECT_LT(workgroups, expectedGlyphlets(s.tables, chars)) << "small glyphs share workgroups";
+    }
   }
 }
 
@@ -199,7 +209,8 @@ TEST_F(TextRenderer, MillionCharactersNothingLost) {
   for (uint32_t i = 0; i < n; ++i) chars[i] = {{(i % 60) * 0.5f, -float((i / 60) % 30)}, s.paren, 0};
   auto r = s.render(s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleMask), chars, {&run, 1});
   EXPECT_EQ(r.counts.total(), 1u);
-  EXPECT_EQ(r.stats.meshInvocations, uint64_t(n) * MT_MESH_WORKGROUP_SIZE);
+  EXPECT_EQ(r.stats.meshInvocations, expectedMeshWorkgroups(s.tables, chars) * MT_MESH_WORKGROUP_SIZE);
+  EXPECT_EQ(r.stats.clippingPrimitives, expectedTriangles(s.tables, chars));
 }
 
 TEST_F(TextRenderer, GlyphsOutsideTheViewOrClipLaunchNothing) {
@@ -217,9 +228,17 @@ TEST_F(TextRenderer, GlyphsOutsideTheViewOrClipLaunchNothing) {
     chars.push_back({{0.5f * i, 0}, s.paren, 1});
     visible += px1 > 0 && px0 < 60;
   }
-  auto r = s.render(s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleShading), chars, runs);
+  TextPipelineDesc desc = s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleShading);
+  desc.packGlyphlets = false;  // one workgroup per visible glyph
+  auto r = s.render(desc, chars, runs);
   EXPECT_EQ(r.stats.meshInvocations, uint64_t(visible) * MT_MESH_WORKGROUP_SIZE);
   EXPECT_LT(visible, chars.size());
+  // The CPU replica of the culling agrees, and packed the visible ones share workgroups.
+  const std::vector<uint8_t> drawn = expectedDrawn(s.tables, chars, runs, W, H);
+  EXPECT_EQ(uint64_t(std::count(drawn.begin(), drawn.end(), 1)), uint64_t(visible));
+  auto packed = s.render(s.pipelineDesc(BarycentricPath::Emulated, AntiAliasing::SampleShading), chars, runs);
+  EXPECT_EQ(packed.stats.meshInvocations, expectedMeshWorkgroups(s.tables, chars, true, drawn) * MT_MESH_WORKGROUP_SIZE);
+  EXPECT_EQ(packed.rgba, r.rgba);
 }
 
 TEST_F(TextRenderer, ClipRectangleCutsExactly) {

@@ -279,10 +279,20 @@ TEST_F(TextSystemTest, OneDrawForAnyNumberOfComponentsAndFonts) {
     EXPECT_EQ(counts.meshDraws, 1u) << n << " components";
     EXPECT_EQ(counts.total(), 1u);
     EXPECT_GT(st.characters, 0u);
-    // Culling can only take away: what is in view is all launched, never more.
+    // Culling can only take away: what is in view is all launched, never more; and exactly
+    // the packs of what the task shader's culling, repeated on the CPU, keeps.
+    const TextSystem& ts = **sys;
+    EXPECT_EQ(expectedGlyphlets(ts.tables, ts.characters), st.glyphlets);
     EXPECT_LE(ps.meshInvocations, st.glyphlets * MT_MESH_WORKGROUP_SIZE);
+    const std::vector<uint8_t> drawn = expectedDrawn(ts.tables, ts.characters, ts.runs, view.width, view.height);
+    EXPECT_EQ(ps.meshInvocations, expectedMeshWorkgroups(ts.tables, ts.characters, true, drawn) * MT_MESH_WORKGROUP_SIZE);
+    // Triangles wholly outside the view leave clipping, so equal only when all is in view.
+    EXPECT_LE(ps.clippingPrimitives, expectedTriangles(ts.tables, ts.characters, drawn));
     if (n <= 10) {
-      EXPECT_EQ(ps.meshInvocations, st.glyphlets * MT_MESH_WORKGROUP_SIZE) << "all in view";
+      EXPECT_EQ(expectedMeshWorkgroups(ts.tables, ts.characters, true, drawn),
+                expectedMeshWorkgroups(ts.tables, ts.characters))
+          << "all in view";
+      EXPECT_EQ(ps.clippingPrimitives, expectedTriangles(ts.tables, ts.characters));
     }
   }
   destroyFrameRing(*ctx, ring);

@@ -481,8 +481,11 @@ TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
   EXPECT_EQ(r.commands.meshDraws, 1u) << "text and art in one draw";
   EXPECT_EQ(r.commands.total(), 1u);
   EXPECT_EQ(r.stats.draws, 1u);
-  // All in view: every glyphlet of the text and of both drawings launched, nothing lost.
-  EXPECT_EQ(ps.meshInvocations, r.stats.glyphlets * MT_MESH_WORKGROUP_SIZE);
+  // All in view: every glyphlet of the text and of both drawings launched (small ones packed
+  // several to a workgroup), every triangle emitted: nothing lost.
+  EXPECT_EQ(expectedGlyphlets((*sys)->tables, (*sys)->characters), r.stats.glyphlets);
+  EXPECT_EQ(ps.meshInvocations, expectedMeshWorkgroups((*sys)->tables, (*sys)->characters) * MT_MESH_WORKGROUP_SIZE);
+  EXPECT_EQ(ps.clippingPrimitives, expectedTriangles((*sys)->tables, (*sys)->characters));
   // The world drawing is there: some pixels left of the centre are the strokes' dark blue.
   uint32_t dark = 0;
   for (size_t i = 0; i < r.image.pixels.size(); i += 4) dark += r.image.pixels[i + 2] < 128;

@@ -38,6 +38,8 @@ meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/text.frag.gls
                 NAME text_frag_mask_bary DEFINES MT_SAMPLE_MASK=1 MT_BARYCENTRIC=1)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.vert.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/baseline.frag.glsl
+                NAME baseline_frag_mask DEFINES MT_SAMPLE_MASK=1)
 
 # Shaping and layout.
 target_sources(meshtext_text PRIVATE src/shaping.cpp src/layout.cpp src/text_system.cpp)
@@ -50,6 +52,8 @@ target_link_libraries(meshtext_text PUBLIC meshtext::harfbuzz PRIVATE PkgConfig:
 target_sources(meshtext_text PRIVATE src/indirect_baseline.cpp src/atlas_text.cpp)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.vert.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.frag.glsl)
+meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/indirect.frag.glsl
+                NAME indirect_frag_mask DEFINES MT_SAMPLE_MASK=1)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.vert.glsl)
 meshtext_shader(TARGET meshtext_text SOURCE ${MESHTEXT_SHADER_DIR}/atlas.frag.glsl)
 

@@ -154,6 +154,7 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   pd.samples = desc.samples;
   pd.path = o.path;
   pd.antiAliasing = o.antiAliasing;
+  pd.packGlyphlets = o.packGlyphlets;
   std::vector<gpu::GpuRun> runs(sceneRuns.begin(), sceneRuns.end());
   for (gpu::GpuRun& r : runs) {
     std::memcpy(&r.color, o.color, sizeof(o.color));

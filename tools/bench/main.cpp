@@ -44,8 +44,9 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";  // (a) only: one invocation per pixel with gl_SampleMask
+  std::string aa = "auto";  // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing)
   std::string barycentrics = "auto";  // (a) only: VK_KHR_fragment_shader_barycentric where offered
+  bool pack = true;  // (a) only: several one-glyphlet characters per mesh workgroup
   std::string json, chart, command;
 };
 
@@ -54,7 +55,8 @@ struct Args {
                "meshtext-bench: %s\n"
                "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
                "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
-               "       [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off] [--validation]\n"
+               "       [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off] [--pack on|off]\n"
+               "       [--validation]\n"
                "       [--json PATH] [--chart PATH]\n",
                problem.c_str());
   std::exit(2);
@@ -123,6 +125,11 @@ Args parse(int argc, char** argv) {
       a.barycentrics = value();
       if (a.barycentrics != "auto" && a.barycentrics != "on" && a.barycentrics != "off")
         usage("--barycentrics is auto, on or off, got '" + a.barycentrics + "'");
+    }
+    else if (f == "--pack") {
+      const std::string v = value();
+      if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
+      a.pack = v == "on";
     }
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
@@ -296,7 +303,13 @@ int main(int argc, char** argv) {
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.path = BarycentricPath::Emulated;  // (b)-(d) have their own u,v attributes
-  pd.antiAliasing = AntiAliasing::SampleShading;  // per-sample f, as (b) and (c)
+  // (a), (b) and (c) run the same per-sample test in the same anti-aliasing mode, the faster
+  // one on this device unless --aa says otherwise (DESIGN.md §1 asks to measure both; a
+  // baseline in the slower mode would be a weakened baseline). (d) shades once per pixel.
+  pd.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(ctx)
+                    : args.aa == "mask" ? AntiAliasing::SampleMask
+                                        : AntiAliasing::SampleShading;
+  const bool sampleMask = pd.antiAliasing == AntiAliasing::SampleMask;
 
   GpuGlyphTables gpuTables;
   syncGlyphTables(ctx, gpuTables, tables);
@@ -305,15 +318,10 @@ int main(int argc, char** argv) {
   IndirectBaseline indirect;
   GlyphAtlas atlas;
   std::string setupError;
-  bool meshBarycentrics = false, meshSampleMask = false;
+  bool meshBarycentrics = false;
   if (args.paths.find('a') != std::string::npos) {
-    // --aa mask: the mesh path's other anti-aliasing mode (DESIGN.md §1 asks to measure
-    // both); (b) and (c) shade per sample either way.
     TextPipelineDesc meshDesc = pd;
-    meshDesc.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(ctx)
-                            : args.aa == "mask" ? AntiAliasing::SampleMask
-                                                : AntiAliasing::SampleShading;
-    meshSampleMask = meshDesc.antiAliasing == AntiAliasing::SampleMask;
+    meshDesc.packGlyphlets = args.pack;
     // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
     // extension where the device offers it, as the text system and meshtext-render do.
     if (args.barycentrics == "on" && !ctx.features.barycentrics) {
@@ -345,11 +353,12 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a) AA %s, "
-              "(u,v) from %s\n",
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a)-(c) AA %s, "
+              "(a) (u,v) from %s, glyphlets %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.warmup, meshSampleMask ? "sample mask" : "sample shading",
-              meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix");
+              args.warmup, sampleMask ? "sample mask" : "sample shading",
+              meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
+              args.pack ? "packed" : "one per mesh workgroup");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -358,6 +367,14 @@ int main(int argc, char** argv) {
   const uint32_t ringSize = 2;
   for (uint64_t n : args.n) {
     const Scene scene = buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph);
+    if (args.paths.find('a') != std::string::npos) {
+      // What (a) launches (nothing is culled: the scene lies in the canvas).
+      const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
+      std::fprintf(stderr, "[a %llu] glyphlets %llu, mesh workgroups %llu, triangles %llu\n", (unsigned long long)n,
+                   (unsigned long long)expectedGlyphlets(tables, scene.characters),
+                   (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
+                   (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
+    }
     for (char p : args.paths) {
       Result r;
       r.path = p;
@@ -515,7 +532,8 @@ int main(int argc, char** argv) {
                      {"frames", args.frames},
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
-                     {"mesh_anti_aliasing", meshSampleMask ? "mask" : "shading"},
+                     {"anti_aliasing", sampleMask ? "mask" : "shading"},  // (a), (b), (c)
+                     {"mesh_pack_glyphlets", args.pack},
                      {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},

@@ -163,7 +163,8 @@ Expected<GlyphAtlas> createGlyphAtlas(const Context& ctx, const TextPipelineDesc
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT);
   a.layout = createPipelineLayout(ctx, sizeof(gpu::AtlasPush), VK_SHADER_STAGE_VERTEX_BIT, {&a.texture.setLayout, 1});
   // Coverage comes from the texture: one invocation per pixel.
-  PipelineDesc pd = detail::textPipelineState(desc, a.layout, 0.0f);
+  PipelineDesc pd = detail::textPipelineState(desc, a.layout);
+  pd.minSampleShading = 0.0f;
   // Depth tested in the run's slice but not written: the blank border and the empty parts
   // of overlapping quads must not hide their neighbours (as engines draw atlas text).
   pd.depthWrite = false;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "indirect_frag.h"
+#include "indirect_frag_mask.h"
 #include "indirect_vert.h"
 #include "meshtext/text.h"
 #include "pipeline_state.h"
@@ -57,13 +58,13 @@ Expected<IndirectBaseline> createIndirectBaseline(const Context& ctx, const Text
   b.glyphs = tables.glyphs;
   b.maxDrawCount = std::max(1u, ctx.limits.maxDrawIndirectCount);
   b.layout = createPipelineLayout(ctx, sizeof(gpu::IndirectPush), VK_SHADER_STAGE_VERTEX_BIT);
-  const PipelineDesc pd = detail::textPipelineState(desc, b.layout, 1.0f);  // per-sample f
+  const PipelineDesc pd = detail::textPipelineState(desc, b.layout);
   VertexInput input;
   input.bindings = {{0, sizeof(IndirectVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(IndirectVertex, x)},
                       {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(IndirectVertex, u)},
                       {2, 0, VK_FORMAT_R32_UINT, offsetof(IndirectVertex, type)}};
-  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(indirect_vert), shaderCode(indirect_frag));
+  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(indirect_vert), desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(indirect_frag_mask) : shaderCode(indirect_frag));
   b.vertices = createBufferWithData(ctx, tables.vertices.data(), tables.vertices.size() * sizeof(IndirectVertex),
                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   b.indices = createBufferWithData(ctx, tables.indices.data(), tables.indices.size() * sizeof(uint16_t),

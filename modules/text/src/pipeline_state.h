@@ -1,15 +1,20 @@
 // Internal (not installed): the pipeline state every text path shares.
 #pragma once
 
+#include <cstring>
+
 #include "meshtext/text.h"
 
 namespace meshtext::detail {
 
 // The target's formats and samples, premultiplied-alpha blending, and strict LESS with depth
 // writes: within a run (one depth slice) the first write wins, so overlapping glyphs of
-// translucent text are blended once (DESIGN.md §2). `minSampleShading` 1 evaluates the
-// fragment shader per sample, 0 once per pixel.
-inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLayout layout, float minSampleShading) {
+// translucent text are blended once (DESIGN.md §2). The anti-aliasing mode of
+// curve_test.glsl: sample-rate shading (minSampleShading 1) or once per pixel with
+// gl_SampleMask (minSampleShading 0; the sample count is specialization constant 0).
+inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLayout layout) {
+  const bool mask = desc.antiAliasing == AntiAliasing::SampleMask;
+  const float minSampleShading = mask ? 0.0f : 1.0f;
   PipelineDesc pd;
   pd.layout = layout;
   pd.colorFormat = desc.colorFormat;
@@ -20,6 +25,10 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
   pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
   pd.depthWrite = pd.depthTest;
   pd.depthCompare = VK_COMPARE_OP_LESS;
+  const uint32_t samples = uint32_t(desc.samples);
+  pd.specialization = {{0, 0, sizeof(uint32_t)}};
+  pd.specializationData.resize(sizeof(uint32_t));
+  std::memcpy(pd.specializationData.data(), &samples, sizeof(uint32_t));
   return pd;
 }
 

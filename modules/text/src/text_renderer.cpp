@@ -1,6 +1,7 @@
 // The text pipeline: GPU glyph tables, per-frame character and run buffers, one mesh-shader
 // draw for all text of a frame (DESIGN.md §2).
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -91,6 +92,11 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {
 
 // ---- pipeline --------------------------------------------------------------------------------
 
+namespace {
+constexpr VkShaderStageFlags kTextPushStages =
+    VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT | VK_SHADER_STAGE_FRAGMENT_BIT;
+}  // namespace
+
 Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc) {
   const bool bary = desc.path == BarycentricPath::Extension;
   if (bary && !ctx.features.barycentrics)
@@ -102,13 +108,13 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
 
   TextPipeline p;
   p.desc = desc;
-  p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT);
-  // Sample-rate shading runs the fragment shader per sample; the mask path once per pixel.
-  PipelineDesc pd = detail::textPipelineState(desc, p.layout, mask ? 0.0f : 1.0f);
-  const uint32_t samples = uint32_t(desc.samples);
-  pd.specialization = {{0, 0, sizeof(uint32_t)}};
-  pd.specializationData.resize(sizeof(uint32_t));
-  std::memcpy(pd.specializationData.data(), &samples, sizeof(uint32_t));
+  // The fragment shader reads clip rectangles from the run table.
+  p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), kTextPushStages);
+  PipelineDesc pd = detail::textPipelineState(desc, p.layout);
+  const VkBool32 pack = desc.packGlyphlets;  // text.task.glsl constant_id 1
+  pd.specialization.push_back({1, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
+  pd.specializationData.resize(pd.specializationData.size() + sizeof(VkBool32));
+  std::memcpy(pd.specializationData.data() + pd.specializationData.size() - sizeof(VkBool32), &pack, sizeof(VkBool32));
 
   const ShaderCode frag = mask ? (bary ? shaderCode(text_frag_mask_bary) : shaderCode(text_frag_mask))
                                : (bary ? shaderCode(text_frag_bary) : shaderCode(text_frag));
@@ -130,6 +136,9 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
   TextDrawInfo info;
   info.characters = uint32_t(characters.size());
   if (characters.empty()) return info;
+  if (runs.size() > MT_MAX_RUNS)  // the run index must fit the per-primitive word
+    vkCheckFailed("recordText: more runs than the per-primitive word can index", VK_ERROR_TOO_MANY_OBJECTS, __FILE__,
+                  __LINE__);
 
   const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
   std::memcpy(chars.data, characters.data(), characters.size_bytes());
@@ -163,8 +172,7 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
   push.viewport = {float(viewportWidth), float(viewportHeight)};
 
   ctx.vk.CmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
-  ctx.vk.CmdPushConstants(frame.cmd, pipeline.layout, VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT, 0,
-                          sizeof(push), &push);
+  ctx.vk.CmdPushConstants(frame.cmd, pipeline.layout, kTextPushStages, 0, sizeof(push), &push);
   ctx.vk.CmdDrawMeshTasksEXT(frame.cmd, info.taskGroupsX, info.taskGroupsY, 1);
   return info;
 }
@@ -174,6 +182,85 @@ uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCh
   const auto* entries = reinterpret_cast<const gpu::GpuGlyphEntry*>(tables.entries.data());
   for (const gpu::GpuCharacter& c : characters) n += entries[c.glyph].glyphletCount;
   return n;
+}
+
+uint64_t expectedTriangles(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                           std::span<const uint8_t> drawn) {
+  assert(drawn.empty() || drawn.size() == characters.size());
+  const auto* entries = reinterpret_cast<const gpu::GpuGlyphEntry*>(tables.entries.data());
+  const auto* glyphlets = reinterpret_cast<const gpu::GpuGlyphlet*>(tables.glyphlets.data());
+  uint64_t n = 0;
+  for (size_t i = 0; i < characters.size(); ++i) {
+    if (!drawn.empty() && !drawn[i]) continue;
+    const gpu::GpuGlyphEntry& e = entries[characters[i].glyph];
+    for (uint32_t g = e.firstGlyphlet; g < e.firstGlyphlet + e.glyphletCount; ++g) n += glyphlets[g].triangleCount;
+  }
+  return n;
+}
+
+std::vector<uint8_t> expectedDrawn(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                                   std::span<const gpu::GpuRun> runs, uint32_t viewportWidth, uint32_t viewportHeight) {
+  const auto* entries = reinterpret_cast<const gpu::GpuGlyphEntry*>(tables.entries.data());
+  std::vector<uint8_t> drawn(characters.size());
+  for (size_t i = 0; i < characters.size(); ++i) {
+    const gpu::GpuCharacter& c = characters[i];
+    const gpu::GpuGlyphEntry& e = entries[c.glyph];
+    if (e.glyphletCount == 0) continue;
+    const gpu::GpuRun& run = runs[c.run];
+    const float* m = run.transform.m;  // column-major
+    const gpu::vec4 b = {e.bounds.x * e.invUnitsPerEm, e.bounds.y * e.invUnitsPerEm, e.bounds.z * e.invUnitsPerEm,
+                         e.bounds.w * e.invUnitsPerEm};
+    float x0 = -1, x1 = 1, y0 = -1, y1 = 1;  // NDC of the box
+    if (run.flags & MT_RUN_CLIP) {
+      x0 = std::max(-1.0f, run.clip.x / float(viewportWidth) * 2 - 1);
+      y0 = std::max(-1.0f, run.clip.y / float(viewportHeight) * 2 - 1);
+      x1 = std::min(1.0f, run.clip.z / float(viewportWidth) * 2 - 1);
+      y1 = std::min(1.0f, run.clip.w / float(viewportHeight) * 2 - 1);
+    }
+    // Corners outside each plane, counted; culled when all four are outside one of them.
+    int left = 0, right = 0, below = 0, above = 0, behind = 0;
+    for (int k = 0; k < 4; ++k) {
+      const float px = c.pen.x + (k & 1 ? b.z : b.x), py = c.pen.y + (k & 2 ? b.w : b.y);
+      const float x = m[0] * px + m[4] * py + m[12], y = m[1] * px + m[5] * py + m[13];
+      const float w = m[3] * px + m[7] * py + m[15];
+      left += x - x0 * w < 0;
+      right += x - x1 * w > 0;
+      below += y - y0 * w < 0;
+      above += y - y1 * w > 0;
+      behind += w <= 0;
+    }
+    drawn[i] = left < 4 && right < 4 && below < 4 && above < 4 && behind < 4;
+  }
+  return drawn;
+}
+
+uint64_t expectedMeshWorkgroups(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters, bool pack,
+                                std::span<const uint8_t> drawn) {
+  assert(drawn.empty() || drawn.size() == characters.size());
+  const auto* entries = reinterpret_cast<const gpu::GpuGlyphEntry*>(tables.entries.data());
+  uint64_t total = 0;
+  for (size_t first = 0; first < characters.size(); first += MT_TASK_WORKGROUP_SIZE) {
+    const size_t end = std::min(characters.size(), first + MT_TASK_WORKGROUP_SIZE);
+    bool open = false;
+    uint32_t packVertices = 0, packTriangles = 0;
+    for (size_t i = first; i < end; ++i) {
+      const gpu::GpuGlyphEntry& e = entries[characters[i].glyph];
+      const uint32_t n = drawn.empty() || drawn[i] ? e.glyphletCount : 0;
+      if (n == 0) continue;
+      const uint32_t v = e.firstGlyphletSize & 0xffu, t = (e.firstGlyphletSize >> 8) & 0xffu;
+      if (pack && n == 1 && open && packVertices + v <= MT_GLYPHLET_MAX_VERTICES &&
+          packTriangles + t <= MT_GLYPHLET_MAX_TRIANGLES) {
+        packVertices += v;
+        packTriangles += t;
+        continue;
+      }
+      total += n;
+      open = pack && n == 1;
+      packVertices = v;
+      packTriangles = t;
+    }
+  }
+  return total;
 }
 
 gpu::GpuRun hudRun(float x, float y, float sizePx, uint32_t width, uint32_t height, const float color[4], float depth) {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "baseline_frag.h"
+#include "baseline_frag_mask.h"
 #include "baseline_vert.h"
 #include "meshtext/text.h"
 #include "pipeline_state.h"
@@ -65,11 +66,11 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
   b.desc = desc;
   b.glyphs = tables.glyphs;
   b.layout = createPipelineLayout(ctx, sizeof(BaselinePush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
-  const PipelineDesc pd = detail::textPipelineState(desc, b.layout, 1.0f);  // per-sample f
+  const PipelineDesc pd = detail::textPipelineState(desc, b.layout);
   VertexInput input;
   input.bindings = {{0, sizeof(BaselineVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32_SFLOAT, 8}};
-  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(baseline_vert), shaderCode(baseline_frag));
+  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(baseline_vert), desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(baseline_frag_mask) : shaderCode(baseline_frag));
   const VkDeviceSize vbytes = tables.vertices.size() * sizeof(BaselineVertex);
   const VkDeviceSize ibytes = tables.indices.size() * sizeof(uint32_t);
   b.vertices = createBufferWithData(ctx, tables.vertices.data(), vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);

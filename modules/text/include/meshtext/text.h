@@ -377,6 +377,10 @@ struct TextPipelineDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
   BarycentricPath path = BarycentricPath::Emulated;       // defaultBarycentricPath(ctx): the faster
   AntiAliasing antiAliasing = AntiAliasing::SampleShading;  // defaultAntiAliasing(ctx): the faster
+  // Several one-glyphlet characters share a mesh workgroup while their vertices and
+  // triangles fit its outputs (text.task.glsl); false gives every glyphlet its own (the
+  // paths draw the same triangles; meshtext-bench --pack off measures the difference).
+  bool packGlyphlets = true;
 };
 
 struct TextPipeline {
@@ -408,6 +412,22 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
 // glyph's glyphlet count (what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE
 // invocations each).
 uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters);
+// Mesh workgroups the frame launches: text.task.glsl's segments (packs of one-glyphlet
+// characters, one workgroup per glyphlet of the others), by the same greedy walk per task
+// workgroup — what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE invocations
+// each. `pack` as TextPipelineDesc::packGlyphlets; drawn[i] = 0 for a character the task
+// shader culls (empty: all drawn).
+// Triangles the frame emits for the drawn characters (all when `drawn` is empty): what the
+// clipping-primitives statistic must find when they lie inside the view.
+uint64_t expectedTriangles(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                           std::span<const uint8_t> drawn = {});
+// Which characters the task shader draws (1) or skips (0: an empty glyph, or bounds wholly
+// outside the view or the run's clip rectangle): its half-space tests repeated on the CPU,
+// for the tests' expected counts (a glyph within rounding of a plane may come out otherwise).
+std::vector<uint8_t> expectedDrawn(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                                   std::span<const gpu::GpuRun> runs, uint32_t viewportWidth, uint32_t viewportHeight);
+uint64_t expectedMeshWorkgroups(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                                bool pack = true, std::span<const uint8_t> drawn = {});
 
 // A run for pixel-space text (HUD): em units at `sizePx` pixels per em, the run's origin at
 // pixel (x, y) (y down on screen, y up inside the run), premultiplied linear colour.
