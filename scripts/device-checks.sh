@@ -1,61 +1,42 @@
 #!/usr/bin/env bash
 # The GPU checks run on the lent NVIDIA machine (through scripts/device-run.sh, from the
-# unpacked pack's folder): the device test, the GPU test suites (validation on), the demo,
-# and the anti-aliasing mode timings of meshtext-render. Logs go to $MESHTEXT_TEST_OUTPUT.
+# unpacked pack's folder): the benchmark first (the numbers that need this machine most),
+# the mesh path's variants, then the device test and the GPU test suites (validation on)
+# and the demo. Logs go to $MESHTEXT_TEST_OUTPUT.
 set -u
 # Everything is written to a scratch folder and packed into one results.tgz (the device
-# tool brings back at most 8 files).
+# tool brings back at most 8 files); the main table also comes back on its own.
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
 out=$(mktemp -d)
 export MESHTEXT_TEST_OUTPUT=$out
-# First what the device offers and the foundation's golden, then the benchmark (the
-# numbers that need this machine most), then the suites and the AA timings.
-for t in test_device test_golden_paren; do
-  echo "== $t"; bin/$t > "$out/$t.log" 2>&1; echo "exit=$?"
-  grep -E '^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage)|^\[(emulated|extension)|emulated vs|FAILED|PASSED|validation' "$out/$t.log"
-done
-# The four-path benchmark (tools/bench, docs/PERFORMANCE.md); (b) stops at 1e5 characters
-# (3 draws per character: 3 million draws a frame at 1e6 would outlast the device call).
+tag=${MESHTEXT_DEVICE_TAG:-h100}
+# The four-path benchmark (tools/bench, docs/PERFORMANCE.md) with the defaults; (b) stops at
+# 1e5 characters (3 draws per character: 3 million draws a frame at 1e6 would outlast the call).
 if [ -x bin/meshtext-bench ]; then
-  bin/meshtext-bench --b-max-n 100000 --json "$out/h100.json" --chart "$out/h100.png" > "$out/h100.txt" 2> "$out/h100.err"
-  echo "meshtext-bench exit=$?"; cat "$out/h100.txt"
-  # The mesh path's other modes (the default is gl_SampleMask with barycentrics where offered):
-  # sample-rate shading, and the per-primitive (u,v) matrix.
-  for v in "shading auto" "mask off" "shading off"; do
+  bin/meshtext-bench --b-max-n 100000 --json "$out/$tag.json" --chart "$out/$tag.png" > "$out/$tag.txt" 2> "$out/$tag.err"
+  echo "meshtext-bench exit=$?"; cat "$out/$tag.txt"; grep '^\[a' "$out/$tag.err" | grep glyphlets
+  cp "$out/$tag.json" "$out/$tag.png" "$out/$tag.txt" "$final/" 2>/dev/null
+  # The mesh path's variants: glyphlets one per workgroup, the per-primitive (u,v) matrix;
+  # then (a)-(c) in the other anti-aliasing mode (sample-rate shading); then one size only,
+  # small and large, to see what scales with pixels and what with triangles.
+  for v in "a --pack off" "a --barycentrics off" "abc --aa shading --n 10000,100000" \
+           "acd --sizes 8 --n 100000" "acd --sizes 64 --n 100000"; do
     set -- $v
-    bin/meshtext-bench --paths a --aa $1 --barycentrics $2 --json "$out/h100_a_$1_$2.json" > "$out/h100_a_$1_$2.txt" 2>&1
-    echo "meshtext-bench --aa $1 --barycentrics $2 exit=$?"; grep -E '^\(a\)|^meshtext' "$out/h100_a_$1_$2.txt"
+    name=${tag}_$(echo "$v" | tr -d ' -' | tr ',' '_')
+    bin/meshtext-bench --b-max-n 100000 --paths "$@" --json "$out/$name.json" > "$out/$name.txt" 2>&1
+    echo "meshtext-bench --paths $v exit=$?"; grep -E '^\([abcd]\)|^meshtext' "$out/$name.txt"
   done
-  # Back even if later steps time out; the device tool returns at most 8 files, so the rest
-  # travel in results.tgz.
-  cp "$out/h100.json" "$out/h100.png" "$out/h100.txt" "$final/" 2>/dev/null
 fi
-for t in test_frames test_text_renderer test_text_quality test_scene_render test_text_system; do
+for t in test_device test_golden_paren test_text_renderer test_text_quality test_perf test_text_system test_vector \
+         test_limits test_frames test_scene_render; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""
   [ $t = test_text_system ] && filter="--gtest_filter=TextSystemTest.*"  # the rest is CPU-only (hb-shape)
-  bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
-  grep -E '^\[(samples|resolve|baseline|emulated|extension|text_)|^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage|emulated vs|mesh vs|n=|task=)|FAILED|PASSED|validation' "$out/$t.log" | grep -v '^\[ RUN'
+  MESHTEXT_BENCH=bin/meshtext-bench bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
+  grep -E '^\[(samples|resolve|baseline|emulated|extension|text_|packed|paths|capture|indirect|limit)|^(device|driver|vulkan|task|mesh|barycentrics|sample counts|pipeline|timestamps|maxStorage|emulated vs|mesh vs|n=|components=)|FAILED|PASSED|validation' "$out/$t.log" | grep -v '^\[ RUN' | head -60
 done
 bin/meshtext-demo --validation -o "$out/paren.png"
 [ -x bin/meshtext-scene-labels ] && bin/meshtext-scene-labels --frames 30 --capture "$out/scene.png" --validation
-# AA modes: one invocation per sample vs per pixel with gl_SampleMask, both barycentric paths.
-text=$(head -c 4000 /usr/share/common-licenses/GPL-3 | tr '\n' ' ' | fold -w 150)
-text="$text
-$text"
-font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
-for msaa in 4 8; do
-  for aa in shading mask; do
-    for bary in off on; do
-      printf 'msaa=%s aa=%s barycentrics=%s ' $msaa $aa $bary
-      bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --aa $aa \
-        --barycentrics $bary --frames 15 --stats --text "$text" -o "$out/aa_${msaa}_${aa}_${bary}.png"
-    done
-  done
-  printf 'msaa=%s vertex-baseline ' $msaa
-  bin/meshtext-render --font $font --size 14 --width 1920 --height 1080 --msaa $msaa --path vertex \
-    --frames 15 --stats --text "$text" -o "$out/aa_${msaa}_vertex.png"
-done
 tar -C "$out" -czf "$final/results.tgz" .
 echo "results: $final/results.tgz"

@@ -15,6 +15,8 @@
 // 0.007-0.023 on lavapipe); at 8x, curves flattened or offset badly would show as runs of
 // wrong pixels along every edge. The references are made at run time from the committed
 // SVG files (nothing hand-made is committed; rsvg-convert comes with scripts/setup.sh).
+#include <memory>
+#include <functional>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -391,6 +393,10 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
   pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // blend in sRGB-encoded values, as cairo does
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
+  // Destroyed on every way out (a failed assertion too: the validation layer reports what
+  // a test leaves behind at device destruction).
+  const std::unique_ptr<TextSystem, std::function<void(TextSystem*)>> owner(
+      &**sys, [&](TextSystem* s) { destroyTextSystem(*ctx, *s); });
   std::vector<std::string> warnings;
   auto art = addSystemSvg(**sys, path, &warnings);
   ASSERT_TRUE(art) << art.error();
@@ -423,7 +429,6 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
                     << "), flat pixels off " << e.flatBad;
     if (!ok || std::getenv("MESHTEXT_SVG_IMAGES")) writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + std::to_string(int(zoom)) + "x", got.image, *ref);
   }
-  destroyTextSystem(*ctx, **sys);
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, SvgGolden,
