@@ -8,7 +8,8 @@
 #ifndef MESHTEXT_SHARED_H
 #define MESHTEXT_SHARED_H
 
-// ---- Glyphlet limits (DESIGN.md §2): one mesh workgroup draws one glyphlet. -------------
+// ---- Glyphlet limits (DESIGN.md §2): one mesh workgroup's outputs hold a glyphlet (or a
+// pack of small ones, text.task.glsl). ---------------------------------------------------
 // 64 vertices / 124 triangles: the AMD GPUOpen mesh-shader font paper's choice; 124 keeps a
 // glyphlet's primitive output under 128 and its local indices in 8 bits.
 #define MT_GLYPHLET_MAX_VERTICES 64

@@ -1,5 +1,6 @@
 // GlyphMesh -> glyphlets of <= MT_GLYPHLET_MAX_VERTICES vertices / MT_GLYPHLET_MAX_TRIANGLES
-// triangles (DESIGN.md §2: one mesh workgroup per glyphlet).
+// triangles (DESIGN.md §2: at most one mesh workgroup's outputs; the task shader packs several
+// small ones into one workgroup, text.task.glsl).
 //
 // Greedy growth over triangle adjacency, in the spirit of meshoptimizer's meshlet builder
 // (zeux/meshoptimizer, clusterizer.cpp) without its cost function: a glyphlet starts at the
