@@ -154,6 +154,10 @@ static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 &&
 constexpr uint packTriangle(uint i0, uint i1, uint i2, uint type, uint paint = 0) {
   return i0 | (i1 << 8) | (i2 << 16) | (type << MT_TRI_TYPE_SHIFT) | (paint << MT_TRI_PAINT_SHIFT);
 }
+// GpuGlyphEntry::firstGlyphletSize and back.
+constexpr uint packGlyphletSize(uint vertexCount, uint triangleCount) { return vertexCount | (triangleCount << 8); }
+constexpr uint glyphletSizeVertices(uint size) { return size & 0xffu; }
+constexpr uint glyphletSizeTriangles(uint size) { return (size >> 8) & 0xffu; }
 constexpr uint triangleType(uint word) { return (word >> MT_TRI_TYPE_SHIFT) & 3u; }
 constexpr uint trianglePaint(uint word) { return word >> MT_TRI_PAINT_SHIFT; }
 }  // namespace meshtext::gpu

@@ -148,18 +148,6 @@ gpu::GpuGlyphEntry glyphEntry(const GlyphTables& tables, uint32_t globalIndex) {
   return e;
 }
 
-// Triangles of a glyph: what the clipping-primitives counter finds when it is in view.
-uint64_t glyphTriangles(const GlyphTables& tables, uint32_t globalIndex) {
-  const gpu::GpuGlyphEntry e = glyphEntry(tables, globalIndex);
-  uint64_t n = 0;
-  for (uint32_t g = e.firstGlyphlet; g < e.firstGlyphlet + e.glyphletCount; ++g) {
-    gpu::GpuGlyphlet gl;
-    std::memcpy(&gl, tables.glyphlets.data() + size_t(g) * sizeof(gl), sizeof(gl));
-    n += gl.triangleCount;
-  }
-  return n;
-}
-
 // Where hudRun(x, y, sizePx) places a character's glyph, for the exact coverage reference.
 PlacedOutline placeHud(const Outline& o, double x, double y, double sizePx, double unitsPerEm, gpu::vec2 pen) {
   return {&o, sizePx / unitsPerEm, x + sizePx * pen.x, y - sizePx * pen.y};
@@ -341,7 +329,8 @@ TEST_F(Limits, HundredThousandLabels) {
   for (int d = 0; d < 10; ++d) {
     const uint32_t glyph = font.slot.base + glyphForCodepoint(font.slot.font, char32_t('0' + d));
     glyphlets += inViewDigits[d] * glyphEntry((*sys)->tables, glyph).glyphletCount;
-    primitives += inViewDigits[d] * glyphTriangles((*sys)->tables, glyph);
+    const gpu::GpuCharacter one{{0, 0}, glyph, 0};
+    primitives += inViewDigits[d] * expectedTriangles((*sys)->tables, {&one, 1});
   }
   const uint64_t task = expectedTaskInvocations(*ctx, characters);
   // What the task shader draws, by its culling repeated on the CPU, agrees with the labels

@@ -8,8 +8,8 @@
 //    one mesh draw, (c) one indirect draw, (d) one draw.
 //  - meshtext-bench --quick: its JSON has every path and N with sane values and the draw
 //    counts above.
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

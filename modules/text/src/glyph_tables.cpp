@@ -35,7 +35,7 @@ gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& g, d
   gpu::GpuGlyphEntry e{0, 0, float(1.0 / unitsPerEm), 0, {0, 0, 0, 0}};
   e.firstGlyphlet = uint32_t(tables.glyphlets.size() / sizeof(gpu::GpuGlyphlet));
   e.glyphletCount = uint32_t(g.glyphlets.size());
-  if (!g.glyphlets.empty()) e.firstGlyphletSize = g.glyphlets[0].vertexCount | (g.glyphlets[0].triangleCount << 8);
+  if (!g.glyphlets.empty()) e.firstGlyphletSize = gpu::packGlyphletSize(g.glyphlets[0].vertexCount, g.glyphlets[0].triangleCount);
   const uint32_t vertexBase = uint32_t(tables.vertices.size() / sizeof(gpu::vec2));
   const uint32_t triangleBase = uint32_t(tables.triangles.size() / sizeof(uint32_t));
   // Bounds of the glyph's vertices (they contain its curves): the task shader culls by them.

@@ -64,7 +64,9 @@ Expected<IndirectBaseline> createIndirectBaseline(const Context& ctx, const Text
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(IndirectVertex, x)},
                       {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(IndirectVertex, u)},
                       {2, 0, VK_FORMAT_R32_UINT, offsetof(IndirectVertex, type)}};
-  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(indirect_vert), desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(indirect_frag_mask) : shaderCode(indirect_frag));
+  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(indirect_vert),
+                                    desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(indirect_frag_mask)
+                                                                                  : shaderCode(indirect_frag));
   b.vertices = createBufferWithData(ctx, tables.vertices.data(), tables.vertices.size() * sizeof(IndirectVertex),
                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   b.indices = createBufferWithData(ctx, tables.indices.data(), tables.indices.size() * sizeof(uint16_t),

@@ -70,7 +70,9 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
   VertexInput input;
   input.bindings = {{0, sizeof(BaselineVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32_SFLOAT, 8}};
-  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(baseline_vert), desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(baseline_frag_mask) : shaderCode(baseline_frag));
+  b.pipeline = createVertexPipeline(ctx, pd, input, shaderCode(baseline_vert),
+                                    desc.antiAliasing == AntiAliasing::SampleMask ? shaderCode(baseline_frag_mask)
+                                                                                  : shaderCode(baseline_frag));
   const VkDeviceSize vbytes = tables.vertices.size() * sizeof(BaselineVertex);
   const VkDeviceSize ibytes = tables.indices.size() * sizeof(uint32_t);
   b.vertices = createBufferWithData(ctx, tables.vertices.data(), vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);

@@ -412,11 +412,6 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
 // glyph's glyphlet count (what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE
 // invocations each).
 uint64_t expectedGlyphlets(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters);
-// Mesh workgroups the frame launches: text.task.glsl's segments (packs of one-glyphlet
-// characters, one workgroup per glyphlet of the others), by the same greedy walk per task
-// workgroup — what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE invocations
-// each. `pack` as TextPipelineDesc::packGlyphlets; drawn[i] = 0 for a character the task
-// shader culls (empty: all drawn).
 // Triangles the frame emits for the drawn characters (all when `drawn` is empty): what the
 // clipping-primitives statistic must find when they lie inside the view.
 uint64_t expectedTriangles(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
@@ -426,6 +421,11 @@ uint64_t expectedTriangles(const GlyphTables& tables, std::span<const gpu::GpuCh
 // for the tests' expected counts (a glyph within rounding of a plane may come out otherwise).
 std::vector<uint8_t> expectedDrawn(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
                                    std::span<const gpu::GpuRun> runs, uint32_t viewportWidth, uint32_t viewportHeight);
+// Mesh workgroups the frame launches: text.task.glsl's segments (packs of one-glyphlet
+// characters, one workgroup per glyphlet of the others), by the same greedy walk per task
+// workgroup — what pipeline statistics must find, at MT_MESH_WORKGROUP_SIZE invocations
+// each. `pack` as TextPipelineDesc::packGlyphlets; drawn[i] = 0 for a character the task
+// shader culls (empty: all drawn).
 uint64_t expectedMeshWorkgroups(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
                                 bool pack = true, std::span<const uint8_t> drawn = {});
 
