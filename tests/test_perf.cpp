@@ -270,6 +270,7 @@ TEST(PerfBench, QuickRunReportsEveryPathAndN) {
       EXPECT_GE(r->at("gpu_ms").at("max").get<double>(), gpu);
       EXPECT_DOUBLE_EQ(r->at("frame_ms").get<double>(), std::max(gpu, cpu));
       EXPECT_GT(r->at("glyph_bytes").get<double>(), 0);
+      EXPECT_EQ(r->at("frames_measured").get<uint32_t>(), 10u);  // --quick: exactly --frames
       EXPECT_GE(r->at("build_ns_per_char").get<double>(), 0);
       const uint32_t draws = r->at("draws_per_frame");
       if (*path == 'b') {
@@ -281,6 +282,30 @@ TEST(PerfBench, QuickRunReportsEveryPathAndN) {
         EXPECT_DOUBLE_EQ(r->at("frame_ratio_to_a").get<double>(), 1.0);
       }
     }
+}
+
+// --min-ms: measured frames go on past --frames until they span the time asked for.
+TEST(PerfBench, MinimumTimeMeasuresMoreFrames) {
+  const std::string json = outputDir() + "/bench_min_ms.json";
+  std::remove(json.c_str());
+  const char* bench = std::getenv("MESHTEXT_BENCH");
+  const std::string cmd = std::string(bench ? bench : MESHTEXT_BENCH_EXE) +
+                          " --paths d --n 1000 --warmup 5 --frames 2 --min-ms 300 --validation --json " + json + " > " +
+                          outputDir() + "/bench_min_ms.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (output in bench_min_ms.txt)";
+  std::ifstream in(json);
+  ASSERT_TRUE(in) << json;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("results").size(), 1u);
+  const nlohmann::json& r = j.at("results")[0];
+  const uint32_t frames = r.at("frames_measured");
+  const double span = r.at("measured_ms"), wall = r.at("wall_frame_ms").at("median");
+  std::printf("[min-ms] %u frames measured in %.1f ms, %.3f ms apart\n", frames, span, wall);
+  EXPECT_GE(span, 300.0);
+  EXPECT_LE(frames, 5000u);
+  // No frame outlasts the warm-up's JIT compiles here: a 300-ms span holds several.
+  EXPECT_GT(frames, 2u);
+  EXPECT_LE(frames - 1, span / r.at("wall_frame_ms").at("min").get<double>() + 1);
 }
 
 }  // namespace

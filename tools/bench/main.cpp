@@ -8,9 +8,9 @@
 // the glyph data and the ratio to (a); a table on stdout, --json and --chart files.
 //
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
-//                  [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]
-//                  [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off]
-//                  [--validation] [--json PATH]
+//                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
+//                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask]
+//                  [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH]
 //                  [--chart PATH]
 //
 // Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
@@ -35,12 +35,17 @@ using namespace meshtext;
 
 namespace {
 
+constexpr uint32_t kMaxFrames = 5000;  // measured frames per path and N, whatever --min-ms asks
+
 struct Args {
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::string paths = "abcd";
   std::vector<uint64_t> n = {1000, 10000, 100000, 1000000};
   std::vector<float> sizes = {8, 11, 14, 18, 24, 32, 48, 64};
   uint32_t frames = 30, warmup = 5;
+  // Measured frames go on past `frames` until they span this long (at most kMaxFrames): a
+  // frame of 0.1 ms is measured a few thousand times, so its median is not one run's noise.
+  double minMs = 500;
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
@@ -54,7 +59,7 @@ struct Args {
   std::fprintf(stderr,
                "meshtext-bench: %s\n"
                "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
-               "       [--frames F] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
+               "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
                "       [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off] [--pack on|off]\n"
                "       [--validation]\n"
                "       [--json PATH] [--chart PATH]\n",
@@ -95,6 +100,7 @@ Args parse(int argc, char** argv) {
     if (f == "--quick") {
       a.n = {1000, 10000};
       a.frames = 10;
+      a.minMs = 0;
       a.warmup = 4;  // 2 per frame slot: the upload arena grows, then merges once
     } else if (f == "--paths") {
       std::string v = value(), p;
@@ -109,6 +115,7 @@ Args parse(int argc, char** argv) {
     } else if (f == "--n") a.n = parseList<uint64_t>(f, value(), 1, 1e8);
     else if (f == "--sizes") a.sizes = parseList<float>(f, value(), 1, 1024);
     else if (f == "--frames") a.frames = parseUint(f, value(), 1, 100000);
+    else if (f == "--min-ms") a.minMs = parseUint(f, value(), 0, 600000);
     else if (f == "--warmup") a.warmup = parseUint(f, value(), 0, 100000);
     else if (f == "--b-max-n") a.bMaxN = parseList<uint64_t>(f, value(), 0, 1e8).at(0);
     else if (f == "--width") a.width = parseUint(f, value(), 16, 16384);
@@ -219,6 +226,8 @@ struct Result {
   Stats gpu, cpu, build, record, submit, wall;
   double frameMs = 0;  // max(median CPU, median GPU): the pipelined frame time
   uint32_t draws = 0;  // draw calls recorded per frame
+  uint32_t frames = 0;  // frames measured (after warm-up)
+  double measuredMs = 0;  // the time they took, from the end of the warm-up
   VkDeviceSize glyphBytes = 0;
 };
 
@@ -353,10 +362,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, %u frames after %u warm-up, 2 in flight, (a)-(c) AA %s, "
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, >= %u frames and >= %.0f ms (at most %u frames) after %u warm-up, 2 in flight, (a)-(c) AA %s, "
               "(a) (u,v) from %s, glyphlets %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.warmup, sampleMask ? "sample mask" : "sample shading",
+              args.minMs, kMaxFrames, args.warmup, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
               args.pack ? "packed" : "one per mesh workgroup");
   if (args.paths.find('d') != std::string::npos)
@@ -387,11 +396,16 @@ int main(int argc, char** argv) {
         continue;
       }
       FrameRing ring = createFrameRing(ctx, ringSize);
-      const uint32_t total = args.warmup + args.frames;
-      std::vector<double> gpu(total, -1), cpu(total), build(total), record(total), submit(total), wall;
+      std::vector<double> gpu, cpu, build, record, submit, wall;
       std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
-      auto last = std::chrono::steady_clock::now();
-      for (uint32_t f = 0; f < total; ++f) {
+      auto last = std::chrono::steady_clock::now(), measuring = last;
+      for (uint32_t f = 0;; ++f) {
+        if (f == args.warmup) measuring = std::chrono::steady_clock::now();
+        if (f >= args.warmup + args.frames && (msSince(measuring) >= args.minMs || f >= args.warmup + kMaxFrames)) {
+          r.measuredMs = msSince(measuring);
+          break;
+        }
+        gpu.push_back(-1);
         const uint32_t slotIndex = ring.current;
         Frame& frame = beginFrame(ctx, ring);
         // Frame interval in the steady state: beginFrame waits for the slot's previous
@@ -438,10 +452,10 @@ int main(int argc, char** argv) {
         endRendering(ctx, frame.cmd, *target);
         const double beforeSubmit = msSince(t0);
         submitFrame(ctx, ring, frame);
-        build[f] = b;
-        record[f] = beforeSubmit - b;  // the path's commands + begin/end rendering + timestamps
-        submit[f] = frame.cpuSubmitMs;
-        cpu[f] = beforeSubmit + frame.cpuSubmitMs;
+        build.push_back(b);
+        record.push_back(beforeSubmit - b);  // the path's commands + begin/end rendering + timestamps
+        submit.push_back(frame.cpuSubmitMs);
+        cpu.push_back(beforeSubmit + frame.cpuSubmitMs);
         r.draws = draws;
       }
       waitFrames(ctx, ring);
@@ -451,10 +465,11 @@ int main(int argc, char** argv) {
       destroyFrameRing(ctx, ring);
       auto measured = [&](const std::vector<double>& v) {
         std::vector<double> out;
-        for (uint32_t f = args.warmup; f < total; ++f)
+        for (size_t f = args.warmup; f < v.size(); ++f)
           if (v[f] >= 0) out.push_back(v[f]);
         return out;
       };
+      r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
       r.gpu = stats(measured(gpu));
       r.cpu = stats(measured(cpu));
       r.build = stats(measured(build));
@@ -467,7 +482,8 @@ int main(int argc, char** argv) {
                      : p == 'c' ? indirect.bytes()
                                 : atlas.bytes();
       results.push_back(r);
-      std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms\n", p, (unsigned long long)n, r.gpu.median, r.cpu.median);
+      std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n, r.gpu.median,
+                   r.cpu.median, r.frames);
     }
   }
 
@@ -509,6 +525,8 @@ int main(int argc, char** argv) {
     j["build_ns_per_char"] = nsPerChar;
     j["frame_ms"] = r.frameMs;
     j["draws_per_frame"] = r.draws;
+    j["frames_measured"] = r.frames;
+    j["measured_ms"] = r.measuredMs;
     j["glyph_bytes"] = r.glyphBytes;
     j["gpu_ratio_to_a"] = gpuRatio;
     j["frame_ratio_to_a"] = frameRatio;
@@ -530,6 +548,7 @@ int main(int argc, char** argv) {
                      {"height", args.height},
                      {"msaa", args.msaa},
                      {"frames", args.frames},
+                     {"min_measured_ms", args.minMs},
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
                      {"anti_aliasing", sampleMask ? "mask" : "shading"},  // (a), (b), (c)
