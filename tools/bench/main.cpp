@@ -43,8 +43,9 @@ struct Args {
   std::vector<uint64_t> n = {1000, 10000, 100000, 1000000};
   std::vector<float> sizes = {8, 11, 14, 18, 24, 32, 48, 64};
   uint32_t frames = 30, warmup = 5;
-  // Measured frames go on past `frames` until they span this long (at most kMaxFrames): a
-  // frame of 0.1 ms is measured a few thousand times, so its median is not one run's noise.
+  // Measured frames go on past `frames` until they span this long (at most kMaxFrames):
+  // frames 1.4 ms apart (10^3 characters on the H100) are measured ~360 times, so the
+  // median of a sub-millisecond CPU or GPU time is not one run's noise.
   double minMs = 500;
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
@@ -362,8 +363,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, >= %u frames and >= %.0f ms (at most %u frames) after %u warm-up, 2 in flight, (a)-(c) AA %s, "
-              "(a) (u,v) from %s, glyphlets %s\n",
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, >= %u frames and >= %.0f ms (at most %u frames) after "
+              "%u warm-up, 2 in flight, (a)-(c) AA %s, (a) (u,v) from %s, glyphlets %s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
               args.minMs, kMaxFrames, args.warmup, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
@@ -401,9 +402,12 @@ int main(int argc, char** argv) {
       auto last = std::chrono::steady_clock::now(), measuring = last;
       for (uint32_t f = 0;; ++f) {
         if (f == args.warmup) measuring = std::chrono::steady_clock::now();
-        if (f >= args.warmup + args.frames && (msSince(measuring) >= args.minMs || f >= args.warmup + kMaxFrames)) {
-          r.measuredMs = msSince(measuring);
-          break;
+        if (f >= args.warmup + args.frames) {
+          const double spent = msSince(measuring);
+          if (spent >= args.minMs || f >= args.warmup + kMaxFrames) {
+            r.measuredMs = spent;
+            break;
+          }
         }
         gpu.push_back(-1);
         const uint32_t slotIndex = ring.current;
