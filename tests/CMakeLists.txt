@@ -44,6 +44,7 @@ add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES layout/test_shaping.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_text_quality SOURCES gpu/test_text_quality.cpp LABELS gpu)
+meshtext_test(test_analytic SOURCES gpu/test_analytic.cpp LABELS gpu)
 
 # ECS, transforms, cameras, glTF scenes, the scene renderer, the window .
 meshtext_test(test_ecs SOURCES engine/test_ecs.cpp LABELS cpu)

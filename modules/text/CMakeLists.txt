@@ -45,6 +45,9 @@ meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.task.glsl INCLUDES $
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.mesh.glsl INCLUDES ${include})
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.mesh.glsl INCLUDES ${include}
                 NAME text_mesh_bary DEFINES MT_BARYCENTRIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.mesh.glsl INCLUDES ${include}
+                NAME text_mesh_analytic DEFINES MT_ANALYTIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_analytic.frag.glsl INCLUDES ${include})
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES ${include})
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES ${include}
                 NAME text_frag_bary DEFINES MT_BARYCENTRIC=1)

@@ -3,7 +3,8 @@
 // drawing in the same draw, under the text.
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
-//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask]
+//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask|analytic]
+//                   [--compositing srgb|linear]
 //                   [--barycentrics auto|on|off] [--frames N] [--stats] [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
@@ -14,8 +15,9 @@
 //
 // The pen starts at (16, 16 + ascender) px; '\n' breaks lines (line advance = ascender -
 // descender + line gap); black on white unless --color; the canvas fits the text plus
-// 16 px margins unless --width/--height are given. The target is sRGB: blending happens in
-// linear space. Exit codes: 0 done, 1 a device or font error, 2 bad arguments, 3 invalid
+// 16 px margins unless --width/--height are given. --compositing srgb (the default) blends in
+// sRGB-encoded values on a UNORM target, as FreeType-based toolkits and librsvg do; linear
+// blends in linear light on an sRGB target. Exit codes: 0 done, 1 a device or font error, 2 bad arguments, 3 invalid
 // UTF-8 (the image is still written, with U+FFFD in place of the bad bytes).
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,8 @@ struct Args {
   uint32_t msaa = 4;
   float color[4] = {0, 0, 0, 1};  // sRGB-encoded RGBA
   bool vertexPath = false;
-  std::string aa = "auto";
+  std::string aa = "auto";  // auto | shading | mask | analytic
+  Compositing compositing = Compositing::Srgb;
   bool stats = false;
   bool validation = false;
   uint32_t frames = 1;                // > 1: render that many frames, --stats reports the median GPU time
@@ -65,11 +68,15 @@ constexpr const char* kUsage =
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
     "                              or with --svg the drawing's width x height)\n"
     "  --msaa N                    samples per pixel: 1, 2, 4 or 8, as the device offers (default 4)\n"
-    "  --color RRGGBBAA            the text's colour, sRGB, hex (default 000000ff: black); blended in linear space\n"
+    "  --color RRGGBBAA            the text's colour, sRGB, hex (default 000000ff: black)\n"
     "  --path mesh|vertex          mesh: one mesh-shader draw; vertex: one indirect vertex-pipeline draw\n"
     "                              (default mesh)\n"
-    "  --aa auto|shading|mask      shading: per-sample invocations; mask: one per pixel writing gl_SampleMask;\n"
-    "                              auto: mask on GPUs, shading on CPU devices (default auto)\n"
+    "  --aa auto|shading|mask|analytic\n"
+    "                              shading: per-sample invocations; mask: one per pixel writing gl_SampleMask;\n"
+    "                              analytic: one quad per glyph, the exact area of each pixel (any --msaa, 1\n"
+    "                              included); auto: mask on GPUs, shading on CPU devices (default auto)\n"
+    "  --compositing srgb|linear   srgb: blend in sRGB-encoded values (UNORM target), as FreeType-based toolkits,\n"
+    "                              browsers and librsvg do; linear: in linear light (sRGB target) (default srgb)\n"
     "  --barycentrics auto|on|off  the mesh path's (u,v): on: VK_KHR_fragment_shader_barycentric (exit 1 where\n"
     "                              missing), off: the emulated per-primitive matrix; auto: the extension where\n"
     "                              offered (default auto)\n"
@@ -129,8 +136,13 @@ Args parse(int argc, char** argv) {
       a.vertexPath = v == "vertex";
     } else if (f == "--aa") {
       const std::string v = value();
-      if (v != "auto" && v != "shading" && v != "mask") usage("--aa is auto, shading or mask, got '" + v + "'");
+      if (v != "auto" && v != "shading" && v != "mask" && v != "analytic")
+        usage("--aa is auto, shading, mask or analytic, got '" + v + "'");
       a.aa = v;
+    } else if (f == "--compositing") {
+      const std::string v = value();
+      if (v != "srgb" && v != "linear") usage("--compositing is srgb or linear, got '" + v + "'");
+      a.compositing = v == "srgb" ? Compositing::Srgb : Compositing::Linear;
     } else if (f == "--stats") a.stats = true;
     else if (f == "--validation") a.validation = true;
     else if (f == "--frames") a.frames = std::max(1u, parseUint(f, value()));
@@ -144,6 +156,7 @@ Args parse(int argc, char** argv) {
   if (a.font.empty() && a.svg.empty()) usage("--font or --svg is required");
   if (!a.font.empty() && a.size <= 0) usage("--size is required");
   if (!a.svg.empty() && a.vertexPath) usage("--svg draws with --path mesh only");
+  if (a.aa == "analytic" && a.vertexPath) usage("--aa analytic draws with --path mesh only");
   if (a.output.empty()) usage("-o is required");
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
@@ -218,7 +231,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   Context& c = **ctx;
-  RenderTargetDesc rd{width, height, VkSampleCountFlagBits(args.msaa), VK_FORMAT_R8G8B8A8_SRGB};
+  const VkFormat format = args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+  RenderTargetDesc rd{width, height, VkSampleCountFlagBits(args.msaa), format};
   auto target = createRenderTarget(c, rd);
   if (!target) {
     std::fprintf(stderr, "meshtext-render: %s\n", target.error().c_str());
@@ -228,9 +242,11 @@ int main(int argc, char** argv) {
   pd.colorFormat = rd.colorFormat;
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
-  pd.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(c)
-                    : args.aa == "mask" ? AntiAliasing::SampleMask
-                                        : AntiAliasing::SampleShading;
+  pd.compositing = args.compositing;
+  pd.antiAliasing = args.aa == "auto"       ? defaultAntiAliasing(c)
+                    : args.aa == "mask"     ? AntiAliasing::SampleMask
+                    : args.aa == "analytic" ? AntiAliasing::Analytic
+                                            : AntiAliasing::SampleShading;
   if (args.barycentrics == "on" && !c.features.barycentrics) {
     std::fprintf(stderr, "meshtext-render: %s has no VK_KHR_fragment_shader_barycentric\n", c.properties.deviceName);
     return 1;
@@ -238,19 +254,20 @@ int main(int argc, char** argv) {
   pd.path = c.features.barycentrics && args.barycentrics != "off" ? BarycentricPath::Extension
                                                                   : BarycentricPath::Emulated;
 
-  // Premultiplied linear colour.
-  const gpu::vec4 p = premultipliedColor(args.color, 1.0f, true);
-  const float linear[4] = {p.x, p.y, p.z, p.w};
+  // Premultiplied, linear or sRGB-encoded as the target blends.
+  const bool linearColors = linearRunColors(pd.compositing, pd.colorFormat);
+  const gpu::vec4 p = premultipliedColor(args.color, 1.0f, linearColors);
+  const float color[4] = {p.x, p.y, p.z, p.w};
   // Run 0 is the text; the drawing's shapes follow, one run each, drawn first and farther
   // (depths 0.9 down to 0.6), so the text lies on top and every shape blends over the last.
   std::vector<gpu::GpuRun> runs = {
-      hudRun(16.0f, float(16 + text.ascender * args.size), float(args.size), width, height, linear, 0.5f)};
+      hudRun(16.0f, float(16 + text.ascender * args.size), float(args.size), width, height, color, 0.5f)};
   std::vector<gpu::GpuCharacter> chars;
   if (!args.svg.empty()) {
     std::vector<std::string> errors;
     const ArtSlot art = addDrawing(tables, drawing, args.svg, &errors);
     for (const std::string& e : errors) std::fprintf(stderr, "meshtext-render: %s\n", e.c_str());
-    appendHudArt(art, fitViewBox(art, width, height), 1.0f, true, width, height, 0.9f,
+    appendHudArt(art, fitViewBox(art, width, height), 1.0f, linearColors, width, height, 0.9f,
                  0.3f / float(art.colors.size() + 1), chars, runs);
   }
   chars.insert(chars.end(), textChars.begin(), textChars.end());

@@ -78,7 +78,11 @@ TEST(ShaderLayout, TaskShaderTablesAndPushConstantsMatchTheSharedHeader) {
                  {"glyphletCount", offsetof(gpu::GpuGlyphEntry, glyphletCount)},
                  {"invUnitsPerEm", offsetof(gpu::GpuGlyphEntry, invUnitsPerEm)},
                  {"firstGlyphletSize", offsetof(gpu::GpuGlyphEntry, firstGlyphletSize)},
-                 {"bounds", offsetof(gpu::GpuGlyphEntry, bounds)}});
+                 {"bounds", offsetof(gpu::GpuGlyphEntry, bounds)},
+                 {"firstBand", offsetof(gpu::GpuGlyphEntry, firstBand)},
+                 {"bandCount", offsetof(gpu::GpuGlyphEntry, bandCount)},
+                 {"bandScale", offsetof(gpu::GpuGlyphEntry, bandScale)},
+                 {"pad0", offsetof(gpu::GpuGlyphEntry, pad0)}});
   expectMembers(j, "GpuCharacter",
                 {{"pen", offsetof(gpu::GpuCharacter, pen)},
                  {"glyph", offsetof(gpu::GpuCharacter, glyph)},
@@ -90,11 +94,29 @@ TEST(ShaderLayout, TaskShaderTablesAndPushConstantsMatchTheSharedHeader) {
                  {"glyphlets", offsetof(gpu::TextPush, glyphlets)},
                  {"vertices", offsetof(gpu::TextPush, vertices)},
                  {"triangles", offsetof(gpu::TextPush, triangles)},
+                 {"bands", offsetof(gpu::TextPush, bands)},
+                 {"curves", offsetof(gpu::TextPush, curves)},
                  {"characterCount", offsetof(gpu::TextPush, characterCount)},
                  {"taskGroupsX", offsetof(gpu::TextPush, taskGroupsX)},
                  {"viewport", offsetof(gpu::TextPush, viewport)}});
   expectStride(j, "EntryRef", sizeof(gpu::GpuGlyphEntry));
   expectStride(j, "CharacterRef", sizeof(gpu::GpuCharacter));
+}
+
+TEST(ShaderLayout, AnalyticTablesMatchTheSharedHeader) {
+  const auto j = reflect("text_analytic_frag.spv");
+  expectMembers(j, "GpuBand",
+                {{"firstCurve", offsetof(gpu::GpuBand, firstCurve)},
+                 {"curveCount", offsetof(gpu::GpuBand, curveCount)}});
+  expectMembers(j, "GpuCurve",
+                {{"a", offsetof(gpu::GpuCurve, a)},
+                 {"c", offsetof(gpu::GpuCurve, c)},
+                 {"b", offsetof(gpu::GpuCurve, b)},
+                 {"firstBand", offsetof(gpu::GpuCurve, firstBand)},
+                 {"pad0", offsetof(gpu::GpuCurve, pad0)}});
+  expectStride(j, "BandRef", sizeof(gpu::GpuBand));
+  expectStride(j, "CurveRef", sizeof(gpu::GpuCurve));
+  expectStride(j, "EntryRef", sizeof(gpu::GpuGlyphEntry));
 }
 
 }  // namespace

@@ -23,12 +23,7 @@
 namespace meshtext::test {
 namespace {
 
-struct Case {
-  const char* name;
-  const char* font;
-  const char* text;
-};
-const Case kCases[] = {
+const TextCase kCases[] = {
     {"latin", fonts::kDejaVuSans, "AVAWAY Ta office fi"},
     {"accents", fonts::kDejaVuSerif,
      "\xC3\x87\x61 \xC3\xA9t\xC3\xA9 d\xC3\xA9j\xC3\xA0 \xC3\xB1\xC3\xBC \xC3\x85\xC5\x91"},
@@ -74,7 +69,7 @@ class TextQuality : public VulkanTest {};
 TEST_F(TextQuality, SamplesAgreeWithTheExactOutlineTest) {
   for (BarycentricPath path : {BarycentricPath::Emulated, BarycentricPath::Extension}) {
     if (path == BarycentricPath::Extension && !ctx->features.barycentrics) continue;
-    for (const Case& c : kCases)
+    for (const TextCase& c : kCases)
       for (double size : kSizes) {
         TextScene s;
         ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
@@ -125,7 +120,7 @@ TEST_P(TextQualityModes, ResolveMatchesExactSamplesAndFreeType) {
   if (path == BarycentricPath::Extension && !ctx->features.barycentrics) GTEST_SKIP() << "no barycentrics";
   if (!(ctx->limits.colorSampleCounts & samples)) GTEST_SKIP() << samples << "x MSAA not offered";
   const auto count = VkSampleCountFlagBits(samples);
-  for (const Case& c : kCases)
+  for (const TextCase& c : kCases)
     for (double size : kSizes) {
       TextScene s;
       ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
@@ -188,7 +183,7 @@ TEST_F(TextQuality, TranslucentOverlapsHaveNoDarkerSeams) {
 }
 
 TEST_F(TextQuality, VertexBaselineGivesTheSameImage) {
-  for (const Case& c : kCases) {
+  for (const TextCase& c : kCases) {
     TextScene s;
     ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
     auto sceneGuard = atScopeExit([&] { destroyTextScene(s); });
@@ -208,7 +203,7 @@ TEST_F(TextQuality, VertexBaselineGivesTheSameImage) {
 // placed at `sizePx` per em.
 template <class F>
 void forCasesAndModes(Context& ctx, float sizePx, F&& body) {
-  for (const Case& c : kCases)
+  for (const TextCase& c : kCases)
     for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::SampleMask}) {
       TextScene s;
       ASSERT_TRUE(loadTextScene(ctx, s, c.font, c.text));
@@ -223,7 +218,7 @@ void forCasesAndModes(Context& ctx, float sizePx, F&& body) {
 // Glyphlets packed several to a mesh workgroup or one each: the same triangles in the same
 // order, so the same image, pixel for pixel (in both anti-aliasing modes).
 TEST_F(TextQuality, PackedGlyphletsGiveTheSameImage) {
-  forCasesAndModes(*ctx, 27, [&](const Case& c, TextScene& s, RenderOptions o) {
+  forCasesAndModes(*ctx, 27, [&](const TextCase& c, TextScene& s, RenderOptions o) {
     o.path = defaultBarycentricPath(*ctx);
     const auto packed = renderTextScene(s, o);
     o.packGlyphlets = false;
@@ -246,7 +241,7 @@ namespace {
 // barycentrics).
 TEST_F(TextQuality, BarycentricPathsGiveTheSameImage) {
   if (!ctx->features.barycentrics) GTEST_SKIP() << "device has no VK_KHR_fragment_shader_barycentric";
-  forCasesAndModes(*ctx, 33, [&](const Case& c, TextScene& s, RenderOptions o) {
+  forCasesAndModes(*ctx, 33, [&](const TextCase& c, TextScene& s, RenderOptions o) {
     const auto emulated = renderTextScene(s, o);
     o.path = BarycentricPath::Extension;
     const auto bary = renderTextScene(s, o);
@@ -277,6 +272,7 @@ TEST_F(TextQuality, SrgbTargetsBlendInLinearSpace) {
   TextPipelineDesc pd;
   pd.colorFormat = desc.colorFormat;
   pd.samples = desc.samples;
+  pd.compositing = Compositing::Linear;
   auto pipeline = createTextPipeline(*ctx, pd);
   ASSERT_TRUE(pipeline) << pipeline.error();
   auto pipelineGuard = atScopeExit([&] { destroyTextPipeline(*ctx, *pipeline); });

@@ -16,6 +16,13 @@
 
 namespace meshtext::test {
 
+// A named string in a font, for tests that loop over several.
+struct TextCase {
+  const char* name;
+  const char* font;
+  const char* text;
+};
+
 struct TextScene {
   Context* ctx = nullptr;
   Font font;

@@ -206,7 +206,9 @@ TEST_F(Faults, DeviceLostAtSubmitIsReportedAndNothingWaits) {
   EXPECT_VULKAN_ERROR(waitFrames(*ctx, ring), VK_ERROR_DEVICE_LOST, "cannot wait for frames");
   Registry more;
   addText(more, "new glyphs: xyz", sans);
-  EXPECT_VULKAN_ERROR(prepareText(*ctx, *sys, more, view), VK_ERROR_DEVICE_LOST, "cannot record a one-shot");
+  // (The first Vulkan call of the upload fails: growing a table waits for the queue, else the
+  // one-shot copy refuses to record.)
+  EXPECT_VULKAN_ERROR(prepareText(*ctx, *sys, more, view), VK_ERROR_DEVICE_LOST, "VK_ERROR_DEVICE_LOST");
   EXPECT_LT(timer.elapsedMs(), 1000.0);
   shutDown();
 }

@@ -63,6 +63,8 @@ Expected<VertexBaseline> createVertexBaseline(const Context& ctx, const TextPipe
                                               const BaselineTables& tables) {
   if (!(ctx.limits.colorSampleCounts & desc.samples))
     return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName};
+  if (desc.antiAliasing == AntiAliasing::Analytic)
+    return Error{"analytic anti-aliasing is drawn by the mesh-shader text pipeline only, not the vertex baseline"};
   VertexBaseline b;
   b.desc = desc;
   b.glyphs = tables.glyphs;

@@ -3,6 +3,9 @@
 // segment by binary search, places its glyphlets' vertices with their runs' transforms, and
 // emits the triangles with a per-primitive word (type, clip flag, run) and, for the
 // emulated-barycentric path, the 2x3 matrices taking glyph-local position to (u,v).
+// MT_ANALYTIC (analytic anti-aliasing, docs/DESIGN.md §1): instead of its triangles, each
+// character is one quad, its bounds widened by a pixel in screen space, whose fragments
+// integrate the glyph's coverage (text_analytic.frag.glsl).
 #version 460
 #extension GL_EXT_mesh_shader : require
 #extension GL_EXT_buffer_reference : require
@@ -15,7 +18,12 @@
 #error "one mesh invocation per character of the task workgroup loads the segment's items"
 #endif
 layout(local_size_x = MT_MESH_WORKGROUP_SIZE) in;
+#ifdef MT_ANALYTIC
+// 4 vertices and 2 triangles a character: 16 a workgroup (the task shader packs by 4 / 2).
+layout(triangles, max_vertices = MT_GLYPHLET_MAX_VERTICES, max_primitives = MT_GLYPHLET_MAX_VERTICES / 2) out;
+#else
 layout(triangles, max_vertices = MT_GLYPHLET_MAX_VERTICES, max_primitives = MT_GLYPHLET_MAX_TRIANGLES) out;
+#endif
 
 taskPayloadSharedEXT TextPayload payload;
 
@@ -28,7 +36,10 @@ taskPayloadSharedEXT TextPayload payload;
 // nothing else; the emulated one adds glyph-local position and the (u,v) matrix.
 layout(location = 0) flat out vec4 outColor[];                  // premultiplied linear RGBA
 layout(location = 1) perprimitiveEXT flat out uint outWord[];   // MT_PRIM_* fields
-#ifndef MT_BARYCENTRIC
+#if defined(MT_ANALYTIC)
+layout(location = 2) out vec2 outLocal[];                            // glyph-local position, font units
+layout(location = 3) perprimitiveEXT flat out uint outCharacter[];   // index into the frame's characters
+#elif !defined(MT_BARYCENTRIC)
 layout(location = 2) out vec2 outLocal[];                       // glyph-local position, font units
 layout(location = 3) perprimitiveEXT out vec3 outU[];           // u = dot(xy, local) + z
 layout(location = 4) perprimitiveEXT out vec3 outV[];           // v = dot(xy, local) + z
@@ -43,6 +54,24 @@ shared uint itemTriangleBase[MT_TASK_WORKGROUP_SIZE];
 shared uint itemRun[MT_TASK_WORKGROUP_SIZE];
 shared uint itemWord[MT_TASK_WORKGROUP_SIZE];  // the per-primitive word without the type
 shared vec4 itemPlacement[MT_TASK_WORKGROUP_SIZE];  // pen.xy, invUnitsPerEm
+#ifdef MT_ANALYTIC
+shared vec4 itemBounds[MT_TASK_WORKGROUP_SIZE];     // the glyph's bounds, font units
+shared uint itemCharacter[MT_TASK_WORKGROUP_SIZE];  // index into the frame's characters
+
+// An upper bound of one pixel's length in glyph-local units at `local` (the Frobenius norm of
+// the inverse Jacobian of pixel position by local position), at most `size`: how far a
+// corner of the quad moves out so that it holds every pixel whose box the glyph reaches.
+float pixelInLocal(mat4 transform, vec4 place, vec2 local, float size) {
+  vec4 c = transform * vec4(place.xy + local * place.z, 0.0, 1.0);
+  if (c.w <= 0.0) return 0.0;  // behind the eye: the rasterizer clips the quad there
+  vec4 dx = transform[0] * place.z, dy = transform[1] * place.z;
+  vec2 h = 0.5 * pc.viewport / (c.w * c.w);
+  vec2 jx = h * (dx.xy * c.w - c.xy * dx.w), jy = h * (dy.xy * c.w - c.xy * dy.w);
+  float det = abs(jx.x * jy.y - jx.y * jy.x);
+  float f = sqrt(dot(jx, jx) + dot(jy, jy));
+  return f >= det * size ? size : f / det;
+}
+#endif
 
 // Largest item k in [0, n) with start[k] <= i.
 #define FIND_ITEM(start, i, n, k)          \
@@ -75,11 +104,18 @@ void main() {
     uint k = bitCount(mask & ((1u << lane) - 1u));
     GpuCharacter c = CharacterRef(pc.characters).c[payload.firstCharacter + lane];
     GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
+#ifdef MT_ANALYTIC
+    itemVertexStart[k + 1u] = 4u;
+    itemTriangleStart[k + 1u] = 2u;
+    itemBounds[k] = e.bounds;
+    itemCharacter[k] = payload.firstCharacter + lane;
+#else
     GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.firstGlyphlet + glyphletInGlyph];
     itemVertexStart[k + 1u] = g.vertexCount;  // counts first; summed below
     itemTriangleStart[k + 1u] = g.triangleCount;
     itemVertexBase[k] = g.vertexBase;
     itemTriangleBase[k] = g.triangleBase;
+#endif
     itemRun[k] = c.run;
     bool clipped = (RunRef(pc.runs).r[c.run].flags & MT_RUN_CLIP) != 0u;
     itemWord[k] = (clipped ? MT_PRIM_CLIP : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
@@ -100,8 +136,30 @@ void main() {
   barrier();
   uint vertexCount = itemVertexStart[items], triangleCount = itemTriangleStart[items];
   SetMeshOutputsEXT(vertexCount, triangleCount);
-  VertexRef verts = VertexRef(pc.vertices);
   RunRef runs = RunRef(pc.runs);
+#ifdef MT_ANALYTIC
+  for (uint i = lane; i < vertexCount; i += MT_MESH_WORKGROUP_SIZE) {
+    // Corner i & 3 of character i / 4's quad: bit 0 right, bit 1 top.
+    uint k = i >> 2u;
+    vec4 b = itemBounds[k], place = itemPlacement[k];
+    GpuRun run = runs.r[itemRun[k]];
+    vec2 side = vec2((i & 1u) != 0u ? 1.0 : -1.0, (i & 2u) != 0u ? 1.0 : -1.0);
+    vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
+    local += side * pixelInLocal(run.transform, place, local, max(b.z - b.x, b.w - b.y));
+    vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
+    if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
+    gl_MeshVerticesEXT[i].gl_Position = p;
+    outColor[i] = run.color;
+    outLocal[i] = local;
+  }
+  for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
+    uint k = i >> 1u, v = 4u * k;
+    gl_PrimitiveTriangleIndicesEXT[i] = (i & 1u) == 0u ? uvec3(v, v + 1u, v + 3u) : uvec3(v, v + 3u, v + 2u);
+    outWord[i] = itemWord[k];
+    outCharacter[i] = itemCharacter[k];
+  }
+#else
+  VertexRef verts = VertexRef(pc.vertices);
 
   for (uint i = lane; i < vertexCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k;
@@ -143,4 +201,5 @@ void main() {
     outV[i] = V;
 #endif
   }
+#endif
 }

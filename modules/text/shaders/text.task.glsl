@@ -19,6 +19,8 @@
 layout(local_size_x = MT_TASK_WORKGROUP_SIZE) in;
 // false: every glyphlet in a workgroup of its own (meshtext-bench --pack off measures both).
 layout(constant_id = 1) const bool kPack = true;
+// Analytic anti-aliasing: every visible character is one quad of 4 vertices and 2 triangles.
+layout(constant_id = 3) const bool kAnalytic = false;
 
 taskPayloadSharedEXT TextPayload payload;
 shared uint counts[MT_TASK_WORKGROUP_SIZE];  // glyphlets launched per character (0: none)
@@ -57,8 +59,8 @@ void main() {
     GpuCharacter c = CharacterRef(pc.characters).c[index];
     GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
     if (e.glyphletCount != 0u && !culled(c, e, RunRef(pc.runs).r[c.run])) {
-      count = e.glyphletCount;
-      size = e.firstGlyphletSize;
+      count = kAnalytic ? 1u : e.glyphletCount;
+      size = kAnalytic ? (4u | (2u << 8)) : e.firstGlyphletSize;
     }
   }
   counts[gl_LocalInvocationIndex] = count;

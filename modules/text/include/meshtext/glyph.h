@@ -70,10 +70,19 @@ struct MeshTriangle {
   TriangleType type;
 };
 
+// A piece of the resolved boundary, fill on its left: a quadratic (a, c, b), or a line with c
+// its midpoint. Font units, as the GPU sees them (analytic anti-aliasing reads these).
+struct BoundaryCurve {
+  gpu::vec2 a, c, b;
+};
+
 // Shared vertices: a vertex used by solid and curve triangles is stored once.
 struct GlyphMesh {
   std::vector<gpu::vec2> vertices;  // font units
   std::vector<MeshTriangle> triangles;
+  // The fill region's boundary after resolution (before curve splitting): non-crossing
+  // pieces whose signed area integral is the glyph's exact coverage (docs/DESIGN.md §1).
+  std::vector<BoundaryCurve> boundary;
 };
 
 // A glyph's glyphlets in GPU form: vertex and triangle arrays with glyphlet ranges into them
@@ -82,6 +91,7 @@ struct GlyphletMesh {
   std::vector<gpu::vec2> vertices;
   std::vector<uint32_t> triangles;  // gpu::packTriangle words, local indices
   std::vector<gpu::GpuGlyphlet> glyphlets;
+  std::vector<BoundaryCurve> boundary;  // GlyphMesh::boundary
 };
 
 // Packs a mesh that already fits one glyphlet (<= 64 vertices, <= 124 triangles). Returns an

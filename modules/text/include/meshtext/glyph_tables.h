@@ -22,14 +22,16 @@ struct GlyphTables {
   std::vector<gpu::GpuGlyphlet> glyphlets;  // absolute vertex / triangle bases
   std::vector<gpu::vec2> vertices;          // glyph-local font units
   std::vector<uint32_t> triangles;          // triangle words (gpu::packTriangle)
+  std::vector<gpu::GpuBand> bands;          // analytic anti-aliasing: per glyph, its bands
+  std::vector<gpu::GpuCurve> curves;        // the bands' boundary curves, glyph-local font units
   // Entries rewritten in place since the last GPU sync, [dirtyBegin, dirtyEnd) in entries;
-  // the other three tables only ever grow.
+  // the other tables only ever grow.
   size_t dirtyBegin = SIZE_MAX, dirtyEnd = 0;
 };
 
-// Sizes in bytes of the four tables at some moment (what the GPU already has).
+// Sizes in bytes of the tables at some moment (what the GPU already has).
 struct GlyphTablesSize {
-  size_t entries = 0, glyphlets = 0, vertices = 0, triangles = 0;
+  size_t entries = 0, glyphlets = 0, vertices = 0, triangles = 0, bands = 0, curves = 0;
 };
 GlyphTablesSize glyphTablesSize(const GlyphTables& tables);
 
@@ -38,17 +40,19 @@ struct ByteRange {
 };
 // What is new in each table since `since` (offset = since's size, size = what was added).
 struct GlyphTablesUpload {
-  ByteRange entries, glyphlets, vertices, triangles;
+  ByteRange entries, glyphlets, vertices, triangles, bands, curves;
 };
 GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& since);
 
-// Appends one glyph's glyphlets, vertices and triangles (not its entry) and returns the entry
-// that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).
+// Appends one glyph's glyphlets, vertices and triangles, and its boundary in bands (not its
+// entry), and returns the entry that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).
 gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& glyph, double unitsPerEm);
 void setGlyphEntry(GlyphTables& tables, uint32_t globalIndex, const gpu::GpuGlyphEntry& entry);
 // Appends one font: glyphs[id] is glyph id's glyphlets (missing ids past glyphs.size(), up to
 // glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
 // glyph index = base + glyph id.
+// The number of bands for a boundary of `curves` pieces: about 4 curves a band, 1 to 16.
+uint32_t bandCountFor(size_t curves);
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount, double unitsPerEm);
 
 // ---- Glyphs built on first use (gpu/glyph_cache.cpp) ----------------------------------------

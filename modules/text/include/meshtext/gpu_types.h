@@ -73,6 +73,30 @@ MT_STRUCT(GpuGlyphEntry) {
   float invUnitsPerEm;     // 1 / the font's unitsPerEm: font units -> em
   uint firstGlyphletSize;  // the first glyphlet's vertexCount | triangleCount << 8 (task-shader packing)
   vec4 bounds;             // xMin, yMin, xMax, yMax of the glyph's vertices, font units (culling)
+  // Analytic anti-aliasing (docs/DESIGN.md §1): the glyph's resolved boundary in bandCount
+  // horizontal bands of equal height from bounds.y; band of y = (y - bounds.y) * bandScale.
+  uint firstBand;   // into the band table
+  uint bandCount;   // 0: no boundary curves (empty glyph)
+  float bandScale;  // bands per font unit
+  uint pad0;
+};
+
+// Analytic anti-aliasing: one horizontal band of a glyph, the curves that reach into it.
+MT_STRUCT(GpuBand) {
+  uint firstCurve;  // into the curve table
+  uint curveCount;
+};
+
+// One piece of a glyph's resolved boundary (fill on its left): a quadratic (a, c, b), a line
+// with c its midpoint; glyph-local font units. A curve that spans several bands is stored in
+// each; firstBand (the lowest, relative to the glyph) lets a pixel that reads several bands
+// count it once.
+MT_STRUCT(GpuCurve) {
+  vec2 a;
+  vec2 c;
+  vec2 b;
+  uint firstBand;
+  uint pad0;
 };
 
 // Per-frame: one record per character (docs/DESIGN.md §2).
@@ -104,6 +128,8 @@ MT_STRUCT(TextPush) {
   MT_ADDRESS glyphlets;   // GpuGlyphlet[]
   MT_ADDRESS vertices;    // vec2[] font units
   MT_ADDRESS triangles;   // uint[] packed triangle words
+  MT_ADDRESS bands;       // GpuBand[] (analytic anti-aliasing)
+  MT_ADDRESS curves;      // GpuCurve[] (analytic anti-aliasing)
   uint characterCount;
   uint taskGroupsX;  // task grid width: workgroup id = x + y * taskGroupsX
   vec2 viewport;     // framebuffer size in pixels
@@ -127,9 +153,10 @@ MT_STRUCT(IndirectPush) {
 static_assert(sizeof(GpuIndirectCharacter) == 16 && offsetof(GpuIndirectCharacter, run) == 12);
 static_assert(sizeof(IndirectPush) == 16);
 static_assert(sizeof(GpuGlyphlet) == 16);
-static_assert(sizeof(GpuGlyphEntry) == 32 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8 &&
-              offsetof(GpuGlyphEntry, bounds) == 16);
-static_assert(sizeof(TextPush) == 64 && offsetof(TextPush, characterCount) == 48 && offsetof(TextPush, viewport) == 56);
+static_assert(sizeof(GpuGlyphEntry) == 48 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8 &&
+              offsetof(GpuGlyphEntry, bounds) == 16 && offsetof(GpuGlyphEntry, firstBand) == 32);
+static_assert(sizeof(GpuBand) == 8 && sizeof(GpuCurve) == 32 && offsetof(GpuCurve, firstBand) == 24);
+static_assert(sizeof(TextPush) == 80 && offsetof(TextPush, characterCount) == 64 && offsetof(TextPush, viewport) == 72);
 static_assert(sizeof(GpuCharacter) == 16 && offsetof(GpuCharacter, glyph) == 8);
 static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 && offsetof(GpuRun, clip) == 80 &&
               offsetof(GpuRun, flags) == 96 && offsetof(GpuRun, depth) == 100);

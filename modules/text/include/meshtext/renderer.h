@@ -29,9 +29,11 @@ inline BarycentricPath defaultBarycentricPath(const Context& ctx) {
 // ---- GPU glyph tables on the device (gpu/gpu_tables.cpp) ------------------------------------
 
 struct GpuGlyphTables {
-  Buffer entries, glyphlets, vertices, triangles;
+  Buffer entries, glyphlets, vertices, triangles, bands, curves;
   GlyphTablesSize uploaded;  // bytes already on the GPU, per table
-  VkDeviceSize bytes() const { return entries.size + glyphlets.size + vertices.size + triangles.size; }
+  VkDeviceSize bytes() const {
+    return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size;
+  }
 };
 
 // Uploads what `tables` gained since the last call (newSince(tables, gpu.uploaded)). A table that outgrows its buffer gets one
@@ -52,12 +54,35 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 enum class AntiAliasing : uint8_t {
   SampleShading,  // per-sample invocations, interpolated input declared `sample`
   SampleMask,     // one invocation per pixel, f at each sample from (u,v) derivatives
+  // One quad per glyph and one invocation per pixel integrating the exact box-filter area of
+  // the pixel from the glyph's resolved boundary (docs/DESIGN.md §1): FreeType's coverage at
+  // one sample, at any sample count (every sample gets the pixel's coverage).
+  Analytic,
 };
 // SampleMask on GPUs (the faster on the H100), SampleShading on CPU devices (on lavapipe neither
 // wins clearly from 10^4 characters; the earlier default is kept, docs/DESIGN.md §1).
 inline AntiAliasing defaultAntiAliasing(const Context& ctx) {
   return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? AntiAliasing::SampleShading
                                                                   : AntiAliasing::SampleMask;
+}
+
+// How text and vector art combine with what lies under them (docs/DESIGN.md §1 "Compositing").
+enum class Compositing : uint8_t {
+  // In sRGB-encoded values, as FreeType-based toolkits, browsers and librsvg do (SVG's
+  // color-interpolation defaults to sRGB): what users compare small text with. On a UNORM
+  // target the colours are sRGB-encoded and blending does the rest; on an sRGB or float
+  // target (blending in linear light) the analytic path corrects the coverage by the text
+  // colour's luminance to match it; the MSAA paths cannot (their coverage is the resolve's).
+  Srgb,
+  // In linear light: for engines that light world labels in linear HDR. Colours are linear.
+  Linear,
+};
+// True for formats whose blending happens in linear light (sRGB-encoded and float formats).
+bool blendsInLinearLight(VkFormat format);
+// Whether run colours for this pipeline are linear (else sRGB-encoded): linear compositing,
+// or a target that blends in linear light.
+inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
+  return compositing == Compositing::Linear || blendsInLinearLight(colorFormat);
 }
 
 struct TextPipelineDesc {
@@ -70,6 +95,7 @@ struct TextPipelineDesc {
   // triangles fit its outputs (text.task.glsl); false gives every glyphlet its own (the
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).
   bool packGlyphlets = true;
+  Compositing compositing = Compositing::Srgb;
 };
 
 struct TextPipeline {
@@ -78,7 +104,8 @@ struct TextPipeline {
   VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
-// Error when the path needs barycentrics the device lacks, or the sample count is unusable.
+// Error when the path needs barycentrics the device lacks, the sample count is unusable, or
+// sRGB compositing is asked of a target that blends in linear light with an MSAA mode.
 Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc);
 void destroyTextPipeline(const Context& ctx, TextPipeline& pipeline);
 

@@ -21,6 +21,7 @@ GlyphletMesh buildGlyphlets(const GlyphMesh& mesh) {
   GlyphletMesh out;
   const size_t nt = mesh.triangles.size();
   if (nt == 0) return out;
+  out.boundary = mesh.boundary;
   if (mesh.vertices.size() <= MT_GLYPHLET_MAX_VERTICES && nt <= MT_GLYPHLET_MAX_TRIANGLES) {
     // The common case (most Latin glyphs): the whole mesh is one glyphlet.
     out.vertices = mesh.vertices;
@@ -114,6 +115,7 @@ Expected<GlyphletMesh> packSingleGlyphlet(const GlyphMesh& mesh) {
                  std::to_string(MT_GLYPHLET_MAX_VERTICES) + " / " + std::to_string(MT_GLYPHLET_MAX_TRIANGLES) + ")"};
   GlyphletMesh g;
   g.vertices = mesh.vertices;
+  g.boundary = mesh.boundary;
   for (const MeshTriangle& t : mesh.triangles)
     g.triangles.push_back(gpu::packTriangle(t.v[0], t.v[1], t.v[2], uint32_t(t.type)));
   g.glyphlets.push_back({0, 0, uint32_t(g.vertices.size()), uint32_t(g.triangles.size())});

@@ -57,6 +57,9 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
     if (!resolved) return Error{resolved.error()};
   }
   std::vector<Piece>& kept = resolved->pieces;
+  mesh.boundary.reserve(kept.size());
+  auto f2 = [](Vec2 p) { return gpu::vec2{float(p.x), float(p.y)}; };
+  for (const Piece& p : kept) mesh.boundary.push_back({f2(p.a), f2(p.c), f2(p.b)});
   Expected<int> rounds = splitOverlappingCurves(kept, options.tolerance / 8, options.maxSplitRounds);
   if (!rounds) return Error{rounds.error()};
   if (stats) {

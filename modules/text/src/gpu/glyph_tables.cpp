@@ -1,4 +1,4 @@
-// GPU glyph tables on the CPU (docs/DESIGN.md §3): four append-only arrays of the std430
+// GPU glyph tables on the CPU (docs/DESIGN.md §3): append-only arrays of the std430
 // structs of meshtext/gpu_types.h. Appending a font writes its glyph entries and its
 // glyphlets, vertices and triangle words after everything already there, with glyphlet bases
 // made absolute, so elements once uploaded never change and an upload copies only what is new.
@@ -11,15 +11,46 @@ namespace meshtext {
 
 GlyphTablesSize glyphTablesSize(const GlyphTables& t) {
   return {t.entries.size() * sizeof(gpu::GpuGlyphEntry), t.glyphlets.size() * sizeof(gpu::GpuGlyphlet),
-          t.vertices.size() * sizeof(gpu::vec2), t.triangles.size() * sizeof(uint32_t)};
+          t.vertices.size() * sizeof(gpu::vec2),         t.triangles.size() * sizeof(uint32_t),
+          t.bands.size() * sizeof(gpu::GpuBand),         t.curves.size() * sizeof(gpu::GpuCurve)};
 }
 
 GlyphTablesUpload newSince(const GlyphTables& t, const GlyphTablesSize& s) {
   const GlyphTablesSize now = glyphTablesSize(t);
   auto range = [](size_t n, size_t before) { return ByteRange{before, n - before}; };
-  return {range(now.entries, s.entries), range(now.glyphlets, s.glyphlets), range(now.vertices, s.vertices),
-          range(now.triangles, s.triangles)};
+  return {range(now.entries, s.entries),     range(now.glyphlets, s.glyphlets), range(now.vertices, s.vertices),
+          range(now.triangles, s.triangles), range(now.bands, s.bands),         range(now.curves, s.curves)};
 }
+
+uint32_t bandCountFor(size_t curves) { return uint32_t(std::clamp<size_t>((curves + 3) / 4, 1, 16)); }
+
+namespace {
+
+// The glyph's boundary in horizontal bands over the entry's bounds (docs/DESIGN.md §3): a curve
+// goes into every band its control points' y range reaches, and records the lowest. Within a
+// band, curves by descending right end, so a pixel could stop at the first one left of it.
+void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry& e) {
+  if (g.boundary.empty() || !(e.bounds.w > e.bounds.y)) return;
+  const uint32_t n = bandCountFor(g.boundary.size());
+  e.firstBand = uint32_t(tables.bands.size());
+  e.bandCount = n;
+  e.bandScale = float(n) / (e.bounds.w - e.bounds.y);
+  auto band = [&](float y) { return uint32_t(std::clamp(int((y - e.bounds.y) * e.bandScale), 0, int(n) - 1)); };
+  std::vector<std::vector<gpu::GpuCurve>> bands(n);
+  for (const BoundaryCurve& c : g.boundary) {
+    const uint32_t lo = band(std::min({c.a.y, c.b.y, c.c.y})), hi = band(std::max({c.a.y, c.b.y, c.c.y}));
+    for (uint32_t b = lo; b <= hi; ++b) bands[b].push_back({c.a, c.c, c.b, lo, 0});
+  }
+  for (std::vector<gpu::GpuCurve>& list : bands) {
+    auto right = [](const gpu::GpuCurve& c) { return std::max({c.a.x, c.b.x, c.c.x}); };
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return right(x) > right(y); });
+    tables.bands.push_back({uint32_t(tables.curves.size()), uint32_t(list.size())});
+    tables.curves.insert(tables.curves.end(), list.begin(), list.end());
+  }
+}
+
+}  // namespace
 
 gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& g, double unitsPerEm) {
   gpu::GpuGlyphEntry e{0, 0, float(1.0 / unitsPerEm), 0, {0, 0, 0, 0}};
@@ -43,6 +74,7 @@ gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& g, d
   }
   tables.vertices.insert(tables.vertices.end(), g.vertices.begin(), g.vertices.end());
   tables.triangles.insert(tables.triangles.end(), g.triangles.begin(), g.triangles.end());
+  appendBands(tables, g, e);
   return e;
 }
 

@@ -50,7 +50,7 @@ void uploadTail(const Context& ctx, const Buffer& buffer, size_t& uploaded, cons
 }  // namespace
 
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
-  // Out of memory or device loss part way leaves the GPU tables consistent: all four grow
+  // Out of memory or device loss part way leaves the GPU tables consistent: all grow
   // first, then the glyph data goes up, and the entries last, since only an entry makes new
   // data reachable. What was not uploaded stays pending for the next call.
   const GlyphTablesSize need = glyphTablesSize(t);
@@ -58,9 +58,13 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   growTable(ctx, g.glyphlets, g.uploaded.glyphlets, need.glyphlets, "the glyphlet table");
   growTable(ctx, g.vertices, g.uploaded.vertices, need.vertices, "the glyph vertex table");
   growTable(ctx, g.triangles, g.uploaded.triangles, need.triangles, "the glyph triangle table");
+  growTable(ctx, g.bands, g.uploaded.bands, need.bands, "the glyph band table");
+  growTable(ctx, g.curves, g.uploaded.curves, need.curves, "the glyph curve table");
   uploadTail(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
   uploadTail(ctx, g.vertices, g.uploaded.vertices, t.vertices);
   uploadTail(ctx, g.triangles, g.uploaded.triangles, t.triangles);
+  uploadTail(ctx, g.bands, g.uploaded.bands, t.bands);
+  uploadTail(ctx, g.curves, g.uploaded.curves, t.curves);
   // Entries rewritten in place within what the GPU already has.
   constexpr size_t kEntry = sizeof(gpu::GpuGlyphEntry);
   if (t.dirtyBegin < t.dirtyEnd && t.dirtyBegin * kEntry < g.uploaded.entries) {
@@ -78,6 +82,8 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {
   destroyBuffer(ctx, g.glyphlets);
   destroyBuffer(ctx, g.vertices);
   destroyBuffer(ctx, g.triangles);
+  destroyBuffer(ctx, g.bands);
+  destroyBuffer(ctx, g.curves);
   g = GpuGlyphTables{};
 }
 

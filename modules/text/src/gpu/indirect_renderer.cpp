@@ -54,6 +54,8 @@ Expected<IndirectRenderer> createIndirectRenderer(const Context& ctx, const Text
     return Error{std::string(ctx.properties.deviceName) + " lacks multiDrawIndirect or drawIndirectFirstInstance"};
   if (!(ctx.limits.colorSampleCounts & desc.samples))
     return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName};
+  if (desc.antiAliasing == AntiAliasing::Analytic)
+    return Error{"analytic anti-aliasing is drawn by the mesh-shader text pipeline only, not the indirect renderer"};
   IndirectRenderer b;
   b.desc = desc;
   b.glyphs = tables.glyphs;

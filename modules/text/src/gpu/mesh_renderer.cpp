@@ -8,11 +8,13 @@
 // SPIR-V arrays written by glslang --vn (cmake/MeshtextShaders.cmake).
 #include "gpu/pipeline_state.h"
 #include "meshtext/renderer.h"
+#include "text_analytic_frag.h"
 #include "text_frag.h"
 #include "text_frag_bary.h"
 #include "text_frag_mask.h"
 #include "text_frag_mask_bary.h"
 #include "text_mesh.h"
+#include "text_mesh_analytic.h"
 #include "text_mesh_bary.h"
 #include "text_task.h"
 
@@ -32,18 +34,35 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
   if (!(ctx.limits.colorSampleCounts & desc.samples))
     return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName};
   const bool mask = desc.antiAliasing == AntiAliasing::SampleMask;
+  const bool analytic = desc.antiAliasing == AntiAliasing::Analytic;
   if (mask && desc.samples > VK_SAMPLE_COUNT_8_BIT) return Error{"the sample-mask path handles up to 8 samples"};
+  const bool correct = desc.compositing == Compositing::Srgb && blendsInLinearLight(desc.colorFormat);
+  if (correct && !analytic)
+    return Error{"sRGB compositing on a target that blends in linear light (format " +
+                 std::to_string(int(desc.colorFormat)) +
+                 ") needs AntiAliasing::Analytic (coverage corrected by the colour's luminance); with MSAA use a "
+                 "UNORM view of the target or Compositing::Linear"};
 
   TextPipeline p;
   p.desc = desc;
   // The fragment shader reads clip rectangles from the run table.
   p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), kTextPushStages);
   PipelineDesc pd = detail::textPipelineState(desc, p.layout);
-  const VkBool32 pack = desc.packGlyphlets;  // text.task.glsl constant_id 1
-  pd.specialization.push_back({1, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
-  pd.specializationData.resize(pd.specializationData.size() + sizeof(VkBool32));
-  std::memcpy(pd.specializationData.data() + pd.specializationData.size() - sizeof(VkBool32), &pack, sizeof(VkBool32));
+  auto specialize = [&](uint32_t id, VkBool32 value) {  // text.task.glsl constants
+    pd.specialization.push_back({id, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
+    pd.specializationData.resize(pd.specializationData.size() + sizeof(VkBool32));
+    std::memcpy(pd.specializationData.data() + pd.specializationData.size() - sizeof(VkBool32), &value,
+                sizeof(VkBool32));
+  };
+  specialize(1, desc.packGlyphlets);
+  specialize(3, analytic);
+  specialize(4, correct);  // text_analytic.frag.glsl
 
+  if (analytic) {
+    p.pipeline = createMeshPipeline(ctx, pd, shaderCode(text_task), shaderCode(text_mesh_analytic),
+                                    shaderCode(text_analytic_frag));
+    return p;
+  }
   const ShaderCode frag = mask ? (bary ? shaderCode(text_frag_mask_bary) : shaderCode(text_frag_mask))
                                : (bary ? shaderCode(text_frag_bary) : shaderCode(text_frag));
   p.pipeline = createMeshPipeline(ctx, pd, shaderCode(text_task),
@@ -95,6 +114,8 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
   push.glyphlets = tables.glyphlets.address;
   push.vertices = tables.vertices.address;
   push.triangles = tables.triangles.address;
+  push.bands = tables.bands.address;
+  push.curves = tables.curves.address;
   push.characterCount = info.characters;
   push.taskGroupsX = info.taskGroupsX;
   push.viewport = {float(viewportWidth), float(viewportHeight)};
@@ -115,6 +136,18 @@ gpu::GpuRun hudRun(float x, float y, float sizePx, uint32_t width, uint32_t heig
   r.flags = 0;
   r.depth = depth;
   return r;
+}
+
+bool blendsInLinearLight(VkFormat f) {
+  switch (f) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_A8B8G8R8_SRGB_PACK32:
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_B10G11R11_UFLOAT_PACK32: return true;
+    default: return false;
+  }
 }
 
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }

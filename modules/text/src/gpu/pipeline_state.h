@@ -11,10 +11,11 @@ namespace meshtext::detail {
 // writes: within a run (one depth slice) the first write wins, so overlapping glyphs of
 // translucent text are blended once (docs/DESIGN.md §2). The anti-aliasing mode of
 // curve_test.glsl: sample-rate shading (minSampleShading 1) or once per pixel with
-// gl_SampleMask (minSampleShading 0; the sample count is specialization constant 0).
+// gl_SampleMask (minSampleShading 0; the sample count is specialization constant 0); analytic
+// coverage once per pixel.
 inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLayout layout) {
-  const bool mask = desc.antiAliasing == AntiAliasing::SampleMask;
-  const float minSampleShading = mask ? 0.0f : 1.0f;
+  // Only SampleShading runs per sample; SampleMask and Analytic run once per pixel.
+  const float minSampleShading = desc.antiAliasing == AntiAliasing::SampleShading ? 1.0f : 0.0f;
   PipelineDesc pd;
   pd.layout = layout;
   pd.colorFormat = desc.colorFormat;

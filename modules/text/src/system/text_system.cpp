@@ -169,7 +169,7 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   auto pipeline = createTextPipeline(ctx, desc);
   if (!pipeline) return Error{pipeline.error()};
   sys->pipeline = *pipeline;
-  sys->linearColor = desc.colorFormat == VK_FORMAT_R8G8B8A8_SRGB || desc.colorFormat == VK_FORMAT_B8G8R8A8_SRGB;
+  sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   return sys;
 }
 

@@ -43,7 +43,7 @@ struct TextSystem {
   GlyphTables tables;
   GpuGlyphTables gpu;
   TextPipeline pipeline;
-  bool linearColor = false;  // the target is sRGB: colours are converted to linear
+  bool linearColor = false;  // linearRunColors: colours are converted to linear
   std::unordered_map<std::string, CachedLayout> cache;
   uint64_t cacheGeneration = 1;  // bumped when entries are evicted (memos go stale)
   uint64_t frame = 0;

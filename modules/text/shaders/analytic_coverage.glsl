@@ -1,0 +1,126 @@
+// Exact box-filter coverage of a pixel by a glyph's resolved boundary (docs/DESIGN.md §1,
+// "Analytic anti-aliasing"). Needs text_common.glsl (buffer references, push constants).
+//
+// The pixel frame: q = Ji (local - p), where p is the glyph-local position (font units) at
+// the pixel centre and J = [dFdx(p), dFdy(p)]; the pixel is the box [-1/2, 1/2]^2 in q. By
+// Green's theorem over the boundary (fill on the left), the area of the fill inside the box is
+//   sign(det J) * sum over curves of  ∫ clamp(x(t) + 1/2, 0, 1) d clampY(y(t)),
+// clampY = clamp to [-1/2, 1/2]: every crossing of a horizontal line right of a point adds
+// its direction to the point's winding number, so a curve contributes the part of the box row
+// left of it. A curve left of the box contributes nothing; one right of it contributes the
+// clamped change of y. The rest is integrated in closed form between the parameters where
+// x(t) or y(t) crosses the box's sides.
+#ifndef MESHTEXT_ANALYTIC_COVERAGE_GLSL
+#define MESHTEXT_ANALYTIC_COVERAGE_GLSL
+
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer BandRef { GpuBand b[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer CurveRef { GpuCurve c[]; };
+
+// Appends the roots in (0, 1) of a2 t^2 + a1 t + a0 (the cancellation-free form of the
+// quadratic formula; a near-zero a2 puts one root far outside the interval).
+void addRoots(float a2, float a1, float a0, inout float ts[10], inout uint n) {
+  float r0 = -1.0, r1 = -1.0;
+  if (a2 == 0.0) {
+    if (a1 != 0.0) r0 = -a0 / a1;
+  } else {
+    float d = a1 * a1 - 4.0 * a2 * a0;
+    if (d < 0.0) return;
+    float q = -0.5 * (a1 + (a1 >= 0.0 ? sqrt(d) : -sqrt(d)));
+    r0 = q / a2;
+    if (q != 0.0) r1 = a0 / q;
+  }
+  if (r0 > 0.0 && r0 < 1.0) ts[n++] = r0;
+  if (r1 > 0.0 && r1 < 1.0) ts[n++] = r1;
+}
+
+vec2 quadAt(vec2 a, vec2 c, vec2 b, float t) {
+  float s = 1.0 - t;
+  return s * s * a + 2.0 * s * t * c + t * t * b;
+}
+
+// ∫_0^1 (x(s) + 1/2) y'(s) ds of the quadratic (a, c, b), in the power basis.
+float rowIntegral(vec2 a, vec2 c, vec2 b) {
+  float x0 = a.x + 0.5, x1 = 2.0 * (c.x - a.x), x2 = a.x - 2.0 * c.x + b.x;
+  float y1 = 2.0 * (c.y - a.y), y2 = a.y - 2.0 * c.y + b.y;
+  return x0 * y1 + 0.5 * (2.0 * x0 * y2 + x1 * y1) + (2.0 * x1 * y2 + x2 * y1) / 3.0 + 0.5 * x2 * y2;
+}
+
+// One curve's contribution in the pixel frame (see the top of the file).
+float curveCoverage(vec2 a, vec2 c, vec2 b) {
+  float minX = min(a.x, min(b.x, c.x)), maxX = max(a.x, max(b.x, c.x));
+  float minY = min(a.y, min(b.y, c.y)), maxY = max(a.y, max(b.y, c.y));
+  if (maxX <= -0.5 || minY >= 0.5 || maxY <= -0.5) return 0.0;
+  if (minX >= 0.5) return clamp(b.y, -0.5, 0.5) - clamp(a.y, -0.5, 0.5);
+  float ts[10];
+  uint n = 0u;
+  ts[n++] = 0.0;
+  vec2 p2 = a - 2.0 * c + b, p1 = 2.0 * (c - a);
+  addRoots(p2.x, p1.x, a.x + 0.5, ts, n);
+  addRoots(p2.x, p1.x, a.x - 0.5, ts, n);
+  addRoots(p2.y, p1.y, a.y + 0.5, ts, n);
+  addRoots(p2.y, p1.y, a.y - 0.5, ts, n);
+  ts[n++] = 1.0;
+  for (uint i = 1u; i < n; ++i)  // insertion sort of at most 10
+    for (uint j = i; j > 0u && ts[j - 1u] > ts[j]; --j) {
+      float t = ts[j];
+      ts[j] = ts[j - 1u];
+      ts[j - 1u] = t;
+    }
+  float sum = 0.0;
+  for (uint i = 1u; i < n; ++i) {
+    float t0 = ts[i - 1u], t1 = ts[i];
+    if (t1 <= t0) continue;
+    vec2 m = quadAt(a, c, b, 0.5 * (t0 + t1));
+    if (abs(m.y) > 0.5 || m.x <= -0.5) continue;
+    vec2 s0 = quadAt(a, c, b, t0), s1 = quadAt(a, c, b, t1);
+    if (m.x >= 0.5) {
+      sum += s1.y - s0.y;
+    } else {
+      // The piece [t0, t1] as a quadratic of its own (blossom), so the integral sees the
+      // small coordinates near the pixel, not the whole curve's.
+      vec2 sc = (1.0 - t0) * (1.0 - t1) * a + ((1.0 - t0) * t1 + t0 * (1.0 - t1)) * c + t0 * t1 * b;
+      sum += rowIntegral(s0, sc, s1);
+    }
+  }
+  return sum;
+}
+
+// Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
+// position's change per pixel in x and y, by the glyph of entry e.
+float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
+  if (e.bandCount == 0u) return 0.0;
+  float det = dpx.x * dpy.y - dpx.y * dpy.x;
+  if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
+  mat2 Ji = mat2(dpy.y, -dpx.y, -dpy.x, dpx.x) / det;
+  // The local y range the pixel's row reaches to the right (+x of the pixel frame is dpx):
+  // the footprint, swept along dpx until it leaves the glyph's bounds.
+  vec4 bounds = e.bounds;
+  float rx = 0.5 * (abs(dpx.x) + abs(dpy.x)), ry = 0.5 * (abs(dpx.y) + abs(dpy.y));
+  float y0 = p.y - ry, y1 = p.y + ry;
+  if (dpx.y != 0.0) {
+    float t = dpx.x > 0.0 ? (bounds.z - (p.x - rx)) / dpx.x : dpx.x < 0.0 ? ((p.x + rx) - bounds.x) / -dpx.x : 1e30;
+    float dy = dpx.y * max(t, 0.0);
+    y0 = min(y0, y0 + dy);
+    y1 = max(y1, y1 + dy);
+  }
+  y0 = max(y0, bounds.y);
+  y1 = min(y1, bounds.w);
+  if (y0 > y1) return 0.0;
+  int last = int(e.bandCount) - 1;
+  uint first = uint(clamp(int((y0 - bounds.y) * e.bandScale), 0, last));
+  uint end = uint(clamp(int((y1 - bounds.y) * e.bandScale), 0, last)) + 1u;
+  BandRef bands = BandRef(pc.bands);
+  CurveRef curves = CurveRef(pc.curves);
+  float sum = 0.0;
+  for (uint band = first; band < end; ++band) {
+    GpuBand bd = bands.b[e.firstBand + band];
+    for (uint i = 0u; i < bd.curveCount; ++i) {
+      GpuCurve c = curves.c[bd.firstCurve + i];
+      if (max(c.firstBand, first) != band) continue;  // read in an earlier band of this pixel
+      sum += curveCoverage(Ji * (c.a - p), Ji * (c.c - p), Ji * (c.b - p));
+    }
+  }
+  return clamp(det < 0.0 ? -sum : sum, 0.0, 1.0);
+}
+
+#endif

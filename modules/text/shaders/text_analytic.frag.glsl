@@ -1,0 +1,75 @@
+// Text pipeline, fragment stage of analytic anti-aliasing (docs/DESIGN.md §1): one quad per
+// glyph (text.mesh.glsl with MT_ANALYTIC), one invocation per pixel at any sample count. The
+// pixel's exact box-filter coverage by its glyph, plus the glyphs of the next characters of
+// the same run that reach the pixel (so glyphs that touch sum, and the first fragment of a run
+// at a pixel, the only one its depth slice lets through, carries all of them), times the
+// clip rectangle's share of the pixel, scales the premultiplied colour (corrected for sRGB
+// compositing on targets that blend in linear light).
+#version 460
+#extension GL_EXT_mesh_shader : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_GOOGLE_include_directive : require
+#include "meshtext/gpu_types.h"
+#include "text_common.glsl"
+#include "analytic_coverage.glsl"
+
+layout(location = 0) flat in vec4 inColor;
+layout(location = 1) perprimitiveEXT flat in uint inWord;       // MT_PRIM_* fields
+layout(location = 2) in vec2 inLocal;                           // glyph-local, font units
+layout(location = 3) perprimitiveEXT flat in uint inCharacter;  // index into the frame's characters
+
+layout(location = 0) out vec4 outColor;
+
+// Later characters of the same run read for a pixel its own glyph reaches.
+layout(constant_id = 2) const uint kNeighbours = 4u;
+// Compositing::Srgb on a target that blends in linear light: the coverage is corrected so
+// that the linear blend gives what blending the sRGB-encoded values would, against the
+// background that contrasts most with the colour (white under dark text, black under light),
+// as Skia's luminance-keyed gamma correction does. Exact on those backgrounds, close on others.
+layout(constant_id = 4) const bool kCorrectCoverage = false;
+
+float toLinear(float c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
+float toSrgb(float c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * pow(c, 1.0 / 2.4) - 0.055; }
+
+// The premultiplied colour for opacity a = coverage * alpha of the straight linear colour.
+vec4 correctedColor(vec4 premultiplied, float coverage) {
+  float alpha = premultiplied.a, a = coverage * alpha;
+  vec3 straight = premultiplied.rgb / alpha;
+  float lum = dot(straight, vec3(0.2126, 0.7152, 0.0722)), lumS = toSrgb(lum);
+  float bgS = lumS < 0.5 ? 1.0 : 0.0, bg = bgS;  // 0 and 1 are the same in both encodings
+  float blended = toLinear(a * lumS + (1.0 - a) * bgS);
+  float corrected = clamp((blended - bg) / (lum - bg), 0.0, 1.0);
+  return vec4(straight * corrected, corrected);
+}
+
+void main() {
+  vec2 p = inLocal;
+  vec2 dpx = dFdx(p), dpy = dFdy(p);
+  CharacterRef chars = CharacterRef(pc.characters);
+  EntryRef entries = EntryRef(pc.entries);
+  GpuCharacter ch = chars.c[inCharacter];
+  GpuGlyphEntry e = entries.e[ch.glyph];
+  float coverage = glyphCoverage(e, p, dpx, dpy);
+  vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
+  uint end = min(inCharacter + 1u + kNeighbours, pc.characterCount);
+  for (uint j = inCharacter + 1u; j < end; ++j) {
+    GpuCharacter cj = chars.c[j];
+    if (cj.run != ch.run) break;
+    GpuGlyphEntry ej = entries.e[cj.glyph];
+    float s = e.invUnitsPerEm / ej.invUnitsPerEm;
+    vec2 pj = (em - cj.pen) / ej.invUnitsPerEm;
+    vec4 b = ej.bounds;
+    float reach = abs(dpx.x * s) + abs(dpx.y * s) + abs(dpy.x * s) + abs(dpy.y * s);
+    if (ej.bandCount == 0u || any(lessThan(pj + reach, b.xy)) || any(greaterThan(pj - reach, b.zw))) continue;
+    coverage += glyphCoverage(ej, pj, dpx * s, dpy * s);
+  }
+  coverage = min(coverage, 1.0);
+  if ((inWord & MT_PRIM_CLIP) != 0u) {
+    vec4 clip = RunRef(pc.runs).r[inWord >> MT_PRIM_RUN_SHIFT].clip;  // pixels (x0, y0, x1, y1)
+    vec2 lo = max(gl_FragCoord.xy - 0.5, clip.xy), hi = min(gl_FragCoord.xy + 0.5, clip.zw);
+    coverage *= clamp(hi.x - lo.x, 0.0, 1.0) * clamp(hi.y - lo.y, 0.0, 1.0);
+  }
+  if (coverage <= 0.0 || inColor.a <= 0.0) discard;
+  outColor = kCorrectCoverage ? correctedColor(inColor, coverage) : inColor * coverage;
+}

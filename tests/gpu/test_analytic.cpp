@@ -1,0 +1,195 @@
+// Analytic anti-aliasing (AntiAliasing::Analytic, docs/DESIGN.md §1) against independent
+// references (support/text_scene.h):
+//  - the exact winding test of the original outlines (cubics included) at 256 quasi-random
+//    samples per pixel, for HUD text at 8 to 24 px, rotated by 7 degrees, and in perspective:
+//    mean edge error and ink;
+//  - an MSAA target gives the 1x image;
+//  - no cracks: pixels whose box lies wholly inside a glyph are exactly full, at random
+//    offsets, scales and rotations;
+//  - a translucent run with glyphs pushed into each other is blended once.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "support/fonts.h"
+#include "support/text_scene.h"
+#include "support/vk_test.h"
+
+namespace meshtext::test {
+namespace {
+
+const TextCase kCases[] = {
+    {"latin", fonts::kDejaVuSans, "Hamburgefonstiv office"},
+    {"serif", fonts::kDejaVuSerif, "Wolf quickly jumps"},
+    {"cff", fonts::kSourceSans3, "0123456789 Rag"},
+};
+
+// Ink (255 - value) summed over an image, 255 = background.
+double ink(const std::vector<uint8_t>& img) {
+  double sum = 0;
+  for (uint8_t v : img) sum += 255 - v;
+  return sum;
+}
+
+// placeHud's placement (sizePx) moved by (dx, dy) pixels and rotated by `degrees` about the
+// canvas centre.
+void rotateHud(TextScene& s, double sizePx, double dx, double dy, double degrees) {
+  const double a = degrees * 3.14159265358979 / 180, c = std::cos(a), sn = std::sin(a);
+  // pixel = C + R (origin - C + sizePx * (x, -y)); clip = 2 pixel / size - 1.
+  const double w = s.width, h = s.height, cx = w / 2, cy = h / 2;
+  float* m = s.runs[0].transform.m;
+  const double originX = (m[12] + 1) * w / 2 + dx, originY = (m[13] + 1) * h / 2 + dy;
+  const double tx = originX - cx, ty = originY - cy;
+  const double px0 = cx + c * tx - sn * ty, py0 = cy + sn * tx + c * ty;  // pixel of run (0, 0)
+  std::fill(m, m + 16, 0.0f);
+  m[0] = float(2 / w * c * sizePx);  // d clip.x / d x
+  m[1] = float(2 / h * sn * sizePx);
+  m[4] = float(2 / w * sn * sizePx);  // d clip.x / d y (pixel y = -sizePx * y before rotating)
+  m[5] = float(2 / h * -c * sizePx);
+  m[10] = 1;
+  m[12] = float(2 * px0 / w - 1);
+  m[13] = float(2 * py0 / h - 1);
+  m[15] = 1;
+}
+
+// Exact coverage by `n` samples per pixel of the R2 low-discrepancy sequence (M. Roberts,
+// "The unreasonable effectiveness of quasirandom sequences", 2018): no sample rows for axis-
+// aligned stems to alias with, as a regular grid would (255 = background).
+std::vector<uint8_t> supersampled(const TextScene& s, int n) {
+  std::vector<uint8_t> out(size_t(s.width) * s.height);
+  const double g = 1.32471795724474602596;  // the plastic number
+  for (uint32_t y = 0; y < s.height; ++y)
+    for (uint32_t x = 0; x < s.width; ++x) {
+      int in = 0;
+      for (int i = 0; i < n; ++i) {
+        const double u = std::fmod(0.5 + i / g, 1.0), v = std::fmod(0.5 + i / (g * g), 1.0);
+        in += exactlyCovered(s, x + u, y + v);
+      }
+      out[size_t(y) * s.width + x] = uint8_t(std::lround(255.0 * (1.0 - double(in) / n)));
+    }
+  return out;
+}
+
+// The scene at 1 sample with analytic anti-aliasing against the 256-sample exact winding test:
+// mean edge error and ink within the limits.
+void expectMatchesWinding(TextScene& s, const std::string& what, double maxError, double maxInk) {
+  RenderOptions o;
+  o.samples = VK_SAMPLE_COUNT_1_BIT;
+  o.antiAliasing = AntiAliasing::Analytic;
+  const auto gpu = renderTextScene(s, o);
+  const auto ref = supersampled(s, 256);
+  const auto [err, edges] = meanEdgeError(gpu, ref);
+  const double inkRatio = ink(gpu) / ink(ref);
+  std::printf("[analytic %s] vs 256-sample winding: mean edge error %.2f%% over %u px, ink %.4f\n", what.c_str(),
+              100 * err, edges, inkRatio);
+  EXPECT_LE(err, maxError) << what;
+  EXPECT_NEAR(inkRatio, 1.0, maxInk) << what;
+}
+
+class Analytic : public VulkanTest {
+ protected:
+  // body(scene, "name Npx") for every case at every size, HUD placement.
+  template <class F>
+  void forCases(std::initializer_list<double> sizes, F&& body) {
+    for (const TextCase& c : kCases)
+      for (double size : sizes) {
+        TextScene s;
+        ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
+        auto guard = atScopeExit([&] { destroyTextScene(s); });
+        placeHud(s, size);
+        body(s, std::string(c.name) + " " + std::to_string(int(size)) + "px");
+      }
+  }
+};
+
+TEST_F(Analytic, HudTextMatchesSupersampledWinding) {
+  forCases({8, 12, 24}, [&](TextScene& s, const std::string& name) { expectMatchesWinding(s, name, 0.015, 0.01); });
+}
+
+// On an MSAA target every sample gets the pixel's coverage: the resolve is the 1x image.
+TEST_F(Analytic, MsaaTargetsGiveTheOneSampleImage) {
+  forCases({9, 16, 48}, [&](TextScene& s, const std::string& name) {
+    RenderOptions o;
+    o.antiAliasing = AntiAliasing::Analytic;
+    o.samples = VK_SAMPLE_COUNT_1_BIT;
+    const auto one = renderTextScene(s, o);
+    o.samples = VK_SAMPLE_COUNT_4_BIT;
+    const auto four = renderTextScene(s, o);
+    uint32_t differ = 0;
+    for (size_t i = 0; i < one.size(); ++i) differ += std::abs(int(one[i]) - int(four[i])) > 1;
+    EXPECT_EQ(differ, 0u) << name;
+  });
+}
+
+TEST_F(Analytic, RotatedTextMatchesSupersampledWinding) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, "Rotated gay"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  for (double size : {12.0, 40.0}) {
+    placeHud(s, size);
+    rotateHud(s, size, 0, 0, 7);
+    expectMatchesWinding(s, "rotated 7deg " + std::to_string(int(size)) + "px", 0.015, 0.01);
+  }
+}
+
+TEST_F(Analytic, PerspectiveMatchesSupersampledWinding) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, "Perspective"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  placePerspective(s, 320, 160);
+  expectMatchesWinding(s, "perspective", 0.015, 0.01);
+}
+
+// A pixel whose box lies wholly inside the outline (its centre inside, the outline farther than
+// half its diagonal) is exactly full: no crack between bands, quads or neighbours.
+TEST_F(Analytic, InteriorPixelsAreExactlyFull) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, "HOME"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  uint64_t interior = 0, notFull = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const double size = 30 + 90 * unit(rng);
+    placeHud(s, size);
+    rotateHud(s, size, unit(rng), unit(rng), 360 * unit(rng));
+    RenderOptions o;
+    o.samples = VK_SAMPLE_COUNT_1_BIT;
+    o.antiAliasing = AntiAliasing::Analytic;
+    const auto gpu = renderTextScene(s, o);
+    for (uint32_t y = 0; y < s.height; ++y)
+      for (uint32_t x = 0; x < s.width; ++x) {
+        const double cx = x + 0.5, cy = y + 0.5;
+        if (!exactlyCovered(s, cx, cy) || distanceToOutline(s, cx, cy) <= 0.75) continue;
+        interior++;
+        notFull += gpu[size_t(y) * s.width + x] != 0;
+      }
+  }
+  std::printf("[analytic interior] %llu interior pixels over 24 placements, %llu not full\n",
+              (unsigned long long)interior, (unsigned long long)notFull);
+  EXPECT_GT(interior, 10000u);
+  EXPECT_EQ(notFull, 0u);
+}
+
+// Glyphs pushed into each other and a combining mark over its base, at 50% alpha: no pixel is
+// darker than one blend of the union.
+TEST_F(Analytic, TranslucentRunBlendsOnce) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSerif, "Wolf AVA fi a\xCC\x88\xCC\x81"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  for (auto& c : s.text.characters) c.pen.x *= 0.75f;
+  placeHud(s, 64);
+  RenderOptions o;
+  o.samples = VK_SAMPLE_COUNT_1_BIT;
+  o.antiAliasing = AntiAliasing::Analytic;
+  o.color[3] = 0.5f;
+  const auto img = renderTextScene(s, o);
+  const uint8_t darkest = *std::min_element(img.begin(), img.end());
+  EXPECT_GE(darkest, 126) << "a pixel was blended more than once";
+  EXPECT_LE(darkest, 129);
+}
+
+}  // namespace
+}  // namespace meshtext::test
