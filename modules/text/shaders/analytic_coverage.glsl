@@ -111,11 +111,16 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
   uint end = uint(clamp(int((y1 - bounds.y) * e.bandScale), 0, last)) + 1u;
   BandRef bands = BandRef(pc.bands);
   CurveRef curves = CurveRef(pc.curves);
+  // The row runs along +local x (HUD text, world text seen upright): the band's curves come by
+  // descending right end, and the first wholly left of the footprint ends the band.
+  bool alongX = dpx.y == 0.0 && dpx.x > 0.0;
+  float left = p.x - rx;
   float sum = 0.0;
   for (uint band = first; band < end; ++band) {
     GpuBand bd = bands.b[e.firstBand + band];
     for (uint i = 0u; i < bd.curveCount; ++i) {
       GpuCurve c = curves.c[bd.firstCurve + i];
+      if (alongX && max(c.a.x, max(c.b.x, c.c.x)) <= left) break;
       if (max(c.firstBand, first) != band) continue;  // read in an earlier band of this pixel
       sum += curveCoverage(Ji * (c.a - p), Ji * (c.c - p), Ji * (c.b - p));
     }

@@ -56,20 +56,46 @@ shared uint itemWord[MT_TASK_WORKGROUP_SIZE];  // the per-primitive word without
 shared vec4 itemPlacement[MT_TASK_WORKGROUP_SIZE];  // pen.xy, invUnitsPerEm
 #ifdef MT_ANALYTIC
 shared vec4 itemBounds[MT_TASK_WORKGROUP_SIZE];     // the glyph's bounds, font units
-shared uint itemCharacter[MT_TASK_WORKGROUP_SIZE];  // index into the frame's characters
+shared uint itemCharacter[MT_TASK_WORKGROUP_SIZE];  // MT_ANALYTIC_* fields
 
-// An upper bound of one pixel's length in glyph-local units at `local` (the Frobenius norm of
-// the inverse Jacobian of pixel position by local position), at most `size`: how far a
-// corner of the quad moves out so that it holds every pixel whose box the glyph reaches.
-float pixelInLocal(mat4 transform, vec4 place, vec2 local, float size) {
+// The target's sample count (specialization constant 0 of the pipeline, as in curve_test.glsl).
+layout(constant_id = 0) const uint kSamples = 1u;
+
+// How far a corner of the quad moves out (glyph-local units, per axis) so that the quad holds
+// every pixel whose box the glyph reaches: at 1 sample the pixel's centre (half the local
+// extent of a pixel's box at that corner, from the inverse Jacobian of pixel position by local
+// position), with MSAA all its samples (the whole extent); 20% more for the Jacobian's change
+// across the quad under perspective; at most `size`.
+vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size) {
   vec4 c = transform * vec4(place.xy + local * place.z, 0.0, 1.0);
-  if (c.w <= 0.0) return 0.0;  // behind the eye: the rasterizer clips the quad there
+  if (c.w <= 0.0) return vec2(0.0);  // behind the eye: the rasterizer clips the quad there
   vec4 dx = transform[0] * place.z, dy = transform[1] * place.z;
   vec2 h = 0.5 * pc.viewport / (c.w * c.w);
-  vec2 jx = h * (dx.xy * c.w - c.xy * dx.w), jy = h * (dy.xy * c.w - c.xy * dy.w);
+  vec2 jx = h * (dx.xy * c.w - c.xy * dx.w), jy = h * (dy.xy * c.w - c.xy * dy.w);  // pixels per local unit
   float det = abs(jx.x * jy.y - jx.y * jy.x);
-  float f = sqrt(dot(jx, jx) + dot(jy, jy));
-  return f >= det * size ? size : f / det;
+  // The inverse's columns are (jy.y, -jx.y) / det and (-jy.x, jx.x) / det: local per pixel.
+  vec2 reach = (kSamples == 1u ? 0.6 : 1.2) * (abs(vec2(jy.y, jx.y)) + abs(vec2(jy.x, jx.x)));
+  return all(lessThan(reach, vec2(det * size))) ? reach / det : vec2(size);
+}
+
+// Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
+// glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds
+// their coverage to this glyph's (text_analytic.frag.glsl).
+uint reachingNeighbours(uint index, GpuCharacter c, GpuGlyphEntry e) {
+  GpuRun run = RunRef(pc.runs).r[c.run];
+  vec2 reach = 2.0 * pixelReach(run.transform, vec4(c.pen, e.invUnitsPerEm, 0.0), e.bounds.xy,
+                                max(e.bounds.z - e.bounds.x, e.bounds.w - e.bounds.y)) * e.invUnitsPerEm;
+  vec4 box = vec4(c.pen, c.pen) + e.bounds * e.invUnitsPerEm + vec4(-reach, reach);  // run space, em
+  uint mask = 0u;
+  for (uint j = 1u; j <= MT_ANALYTIC_NEIGHBOURS && index + j < pc.characterCount; ++j) {
+    GpuCharacter cj = CharacterRef(pc.characters).c[index + j];
+    if (cj.run != c.run) break;
+    GpuGlyphEntry ej = EntryRef(pc.entries).e[cj.glyph];
+    vec4 bj = vec4(cj.pen, cj.pen) + ej.bounds * ej.invUnitsPerEm;
+    if (ej.bandCount != 0u && all(lessThanEqual(box.xy, bj.zw + reach)) && all(lessThanEqual(bj.xy - reach, box.zw)))
+      mask |= 1u << (j - 1u);
+  }
+  return mask;
 }
 #endif
 
@@ -108,7 +134,8 @@ void main() {
     itemVertexStart[k + 1u] = 4u;
     itemTriangleStart[k + 1u] = 2u;
     itemBounds[k] = e.bounds;
-    itemCharacter[k] = payload.firstCharacter + lane;
+    uint index = payload.firstCharacter + lane;
+    itemCharacter[k] = index | (reachingNeighbours(index, c, e) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
 #else
     GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.firstGlyphlet + glyphletInGlyph];
     itemVertexStart[k + 1u] = g.vertexCount;  // counts first; summed below
@@ -145,7 +172,7 @@ void main() {
     GpuRun run = runs.r[itemRun[k]];
     vec2 side = vec2((i & 1u) != 0u ? 1.0 : -1.0, (i & 2u) != 0u ? 1.0 : -1.0);
     vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-    local += side * pixelInLocal(run.transform, place, local, max(b.z - b.x, b.w - b.y));
+    local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y));
     vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;

@@ -1,7 +1,7 @@
 // Text pipeline, fragment stage of analytic anti-aliasing (docs/DESIGN.md §1): one quad per
 // glyph (text.mesh.glsl with MT_ANALYTIC), one invocation per pixel at any sample count. The
 // pixel's exact box-filter coverage by its glyph, plus the glyphs of the next characters of
-// the same run that reach the pixel (so glyphs that touch sum, and the first fragment of a run
+// the same run that reach it (MT_ANALYTIC_NEIGHBOURS, found by the mesh shader) (so glyphs that touch sum, and the first fragment of a run
 // at a pixel, the only one its depth slice lets through, carries all of them), times the
 // clip rectangle's share of the pixel, scales the premultiplied colour (corrected for sRGB
 // compositing on targets that blend in linear light).
@@ -17,12 +17,15 @@
 layout(location = 0) flat in vec4 inColor;
 layout(location = 1) perprimitiveEXT flat in uint inWord;       // MT_PRIM_* fields
 layout(location = 2) in vec2 inLocal;                           // glyph-local, font units
-layout(location = 3) perprimitiveEXT flat in uint inCharacter;  // index into the frame's characters
+layout(location = 3) perprimitiveEXT flat in uint inCharacter;  // MT_ANALYTIC_* fields
 
 layout(location = 0) out vec4 outColor;
 
-// Later characters of the same run read for a pixel its own glyph reaches.
-layout(constant_id = 2) const uint kNeighbours = 4u;
+// Depth test and write before shading: the run's first quad at a pixel takes it (and sums the
+// later characters that reach it, below), so the other quads of the run there are rejected
+// without running this shader; a pixel of zero coverage writes no colour but keeps the slice.
+layout(early_fragment_tests) in;
+
 // Compositing::Srgb on a target that blends in linear light: the coverage is corrected so
 // that the linear blend gives what blending the sRGB-encoded values would, against the
 // background that contrasts most with the colour (white under dark text, black under light),
@@ -48,20 +51,20 @@ void main() {
   vec2 dpx = dFdx(p), dpy = dFdy(p);
   CharacterRef chars = CharacterRef(pc.characters);
   EntryRef entries = EntryRef(pc.entries);
-  GpuCharacter ch = chars.c[inCharacter];
+  uint index = bitfieldExtract(inCharacter, 0, MT_ANALYTIC_NEIGHBOUR_SHIFT);
+  uint neighbours = inCharacter >> MT_ANALYTIC_NEIGHBOUR_SHIFT;
+  GpuCharacter ch = chars.c[index];
   GpuGlyphEntry e = entries.e[ch.glyph];
   float coverage = glyphCoverage(e, p, dpx, dpy);
   vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
-  uint end = min(inCharacter + 1u + kNeighbours, pc.characterCount);
-  for (uint j = inCharacter + 1u; j < end; ++j) {
-    GpuCharacter cj = chars.c[j];
-    if (cj.run != ch.run) break;
+  for (; neighbours != 0u; neighbours &= neighbours - 1u) {
+    GpuCharacter cj = chars.c[index + 1u + uint(findLSB(neighbours))];
     GpuGlyphEntry ej = entries.e[cj.glyph];
     float s = e.invUnitsPerEm / ej.invUnitsPerEm;
     vec2 pj = (em - cj.pen) / ej.invUnitsPerEm;
     vec4 b = ej.bounds;
-    float reach = abs(dpx.x * s) + abs(dpx.y * s) + abs(dpy.x * s) + abs(dpy.y * s);
-    if (ej.bandCount == 0u || any(lessThan(pj + reach, b.xy)) || any(greaterThan(pj - reach, b.zw))) continue;
+    vec2 reach = 0.5 * s * (abs(dpx) + abs(dpy));
+    if (any(lessThan(pj + reach, b.xy)) || any(greaterThan(pj - reach, b.zw))) continue;
     coverage += glyphCoverage(ej, pj, dpx * s, dpy * s);
   }
   coverage = min(coverage, 1.0);

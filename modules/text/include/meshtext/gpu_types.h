@@ -37,6 +37,14 @@
 #define MT_PRIM_RUN_SHIFT 3
 #define MT_MAX_RUNS (1u << (32 - MT_PRIM_RUN_SHIFT))
 
+// ---- Per-primitive character word of analytic anti-aliasing (text.mesh.glsl to
+// text_analytic.frag.glsl): bits 0-27 the character's index in the frame, bits 28-31 which of
+// the next MT_ANALYTIC_NEIGHBOURS characters of its run reach its glyph (their coverage is
+// summed into its pixels).
+#define MT_ANALYTIC_NEIGHBOURS 4u
+#define MT_ANALYTIC_NEIGHBOUR_SHIFT 28
+#define MT_ANALYTIC_MAX_CHARACTERS (1u << MT_ANALYTIC_NEIGHBOUR_SHIFT)
+
 #ifdef __cplusplus
 #include <cstddef>
 #include <cstdint>

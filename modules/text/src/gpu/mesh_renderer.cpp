@@ -83,6 +83,9 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
   TextDrawInfo info;
   info.characters = uint32_t(characters.size());
   if (characters.empty()) return info;
+  if (pipeline.desc.antiAliasing == AntiAliasing::Analytic && characters.size() > MT_ANALYTIC_MAX_CHARACTERS)
+    vkCheckFailed("recordText: more characters than the analytic per-primitive word can index",
+                  VK_ERROR_TOO_MANY_OBJECTS, __FILE__, __LINE__);
   if (runs.size() > MT_MAX_RUNS)  // the run index must fit the per-primitive word
     vkCheckFailed("recordText: more runs than the per-primitive word can index", VK_ERROR_TOO_MANY_OBJECTS, __FILE__,
                   __LINE__);
