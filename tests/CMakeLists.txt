@@ -39,6 +39,8 @@ meshtext_test(test_golden_paren SOURCES gpu/test_golden_paren.cpp LABELS gpu san
 meshtext_test(test_frames SOURCES engine/test_frames.cpp LABELS gpu)
 meshtext_test(test_png SOURCES engine/test_png.cpp LABELS cpu)
 meshtext_test(test_winding SOURCES reference/test_winding.cpp LABELS cpu)
+meshtext_test(test_area_coverage SOURCES reference/test_area_coverage.cpp LABELS cpu)
+target_link_libraries(test_area_coverage PRIVATE Freetype::Freetype)
 meshtext_test(test_shader_layout SOURCES gpu/test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)

@@ -1,11 +1,14 @@
 // meshtext reference — the test oracles, built as their own library (meshtext::reference,
 // not installed) for tests, tools and fuzzers: the exact winding number of an outline, glyph
-// checks against it, the hand-made ')' glyph, and the GPU counts a frame must produce,
-// computed on the CPU by the task shader's rules. Nothing here shares code with what it checks.
+// checks against it, the hand-made ')' glyph, the GPU counts a frame must produce (computed on
+// the CPU by the task shader's rules), FreeType's exact-area coverage of placed outlines and the
+// edge error users see between two images of text. Nothing here shares code with what it checks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "meshtext/glyph.h"
@@ -85,5 +88,117 @@ std::vector<uint8_t> expectedDrawn(const GlyphTables& tables, std::span<const gp
 // shader culls (empty: all drawn).
 uint64_t expectedMeshWorkgroups(const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
                                 bool pack = true, std::span<const uint8_t> drawn = {});
+
+// ---- Area coverage (reference/src/area_coverage.cpp) ----------------------------------------
+//
+// FreeType's unhinted exact-area anti-aliasing of the UNION of placed outlines: what users
+// compare small text with. Each outline is rasterized by FreeType's gray rasterizer
+// (FT_Outline_Render, FT_RASTER_FLAG_AA) at `supersample` times the resolution, the sub-pixel
+// coverages of all outlines summed and clamped to 1, then box-averaged per pixel. At 16x this
+// is the exact pixel area of the union to within the 1/16 px strips along the boundaries of
+// overlaps (joins, composite glyphs), where a single 1x render overshoots (it integrates the
+// winding number and clamps it per pixel); away from overlaps it equals the 1x render.
+
+// An affine map from font units (y up) to pixels (y down, pixel (i, j) covers [i, i+1) x [j, j+1)):
+// pixel = (xx x + xy y + tx, yx x + yy y + ty).
+struct Affine2 {
+  double xx = 1, xy = 0, yx = 0, yy = 1, tx = 0, ty = 0;
+};
+// The usual placement: `pixelsPerUnit` (size px/em / unitsPerEm), the glyph origin at pixel
+// (originX, originY), the glyph turned `radians` counter-clockwise as seen on screen.
+Affine2 glyphPlacement(double pixelsPerUnit, double originX, double originY, double radians = 0);
+Vec2 apply(const Affine2& m, Vec2 p);
+
+struct OutlinePlacement {
+  const Outline* outline = nullptr;  // font units; its fill rule is honoured
+  Affine2 toPixel;
+};
+
+struct CoverageImage {
+  uint32_t width = 0, height = 0;
+  std::vector<float> coverage;  // 0..1, width * height, top row first
+};
+
+struct AreaCoverageOptions {
+  // Sub-pixels per pixel side, 1..16. 1: the winding integral clamped per pixel, as a plain
+  // FreeType render; 16: the union's area (see above).
+  uint32_t supersample = 16;
+  // Curves are cut into pieces that lie within this many px of their chords before FreeType
+  // flattens them, since its own flattening leaves chords up to 1/16 px (conics) and 1/8 px
+  // (cubics) off the curve at 1x: up to 0.06 and 0.11 of a pixel's coverage, measured on DejaVu
+  // Sans and Source Sans 3. 0: FreeType's flattening alone ({1, 0} is FreeType's plain render).
+  double maxChordError = 1.0 / 256;
+};
+
+// Errors name the placement, contour and segment at fault: a gap between segments, a
+// non-finite map or point, a glyph too large for FreeType (32,767 points, 2^20 px).
+Expected<CoverageImage> areaCoverage(std::span<const OutlinePlacement> outlines, uint32_t width, uint32_t height,
+                                     const AreaCoverageOptions& options = {});
+
+// The signed areas of an outline's contours summed (shoelace for lines, the exact Bezier area
+// terms for quadratics and cubics), font units^2, positive counter-clockwise in y-up units:
+// the filled area, up to sign, of an outline whose contours do not overlap.
+double signedOutlineArea(const Outline& outline);
+
+// ---- Edge error of an image of text (reference/src/edge_error.cpp) --------------------------
+//
+// Computed on the image users see: text of one colour on a uniform background, 8-bit encoded
+// values (sRGB-encoded, composited as value = bg + coverage (fg - bg) on those values). Per
+// pixel the normalised difference d = |ours - ref| / |fg - bg| is taken in the channel of
+// largest contrast |fg - bg|.
+//   partial pixels: reference pixels neither bg nor fg in that channel;
+//   edge set: the partial pixels and their 8 neighbours (inside the image);
+//   maeEdge = sum of d over the edge set / the number of PARTIAL pixels;
+//   p99, max: the 99th percentile (nearest rank: the ceil(0.99 n)-th smallest) and the maximum
+//             of d over the edge set (0 for an empty set);
+//   inkRatio = sum of our ink / sum of the reference's ink over the whole image, ink =
+//             |value - bg| / |fg - bg|.
+
+struct ImageView8 {
+  std::span<const uint8_t> pixels;  // width * height * channels, top row first
+  uint32_t width = 0, height = 0;
+  uint32_t channels = 1;  // 1 (luminance) or 4 (RGBA)
+};
+
+struct TextColors {
+  std::array<uint8_t, 4> fg{0, 0, 0, 255};        // a fully covered pixel, as stored (RGBA or [0])
+  std::array<uint8_t, 4> bg{255, 255, 255, 255};  // the background, as stored
+};
+
+struct EdgeError {
+  double maeEdge = 0, p99 = 0, max = 0, inkRatio = 0;
+  uint32_t partialPixels = 0, edgePixels = 0;  // edgePixels: the size of the edge set
+};
+
+// Errors: sizes or channel counts that differ, fg = bg, a reference without ink.
+Expected<EdgeError> edgeError(const ImageView8& ours, const ImageView8& reference, const TextColors& colors);
+
+// Coverage composited over the background in encoded values: round(bg + c (fg - bg)) per
+// channel (`channels` 1 or 4, alpha included).
+std::vector<uint8_t> compositeCoverage(const CoverageImage& coverage, const TextColors& colors, uint32_t channels);
+
+// The line tools print: "mae_edge=0.xxxx p99=0.xxxx max=0.xxxx ink_ratio=x.xxxx edge_pixels=N".
+std::string formatEdgeError(const EdgeError& e);
+
+// ---- Comparison with FreeType (reference/src/freetype_compare.cpp) --------------------------
+
+// A run of one font as a renderer drew it: glyph glyphIds[i] at characters[i].pen (em, y up),
+// `sizePx` px/em, the run origin at pixel (originX, originY) (y down), as hudRun places it.
+struct RunPlacement {
+  const Font* font = nullptr;
+  std::span<const uint32_t> glyphIds;             // the font's glyph id of each character
+  std::span<const gpu::GpuCharacter> characters;  // only .pen is read
+  double sizePx = 0, originX = 0, originY = 0;
+};
+
+// The placements of a run's glyphs for areaCoverage; `outlines` receives the glyph outlines
+// (loaded unhinted) that the placements point into. Errors name the glyph FreeType cannot load.
+Expected<std::vector<OutlinePlacement>> placeRun(const RunPlacement& run, std::vector<Outline>& outlines,
+                                                 double radians = 0);
+
+// FreeType's coverage of `run` (areaCoverage at 16x), composited like `ours` (RGBA8, colours
+// `colors`), written to `referencePng`, and the edge error of `ours` against it.
+Expected<EdgeError> compareWithFreetype(const RunPlacement& run, const ImageRGBA8& ours, const TextColors& colors,
+                                        const std::string& referencePng);
 
 }  // namespace meshtext
