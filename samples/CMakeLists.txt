@@ -6,6 +6,7 @@ endfunction()
 
 meshtext_sample(meshtext-demo demo/main.cpp)
 meshtext_sample(meshtext-render render/main.cpp)
+target_link_libraries(meshtext-render PRIVATE meshtext::reference)  # --compare-freetype
 
 # The town square: lit glTF scene, orbit camera, window or headless capture.
 meshtext_sample(meshtext-scene-labels scene_labels/main.cpp)

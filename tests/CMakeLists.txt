@@ -82,6 +82,21 @@ add_test(NAME render_svg_malformed
 set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu
                      PASS_REGULAR_EXPRESSION "malformed.svg:5: d: bad path data at the end: expected a number for .C.")
 
+# meshtext-render --compare-freetype: the one line of figures (printed in the test output for
+# DejaVu Sans at 12, 16 and 24 px) and an ink ratio within 0.5..1.5. The tool's sRGB target
+# blends in linear light, which makes small text lighter than the reference composited in
+# sRGB-encoded values, so the ratio sits below 1.
+foreach(size 12 16 24)
+  add_test(NAME render_compare_freetype_${size}px
+           COMMAND meshtext-render --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size ${size}
+                   --text "The quick brown fox jumps over the lazy dog" --compare-freetype --validation
+                   -o ${CMAKE_BINARY_DIR}/test-output/render_compare_${size}px.png)
+  set_tests_properties(render_compare_freetype_${size}px PROPERTIES LABELS gpu
+    PASS_REGULAR_EXPRESSION
+      "^mae_edge=[01]\\.[0-9]+ p99=[01]\\.[0-9]+ max=[01]\\.[0-9]+ ink_ratio=(0\\.[5-9]|1\\.[0-4])[0-9]+ edge_pixels=[1-9][0-9]*\n$"
+    FAIL_REGULAR_EXPRESSION "meshtext-render:|VUID")
+endforeach()
+
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,
 # Latin, kana and ideographs). Sample counts keep the suite around a minute on 2 cores.
@@ -139,7 +154,7 @@ set_tests_properties(help_meshtext_bench_no_arguments PROPERTIES LABELS cpu TIME
 if(TARGET meshtext-render)
   string(CONCAT every_option "\n  --font .*\n  --face .*\n  --size .*\n  --text .*\n  --svg .*"
          "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --barycentrics .*"
-         "\n  --frames .*\n  --stats .*\n  --validation .*\n  -o .*\n  -h, --help ")
+         "\n  --frames .*\n  --stats .*\n  --compare-freetype .*\n  --validation .*\n  -o .*\n  -h, --help ")
   add_test(NAME help_meshtext_render_lists_every_option COMMAND meshtext-render --help)
   set_tests_properties(help_meshtext_render_lists_every_option PROPERTIES LABELS cpu
                        PASS_REGULAR_EXPRESSION "${every_option}")

@@ -4,7 +4,8 @@
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask]
-//                   [--barycentrics auto|on|off] [--frames N] [--stats] [--validation] -o out.png
+//                   [--barycentrics auto|on|off] [--frames N] [--stats] [--compare-freetype]
+//                   [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
 //
@@ -25,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "meshtext/reference.h"
 #include "meshtext/text.h"
 #include "meshtext/vector.h"
 
@@ -45,6 +47,7 @@ struct Args {
   bool validation = false;
   uint32_t frames = 1;                // > 1: render that many frames, --stats reports the median GPU time
   std::string barycentrics = "auto";  // auto | on | off
+  bool compareFreetype = false;       // also FreeType's exact-area image, and the edge error
 };
 
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
@@ -75,6 +78,11 @@ constexpr const char* kUsage =
     "                              offered (default auto)\n"
     "  --frames N                  render N frames, --stats gives the median times (default 1)\n"
     "  --stats                     print draws=D characters=C glyphlets=G gpu_ms=X cpu_record_ms=Y on stdout\n"
+    "  --compare-freetype          also render the text with FreeType (exact area, unhinted, the same glyph\n"
+    "                              positions and colours) to OUT-freetype.png and print mae_edge=E p99=P max=M\n"
+    "                              ink_ratio=R edge_pixels=N: this image against it on the edge pixels; the\n"
+    "                              reference is composited in sRGB-encoded values (conventional compositing);\n"
+    "                              --font only, not with --svg\n"
     "  --validation                the Vulkan validation layer on\n"
     "  -o OUT.png                  the PNG to write (required)\n"
     "  -h, --help                  print this help and exit\n"
@@ -132,6 +140,7 @@ Args parse(int argc, char** argv) {
       if (v != "auto" && v != "shading" && v != "mask") usage("--aa is auto, shading or mask, got '" + v + "'");
       a.aa = v;
     } else if (f == "--stats") a.stats = true;
+    else if (f == "--compare-freetype") a.compareFreetype = true;
     else if (f == "--validation") a.validation = true;
     else if (f == "--frames") a.frames = std::max(1u, parseUint(f, value()));
     else if (f == "--barycentrics") {
@@ -147,6 +156,7 @@ Args parse(int argc, char** argv) {
   if (a.output.empty()) usage("-o is required");
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
+  if (a.compareFreetype && (a.font.empty() || !a.svg.empty())) usage("--compare-freetype wants --font and no --svg");
   return a;
 }
 
@@ -318,6 +328,19 @@ int main(int argc, char** argv) {
                 (unsigned long long)glyphlets, median(gpuMs), median(cpuMs));
   const ImageRGBA8 image{width, height, readPixels(c, *target)};
   const Status written = writePng(args.output, image);
+  bool compared = true;
+  if (args.compareFreetype) {
+    // The run as drawn: hudRun's origin and the layout's pens; white background (ClearValues).
+    const RunPlacement run{&slot.font, ids, textChars, args.size, 16.0, double(float(16 + text.ascender * args.size))};
+    const float white[3] = {1, 1, 1};
+    const std::string base = args.output.ends_with(".png") ? args.output.substr(0, args.output.size() - 4)
+                                                           : args.output;
+    const Expected<EdgeError> e =
+        compareWithFreetype(run, image, textColors(args.color, white), base + "-freetype.png");
+    if (e) std::printf("%s\n", formatEdgeError(e.value()).c_str());
+    else std::fprintf(stderr, "meshtext-render: --compare-freetype: %s\n", e.error().c_str());
+    compared = e.ok();
+  }
 
   destroyFrameRing(c, ring);
   if (args.vertexPath) destroyIndirectRenderer(c, indirect);
@@ -330,5 +353,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-render: %s\n", written.error().c_str());
     return 1;
   }
+  if (!compared) return 1;
   return bad != std::string::npos ? 3 : 0;
 }

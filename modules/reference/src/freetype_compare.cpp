@@ -1,5 +1,6 @@
 // A renderer's image of a run against FreeType's exact-area coverage of the same unhinted
 // outlines at the same pen positions (areaCoverage at 16x), composited in encoded values.
+#include <algorithm>
 #include <cmath>
 
 #include "meshtext/reference.h"
@@ -28,6 +29,17 @@ Expected<std::vector<OutlinePlacement>> placeRun(const RunPlacement& run, std::v
     placed.push_back({&outlines[i], glyphPlacement(k, ox, oy, radians)});
   }
   return placed;
+}
+
+TextColors textColors(const float srgb[4], const float background[3]) {
+  TextColors c;
+  for (int k = 0; k < 3; ++k) {
+    const double bg = 255.0 * std::clamp(background[k], 0.0f, 1.0f), fg = 255.0 * std::clamp(srgb[k], 0.0f, 1.0f);
+    c.bg[k] = uint8_t(std::lround(bg));
+    c.fg[k] = uint8_t(std::lround(bg + std::clamp(srgb[3], 0.0f, 1.0f) * (fg - bg)));
+  }
+  c.bg[3] = c.fg[3] = 255;
+  return c;
 }
 
 Expected<EdgeError> compareWithFreetype(const RunPlacement& run, const ImageRGBA8& ours, const TextColors& colors,

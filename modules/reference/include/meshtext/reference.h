@@ -196,6 +196,11 @@ struct RunPlacement {
 Expected<std::vector<OutlinePlacement>> placeRun(const RunPlacement& run, std::vector<Outline>& outlines,
                                                  double radians = 0);
 
+// The colours of text drawn in `srgb` (sRGB-encoded RGBA, straight alpha, 0..1) over an
+// opaque `background` (sRGB-encoded RGB), as stored in 8 bits: fg is a fully covered pixel,
+// bg + alpha (fg - bg) in encoded values.
+TextColors textColors(const float srgb[4], const float background[3]);
+
 // FreeType's coverage of `run` (areaCoverage at 16x), composited like `ours` (RGBA8, colours
 // `colors`), written to `referencePng`, and the edge error of `ours` against it.
 Expected<EdgeError> compareWithFreetype(const RunPlacement& run, const ImageRGBA8& ours, const TextColors& colors,
