@@ -1,9 +1,5 @@
 #include "support/text_scene.h"
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_OUTLINE_H
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -235,64 +231,21 @@ std::vector<uint8_t> sceneSamplesNearOutline(const TextScene& s, VkSampleCountFl
                             [&](double x, double y) { return exactlyCovered(s, x, y); });
 }
 
-namespace {
-struct SpanTarget {
-  std::vector<uint8_t>* coverage;
-  uint32_t width, height;
-};
-void spanCallback(int y, int count, const FT_Span* spans, void* user) {
-  auto* t = static_cast<SpanTarget*>(user);
-  const int row = int(t->height) - 1 - y;  // FreeType's y grows upwards
-  if (row < 0 || row >= int(t->height)) return;
-  for (int i = 0; i < count; ++i)
-    for (int x = spans[i].x; x < spans[i].x + spans[i].len && x < int(t->width); ++x) {
-      uint8_t& c = (*t->coverage)[size_t(row) * t->width + x];
-      c = std::max<uint8_t>(c, spans[i].coverage);
-    }
-}
-}  // namespace
-
 std::vector<uint8_t> freetypeCoverage(const TextScene& s) {
-  std::vector<uint8_t> cov(size_t(s.width) * s.height, 0);
-  FT_Library lib;
-  FT_Init_FreeType(&lib);
-  FT_Face face;
-  const auto bytes = fontBytes(s.font);
-  if (FT_New_Memory_Face(lib, bytes.data(), FT_Long(bytes.size()), 0, &face)) {
-    ADD_FAILURE() << "FreeType cannot open " << s.font.name;
-    FT_Done_FreeType(lib);
-    return cov;
-  }
   // hudRun: pixel = (ox + size * em.x, oy - size * em.y).
   const float* m = s.runs[0].transform.m;
   const double size = m[0] * s.width / 2.0, ox = (m[12] + 1.0) * s.width / 2.0, oy = (m[13] + 1.0) * s.height / 2.0;
-  const double k = size * invUnitsPerEm(s);  // pixels per font unit
-  SpanTarget target{&cov, s.width, s.height};
-  for (size_t i = 0; i < s.text.characters.size(); ++i) {
-    const gpu::GpuCharacter& c = s.text.characters[i];
-    if (FT_Load_Glyph(face, s.text.glyphIds[i], FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) continue;
-    if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE || face->glyph->outline.n_contours == 0) continue;
-    FT_Outline outline;
-    FT_Outline_New(lib, face->glyph->outline.n_points, face->glyph->outline.n_contours, &outline);
-    FT_Outline_Copy(&face->glyph->outline, &outline);
-    // Font units -> 26.6 pixels, y up from the bottom row.
-    FT_Matrix scale{FT_Fixed(std::lround(k * 64 * 65536)), 0, 0, FT_Fixed(std::lround(k * 64 * 65536))};
-    FT_Outline_Transform(&outline, &scale);
-    FT_Outline_Translate(&outline, FT_Pos(std::lround((ox + size * c.pen.x) * 64)),
-                         FT_Pos(std::lround((s.height - oy + size * c.pen.y) * 64)));
-    FT_Raster_Params params{};
-    params.source = &outline;
-    params.flags = FT_RASTER_FLAG_AA | FT_RASTER_FLAG_DIRECT | FT_RASTER_FLAG_CLIP;
-    params.gray_spans = spanCallback;
-    params.user = &target;
-    params.clip_box = {0, 0, FT_Pos(s.width), FT_Pos(s.height)};
-    FT_Outline_Render(lib, &outline, &params);
-    FT_Outline_Done(lib, &outline);
-  }
-  FT_Done_Face(face);
-  FT_Done_FreeType(lib);
-  for (uint8_t& v : cov) v = uint8_t(255 - v);
-  return cov;
+  const RunPlacement run{&s.font, s.text.glyphIds, s.text.characters, size, ox, oy};
+  std::vector<Outline> outlines;
+  Expected<std::vector<OutlinePlacement>> placed = placeRun(run, outlines);
+  EXPECT_TRUE(placed) << placed.error();
+  if (!placed) return {};
+  Expected<CoverageImage> cov = areaCoverage(*placed, s.width, s.height);
+  EXPECT_TRUE(cov) << cov.error();
+  if (!cov) return {};
+  std::vector<uint8_t> out(cov->coverage.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = uint8_t(std::lround(255 * (1 - cov->coverage[i])));
+  return out;
 }
 
 std::pair<double, uint32_t> meanEdgeError(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {

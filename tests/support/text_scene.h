@@ -76,7 +76,8 @@ std::vector<uint8_t> sceneSamplesNearOutline(const TextScene& scene, VkSampleCou
                                              const std::vector<uint8_t>& exact);
 
 // FreeType's anti-aliased rendering (exact area coverage) of the scene's glyphs at the same
-// positions, 255 = background; overlapping glyphs take the larger coverage. HUD runs only.
+// positions, 255 = background: areaCoverage (meshtext/reference.h) at 16x, so overlapping
+// glyphs give the area of their union. HUD runs only.
 std::vector<uint8_t> freetypeCoverage(const TextScene& scene);
 
 // Mean absolute coverage difference (0..1) over edge pixels: pixels that either image has
