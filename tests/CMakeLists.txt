@@ -39,6 +39,8 @@ meshtext_test(test_golden_paren SOURCES gpu/test_golden_paren.cpp LABELS gpu san
 meshtext_test(test_frames SOURCES engine/test_frames.cpp LABELS gpu)
 meshtext_test(test_png SOURCES engine/test_png.cpp LABELS cpu)
 meshtext_test(test_winding SOURCES reference/test_winding.cpp LABELS cpu)
+meshtext_test(test_area_coverage SOURCES reference/test_area_coverage.cpp LABELS cpu)
+target_link_libraries(test_area_coverage PRIVATE Freetype::Freetype)
 meshtext_test(test_shader_layout SOURCES gpu/test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)
@@ -80,6 +82,21 @@ add_test(NAME render_svg_malformed
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/malformed.svg -o ${CMAKE_BINARY_DIR}/test-output/x.png)
 set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu
                      PASS_REGULAR_EXPRESSION "malformed.svg:5: d: bad path data at the end: expected a number for .C.")
+
+# meshtext-render --compare-freetype: the one line of figures (printed in the test output for
+# DejaVu Sans at 12, 16 and 24 px) and an ink ratio within 0.5..1.5. The tool's sRGB target
+# blends in linear light, which makes small text lighter than the reference composited in
+# sRGB-encoded values, so the ratio sits below 1.
+foreach(size 12 16 24)
+  add_test(NAME render_compare_freetype_${size}px
+           COMMAND meshtext-render --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size ${size}
+                   --text "The quick brown fox jumps over the lazy dog" --compare-freetype --validation
+                   -o ${CMAKE_BINARY_DIR}/test-output/render_compare_${size}px.png)
+  set_tests_properties(render_compare_freetype_${size}px PROPERTIES LABELS gpu
+    PASS_REGULAR_EXPRESSION
+      "^mae_edge=[01]\\.[0-9]+ p99=[01]\\.[0-9]+ max=[01]\\.[0-9]+ ink_ratio=(0\\.[5-9]|1\\.[0-4])[0-9]+ edge_pixels=[1-9][0-9]*\n$"
+    FAIL_REGULAR_EXPRESSION "meshtext-render:|VUID")
+endforeach()
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,
@@ -137,8 +154,8 @@ set_tests_properties(help_meshtext_bench_no_arguments PROPERTIES LABELS cpu TIME
 # kUsage's order: a flag dropped from the help fails here (add new flags to both).
 if(TARGET meshtext-render)
   string(CONCAT every_option "\n  --font .*\n  --face .*\n  --size .*\n  --text .*\n  --svg .*"
-         "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --barycentrics .*"
-         "\n  --frames .*\n  --stats .*\n  --validation .*\n  -o .*\n  -h, --help ")
+         "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --compositing .*\n  --barycentrics .*"
+         "\n  --frames .*\n  --stats .*\n  --compare-freetype .*\n  --validation .*\n  -o .*\n  -h, --help ")
   add_test(NAME help_meshtext_render_lists_every_option COMMAND meshtext-render --help)
   set_tests_properties(help_meshtext_render_lists_every_option PROPERTIES LABELS cpu
                        PASS_REGULAR_EXPRESSION "${every_option}")
