@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "meshtext/reference.h"
 #include "support/fonts.h"
 #include "support/text_scene.h"
 #include "support/vk_test.h"
@@ -140,6 +141,110 @@ TEST_F(Analytic, PerspectiveMatchesSupersampledWinding) {
   auto guard = atScopeExit([&] { destroyTextScene(s); });
   placePerspective(s, 320, 160);
   expectMatchesWinding(s, "perspective", 0.015, 0.01);
+}
+
+// ---- Against FreeType's exact area, in the image users see --------------------------------
+//
+// The measurement: black text on white composited in sRGB-encoded values, against
+// FreeType's exact box-filter area of the union of the run's outlines (reference::areaCoverage,
+// 16x16 sub-pixels) at the same HarfBuzz positions; per font and size, 16 random sub-pixel
+// phases (fewer at 48 and 128 px, whose references are large) and one 7 degree rotation;
+// reference::edgeError (mean edge error over the partial pixels, p99, max, ink ratio).
+
+struct PhaseStats {
+  double meanSum = 0, p99 = 0, max = 0, inkSum = 0, worstInk = 1;
+  int n = 0;
+  void add(const EdgeError& e) {
+    meanSum += e.maeEdge;
+    p99 = std::max(p99, e.p99);
+    max = std::max(max, e.max);
+    inkSum += e.inkRatio;
+    if (std::abs(e.inkRatio - 1) > std::abs(worstInk - 1)) worstInk = e.inkRatio;
+    n++;
+  }
+};
+
+// The run at pixel origin (ox, oy) turned `radians` counter-clockwise: the GPU image (analytic,
+// 1 sample) against FreeType's.
+EdgeError compareWithFreeType(TextScene& s, double size, double ox, double oy, double radians) {
+  const double c = std::cos(radians), sn = std::sin(radians), w = s.width, h = s.height;
+  // pixel = origin + size (c x - s y, -(s x + c y)), as reference::placeRun places the glyphs.
+  float* m = s.runs[0].transform.m;
+  std::fill(m, m + 16, 0.0f);
+  m[0] = float(2 / w * size * c);
+  m[1] = float(2 / h * -size * sn);
+  m[4] = float(2 / w * -size * sn);
+  m[5] = float(2 / h * -size * c);
+  m[10] = 1;
+  m[12] = float(2 * ox / w - 1);
+  m[13] = float(2 * oy / h - 1);
+  m[15] = 1;
+  RenderOptions o;
+  o.samples = VK_SAMPLE_COUNT_1_BIT;
+  o.antiAliasing = AntiAliasing::Analytic;
+  const auto gpu = renderTextScene(s, o);
+  std::vector<Outline> outlines;
+  const RunPlacement run{&s.font, s.text.glyphIds, s.text.characters, size, ox, oy};
+  Expected<std::vector<OutlinePlacement>> placed = placeRun(run, outlines, radians);
+  EXPECT_TRUE(placed) << placed.error();
+  if (!placed) return {};
+  Expected<CoverageImage> cov = areaCoverage(*placed, s.width, s.height);
+  EXPECT_TRUE(cov) << cov.error();
+  if (!cov) return {};
+  const TextColors colors;
+  const std::vector<uint8_t> ref = compositeCoverage(*cov, colors, 1);
+  Expected<EdgeError> e = edgeError({gpu, s.width, s.height, 1}, {ref, s.width, s.height, 1}, colors);
+  EXPECT_TRUE(e) << e.error();
+  return e ? *e : EdgeError{};
+}
+
+struct FontCase {
+  const char* name;
+  const char* font;
+  const char* text;
+  bool joins;  // a script whose glyphs join (the union matters)
+};
+const FontCase kFontCases[] = {
+    {"DejaVuSans", fonts::kDejaVuSans, "Hamburg fonts", false},
+    {"DejaVuSerif", fonts::kDejaVuSerif, "Quiet wolf", false},
+    {"LiberationSerif", "/usr/share/fonts/truetype/liberation/LiberationSerif-Regular.ttf", "Rag office", false},
+    {"SourceSans3", fonts::kSourceSans3, "Sable 2048", false},
+    {"InterVariable", fonts::kInterVariable, "Gravity ok", false},
+    {"NotoSansArabic", fonts::kNotoSansArabic, "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7 \xD8\xA8\xD9\x83\xD9\x85", true},
+    {"NotoSansDevanagari", fonts::kNotoSansDevanagari,
+     "\xE0\xA4\xA8\xE0\xA4\xAE\xE0\xA4\xB8\xE0\xA5\x8D\xE0\xA4\xA4\xE0\xA5\x87 \xE0\xA4\xA6\xE0\xA5\x81\xE0\xA4\xA8\xE0\xA4\xBF\xE0\xA4\xAF\xE0\xA4\xBE",
+     true},
+};
+
+TEST_F(Analytic, MatchesFreeTypeUnionAtEveryPhase) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const FontCase& fc : kFontCases)
+    for (double size : {6.0, 8.0, 9.0, 12.0, 16.0, 24.0, 48.0, 128.0}) {
+      TextScene s;
+      ASSERT_TRUE(loadTextScene(*ctx, s, fc.font, fc.text)) << fc.font;
+      auto guard = atScopeExit([&] { destroyTextScene(s); });
+      placeHud(s, size);
+      const float* m = s.runs[0].transform.m;
+      const double ox = (m[12] + 1) * s.width / 2, oy = (m[13] + 1) * s.height / 2;
+      const int phases = size <= 24 ? 16 : size <= 48 ? 4 : 2;
+      PhaseStats st;
+      for (int k = 0; k < phases; ++k) st.add(compareWithFreeType(s, size, ox + unit(rng), oy + unit(rng), 0));
+      // 7 degrees: the canvas grows by the rise of the line.
+      const double rise = std::ceil(std::sin(7 * 3.14159265358979 / 180) * s.width);
+      s.height += uint32_t(rise);
+      st.add(compareWithFreeType(s, size, ox + unit(rng), oy + rise + unit(rng), 7 * 3.14159265358979 / 180));
+      const double mean = st.meanSum / st.n, ink = st.inkSum / st.n;
+      std::printf("[analytic vs FreeType] %-18s %5gpx: mean %.2f%% p99 %.2f%% max %.2f%% ink %.4f (worst %.4f)\n",
+                  fc.name, size, 100 * mean, 100 * st.p99, 100 * st.max, ink, st.worstInk);
+      EXPECT_LE(mean, 0.015) << fc.name << " " << size << "px";
+      // Where joined glyphs overlap, the sum of their coverages counts the overlap twice
+      // before the clamp to 1 (docs/DESIGN.md §7): the mean holds, single pixels at the joins
+      // and the ink do not (Noto Sans Arabic: p99 up to 31%, ink up to +2.5%).
+      if (fc.joins) continue;
+      EXPECT_LE(st.p99, 0.05) << fc.name << " " << size << "px";
+      EXPECT_NEAR(st.worstInk, 1.0, 0.01) << fc.name << " " << size << "px";
+    }
 }
 
 // A pixel whose box lies wholly inside the outline (its centre inside, the outline farther than
