@@ -43,6 +43,7 @@ meshtext_test(test_shader_layout SOURCES gpu/test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES layout/test_shaping.cpp LABELS cpu sanitize-ci)
+meshtext_test(test_paragraph SOURCES layout/test_paragraph.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_text_quality SOURCES gpu/test_text_quality.cpp LABELS gpu)
 
 # ECS, transforms, cameras, glTF scenes, the scene renderer, the window .

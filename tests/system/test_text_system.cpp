@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -15,32 +14,13 @@
 #include "meshtext/text.h"
 #include "support/font_file.h"
 #include "support/fonts.h"
+#include "support/layout_fonts.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
 namespace {
 
-struct Fonts {
-  std::vector<Font> fonts;
-  std::deque<ShapingFont> shaping;  // a deque: chains point at its elements, which must not move
-  ~Fonts() {
-    for (auto& s : shaping) destroyShapingFont(s);
-  }
-  std::vector<LayoutFont> chain(std::initializer_list<const char*> paths) {
-    std::vector<LayoutFont> c;
-    for (const char* p : paths) {
-      auto f = loadFont(p);
-      EXPECT_TRUE(f) << f.error();
-      fonts.push_back(*f);
-      auto s = createShapingFont(fontBytes(fonts.back()), 0, p);
-      EXPECT_TRUE(s) << s.error();
-      shaping.push_back(*s);
-    }
-    size_t first = shaping.size() - paths.size();
-    for (size_t i = first; i < shaping.size(); ++i) c.push_back({&shaping[i]});
-    return c;
-  }
-};
+using Fonts = LayoutFonts;
 
 // ---- layout ---------------------------------------------------------------------------------
 
