@@ -1,9 +1,12 @@
 // meshtext-textbench: CPU time per frame of the text system (prepareText: gathering,
 // cached layout, placement, per-frame buffers) for N world labels of about 10 characters
-// with the camera moving, (1) strings unchanged and (2) every string changed every frame.
-// Not a test: it prints numbers.
+// with the camera moving, (1) strings unchanged and (2) every string changed every frame;
+// or (--paragraph) the first prepareText of one HUD paragraph of 10^3 to 10^6 characters of
+// prose-like text wrapped at 380 px in 16 px, whose time per character shows whether layout
+// stays linear. Not a test: it prints numbers.
 //
 //   meshtext-textbench [--labels N] [--frames F] [--font FILE]
+//   meshtext-textbench --paragraph [--max N] [--font FILE]
 //   meshtext-textbench --help    (kUsage: every option, its value and default)
 #include <algorithm>
 #include <cstdio>
@@ -21,12 +24,18 @@ namespace {
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
     "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n"
+    "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
     "changed every frame, after a warm-up pass; prints the median of each (a benchmark, not a test).\n"
+    "With --paragraph: the first prepareText of one HUD Text of prose-like text (one paragraph, 16 px, wrapped at\n"
+    "380 px) of 10^3, 10^4, ... characters up to --max, each string new to the layout cache, its glyphs built\n"
+    "beforehand by a warm-up text; prints chars, ms and ns/char (layout linear in the length: ns/char flat).\n"
     "\n"
     "  --labels N    world labels (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
+    "  --paragraph   the paragraph benchmark instead of the labels\n"
+    "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
     "  -h, --help    print this help and exit\n"
     "The device: $MESHTEXT_DEVICE (part of a device name), else the first discrete GPU, else the first that fits.\n"
@@ -37,10 +46,55 @@ int usage(const std::string& why) {
   return 2;
 }
 
+// About `chars` characters (ASCII: bytes) of prose-like text, one paragraph: words of a fixed
+// list in an order drawn by a linear congruential generator from `seed`, commas, full stops.
+std::string prose(size_t chars, uint32_t seed) {
+  static const char* const kWords[] = {"the",   "river",  "ran",    "quietly", "past",   "old",    "houses",
+                                       "where", "AVATAR", "office", "workers", "waited", "for",    "a",
+                                       "train", "that",   "never",  "came",    "under",  "grey",   "skies",
+                                       "of",    "1984",   "Wolf",   "fjords",  "and",    "rhythm", "yesterday"};
+  std::string s;
+  s.reserve(chars + 16);
+  uint32_t x = seed;
+  while (s.size() < chars) {
+    x = x * 1664525u + 1013904223u;  // Numerical Recipes' LCG constants
+    s += kWords[(x >> 8) % (sizeof kWords / sizeof *kWords)];
+    s += (x >> 20) % 13 == 0 ? ". " : (x >> 20) % 7 == 0 ? ", " : " ";
+  }
+  s.resize(chars);
+  return s;
+}
+
+// The paragraph benchmark (--paragraph): one HUD Text whose string is new at each length.
+int paragraphBench(const Context& ctx, TextSystem& sys, FontId font, size_t maxChars) {
+  Registry registry;
+  const Entity e = createEntity(registry);
+  Text& text = add<Text>(registry, e);
+  text.font = font;
+  text.sizePx = 16;
+  text.wrapWidthPx = 380;
+  TextView view;
+  view.width = 1920;
+  view.height = 1080;
+  text.utf8 = prose(5000, 7);  // builds the glyphs of the word list once, uploads, warms caches
+  prepareText(ctx, sys, registry, view);
+  std::printf("device: %s\n%10s %12s %10s %8s\n", ctx.properties.deviceName, "chars", "ms", "ns/char", "lines");
+  for (size_t n = 1000; n <= maxChars; n *= 10) {
+    get<Text>(registry, e).utf8 = prose(n, uint32_t(n));  // a string the layout cache has not seen
+    const CpuTimer t;
+    prepareText(ctx, sys, registry, view);
+    const double ms = t.elapsedMs();
+    const TextLayout& l = measureText(sys, font, get<Text>(registry, e).utf8, 16, 380);  // cached: no new layout
+    std::printf("%10zu %12.3f %10.1f %8zu\n", n, ms, ms * 1e6 / double(n), l.lines.size());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  uint32_t labels = 10000, frames = 60;
+  uint32_t labels = 10000, frames = 60, maxChars = 1000000;
+  bool paragraph = false;
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   // One argument at a time (not pairs), so that a lone --help or a trailing flag is seen
   // rather than skipped into a benchmark run.
@@ -50,7 +104,12 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a != "--labels" && a != "--frames" && a != "--font") return usage("unknown argument '" + a + "'");
+    if (a == "--paragraph") {
+      paragraph = true;
+      continue;
+    }
+    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max")
+      return usage("unknown argument '" + a + "'");
     if (i + 1 >= argc) return usage(a + " needs a value");
     const char* v = argv[++i];
     if (a == "--font") {
@@ -63,7 +122,7 @@ int main(int argc, char** argv) {
     const unsigned long least = a == "--frames" ? 2 : 1;
     if (!*v || *end || n < least || n > 10000000)
       return usage(a + " wants a whole number from " + std::to_string(least) + ", got '" + v + "'");
-    (a == "--labels" ? labels : frames) = uint32_t(n);
+    (a == "--labels" ? labels : a == "--frames" ? frames : maxChars) = uint32_t(n);
   }
   auto ctx = createContext({});
   if (!ctx) {
@@ -79,6 +138,12 @@ int main(int argc, char** argv) {
   if (!fontId) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", fontId.error().c_str());
     return 1;
+  }
+  if (paragraph) {
+    const int rc = paragraphBench(**ctx, **sys, *fontId, maxChars);
+    destroyTextSystem(**ctx, **sys);
+    destroyContext(**ctx);
+    return rc;
   }
   Registry registry;
   std::vector<Entity> entities;

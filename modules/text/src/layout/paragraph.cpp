@@ -183,11 +183,30 @@ void wrapLines(const uint32_t* cps, uint32_t n, const std::vector<double>& cpWid
   lineRanges.push_back({lineStart, n});
 }
 
+// The glyphs of codepoints [b, e), in logical order, appended to line. Glyphs come in
+// logical order item after item, and HarfBuzz's default cluster level keeps clusters
+// monotone within an item (hb-buffer.h, HB_BUFFER_CLUSTER_LEVEL_MONOTONE_GRAPHEMES), so when
+// `sorted` (checked once per paragraph) the line's glyphs are one contiguous range found by
+// binary search: linear layout, not a scan of the paragraph per line. Otherwise every glyph
+// is tested, which gives the same glyphs in the same order.
+void lineGlyphs(const std::vector<Shaped>& shaped, bool sorted, uint32_t b, uint32_t e,
+                std::vector<const Shaped*>& line) {
+  if (!sorted) {
+    for (const Shaped& s : shaped)
+      if (s.cp >= b && s.cp < e) line.push_back(&s);
+    return;
+  }
+  const auto byCp = [](const Shaped& s, uint32_t cp) { return s.cp < cp; };
+  const auto first = std::lower_bound(shaped.begin(), shaped.end(), b, byCp);
+  const auto last = std::lower_bound(first, shaped.end(), e, byCp);
+  for (auto it = first; it != last; ++it) line.push_back(&*it);
+}
+
 // Rule L2 of UAX #9: line gets the glyphs of codepoints [b, e) in visual order.
-void visualOrder(const std::vector<Shaped>& shaped, uint32_t b, uint32_t e, std::vector<const Shaped*>& line) {
+void visualOrder(const std::vector<Shaped>& shaped, bool sorted, uint32_t b, uint32_t e,
+                 std::vector<const Shaped*>& line) {
   line.clear();
-  for (const Shaped& s : shaped)
-    if (s.cp >= b && s.cp < e) line.push_back(&s);
+  lineGlyphs(shaped, sorted, b, e, line);
   // Reverse runs of level >= k, for k from the highest level down to the lowest odd level.
   int maxLevel = 0, minOdd = 1000;
   for (const Shaped* s : line) {
@@ -266,6 +285,7 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
 
   Codepoints all;
   decode(utf8, all);
+  out.glyphs.reserve(all.cp.size());  // about one glyph a codepoint: no regrowth of a long text
   hb_unicode_funcs_t* ufuncs = hb_unicode_funcs_get_default();
   hb_buffer_t* buf = hb_buffer_create();
 
@@ -294,8 +314,10 @@ void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, 
     clusterWidths(shaped, n, cpWidth);
     breakOpportunities(cps, n, breakText, breaks);
     wrapLines(cps, n, cpWidth, breaks, options.wrapWidthEm, lineRanges);
+    const bool sorted =
+        std::is_sorted(shaped.begin(), shaped.end(), [](const Shaped& x, const Shaped& y) { return x.cp < y.cp; });
     for (auto [b, e] : lineRanges) {
-      visualOrder(shaped, b, e, line);
+      visualOrder(shaped, sorted, b, e, line);
       LayoutLine L;
       L.width = trimmedWidth(line, cps, cpWidth, b, e);
       L.baselineY = -double(lineIndex) * out.lineAdvance;
