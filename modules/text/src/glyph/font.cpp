@@ -16,8 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -214,9 +212,17 @@ Expected<Font> openFace(std::shared_ptr<FontFace> f, const std::string& path, co
 
 Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
   // Read the file ourselves: the bytes then serve FreeType and HarfBuzz alike (fontBytes).
-  std::ifstream file(path, std::ios::binary);
+  // C stdio, not a stream: a stream's read error (a directory: EISDIR) is an exception out of
+  // istreambuf_iterator, and errno says why either call failed.
+  std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return Error{path + ": cannot open the font file (" + std::strerror(errno) + ")"};
-  std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(file), {}};
+  std::vector<uint8_t> bytes;
+  uint8_t chunk[65536];
+  size_t got;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.insert(bytes.end(), chunk, chunk + got);
+  const int readError = std::ferror(file) ? errno : 0;
+  std::fclose(file);
+  if (readError) return Error{path + ": cannot read the font file (" + std::strerror(readError) + ")"};
   if (bytes.empty()) return Error{path + ": the font file is empty"};
   auto f = std::make_shared<FontFace>();
   f->bytes = std::move(bytes);
