@@ -74,7 +74,46 @@ struct TextStats {
   uint32_t shapedThisFrame = 0;  // layouts computed (cache misses)
   uint32_t glyphsBuiltThisFrame = 0;
   uint32_t shapes = 0;  // vector-art shapes drawn (one run each)
+  // Bad input (textDiagnostics below): components skipped or drawn with U+FFFD this frame
+  // (every frame while the input stays bad), and diagnostics first reported this frame.
+  uint32_t invalidComponents = 0;
+  uint32_t diagnostics = 0;
 };
+
+// ---- Bad input in components (system/validate.cpp) -----------------------------------------
+//
+// prepareText checks every component it would draw and never crashes on, nor silently draws,
+// bad input. What it checks, and what then happens to the component:
+//   font (Text, Label3D): set and one of the system's fonts        else skipped
+//   art (VectorArt, VectorArt3D): one of the system's drawings     else skipped
+//   sizePx, size, scale, metresPerUnit: finite and above 0         else skipped
+//   wrapWidthPx: finite and not negative (0: no wrapping)          else skipped
+//   positionPx, offsetWorld, the Transform's translation (world
+//     components): finite                                          else skipped
+//   color, opacity, fadeStartMeters, fadeEndMeters: not NaN, and
+//     color finite                                                 else skipped
+//   utf8: valid UTF-8 (RFC 3629)       else drawn, each invalid sequence as U+FFFD
+// Text and VectorArt are checked when visible (and Text when its string is not empty), Label3D
+// when its string is not empty; invalid UTF-8 is found when the string is laid out for a frame
+// (a label behind the camera is not). Each problem is reported once per component and change:
+// a diagnostic when a component's set of problems first appears or changes, none while it
+// stays the same, again when it comes back after being fixed, or for a new entity.
+
+enum class TextComponent : uint8_t { Text, Label3D, VectorArt, VectorArt3D };
+const char* componentName(TextComponent component);  // "Text", "Label3D", ...
+
+struct TextDiagnostic {
+  Entity entity;  // the component's entity
+  TextComponent component;
+  std::string field;                 // "font", "sizePx", "positionPx[1]", "color[3]", "utf8", ...
+  std::string value;                 // the offending value as text: "nan", "-16", "3 (2 fonts)", ...
+  std::string message;               // one line naming all of the above and what was done
+  uint32_t byteOffset = UINT32_MAX;  // utf8: the byte offset of the first invalid sequence
+  bool skipped = false;              // the component was not drawn (else: drawn with U+FFFD)
+};
+struct TextSystem;
+// The diagnostics first reported by the last prepareText (empty when nothing new was wrong).
+std::span<const TextDiagnostic> textDiagnostics(const TextSystem& system);
 
 // The text system: fonts, vector art, the glyph tables on the CPU and the GPU, the text
 // pipeline, the layout cache and the per-frame buffers. Opaque (system/text_system_state.h);
@@ -110,6 +149,7 @@ void prepareText(const Context& ctx, TextSystem& system, Registry& registry, con
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
 
 // Lays out with the system's cache (as prepareText does): for UI code measuring strings.
+// A font the system does not have gives an empty layout (no glyphs, no lines).
 const TextLayout& measureText(TextSystem& system, FontId font, std::string_view utf8, float sizePx,
                               float wrapWidthPx = 0, TextAlign align = TextAlign::Left);
 

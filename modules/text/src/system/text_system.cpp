@@ -46,6 +46,7 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   key.append(reinterpret_cast<const char*>(&wrapEm), sizeof(wrapEm));
   key.push_back(char(align));
   key.append(utf8);
+  if (!fontExists(sys, font)) return sys.emptyLayout;  // components are checked before (validate.cpp)
   auto it = sys.cache.find(key);
   if (it != sys.cache.end()) {
     it->second.lastUsedFrame = sys.frame;
@@ -61,6 +62,8 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   layoutParagraphs(chain, utf8, options, entry.layout);
   entry.lastUsedFrame = sys.frame;
   entry.utf8 = std::string(utf8);
+  const size_t invalid = firstInvalidUtf8(utf8);
+  entry.invalidByte = invalid == std::string_view::npos ? UINT32_MAX : uint32_t(invalid);
   entry.font = font;
   entry.wrapEm = wrapEm;
   entry.align = align;
@@ -239,7 +242,9 @@ void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
   labels.clear();
   ::meshtext::view<Label3D, Transform>(registry).each([&](Entity e, Label3D& label, Transform& t) {
     sys.stats.components++;
-    if (label.utf8.empty() || !label.font.valid()) return;
+    if (label.utf8.empty()) return;
+    if (!checkLabel(sys, label, t.world, sys.problems))
+      return reportProblems(sys, e, TextComponent::Label3D, sys.problems);
     const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
     const float dist = glm::length(p - view.cameraPosition);
     if (dist >= label.fadeEndMeters) return;
@@ -252,7 +257,10 @@ void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
   arts.clear();
   ::meshtext::view<VectorArt3D, Transform>(registry).each([&](Entity e, VectorArt3D& art, Transform& t) {
     sys.stats.components++;
-    if (!artFor(sys, art.art) || art.opacity <= 0) return;
+    checkWorldArt(sys, art, t.world, sys.problems);
+    const bool bad = !sys.problems.empty();
+    reportProblems(sys, e, TextComponent::VectorArt3D, sys.problems);
+    if (bad || art.opacity <= 0) return;
     const float dist = glm::length(glm::vec3(t.world[3]) + art.offsetWorld - view.cameraPosition);
     uint32_t key;
     std::memcpy(&key, &dist, sizeof(key));
@@ -289,6 +297,8 @@ void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const 
   // 2 w / (H * P11) metres.
   const float s = label.constantScreenSize ? label.size * 2.0f * clip.w / (float(view.height) * vb.p11) : label.size;
   const CachedLayout& cl = componentLayout(sys, sys.labelMemos, e, label, 0.0, TextAlign::Center);
+  checkUtf8(cl, sys.problems);
+  reportProblems(sys, e, TextComponent::Label3D, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
   const glm::mat4 m = vb.viewProj * planeToWorld(p, right, up, s, ax, ay);
@@ -353,13 +363,16 @@ void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
   });
   auto sliceDepth = [&](size_t slice) { return kHudDepth * float(hudSlices - slice) / float(hudSlices + 1); };
   size_t hudIndex = 0;
-  ::meshtext::view<VectorArt>(registry).each([&](Entity, VectorArt& a) {
+  ::meshtext::view<VectorArt>(registry).each([&](Entity e, VectorArt& a) {
     sys.stats.components++;
     const ArtSlot* art = artFor(sys, a.art);
-    if (!art) return;
     const size_t first = hudIndex;
-    hudIndex += art->colors.size();
-    if (!a.visible || a.opacity <= 0) return;
+    hudIndex += art ? art->colors.size() : 0;
+    if (!a.visible) return;
+    checkArt(sys, a, sys.problems);
+    const bool bad = !sys.problems.empty();
+    reportProblems(sys, e, TextComponent::VectorArt, sys.problems);
+    if (bad || a.opacity <= 0) return;
     double ax, ay;
     artAnchor(*art, a.anchor, ax, ay);  // y up: the pixel y of the anchor is position + scale * (-ay)
     const ArtPlacement placement{float(a.positionPx[0] - a.scale * ax), float(a.positionPx[1] + a.scale * ay), a.scale};
@@ -372,9 +385,12 @@ void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
   ::meshtext::view<Text>(registry).each([&](Entity e, Text& text) {
     sys.stats.components++;
     const size_t k = hudIndex++;
-    if (!text.visible || text.utf8.empty() || !text.font.valid()) return;
+    if (!text.visible || text.utf8.empty()) return;
+    if (!checkText(sys, text, sys.problems)) return reportProblems(sys, e, TextComponent::Text, sys.problems);
     const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
     const CachedLayout& cl = componentLayout(sys, sys.textMemos, e, text, wrapEm, text.align);
+    checkUtf8(cl, sys.problems);
+    reportProblems(sys, e, TextComponent::Text, sys.problems);
     double ax, ay;
     anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
     const float depth = sliceDepth(k);
@@ -417,6 +433,7 @@ void evictLayouts(TextSystem& sys) {
 void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const TextView& view) {
   sys.frame++;
   sys.stats = TextStats{};
+  sys.diagnostics.clear();
   sys.characters.clear();
   sys.runs.clear();
   const ViewBasis vb = viewBasis(view);

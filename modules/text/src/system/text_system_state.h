@@ -28,6 +28,7 @@ struct CachedLayout {
   FontId font;
   double wrapEm = 0;
   TextAlign align = TextAlign::Left;
+  uint32_t invalidByte = UINT32_MAX;  // byte offset of the first invalid UTF-8 sequence of utf8
 };
 
 // What a component was last laid out with: checked against the component before use.
@@ -35,6 +36,21 @@ struct LayoutMemo {
   CachedLayout* layout = nullptr;
   uint64_t generation = 0;            // TextSystem::cacheGeneration when it was stored
   uint32_t entityBits = 0xFFFFFFFFu;  // the entity (index and version) it belongs to
+};
+
+// One problem of a component's input, found by the checks of validate.cpp.
+struct InputProblem {
+  const char* field;
+  std::string value;
+  std::string rule;            // what the value must be
+  bool skip = true;            // the component is not drawn (else: drawn with U+FFFD)
+  uint32_t byte = UINT32_MAX;  // utf8: first invalid byte
+};
+
+// What a component reported last (once per component and change): hash of its problems.
+struct DiagnosticMemo {
+  uint32_t entityBits = 0xFFFFFFFFu;
+  uint64_t hash = 0;  // 0: nothing wrong last time
 };
 
 struct TextSystem {
@@ -57,7 +73,27 @@ struct TextSystem {
   // Per entity index: the cached layout its Text / Label3D used last (valid while the
   // entity's version and the cache generation match).
   std::vector<LayoutMemo> textMemos, labelMemos;
+  // Bad input: this frame's new diagnostics, per component type and entity index what was
+  // reported last, and the checks' scratch.
+  std::vector<TextDiagnostic> diagnostics;
+  std::vector<DiagnosticMemo> diagnosticMemos[4];
+  std::vector<InputProblem> problems;
+  CachedLayout emptyLayout;  // measureText of a font the system does not have
   TextStats stats;
 };
+
+// ---- Checks of components' input (validate.cpp) --------------------------------------------
+// Each appends the component's problems to `out` and returns false when it must be skipped.
+bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem>& out);
+bool checkLabel(const TextSystem& sys, const Label3D& label, const glm::mat4& world, std::vector<InputProblem>& out);
+bool checkArt(const TextSystem& sys, const VectorArt& art, std::vector<InputProblem>& out);
+bool checkWorldArt(const TextSystem& sys, const VectorArt3D& art, const glm::mat4& world,
+                   std::vector<InputProblem>& out);
+// Invalid UTF-8 in the string a layout was made of (drawn with U+FFFD, not skipped).
+void checkUtf8(const CachedLayout& layout, std::vector<InputProblem>& out);
+bool fontExists(const TextSystem& sys, FontId font);
+// Counts and reports `problems` of one component: a diagnostic per problem when they differ
+// from what this component reported last; then clears `problems`.
+void reportProblems(TextSystem& sys, Entity e, TextComponent component, std::vector<InputProblem>& problems);
 
 }  // namespace meshtext

@@ -1,0 +1,178 @@
+// Checks of the components' input (meshtext/text_system.h, "Bad input in components"): ids,
+// sizes, positions and colours that cannot be drawn are reported and the component skipped;
+// invalid UTF-8 (RFC 3629) is reported with its byte offset and drawn as U+FFFD. A component
+// reports once per change: the hash of its problems is kept per entity and component type.
+#include <cmath>
+#include <cstdio>
+
+#include "text_system_state.h"
+
+namespace meshtext {
+
+namespace {
+
+// A float as text: "NaN", "inf", "-inf", else the shortest %g form.
+std::string floatText(float v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", double(v));
+  return b;
+}
+
+// Field names of the arrays checked element by element (InputProblem::field: static storage).
+constexpr const char* kPositionPx[] = {"positionPx[0]", "positionPx[1]"};
+constexpr const char* kColor[] = {"color[0]", "color[1]", "color[2]", "color[3]"};
+constexpr const char* kOffsetWorld[] = {"offsetWorld[0]", "offsetWorld[1]", "offsetWorld[2]"};
+constexpr const char* kWorldTranslation[] = {"Transform::world[3][0]", "Transform::world[3][1]",
+                                             "Transform::world[3][2]"};
+
+template <size_t N>
+void finite(const char* const (&fields)[N], const float* v, std::vector<InputProblem>& out) {
+  for (size_t i = 0; i < N; ++i)
+    if (!std::isfinite(v[i])) out.push_back({fields[i], floatText(v[i]), "must be finite"});
+}
+
+void positive(const char* field, float v, std::vector<InputProblem>& out) {
+  if (!(std::isfinite(v) && v > 0)) out.push_back({field, floatText(v), "must be finite and above 0"});
+}
+
+void notNan(const char* field, float v, std::vector<InputProblem>& out) {
+  if (std::isnan(v)) out.push_back({field, floatText(v), "must not be NaN"});
+}
+
+void font(const TextSystem& sys, FontId id, std::vector<InputProblem>& out) {
+  if (fontExists(sys, id)) return;
+  const std::string have = " (the system has " + std::to_string(sys.fonts.size()) + " fonts)";
+  out.push_back({"font", (id.valid() ? std::to_string(id.index) : std::string("not set")) + have,
+                 "must be a FontId from addSystemFont"});
+}
+
+void art(const TextSystem& sys, ArtId id, std::vector<InputProblem>& out) {
+  if (id.valid() && id.index < sys.arts.size()) return;
+  const std::string have = " (the system has " + std::to_string(sys.arts.size()) + " drawings)";
+  out.push_back({"art", (id.valid() ? std::to_string(id.index) : std::string("not set")) + have,
+                 "must be an ArtId from addSystemArt or addSystemSvg"});
+}
+
+bool drawable(const std::vector<InputProblem>& problems, size_t first) {
+  for (size_t i = first; i < problems.size(); ++i)
+    if (problems[i].skip) return false;
+  return true;
+}
+
+// FNV-1a (64 bits) over each problem's field and value; never 0 (0: no problems).
+uint64_t problemsHash(const std::vector<InputProblem>& problems) {
+  uint64_t h = 14695981039346656037ull;
+  auto mix = [&](std::string_view s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xFF) * 1099511628211ull;  // separator: "ab"+"c" differs from "a"+"bc"
+  };
+  for (const InputProblem& p : problems) {
+    mix(p.field);
+    mix(p.value);
+  }
+  return h | 1;
+}
+
+TextDiagnostic diagnostic(Entity e, TextComponent component, const InputProblem& p) {
+  TextDiagnostic d;
+  d.entity = e;
+  d.component = component;
+  d.field = p.field;
+  d.value = p.value;
+  d.byteOffset = p.byte;
+  d.skipped = p.skip;
+  d.message = std::string(componentName(component)) + " of entity " + std::to_string(entityIndex(e)) + " (version " +
+              std::to_string(entityVersion(e)) + "): " + p.field + " = " + p.value + ": " + p.rule +
+              (p.skip ? "; the component is not drawn" : "; drawn with U+FFFD in its place");
+  return d;
+}
+
+}  // namespace
+
+const char* componentName(TextComponent component) {
+  switch (component) {
+    case TextComponent::Text: return "Text";
+    case TextComponent::Label3D: return "Label3D";
+    case TextComponent::VectorArt: return "VectorArt";
+    case TextComponent::VectorArt3D: return "VectorArt3D";
+  }
+  return "component";
+}
+
+bool fontExists(const TextSystem& sys, FontId id) { return id.valid() && id.index < sys.fonts.size(); }
+
+bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem>& out) {
+  const size_t first = out.size();
+  font(sys, text.font, out);
+  positive("sizePx", text.sizePx, out);
+  finite(kPositionPx, text.positionPx, out);
+  finite(kColor, text.color, out);
+  if (!(std::isfinite(text.wrapWidthPx) && text.wrapWidthPx >= 0))
+    out.push_back({"wrapWidthPx", floatText(text.wrapWidthPx), "must be finite and not negative (0: no wrapping)"});
+  return drawable(out, first);
+}
+
+bool checkLabel(const TextSystem& sys, const Label3D& label, const glm::mat4& world, std::vector<InputProblem>& out) {
+  const size_t first = out.size();
+  font(sys, label.font, out);
+  positive("size", label.size, out);
+  finite(kOffsetWorld, &label.offsetWorld[0], out);
+  finite(kWorldTranslation, &world[3][0], out);
+  finite(kColor, label.color, out);
+  notNan("fadeStartMeters", label.fadeStartMeters, out);
+  notNan("fadeEndMeters", label.fadeEndMeters, out);
+  return drawable(out, first);
+}
+
+bool checkArt(const TextSystem& sys, const VectorArt& a, std::vector<InputProblem>& out) {
+  const size_t first = out.size();
+  art(sys, a.art, out);
+  positive("scale", a.scale, out);
+  finite(kPositionPx, a.positionPx, out);
+  notNan("opacity", a.opacity, out);
+  return drawable(out, first);
+}
+
+bool checkWorldArt(const TextSystem& sys, const VectorArt3D& a, const glm::mat4& world,
+                   std::vector<InputProblem>& out) {
+  const size_t first = out.size();
+  art(sys, a.art, out);
+  positive("metresPerUnit", a.metresPerUnit, out);
+  finite(kOffsetWorld, &a.offsetWorld[0], out);
+  finite(kWorldTranslation, &world[3][0], out);
+  notNan("opacity", a.opacity, out);
+  return drawable(out, first);
+}
+
+void checkUtf8(const CachedLayout& layout, std::vector<InputProblem>& out) {
+  if (layout.invalidByte == UINT32_MAX) return;
+  char b[64];
+  std::snprintf(b, sizeof b, "invalid UTF-8 at byte %u (0x%02X)", layout.invalidByte,
+                unsigned(static_cast<unsigned char>(layout.utf8[layout.invalidByte])));
+  out.push_back({"utf8", b, "must be valid UTF-8 (RFC 3629)", false, layout.invalidByte});
+}
+
+void reportProblems(TextSystem& sys, Entity e, TextComponent component, std::vector<InputProblem>& problems) {
+  std::vector<DiagnosticMemo>& memos = sys.diagnosticMemos[int(component)];
+  const uint32_t index = entityIndex(e);
+  if (problems.empty()) {
+    if (index < memos.size()) memos[index].hash = 0;  // fixed: a later problem is reported again
+    return;
+  }
+  sys.stats.invalidComponents++;
+  if (index >= memos.size()) memos.resize(index + 1);
+  DiagnosticMemo& memo = memos[index];
+  const uint64_t hash = problemsHash(problems);
+  if (memo.entityBits != e.bits || memo.hash != hash) {
+    for (const InputProblem& p : problems) sys.diagnostics.push_back(diagnostic(e, component, p));
+    sys.stats.diagnostics += uint32_t(problems.size());
+    memo = {e.bits, hash};
+  }
+  problems.clear();
+}
+
+std::span<const TextDiagnostic> textDiagnostics(const TextSystem& sys) { return sys.diagnostics; }
+
+}  // namespace meshtext
