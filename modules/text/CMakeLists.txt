@@ -12,6 +12,7 @@ add_library(meshtext_text
   src/glyph/glyphlets.cpp
   # layout/: shaping (HarfBuzz), paragraphs (FriBidi, libunibreak)
   src/layout/shaping.cpp
+  src/layout/measure.cpp
   src/layout/paragraph.cpp
   # vector/: SVG import (tinyxml2), arcs, strokes, drawings in the glyph tables
   src/vector/arc.cpp

@@ -119,6 +119,40 @@ TEST(Layout, InvalidUtf8ShowsReplacementCharacter) {
   EXPECT_EQ(bad.glyphs[2].byte, 2u) << "the rest keeps its byte offsets";
 }
 
+// Pixels: widths from HarfBuzz's advances (shapeLine, not the layout), line boxes from the
+// font's extents, one line advance apart; carets and hit tests in block space (y down).
+TEST(Layout, PixelMetricsCaretsAndHitTests) {
+  Fonts f;
+  auto chain = f.chain({fonts::kDejaVuSans});
+  const ShapingFont& font = f.shaping.back();
+  TextLayout l;
+  layoutParagraphs(chain, "Hello\nworld", {}, l);
+  constexpr float kSize = 32;
+  TextMetricsPx m;
+  measureLayoutPx(l, kSize, m);
+  std::vector<ShapedGlyph> hello;
+  shapeLine(font, "Hello", hello);
+  double advance = 0;
+  for (const ShapedGlyph& g : hello) advance += g.xAdvance;
+  const double px = kSize / double(font.unitsPerEm);
+  ASSERT_EQ(m.lines.size(), 2u);
+  EXPECT_NEAR(m.lines[0].width, advance * px, 1e-3);
+  EXPECT_NEAR(m.lines[0].height, (font.ascender - font.descender) * px, 1e-3);
+  EXPECT_NEAR(m.lines[1].y, (font.ascender - font.descender + font.lineGap) * px, 1e-3);
+  EXPECT_FLOAT_EQ(m.lines[0].y, 0);
+  EXPECT_NEAR(m.height, m.lines[1].y + m.lines[1].height, 1e-3);
+  EXPECT_EQ(m.lines[1].byteBegin, 6u);
+  // The caret before "l" (byte 2) sits after the advances of "He".
+  const CaretPx c = caretAtPx(l, 2, kSize);
+  EXPECT_NEAR(c.x, (hello[0].xAdvance + hello[1].xAdvance) * px, 1e-3);
+  EXPECT_FLOAT_EQ(c.top, 0);
+  EXPECT_NEAR(c.bottom, m.lines[0].height, 1e-3);
+  EXPECT_EQ(caretAtPx(l, 7, kSize).line, 1u);
+  // Half way into that glyph on line 0, and into the third glyph of line 1.
+  EXPECT_EQ(hitTestPx(l, c.x + 2, m.lines[0].height / 2, kSize), 2u);
+  EXPECT_EQ(hitTestPx(l, c.x + 2, m.lines[1].y + m.lines[1].height / 2, kSize), 8u);
+}
+
 // ---- shaping goldens ------------------------------------------------------------------------
 
 // hb-shape's record of a single-direction string: "gid=cluster@dx,dy+advance|...".
@@ -454,6 +488,52 @@ TEST_F(TextSystemTest, GlyphIdsPastTheFontShowNotdef) {
   view.width = view.height = 64;
   prepareText(*ctx, **sys, registry, view);
   EXPECT_EQ(textStats(**sys).characters, 5u);
+}
+
+// measureTextPx checks its font and size; textBounds says where the last frame put a Text:
+// its anchor point at its position, its lines as measureTextPx gives them.
+TEST_F(TextSystemTest, PixelMeasuresAndBoundsOfDrawnText) {
+  auto sys = createTextSystem(*ctx, TextPipelineDesc{});
+  ASSERT_TRUE(sys);
+  auto sysGuard = atScopeExit([&] { destroyTextSystem(*ctx, **sys); });
+  auto sans = addSystemFont(**sys, fonts::kDejaVuSans);
+  ASSERT_TRUE(sans);
+  EXPECT_FALSE(measureTextPx(**sys, FontId{3}, "x", 16));
+  auto zero = measureTextPx(**sys, *sans, "x", 0);
+  ASSERT_FALSE(zero);
+  EXPECT_NE(zero.error().find("sizePx = 0"), std::string::npos) << zero.error();
+  auto m = measureTextPx(**sys, *sans, "Bounds of\nthis text", 20);
+  ASSERT_TRUE(m) << m.error();
+  Registry registry;
+  const Entity topLeft = createEntity(registry), centered = createEntity(registry), hidden = createEntity(registry);
+  for (Entity e : {topLeft, centered, hidden}) {
+    Text& t = add<Text>(registry, e);
+    t.utf8 = "Bounds of\nthis text";
+    t.font = *sans;
+    t.sizePx = 20;
+    t.positionPx[0] = 30;
+    t.positionPx[1] = 40;
+  }
+  get<Text>(registry, centered).anchor = TextAnchor::Center;
+  get<Text>(registry, hidden).visible = false;
+  TextView view;
+  view.width = view.height = 256;
+  prepareText(*ctx, **sys, registry, view);
+  const auto a = textBounds(**sys, topLeft), b = textBounds(**sys, centered);
+  ASSERT_TRUE(a && b);
+  EXPECT_FALSE(textBounds(**sys, hidden));
+  EXPECT_FLOAT_EQ(a->x0, 30);
+  EXPECT_NEAR(a->y0, 40, 1e-3);
+  EXPECT_NEAR(a->x1 - a->x0, m->width, 1e-3);
+  EXPECT_NEAR(a->y1 - a->y0, m->height, 1e-3);
+  ASSERT_EQ(a->lines.size(), 2u);
+  EXPECT_NEAR(a->lines[1].y - a->lines[0].y, m->lines[1].y, 1e-3);
+  EXPECT_NEAR(a->lines[1].width, m->lines[1].width, 1e-3);
+  EXPECT_NEAR((b->x0 + b->x1) / 2, 30, 1e-3);
+  EXPECT_NEAR((b->y0 + b->y1) / 2, 40, 1e-3);
+  get<Text>(registry, topLeft).sizePx = -1;  // skipped next frame: no bounds
+  prepareText(*ctx, **sys, registry, view);
+  EXPECT_FALSE(textBounds(**sys, topLeft));
 }
 
 TEST_F(TextSystemTest, MissingFontIsAClearError) {

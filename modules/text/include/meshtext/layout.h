@@ -101,6 +101,31 @@ CaretPosition caretAt(const TextLayout& layout, uint32_t byteOffset);
 // The byte offset of the cluster under (x, y), or the line's start / end beside it.
 uint32_t hitTest(const TextLayout& layout, double x, double y);
 
+// ---- Pixels (layout/measure.cpp) -------------------------------------------------------------
+//
+// The same answers in pixels for a size: block space, pixels, origin at the top-left of the
+// text block (x = 0 at the layout's x = 0, y = 0 on the first line's ascender), y down.
+
+struct LineBoxPx {
+  float x = 0, y = 0;           // top-left: alignment offset, the line's ascender
+  float width = 0, height = 0;  // trailing spaces excluded; ascender - descender
+  uint32_t byteBegin = 0, byteEnd = 0;
+};
+struct TextMetricsPx {
+  float width = 0, height = 0;                         // widest line; first ascender to last descender
+  float ascender = 0, descender = 0, lineAdvance = 0;  // of the chain's first font, descender < 0
+  std::vector<LineBoxPx> lines;
+};
+void measureLayoutPx(const TextLayout& layout, float sizePx, TextMetricsPx& out);
+
+struct CaretPx {
+  uint32_t line = 0;
+  float x = 0, top = 0, bottom = 0;  // the caret's line segment, block space
+};
+CaretPx caretAtPx(const TextLayout& layout, uint32_t byteOffset, float sizePx);
+// hitTest at a point of block space.
+uint32_t hitTestPx(const TextLayout& layout, float xPx, float yPx, float sizePx);
+
 // Byte offset of the first invalid UTF-8 sequence, or npos when the string is valid.
 size_t firstInvalidUtf8(std::string_view s);
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -153,7 +154,22 @@ void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, cons
 const TextLayout& measureText(TextSystem& system, FontId font, std::string_view utf8, float sizePx,
                               float wrapWidthPx = 0, TextAlign align = TextAlign::Left);
 
+// measureText in pixels (meshtext/layout.h, "Pixels": block space, y down). An Error names
+// the font or size when the system has no such font or sizePx / wrapWidthPx are out of range
+// (the rules of Text, "Bad input in components").
+Expected<TextMetricsPx> measureTextPx(TextSystem& system, FontId font, std::string_view utf8, float sizePx,
+                                      float wrapWidthPx = 0, TextAlign align = TextAlign::Left);
+
 // ---- Inspection (tests, tools, overlays) ----------------------------------------------------
+
+// Where the last prepareText put a HUD Text: framebuffer pixels (y down), the union of its
+// line boxes and each line box. Empty for an entity without a Text drawn that frame
+// (hidden, empty, skipped for bad input).
+struct TextBoundsPx {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::vector<LineBoxPx> lines;  // framebuffer pixels
+};
+std::optional<TextBoundsPx> textBounds(const TextSystem& system, Entity entity);
 
 // This frame's counts (prepareText and recordTextSystem fill them).
 const TextStats& textStats(const TextSystem& system);

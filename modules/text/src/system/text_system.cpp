@@ -217,6 +217,44 @@ const TextLayout& measureText(TextSystem& sys, FontId font, std::string_view utf
   return layoutFor(sys, font, utf8, wrapWidthPx > 0 ? wrapWidthPx / sizePx : 0.0, align).layout;
 }
 
+Expected<TextMetricsPx> measureTextPx(TextSystem& sys, FontId font, std::string_view utf8, float sizePx,
+                                      float wrapWidthPx, TextAlign align) {
+  Text t;
+  t.font = font;
+  t.sizePx = sizePx;
+  t.wrapWidthPx = wrapWidthPx;
+  std::vector<InputProblem> problems;
+  checkText(sys, t, problems);
+  if (!problems.empty())
+    return Error{"measureTextPx: " + std::string(problems[0].field) + " = " + problems[0].value + ": " +
+                 problems[0].rule};
+  TextMetricsPx out;
+  measureLayoutPx(measureText(sys, font, utf8, sizePx, wrapWidthPx, align), sizePx, out);
+  return out;
+}
+
+std::optional<TextBoundsPx> textBounds(const TextSystem& sys, Entity e) {
+  const uint32_t index = entityIndex(e);
+  if (index >= sys.hudPlacements.size()) return std::nullopt;
+  const HudPlacement& p = sys.hudPlacements[index];
+  if (p.entityBits != e.bits || p.frame != sys.frame || !p.layout) return std::nullopt;
+  TextMetricsPx m;
+  measureLayoutPx(p.layout->layout, p.sizePx, m);
+  TextBoundsPx b;
+  const float top = p.originY - m.ascender;  // block space y = 0 in framebuffer pixels
+  b.x0 = b.y0 = 1e30f;
+  b.x1 = b.y1 = -1e30f;
+  for (LineBoxPx L : m.lines) {
+    L.x += p.originX;
+    L.y += top;
+    b.x0 = std::min(b.x0, L.x), b.y0 = std::min(b.y0, L.y);
+    b.x1 = std::max(b.x1, L.x + L.width), b.y1 = std::max(b.y1, L.y + L.height);
+    b.lines.push_back(L);
+  }
+  if (b.lines.empty()) b.x0 = b.x1 = p.originX, b.y0 = b.y1 = top;
+  return b;
+}
+
 namespace {
 
 // What every world run needs of the view: the view-projection and the camera's axes.
@@ -354,6 +392,12 @@ void emitWorld(TextSystem& sys, Registry& registry, const TextView& view, const 
   }
 }
 
+void placeHud(TextSystem& sys, Entity e, const CachedLayout& cl, float sizePx, float originX, float originY) {
+  const uint32_t index = entityIndex(e);
+  if (index >= sys.hudPlacements.size()) sys.hudPlacements.resize(index + 1);
+  sys.hudPlacements[index] = {e.bits, sys.frame, &cl, sizePx, originX, originY};
+}
+
 // HUD: vector art first (components in order, shapes in document order), then text in
 // component order; every run a depth slice of its own, each later one nearer.
 void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
@@ -394,8 +438,10 @@ void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
     double ax, ay;
     anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
     const float depth = sliceDepth(k);
-    gpu::GpuRun run = hudRun(float(text.positionPx[0] - ax * text.sizePx), float(text.positionPx[1] + ay * text.sizePx),
-                             text.sizePx, view.width, view.height, text.color, depth);
+    const float originX = float(text.positionPx[0] - ax * text.sizePx);
+    const float originY = float(text.positionPx[1] + ay * text.sizePx);
+    placeHud(sys, e, cl, text.sizePx, originX, originY);
+    gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
     run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
     appendCharacters(sys, cl, uint32_t(sys.runs.size()));
     sys.stats.glyphlets += cl.glyphlets;

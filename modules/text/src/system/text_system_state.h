@@ -53,6 +53,14 @@ struct DiagnosticMemo {
   uint64_t hash = 0;  // 0: nothing wrong last time
 };
 
+// Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels.
+struct HudPlacement {
+  uint32_t entityBits = 0xFFFFFFFFu;
+  uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it
+  const CachedLayout* layout = nullptr;
+  float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
   std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
@@ -78,7 +86,8 @@ struct TextSystem {
   std::vector<TextDiagnostic> diagnostics;
   std::vector<DiagnosticMemo> diagnosticMemos[4];
   std::vector<InputProblem> problems;
-  CachedLayout emptyLayout;  // measureText of a font the system does not have
+  CachedLayout emptyLayout;
+  std::vector<HudPlacement> hudPlacements;  // per entity index  // measureText of a font the system does not have
   TextStats stats;
 };
 
