@@ -45,6 +45,7 @@ meshtext_test(test_shader_layout SOURCES gpu/test_shader_layout.cpp LABELS cpu)
 add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES layout/test_shaping.cpp LABELS cpu sanitize-ci)
+meshtext_test(test_paragraph SOURCES layout/test_paragraph.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_text_quality SOURCES gpu/test_text_quality.cpp LABELS gpu)
 meshtext_test(test_analytic SOURCES gpu/test_analytic.cpp LABELS gpu)
 
@@ -59,6 +60,7 @@ if(TARGET meshtext-scene-labels)
   add_dependencies(test_scene_window meshtext-scene-labels)
 endif()
 meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 
 # cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
 add_test(NAME InstallAndConsume
