@@ -3,13 +3,14 @@
 //   (b) baseline  three vkCmdDrawIndexed per character (vertex_baseline.cpp, the seed's)
 //   (c) indirect  one vkCmdDrawIndexedIndirect, a command per character (gpu/indirect_renderer.cpp)
 //   (d) atlas     one indexed draw of textured quads from a FreeType coverage atlas (atlas_text.cpp)
-// with GPU time (timestamps around the text draw), CPU time (building the per-frame buffers,
+// with GPU time (timestamps around the text draw, and around the whole pass: clear, draw, MSAA
+// resolve), CPU time (building the per-frame buffers,
 // recording, submitting), the pipelined frame time (2 frames in flight), the GPU memory of
 // the glyph data and the ratio to (a); a table on stdout, --json and --chart files.
 //
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
-//                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask]
+//                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
 //                  [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH]
 //                  [--chart PATH]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
@@ -21,12 +22,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "baselines.h"
@@ -53,7 +56,8 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";            // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing)
+  std::string aa = "auto";            // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing); analytic: (a)
+  std::string scene = "wrap";         // wrap | page | labels
   std::string barycentrics = "auto";  // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                   // (a) only: several one-glyphlet characters per mesh workgroup
   std::string json, chart, command;
@@ -64,8 +68,8 @@ struct Args {
 constexpr const char* kUsage =
     "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
-    "       [--font FILE] [--hinting] [--aa auto|shading|mask] [--barycentrics auto|on|off] [--pack on|off]\n"
-    "       [--validation] [--json PATH] [--chart PATH]\n"
+    "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
+    "       [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH] [--chart PATH]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas. Per path and N: GPU time, CPU time, the pipelined frame time\n"
@@ -86,8 +90,14 @@ constexpr const char* kUsage =
     "  --msaa S                  samples per pixel: 1, 2, 4 or 8, as the device offers (default 4)\n"
     "  --font FILE               the font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
     "  --hinting                 (d): hinted atlas bitmaps (default unhinted)\n"
-    "  --aa auto|shading|mask    (a), (b), (c): per-sample shading or gl_SampleMask; auto: mask on GPUs,\n"
-    "                            shading on CPU devices (default auto)\n"
+    "  --aa auto|shading|mask|analytic\n"
+    "                            (a), (b), (c): per-sample shading or gl_SampleMask; auto: mask on GPUs,\n"
+    "                            shading on CPU devices; analytic: (a) integrates each pixel's exact area (any\n"
+    "                            --msaa), (b) and (c) keep auto (default auto)\n"
+    "  --scene wrap|page|labels  wrap: N characters in lines of --sizes wrapped over the canvas (overdraw); page:\n"
+    "                            the canvas filled once with lines of the first size, no overdraw (N is what\n"
+    "                            fits; --n ignored); labels: 10,000 world labels in perspective under 20 HUD\n"
+    "                            lines (--n ignored) (default wrap)\n"
     "  --barycentrics auto|on|off  (a)'s (u,v): on: VK_KHR_fragment_shader_barycentric (exit 1 where missing),\n"
     "                            off: the emulated per-primitive matrix; auto: the extension where offered\n"
     "                            (default auto)\n"
@@ -173,8 +183,13 @@ Args parse(int argc, char** argv) {
     else if (f == "--hinting") a.hinting = true;
     else if (f == "--aa") {
       const std::string v = value();
-      if (v != "auto" && v != "shading" && v != "mask") usage("--aa is auto, shading or mask, got '" + v + "'");
+      if (v != "auto" && v != "shading" && v != "mask" && v != "analytic")
+        usage("--aa is auto, shading, mask or analytic, got '" + v + "'");
       a.aa = v;
+    } else if (f == "--scene") {
+      a.scene = value();
+      if (a.scene != "wrap" && a.scene != "page" && a.scene != "labels")
+        usage("--scene is wrap, page or labels, got '" + a.scene + "'");
     } else if (f == "--barycentrics") {
       a.barycentrics = value();
       if (a.barycentrics != "auto" && a.barycentrics != "on" && a.barycentrics != "off")
@@ -216,10 +231,11 @@ struct Corpus {
   std::vector<uint32_t> glyphIds;
 };
 
+// maxLines: stop after that many lines; overdraw false: stop at the bottom of the canvas.
 Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& sizes, uint32_t width, uint32_t height,
-                 const std::vector<uint8_t>& emptyGlyph) {
+                 const std::vector<uint8_t>& emptyGlyph, bool overdraw = true, uint32_t maxLines = UINT32_MAX) {
   Scene s;
-  s.characters.reserve(n);
+  s.characters.reserve(std::min<uint64_t>(n, 1u << 20));
   const size_t m = corpus.characters.size();
   std::vector<double> advance(m);
   for (size_t i = 0; i < m; ++i)
@@ -232,6 +248,7 @@ Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& siz
     const uint32_t slot = line % uint32_t(sizes.size());
     const float size = sizes[slot];
     baseline += size * 1.2;
+    if (line >= maxLines || (!overdraw && baseline > height - margin)) break;
     if (baseline > height - margin) baseline = margin + size + 3.0 * (line % 7);  // wrap to the top
     const float grey = 0.1f * float(line % 3);
     const float color[4] = {grey, grey, grey, 1};
@@ -249,6 +266,47 @@ Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& siz
     }
     line++;
   }
+  return s;
+}
+
+// A HUD over a town of labels: 10,000 world labels of 10 characters on a 100 x 100 grid (1 m
+// apart, 1 m above the ground, facing the camera's +z side, 0.25 m per em, depth from the
+// transform) seen in perspective from 8 m up and 60 m back, then 20 HUD lines of 16 px on top.
+Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, const std::vector<uint8_t>& emptyGlyph) {
+  Scene s;
+  const glm::mat4 proj = perspectiveVulkan(glm::radians(60.0f), float(width) / float(height), 0.1f, 200.0f);
+  const glm::mat4 view = glm::lookAt(glm::vec3(0, 8, 60), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+  const size_t m = corpus.characters.size();
+  for (uint32_t i = 0; i < 10000; ++i) {
+    const glm::vec3 at(float(i % 100) - 50.0f, 1.0f, float(i / 100) - 50.0f);
+    const glm::mat4 t = proj * view * glm::translate(glm::mat4(1.0f), at) *
+                        glm::scale(glm::mat4(1.0f), glm::vec3(0.25f));
+    gpu::GpuRun run{};
+    std::memcpy(run.transform.m, &t[0][0], sizeof(run.transform.m));
+    run.color = {0.9f, 0.9f, 0.2f, 1.0f};
+    run.clip = {1, 1, 0, 0};
+    run.flags = MT_RUN_WORLD | MT_RUN_DEPTH_FROM_TRANSFORM;
+    const size_t first = (size_t(i) * 7) % (m - 10);
+    const float x0 = corpus.characters[first].pen.x;
+    for (size_t k = first; k < first + 10; ++k) {
+      const gpu::GpuCharacter& c = corpus.characters[k];
+      s.characters.push_back({{c.pen.x - x0, c.pen.y}, c.glyph, uint32_t(s.runs.size())});
+      s.emptyCharacters += emptyGlyph[k];
+    }
+    s.runs.push_back(run);
+    s.runSlots.push_back(0);
+  }
+  // The HUD on top of everything: depth slice 0 (strict LESS against the labels' depths).
+  Scene hud = buildScene(corpus, UINT64_MAX, {16.0f}, width, height, emptyGlyph, false, 20);
+  const uint32_t base = uint32_t(s.runs.size());
+  for (gpu::GpuRun& r : hud.runs) r.depth = 0.0f;
+  for (gpu::GpuCharacter c : hud.characters) {
+    c.run += base;
+    s.characters.push_back(c);
+  }
+  s.runs.insert(s.runs.end(), hud.runs.begin(), hud.runs.end());
+  s.runSlots.insert(s.runSlots.end(), hud.runSlots.begin(), hud.runSlots.end());
+  s.emptyCharacters += hud.emptyCharacters;
   return s;
 }
 
@@ -273,11 +331,11 @@ struct Result {
   uint64_t n = 0;
   bool skipped = false;
   std::string note;
-  Stats gpu, cpu, build, record, submit, wall;
-  double frameMs = 0;     // max(median CPU, median GPU): the pipelined frame time
-  uint32_t draws = 0;     // draw calls recorded per frame
-  uint32_t frames = 0;    // frames measured (after warm-up)
-  double measuredMs = 0;  // the time they took, from the end of the warm-up
+  Stats gpu, pass, cpu, build, record, submit, wall;  // pass: clear + draw + MSAA resolve, GPU
+  double frameMs = 0;                                 // max(median CPU, median GPU): the pipelined frame time
+  uint32_t draws = 0;                                 // draw calls recorded per frame
+  uint32_t frames = 0;                                // frames measured (after warm-up)
+  double measuredMs = 0;                              // the time they took, from the end of the warm-up
   VkDeviceSize glyphBytes = 0;
 };
 
@@ -387,6 +445,7 @@ int main(int argc, char** argv) {
   if (args.paths.find('a') != std::string::npos) {
     TextPipelineDesc meshDesc = pd;
     meshDesc.packGlyphlets = args.pack;
+    if (args.aa == "analytic") meshDesc.antiAliasing = AntiAliasing::Analytic;
     // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
     // extension where the device offers it, as the text system and meshtext-render do.
     if (args.barycentrics == "on" && !ctx.features.barycentrics) {
@@ -422,10 +481,14 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux, >= %u frames and >= %.0f ms (at most %u frames) after "
-              "%u warm-up, 2 in flight, (a)-(c) AA %s, (a) (u,v) from %s, glyphlets %s\n",
-              ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa, args.frames,
-              args.minMs, kMaxFrames, args.warmup, sampleMask ? "sample mask" : "sample shading",
+  const char* meshAa = args.aa == "analytic" ? "analytic" : sampleMask ? "sample mask" : "sample shading";
+  const VkDeviceSize targetBytes = target->color.bytes + target->resolve.bytes + target->depth.bytes;
+  std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux (target %.1f MiB), scene %s, >= %u frames and >= %.0f ms "
+              "(at most %u frames) after %u warm-up, 2 in flight, (a) AA %s, (b)-(c) AA %s, (a) (u,v) from %s, "
+              "glyphlets %s\n",
+              ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa,
+              double(targetBytes) / (1 << 20), args.scene.c_str(), args.frames, args.minMs, kMaxFrames, args.warmup,
+              meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
               args.pack ? "packed" : "one per mesh workgroup");
   if (args.paths.find('d') != std::string::npos)
@@ -434,8 +497,16 @@ int main(int argc, char** argv) {
 
   std::vector<Result> results;
   const uint32_t ringSize = 2;
-  for (uint64_t n : args.n) {
-    const Scene scene = buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph);
+  // page and labels are one fixed scene each; N is what they hold.
+  std::vector<uint64_t> ns = args.n;
+  Scene fixedScene;
+  if (args.scene == "page")
+    fixedScene = buildScene(corpus, UINT64_MAX, {args.sizes[0]}, args.width, args.height, emptyGlyph, false);
+  if (args.scene == "labels") fixedScene = buildLabelScene(corpus, args.width, args.height, emptyGlyph);
+  if (args.scene != "wrap") ns = {fixedScene.characters.size()};
+  for (uint64_t n : ns) {
+    const Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
+                                             : fixedScene;
     if (args.paths.find('a') != std::string::npos) {
       // What (a) launches (nothing is culled: the scene lies in the canvas).
       const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
@@ -457,7 +528,7 @@ int main(int argc, char** argv) {
         continue;
       }
       FrameRing ring = createFrameRing(ctx, ringSize);
-      std::vector<double> gpu, cpu, build, record, submit, wall;
+      std::vector<double> gpu, pass, cpu, build, record, submit, wall;
       std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
       auto last = std::chrono::steady_clock::now(), measuring = last;
       for (uint32_t f = 0;; ++f) {
@@ -470,6 +541,7 @@ int main(int argc, char** argv) {
           }
         }
         gpu.push_back(-1);
+        pass.push_back(-1);
         const uint32_t slotIndex = ring.current;
         Frame& frame = beginFrame(ctx, ring);
         // Frame interval in the steady state: beginFrame waits for the slot's previous
@@ -477,10 +549,14 @@ int main(int argc, char** argv) {
         const auto now = std::chrono::steady_clock::now();
         if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
         last = now;
-        if (slotFrame[slotIndex] != UINT32_MAX && !frame.lastGpuTimes.empty())
-          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
+        if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
+          pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
+          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
+        }
         slotFrame[slotIndex] = f;
         const auto t0 = std::chrono::steady_clock::now();
+        // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
+        const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
         beginRendering(ctx, frame.cmd, *target, ClearValues{});
         const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
         double b = 0;
@@ -514,6 +590,7 @@ int main(int argc, char** argv) {
         }
         endGpuRegion(ctx, frame, region);
         endRendering(ctx, frame.cmd, *target);
+        endGpuRegion(ctx, frame, passRegion);
         const double beforeSubmit = msSince(t0);
         submitFrame(ctx, ring, frame);
         build.push_back(b);
@@ -524,8 +601,10 @@ int main(int argc, char** argv) {
       }
       waitFrames(ctx, ring);
       for (uint32_t s = 0; s < ringSize; ++s)
-        if (slotFrame[s] != UINT32_MAX && !ring.frames[s].lastGpuTimes.empty())
-          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
+        if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
+          pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
+          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
+        }
       destroyFrameRing(ctx, ring);
       auto measured = [&](const std::vector<double>& v) {
         std::vector<double> out;
@@ -535,6 +614,7 @@ int main(int argc, char** argv) {
       };
       r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
       r.gpu = stats(measured(gpu));
+      r.pass = stats(measured(pass));
       r.cpu = stats(measured(cpu));
       r.build = stats(measured(build));
       r.record = stats(measured(record));
@@ -559,8 +639,8 @@ int main(int argc, char** argv) {
       if (r.path == p && r.n == n && !r.skipped) return &r;
     return nullptr;
   };
-  std::printf("\n%-12s %9s %10s %19s %10s %9s %9s %10s %6s %10s %8s %8s\n", "path", "N", "gpu ms", "gpu p10..p90",
-              "cpu ms", "build ms", "ns/char", "frame ms", "draws", "glyph KiB", "gpu a/x", "frame a/x");
+  std::printf("\n%-12s %9s %10s %19s %10s %10s %9s %9s %10s %6s %10s %8s %8s\n", "path", "N", "gpu ms", "gpu p10..p90",
+              "pass ms", "cpu ms", "build ms", "ns/char", "frame ms", "draws", "glyph KiB", "gpu a/x", "frame a/x");
   nlohmann::json jr = nlohmann::json::array();
   for (const Result& r : results) {
     nlohmann::json j{{"path", std::string(1, r.path)}, {"name", pathName(r.path)}, {"n", r.n}, {"skipped", r.skipped}};
@@ -577,10 +657,11 @@ int main(int argc, char** argv) {
     const double nsPerChar = r.build.median * 1e6 / double(r.n);
     char range[64];
     std::snprintf(range, sizeof(range), "%.3f..%.3f", r.gpu.p10, r.gpu.p90);
-    std::printf("(%c) %-8s %9llu %10.3f %19s %10.3f %9.3f %9.2f %10.3f %6u %10.1f %8.2f %8.2f\n", r.path,
-                pathName(r.path), (unsigned long long)r.n, r.gpu.median, range, r.cpu.median, r.build.median, nsPerChar,
-                r.frameMs, r.draws, r.glyphBytes / 1024.0, gpuRatio, frameRatio);
+    std::printf("(%c) %-8s %9llu %10.3f %19s %10.3f %10.3f %9.3f %9.2f %10.3f %6u %10.1f %8.2f %8.2f\n", r.path,
+                pathName(r.path), (unsigned long long)r.n, r.gpu.median, range, r.pass.median, r.cpu.median,
+                r.build.median, nsPerChar, r.frameMs, r.draws, r.glyphBytes / 1024.0, gpuRatio, frameRatio);
     j["gpu_ms"] = toJson(r.gpu);
+    j["pass_gpu_ms"] = toJson(r.pass);
     j["cpu_ms"] = toJson(r.cpu);
     j["build_ms"] = toJson(r.build);
     j["record_ms"] = toJson(r.record);
@@ -597,7 +678,8 @@ int main(int argc, char** argv) {
     jr.push_back(j);
   }
   std::printf("gpu a/x, frame a/x: this path's time over (a)'s (> 1: the mesh path is faster). frame ms = "
-              "max(median cpu, median gpu); N counts spaces too (no geometry on any path).\n");
+              "max(median cpu, median gpu); pass ms: GPU time of the whole pass (clear, draw, MSAA resolve); N counts "
+              "spaces too (no geometry on any path).\n");
 
   if (!args.json.empty()) {
     const std::time_t now = std::time(nullptr);
@@ -615,7 +697,10 @@ int main(int argc, char** argv) {
                      {"min_measured_ms", args.minMs},
                      {"warmup", args.warmup},
                      {"frames_in_flight", ringSize},
-                     {"anti_aliasing", sampleMask ? "mask" : "shading"},  // (a), (b), (c)
+                     {"anti_aliasing", sampleMask ? "mask" : "shading"},  // (b), (c); and (a) unless analytic
+                     {"mesh_anti_aliasing", meshAa},
+                     {"scene", args.scene},
+                     {"target_bytes", targetBytes},
                      {"mesh_pack_glyphlets", args.pack},
                      {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
@@ -641,7 +726,7 @@ int main(int argc, char** argv) {
     for (char p : args.paths) {
       bench::Series frame{std::string("(") + p + ") " + pathName(p) + " frame", colors[p - 'a'], false, {}, {}};
       bench::Series cpu{std::string("(") + p + ") " + pathName(p) + " cpu", colors[p - 'a'], true, {}, {}};
-      for (uint64_t n : args.n)
+      for (uint64_t n : ns)
         if (const Result* r = find(p, n)) {
           frame.x.push_back(double(n)), frame.y.push_back(r->frameMs);
           cpu.x.push_back(double(n)), cpu.y.push_back(r->cpu.median);

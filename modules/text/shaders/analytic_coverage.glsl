@@ -87,19 +87,31 @@ float curveCoverage(vec2 a, vec2 c, vec2 b) {
 
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
 // position's change per pixel in x and y, by the glyph of entry e.
+//
+// The row integral may look right or left: clamp(x + 1/2) = 1 - clamp(1/2 - x), and over the
+// closed boundary the clamped changes of y sum to 0, so the area is also minus the sum of the
+// mirrored curves' contributions. A pixel in the right half of the glyph looks right, one in
+// the left half left: the band lists (each stored in both orders) end at the first curve
+// wholly behind it, so a pixel reads about the curves between it and the nearer side.
 float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
   if (e.bandCount == 0u) return 0.0;
   float det = dpx.x * dpy.y - dpx.y * dpy.x;
   if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
-  mat2 Ji = mat2(dpy.y, -dpx.y, -dpy.x, dpx.x) / det;
-  // The local y range the pixel's row reaches to the right (+x of the pixel frame is dpx):
-  // the footprint, swept along dpx until it leaves the glyph's bounds.
   vec4 bounds = e.bounds;
+  // Looking along +local x or -local x: the pixel frame's x is mirrored where +q.x would point
+  // the other way, so that "right" in the frame is the way the pixel looks.
+  bool lookRight = p.x >= 0.5 * (bounds.x + bounds.z);
+  bool mirror = lookRight != (dpx.x > 0.0);
+  vec2 ray = mirror ? -dpx : dpx;  // local
+  mat2 Ji = mat2(dpy.y, -dpx.y, -dpy.x, dpx.x) / det;
+  if (mirror) Ji = mat2(-Ji[0][0], Ji[0][1], -Ji[1][0], Ji[1][1]);  // q.x negated
+  // The local y range the pixel's row reaches the way it looks: the footprint, swept along
+  // the ray until it leaves the glyph's bounds.
   float rx = 0.5 * (abs(dpx.x) + abs(dpy.x)), ry = 0.5 * (abs(dpx.y) + abs(dpy.y));
   float y0 = p.y - ry, y1 = p.y + ry;
-  if (dpx.y != 0.0) {
-    float t = dpx.x > 0.0 ? (bounds.z - (p.x - rx)) / dpx.x : dpx.x < 0.0 ? ((p.x + rx) - bounds.x) / -dpx.x : 1e30;
-    float dy = dpx.y * max(t, 0.0);
+  if (ray.y != 0.0) {
+    float t = ray.x > 0.0 ? (bounds.z - (p.x - rx)) / ray.x : ray.x < 0.0 ? ((p.x + rx) - bounds.x) / -ray.x : 1e30;
+    float dy = ray.y * max(t, 0.0);
     y0 = min(y0, y0 + dy);
     y1 = max(y1, y1 + dy);
   }
@@ -111,21 +123,24 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
   uint end = uint(clamp(int((y1 - bounds.y) * e.bandScale), 0, last)) + 1u;
   BandRef bands = BandRef(pc.bands);
   CurveRef curves = CurveRef(pc.curves);
-  // The row runs along +local x (HUD text, world text seen upright): the band's curves come by
-  // descending right end, and the first wholly left of the footprint ends the band.
-  bool alongX = dpx.y == 0.0 && dpx.x > 0.0;
-  float left = p.x - rx;
+  // Along local x (HUD text, world text seen upright) the band's list ends at the first curve
+  // wholly behind the footprint.
+  bool alongX = ray.y == 0.0;
+  float behind = lookRight ? p.x - rx : -(p.x + rx);  // in the list's order: x, or -x looking left
   float sum = 0.0;
   for (uint band = first; band < end; ++band) {
     GpuBand bd = bands.b[e.firstBand + band];
+    uint base = bd.firstCurve + (lookRight ? 0u : bd.curveCount);
     for (uint i = 0u; i < bd.curveCount; ++i) {
-      GpuCurve c = curves.c[bd.firstCurve + i];
-      if (alongX && max(c.a.x, max(c.b.x, c.c.x)) <= left) break;
+      GpuCurve c = curves.c[base + i];
+      float ahead = lookRight ? max(c.a.x, max(c.b.x, c.c.x)) : -min(c.a.x, min(c.b.x, c.c.x));
+      if (alongX && ahead <= behind) break;
       if (max(c.firstBand, first) != band) continue;  // read in an earlier band of this pixel
       sum += curveCoverage(Ji * (c.a - p), Ji * (c.c - p), Ji * (c.b - p));
     }
   }
-  return clamp(det < 0.0 ? -sum : sum, 0.0, 1.0);
+  // The orientation's sign (det), negated once more where the frame is mirrored.
+  return clamp((det < 0.0) != mirror ? -sum : sum, 0.0, 1.0);
 }
 
 #endif

@@ -22,13 +22,14 @@ GlyphTablesUpload newSince(const GlyphTables& t, const GlyphTablesSize& s) {
           range(now.triangles, s.triangles), range(now.bands, s.bands),         range(now.curves, s.curves)};
 }
 
-uint32_t bandCountFor(size_t curves) { return uint32_t(std::clamp<size_t>((curves + 3) / 4, 1, 16)); }
+uint32_t bandCountFor(size_t curves) { return uint32_t(std::clamp<size_t>((curves + 1) / 2, 1, 32)); }
 
 namespace {
 
 // The glyph's boundary in horizontal bands over the entry's bounds (docs/DESIGN.md §3): a curve
-// goes into every band its control points' y range reaches, and records the lowest. Within a
-// band, curves by descending right end, so a pixel could stop at the first one left of it.
+// goes into every band its control points' y range reaches, and records the lowest. Each band
+// holds its curves twice: by descending right end, then by ascending left end, so a pixel
+// that looks right (or left) stops at the first curve wholly behind it.
 void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry& e) {
   if (g.boundary.empty() || !(e.bounds.w > e.bounds.y)) return;
   const uint32_t n = bandCountFor(g.boundary.size());
@@ -41,11 +42,15 @@ void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry&
     const uint32_t lo = band(std::min({c.a.y, c.b.y, c.c.y})), hi = band(std::max({c.a.y, c.b.y, c.c.y}));
     for (uint32_t b = lo; b <= hi; ++b) bands[b].push_back({c.a, c.c, c.b, lo, 0});
   }
+  auto right = [](const gpu::GpuCurve& c) { return std::max({c.a.x, c.b.x, c.c.x}); };
+  auto left = [](const gpu::GpuCurve& c) { return std::min({c.a.x, c.b.x, c.c.x}); };
   for (std::vector<gpu::GpuCurve>& list : bands) {
-    auto right = [](const gpu::GpuCurve& c) { return std::max({c.a.x, c.b.x, c.c.x}); };
+    tables.bands.push_back({uint32_t(tables.curves.size()), uint32_t(list.size())});
     std::stable_sort(list.begin(), list.end(),
                      [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return right(x) > right(y); });
-    tables.bands.push_back({uint32_t(tables.curves.size()), uint32_t(list.size())});
+    tables.curves.insert(tables.curves.end(), list.begin(), list.end());
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return left(x) < left(y); });
     tables.curves.insert(tables.curves.end(), list.begin(), list.end());
   }
 }
