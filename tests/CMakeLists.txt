@@ -69,7 +69,9 @@ endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
-# meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line.
+# meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
+# and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
+# (exit 0: the sh wrapper prints exit=0 only then).
 add_test(NAME render_svg_with_text
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/strokes.svg --width 200 --height 200
                  --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 24 --text Strokes --stats --validation
@@ -78,7 +80,18 @@ set_tests_properties(render_svg_with_text PROPERTIES LABELS gpu PASS_REGULAR_EXP
 add_test(NAME render_svg_malformed
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/malformed.svg -o ${CMAKE_BINARY_DIR}/test-output/x.png)
 set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu
-                     PASS_REGULAR_EXPRESSION "malformed.svg:5: d: bad path data at the end: expected a number for .C.")
+                     PASS_REGULAR_EXPRESSION "malformed.svg:6: malformed XML")
+add_test(NAME render_svg_path_data_error
+         COMMAND sh -c "\"$0\" --svg \"$1\" -o \"$2\" && echo exit=0" $<TARGET_FILE:meshtext-render>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/svg/path-data-error.svg ${CMAKE_BINARY_DIR}/test-output/render_svg_path.png)
+set_tests_properties(render_svg_path_data_error PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION
+  "path-data-error.svg:5: d: bad path data at the end: expected a number for .C., drawn up to the last segment before it\n.*exit=0")
+add_test(NAME render_svg_invalid_values
+         COMMAND sh -c "\"$0\" --svg \"$1\" -o \"$2\" 2> \"$2.log\"; rc=$?; cat \"$2.log\";
+                        echo warnings=$(grep -c 'invalid-values.svg:[0-9]*: ' \"$2.log\") exit=$rc"
+                 $<TARGET_FILE:meshtext-render> ${CMAKE_CURRENT_SOURCE_DIR}/svg/invalid-values.svg
+                 ${CMAKE_BINARY_DIR}/test-output/render_svg_invalid.png)
+set_tests_properties(render_svg_invalid_values PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "warnings=14 exit=0")
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,

@@ -12,9 +12,11 @@
 // the inside of fills) are checked apart: at most 0.5% of them may differ by more than 3/255.
 // 4x MSAA against exact area coverage differs by about 7% of a pixel's coverage on edges
 // (docs/DESIGN.md §1) times the contrast of the edge: the tolerance is 0.04 at 1x and 8x (measured
-// 0.007-0.023 on lavapipe); at 8x, curves flattened or offset badly would show as runs of
+// 0.005-0.023 on lavapipe); at 8x, curves flattened or offset badly would show as runs of
 // wrong pixels along every edge. The references are made at run time from the committed
 // SVG files (nothing hand-made is committed; rsvg-convert comes with scripts/setup.sh).
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <gtest/gtest.h>
 #include <memory>
@@ -142,29 +144,6 @@ TEST(SvgStyle, FillRulesNonzeroAndEvenOdd) {
   EXPECT_NEAR(filledArea(d.shapes[2].outline), 1200, 1e-6) << "opposite winding: a hole either way";
 }
 
-TEST(SvgImport, MalformedFilesGiveTheLine) {
-  // tinyxml2 names the line of the element it could not finish: the unclosed <g>.
-  Expected<Drawing> xml = parseSvg("<svg xmlns='http://www.w3.org/2000/svg'>\n<g>\n<rect/>\n</svg>\n", "bad.svg");
-  ASSERT_FALSE(xml);
-  EXPECT_NE(xml.error().find("bad.svg:2: malformed XML"), std::string::npos) << xml.error();
-  Expected<Drawing> attr =
-      parseSvg("<svg xmlns='http://www.w3.org/2000/svg'>\n<g>\n<rect width=3/>\n</g></svg>\n", "bad.svg");
-  ASSERT_FALSE(attr);
-  EXPECT_NE(attr.error().find("bad.svg:3: malformed XML"), std::string::npos) << attr.error();
-  Expected<Drawing> path = parseSvg(svg("<rect width='1' height='1'/>\n<path d='M 10 10 L 20 x'/>"), "bad.svg");
-  ASSERT_FALSE(path);
-  EXPECT_NE(path.error().find("bad.svg:3: d: bad path data at character 14"), std::string::npos) << path.error();
-  Expected<Drawing> colour = parseSvg(svg("\n<rect width='1' height='1' fill='blurple'/>"), "bad.svg");
-  ASSERT_FALSE(colour);
-  EXPECT_NE(colour.error().find("bad.svg:3: fill: unknown colour 'blurple'"), std::string::npos) << colour.error();
-  Expected<Drawing> root = parseSvg("<html/>", "bad.svg");
-  ASSERT_FALSE(root);
-  EXPECT_NE(root.error().find("not <svg>"), std::string::npos);
-  Expected<Drawing> missing = loadSvg(kSvgDir + "no-such-file.svg");
-  ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().find("cannot open"), std::string::npos);
-}
-
 TEST(SvgImport, UnsupportedFeaturesAreReportedOnceAndSkipped) {
   const Drawing d = parseOk(svg("<defs><linearGradient id='a'/><radialGradient id='b'/></defs>\n"
                                 "<rect width='10' height='10' fill='url(#a)' stroke='blue'/>\n"
@@ -180,6 +159,668 @@ TEST(SvgImport, UnsupportedFeaturesAreReportedOnceAndSkipped) {
     EXPECT_EQ(n, 1) << e;
   }
   EXPECT_EQ(d.warnings.size(), expected.size());
+}
+
+// ---- colours (CSS Color Module Level 3) -------------------------------------------------------
+
+struct Box {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+};
+// The bounding box of an outline's points (control points included: exact for lines).
+Box bounds(const Outline& o) {
+  Box b;
+  for (const Contour& c : o.contours)
+    for (const Segment& s : c.segments)
+      for (int k = 0; k < (s.kind == Segment::Line ? 2 : s.kind == Segment::Quadratic ? 3 : 4); ++k) {
+        b.x0 = std::min(b.x0, s.p[k].x), b.y0 = std::min(b.y0, s.p[k].y);
+        b.x1 = std::max(b.x1, s.p[k].x), b.y1 = std::max(b.y1, s.p[k].y);
+      }
+  return b;
+}
+
+void expectColor(const VectorShape& s, float r, float g, float b, float a, const std::string& what = "") {
+  EXPECT_NEAR(s.color[0], r, 1e-6) << what;
+  EXPECT_NEAR(s.color[1], g, 1e-6) << what;
+  EXPECT_NEAR(s.color[2], b, 1e-6) << what;
+  EXPECT_NEAR(s.color[3], a, 1e-6) << what;
+}
+
+std::string allWarnings(const Drawing& d) {
+  std::string all;
+  for (const std::string& w : d.warnings) all += w + "\n";
+  return all;
+}
+
+// CSS Color 3 §4.3 "Extended color keywords": every keyword with its decimal RGB value as the
+// specification's table lists it (147 names: 140 colours, the 7 greys spelled both ways).
+struct Keyword {
+  const char* name;
+  int r, g, b;
+};
+constexpr Keyword kCss3Keywords[] = {
+    {"aliceblue", 240, 248, 255},
+    {"antiquewhite", 250, 235, 215},
+    {"aqua", 0, 255, 255},
+    {"aquamarine", 127, 255, 212},
+    {"azure", 240, 255, 255},
+    {"beige", 245, 245, 220},
+    {"bisque", 255, 228, 196},
+    {"black", 0, 0, 0},
+    {"blanchedalmond", 255, 235, 205},
+    {"blue", 0, 0, 255},
+    {"blueviolet", 138, 43, 226},
+    {"brown", 165, 42, 42},
+    {"burlywood", 222, 184, 135},
+    {"cadetblue", 95, 158, 160},
+    {"chartreuse", 127, 255, 0},
+    {"chocolate", 210, 105, 30},
+    {"coral", 255, 127, 80},
+    {"cornflowerblue", 100, 149, 237},
+    {"cornsilk", 255, 248, 220},
+    {"crimson", 220, 20, 60},
+    {"cyan", 0, 255, 255},
+    {"darkblue", 0, 0, 139},
+    {"darkcyan", 0, 139, 139},
+    {"darkgoldenrod", 184, 134, 11},
+    {"darkgray", 169, 169, 169},
+    {"darkgreen", 0, 100, 0},
+    {"darkgrey", 169, 169, 169},
+    {"darkkhaki", 189, 183, 107},
+    {"darkmagenta", 139, 0, 139},
+    {"darkolivegreen", 85, 107, 47},
+    {"darkorange", 255, 140, 0},
+    {"darkorchid", 153, 50, 204},
+    {"darkred", 139, 0, 0},
+    {"darksalmon", 233, 150, 122},
+    {"darkseagreen", 143, 188, 143},
+    {"darkslateblue", 72, 61, 139},
+    {"darkslategray", 47, 79, 79},
+    {"darkslategrey", 47, 79, 79},
+    {"darkturquoise", 0, 206, 209},
+    {"darkviolet", 148, 0, 211},
+    {"deeppink", 255, 20, 147},
+    {"deepskyblue", 0, 191, 255},
+    {"dimgray", 105, 105, 105},
+    {"dimgrey", 105, 105, 105},
+    {"dodgerblue", 30, 144, 255},
+    {"firebrick", 178, 34, 34},
+    {"floralwhite", 255, 250, 240},
+    {"forestgreen", 34, 139, 34},
+    {"fuchsia", 255, 0, 255},
+    {"gainsboro", 220, 220, 220},
+    {"ghostwhite", 248, 248, 255},
+    {"gold", 255, 215, 0},
+    {"goldenrod", 218, 165, 32},
+    {"gray", 128, 128, 128},
+    {"green", 0, 128, 0},
+    {"greenyellow", 173, 255, 47},
+    {"grey", 128, 128, 128},
+    {"honeydew", 240, 255, 240},
+    {"hotpink", 255, 105, 180},
+    {"indianred", 205, 92, 92},
+    {"indigo", 75, 0, 130},
+    {"ivory", 255, 255, 240},
+    {"khaki", 240, 230, 140},
+    {"lavender", 230, 230, 250},
+    {"lavenderblush", 255, 240, 245},
+    {"lawngreen", 124, 252, 0},
+    {"lemonchiffon", 255, 250, 205},
+    {"lightblue", 173, 216, 230},
+    {"lightcoral", 240, 128, 128},
+    {"lightcyan", 224, 255, 255},
+    {"lightgoldenrodyellow", 250, 250, 210},
+    {"lightgray", 211, 211, 211},
+    {"lightgreen", 144, 238, 144},
+    {"lightgrey", 211, 211, 211},
+    {"lightpink", 255, 182, 193},
+    {"lightsalmon", 255, 160, 122},
+    {"lightseagreen", 32, 178, 170},
+    {"lightskyblue", 135, 206, 250},
+    {"lightslategray", 119, 136, 153},
+    {"lightslategrey", 119, 136, 153},
+    {"lightsteelblue", 176, 196, 222},
+    {"lightyellow", 255, 255, 224},
+    {"lime", 0, 255, 0},
+    {"limegreen", 50, 205, 50},
+    {"linen", 250, 240, 230},
+    {"magenta", 255, 0, 255},
+    {"maroon", 128, 0, 0},
+    {"mediumaquamarine", 102, 205, 170},
+    {"mediumblue", 0, 0, 205},
+    {"mediumorchid", 186, 85, 211},
+    {"mediumpurple", 147, 112, 219},
+    {"mediumseagreen", 60, 179, 113},
+    {"mediumslateblue", 123, 104, 238},
+    {"mediumspringgreen", 0, 250, 154},
+    {"mediumturquoise", 72, 209, 204},
+    {"mediumvioletred", 199, 21, 133},
+    {"midnightblue", 25, 25, 112},
+    {"mintcream", 245, 255, 250},
+    {"mistyrose", 255, 228, 225},
+    {"moccasin", 255, 228, 181},
+    {"navajowhite", 255, 222, 173},
+    {"navy", 0, 0, 128},
+    {"oldlace", 253, 245, 230},
+    {"olive", 128, 128, 0},
+    {"olivedrab", 107, 142, 35},
+    {"orange", 255, 165, 0},
+    {"orangered", 255, 69, 0},
+    {"orchid", 218, 112, 214},
+    {"palegoldenrod", 238, 232, 170},
+    {"palegreen", 152, 251, 152},
+    {"paleturquoise", 175, 238, 238},
+    {"palevioletred", 219, 112, 147},
+    {"papayawhip", 255, 239, 213},
+    {"peachpuff", 255, 218, 185},
+    {"peru", 205, 133, 63},
+    {"pink", 255, 192, 203},
+    {"plum", 221, 160, 221},
+    {"powderblue", 176, 224, 230},
+    {"purple", 128, 0, 128},
+    {"red", 255, 0, 0},
+    {"rosybrown", 188, 143, 143},
+    {"royalblue", 65, 105, 225},
+    {"saddlebrown", 139, 69, 19},
+    {"salmon", 250, 128, 114},
+    {"sandybrown", 244, 164, 96},
+    {"seagreen", 46, 139, 87},
+    {"seashell", 255, 245, 238},
+    {"sienna", 160, 82, 45},
+    {"silver", 192, 192, 192},
+    {"skyblue", 135, 206, 235},
+    {"slateblue", 106, 90, 205},
+    {"slategray", 112, 128, 144},
+    {"slategrey", 112, 128, 144},
+    {"snow", 255, 250, 250},
+    {"springgreen", 0, 255, 127},
+    {"steelblue", 70, 130, 180},
+    {"tan", 210, 180, 140},
+    {"teal", 0, 128, 128},
+    {"thistle", 216, 191, 216},
+    {"tomato", 255, 99, 71},
+    {"turquoise", 64, 224, 208},
+    {"violet", 238, 130, 238},
+    {"wheat", 245, 222, 179},
+    {"white", 255, 255, 255},
+    {"whitesmoke", 245, 245, 245},
+    {"yellow", 255, 255, 0},
+    {"yellowgreen", 154, 205, 50},
+};
+
+TEST(SvgColour, EveryCss3KeywordHasItsValue) {
+  ASSERT_EQ(std::size(kCss3Keywords), 147u);
+  std::string body;
+  int grey = 0, gray = 0;
+  for (const Keyword& k : kCss3Keywords) {
+    std::string upper = k.name;
+    for (char& c : upper) c = char(std::toupper((unsigned char)c));
+    // As written, and in capitals (keywords are ASCII case-insensitive).
+    body += "<rect width='1' height='1' fill='" + std::string(k.name) + "'/><rect width='1' height='1' fill='" + upper +
+            "'/>\n";
+    grey += std::string_view(k.name).find("grey") != std::string_view::npos;
+    gray += std::string_view(k.name).find("gray") != std::string_view::npos;
+  }
+  EXPECT_EQ(grey, 7);
+  EXPECT_EQ(gray, 7);
+  const Drawing d = parseOk(svg(body));
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+  ASSERT_EQ(d.shapes.size(), 2 * std::size(kCss3Keywords));
+  for (size_t i = 0; i < std::size(kCss3Keywords); ++i) {
+    const Keyword& k = kCss3Keywords[i];
+    for (int j = 0; j < 2; ++j) expectColor(d.shapes[2 * i + j], k.r / 255.0f, k.g / 255.0f, k.b / 255.0f, 1, k.name);
+  }
+}
+
+// One rect per value, each in a red group: a value that is not a colour leaves red (and a warning).
+Drawing fills(const std::vector<std::string>& values) {
+  std::string body = "<g fill='red'>\n";
+  for (const std::string& v : values) body += "<rect width='1' height='1' fill='" + v + "'/>\n";
+  Expected<Drawing> d = parseSvg(svg(body + "</g>"), "colours.svg");
+  EXPECT_TRUE(d) << d.error();
+  if (d) {
+    EXPECT_EQ(d->shapes.size(), values.size());
+  }
+  return d && d->shapes.size() == values.size() ? *d : Drawing{};
+}
+
+TEST(SvgColour, HexAndFunctionalForms) {
+  const Drawing d =
+      fills({"#f80", "#F808", "#ff8000", "#FF800080", "rgb(255, 128, 0)", "RGB(100%, 50%, 0%)", "rgb(300, -20, 127.5)",
+             "rgb(150%, -5%, 50%)", "rgba(255, 0, 0, 0.25)", "rgba(0%, 0%, 100%, 2)", "rgb(0 255 0 / 50%)",
+             "rgba(1,2,3)", "transparent", "Transparent", " lime "});
+  ASSERT_FALSE(d.shapes.empty());
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+  const float h88 = 0x88 / 255.0f, h80 = 0x80 / 255.0f;
+  expectColor(d.shapes[0], 1, h88, 0, 1, "#rgb: each digit doubled");
+  expectColor(d.shapes[1], 1, h88, 0, h88, "#rgba");
+  expectColor(d.shapes[2], 1, h80, 0, 1, "#rrggbb");
+  expectColor(d.shapes[3], 1, h80, 0, h80, "#rrggbbaa");
+  expectColor(d.shapes[4], 1, 128 / 255.0f, 0, 1, "rgb() numbers");
+  expectColor(d.shapes[5], 1, 0.5f, 0, 1, "rgb() percentages");
+  expectColor(d.shapes[6], 1, 0, 0.5f, 1, "numbers clamped to 0..255");
+  expectColor(d.shapes[7], 1, 0, 0.5f, 1, "percentages clamped to 0..100%");
+  expectColor(d.shapes[8], 1, 0, 0, 0.25f, "rgba()");
+  expectColor(d.shapes[9], 0, 0, 1, 1, "alpha clamped to 0..1");
+  expectColor(d.shapes[10], 0, 1, 0, 0.5f, "space-separated, alpha after '/'");
+  expectColor(d.shapes[11], 1 / 255.0f, 2 / 255.0f, 3 / 255.0f, 1, "rgba() with three values");
+  expectColor(d.shapes[12], 0, 0, 0, 0, "transparent is rgba(0, 0, 0, 0)");
+  expectColor(d.shapes[13], 0, 0, 0, 0, "transparent, any case");
+  expectColor(d.shapes[14], 0, 1, 0, 1, "white space around");
+}
+
+TEST(SvgColour, HslFollowsTheCss3Algorithm) {
+  // Expected values worked by hand with CSS Color 3 §4.2.4 (m2 = l(s + 1) for l <= 1/2, else
+  // l + s - ls; m1 = 2l - m2; each channel hue.to.rgb of h + 1/3, h, h - 1/3).
+  const Drawing d = fills({"hsl(0, 100%, 50%)", "hsl(120, 100%, 25%)", "hsl(240, 100%, 50%)", "hsl(30, 100%, 50%)",
+                           "hsl(200, 50%, 75%)", "hsl(-120, 100%, 50%)", "hsl(480, 100%, 50%)", "hsl(0, 0%, 50%)",
+                           "hsla(120, 100%, 50%, 0.5)", "hsl(60, 150%, 50%)", "HSL(120deg 100% 25%)"});
+  ASSERT_FALSE(d.shapes.empty());
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+  expectColor(d.shapes[0], 1, 0, 0, 1, "red");
+  expectColor(d.shapes[1], 0, 0.5f, 0, 1, "green");
+  expectColor(d.shapes[2], 0, 0, 1, 1, "blue");
+  expectColor(d.shapes[3], 1, 0.5f, 0, 1, "orange");
+  // l = 3/4: m2 = 3/4 + 1/2 - 3/8 = 7/8, m1 = 5/8; h = 5/9: r = m1, g = m1 + (m2 - m1)(2/3 - h)6 = 19/24, b = m2.
+  expectColor(d.shapes[4], 5 / 8.0f, 19 / 24.0f, 7 / 8.0f, 1, "a light blue");
+  expectColor(d.shapes[5], 0, 0, 1, 1, "a negative hue wraps");
+  expectColor(d.shapes[6], 0, 1, 0, 1, "a hue over 360 wraps");
+  expectColor(d.shapes[7], 0.5f, 0.5f, 0.5f, 1, "no saturation: grey");
+  expectColor(d.shapes[8], 0, 1, 0, 0.5f, "hsla()");
+  expectColor(d.shapes[9], 1, 1, 0, 1, "saturation clamped to 100%");
+  expectColor(d.shapes[10], 0, 0.5f, 0, 1, "deg, space-separated, any case");
+}
+
+TEST(SvgColour, InvalidColoursAreIgnored) {
+  const std::vector<std::string> bad = {"grean",
+                                        "#12",
+                                        "#12345",
+                                        "#ggg",
+                                        "rgb(1, 2)",
+                                        "rgb(1, 2, 3,)",
+                                        "rgb(0, 100%, 0)",
+                                        "rgb(1, 2, 3, 4, 5)",
+                                        "hsl(120, 100, 50)",
+                                        "hsl(1%, 2%, 3%)",
+                                        "rgb (1, 2, 3)",
+                                        "rgb(1, 2, 3"};
+  const Drawing d = fills(bad);
+  ASSERT_FALSE(d.shapes.empty());
+  for (const VectorShape& s : d.shapes) expectColor(s, 1, 0, 0, 1, "the inherited red");
+  ASSERT_EQ(d.warnings.size(), bad.size()) << allWarnings(d);
+  for (size_t i = 0; i < bad.size(); ++i) {
+    EXPECT_NE(d.warnings[i].find("colours.svg:" + std::to_string(i + 3) + ": fill: "), std::string::npos)
+        << d.warnings[i];
+    EXPECT_NE(d.warnings[i].find("colour '" + bad[i] + "', ignored"), std::string::npos) << d.warnings[i];
+  }
+  EXPECT_EQ(d.warnings[0], "colours.svg:3: fill: unknown colour 'grean', ignored");
+}
+
+TEST(SvgColour, CurrentColorTakesTheElementsColor) {
+  const Drawing d = parseOk(
+      svg("<g color='red' fill='currentColor' stroke='currentColor'>\n"
+          "  <rect width='1' height='1' stroke='none'/>\n"
+          "  <rect width='1' height='1' color='blue' stroke='none'/>\n"
+          "  <g color='rgba(0, 255, 0, 0.5)'><rect width='1' height='1' fill-opacity='0.5'/></g>\n"
+          "  <rect width='1' height='1' color='blue' style='color: inherit' fill='CURRENTCOLOR' stroke='none'/>\n"
+          "  <rect width='1' height='1' color='blue' style='color: currentColor' stroke='none'/>\n"
+          "  <rect width='1' height='1' color='nocolour' stroke='none'/>\n"
+          "</g>\n"
+          "<rect width='1' height='1' fill='currentColor'/>"));
+  ASSERT_EQ(d.shapes.size(), 8u);
+  expectColor(d.shapes[0], 1, 0, 0, 1, "the inherited color");
+  // CSS Color 4, as browsers and librsvg: the inherited fill is the keyword, the colour the element's.
+  expectColor(d.shapes[1], 0, 0, 1, 1, "the element's own color");
+  expectColor(d.shapes[2], 0, 1, 0, 0.25f, "the colour's alpha times fill-opacity");
+  expectColor(d.shapes[3], 0, 1, 0, 0.5f, "a stroke with the colour's alpha");
+  EXPECT_TRUE(d.shapes[3].stroke);
+  expectColor(d.shapes[4], 1, 0, 0, 1, "color: inherit, over the attribute");
+  expectColor(d.shapes[5], 1, 0, 0, 1, "color: currentColor is inherit, over the attribute");
+  expectColor(d.shapes[6], 1, 0, 0, 1, "an invalid color is ignored");
+  expectColor(d.shapes[7], 0, 0, 0, 1, "the initial color is black");
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0], "test.svg:8: color: unknown colour 'nocolour', ignored");
+}
+
+TEST(SvgColour, AlphaMultipliesWithTheOpacities) {
+  const Drawing d = parseOk(svg("<g opacity='0.5'>\n"
+                                "<rect width='1' height='1' fill='rgba(255, 0, 0, 0.5)' fill-opacity='0.5'/>\n"
+                                "<rect width='1' height='1' fill='none' stroke='#0000ff80' stroke-opacity='50%'/>\n"
+                                "<rect width='1' height='1' fill='hsla(0, 100%, 50%, 0.4)' opacity='0.5'/>\n"
+                                "<rect width='1' height='1' fill='transparent' stroke='none'/>\n"
+                                "</g>"));
+  ASSERT_EQ(d.shapes.size(), 4u);
+  expectColor(d.shapes[0], 1, 0, 0, 0.125f, "0.5 x 0.5 x 0.5");
+  expectColor(d.shapes[1], 0, 0, 1, 0x80 / 255.0f * 0.25f, "stroke: 0x80 x 50% x 0.5");
+  expectColor(d.shapes[2], 1, 0, 0, 0.1f, "0.4 x 0.5 x 0.5");
+  expectColor(d.shapes[3], 0, 0, 0, 0, "transparent");
+}
+
+// ---- errors: SVG 2 "Error processing", CSS "invalid values are ignored" ----------------------
+
+TEST(SvgErrors, AnInvalidValueIsIgnoredWithOneWarning) {
+  Expected<Drawing> d = parseSvg(svg("<g fill='red' stroke='blue' stroke-width='4'>\n"
+                                     "<rect width='10' height='10' fill='grean'/>\n"
+                                     "</g>"),
+                                 "icon.svg");
+  ASSERT_TRUE(d) << d.error();
+  ASSERT_EQ(d->shapes.size(), 2u) << "the fill and the stroke: the rest of the element is drawn";
+  expectColor(d->shapes[0], 1, 0, 0, 1, "the inherited fill");
+  ASSERT_EQ(d->warnings.size(), 1u);
+  EXPECT_EQ(d->warnings[0], "icon.svg:3: fill: unknown colour 'grean', ignored");
+  ASSERT_EQ(d->warningDetails.size(), 1u);
+  EXPECT_EQ(d->warningDetails[0].line, 3);
+  EXPECT_EQ(d->warningDetails[0].attribute, "fill");
+  EXPECT_EQ(d->warningDetails[0].text, d->warnings[0]);
+}
+
+TEST(SvgErrors, ABadStyleDeclarationLeavesThePresentationAttribute) {
+  // CSS drops the invalid declaration: the attribute (lower in the cascade) applies; a valid
+  // later declaration wins over an invalid earlier one and the reverse.
+  const Drawing d = parseOk(svg("<g fill='blue'>\n"
+                                "<rect width='1' height='1' fill='red' style='fill: grean'/>\n"
+                                "<rect width='1' height='1' style='fill: lime; fill: grean'/>\n"
+                                "<rect width='1' height='1' style='fill: grean; FILL: lime !important'/>\n"
+                                "<rect width='1' height='1' fill='grean' style='fill: inherit'/>\n"
+                                "</g>"));
+  ASSERT_EQ(d.shapes.size(), 4u);
+  expectColor(d.shapes[0], 1, 0, 0, 1, "the attribute under the bad declaration");
+  expectColor(d.shapes[1], 0, 1, 0, 1, "the earlier valid declaration");
+  expectColor(d.shapes[2], 0, 1, 0, 1, "the later valid declaration");
+  expectColor(d.shapes[3], 0, 0, 1, 1, "inherit over a bad attribute");
+  ASSERT_EQ(d.warnings.size(), 4u) << allWarnings(d);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(d.warningDetails[i].line, i + 3);
+}
+
+TEST(SvgErrors, InvalidPropertiesKeepTheInheritedValue) {
+  const Drawing good =
+      parseOk(svg("<g stroke='blue' stroke-width='4' stroke-linecap='square' stroke-linejoin='round' "
+                  "stroke-miterlimit='2' fill-rule='evenodd' opacity='0.5' fill-opacity='0.5'>\n"
+                  "<path d='M10 10 H40 V40 H10 Z M20 20 H30 V30 H20 Z'/>\n<path d='M50 50 L60 60' fill='none'/>\n"
+                  "</g>"));
+  const Drawing bad = parseOk(svg("<g stroke='blue' stroke-width='4' stroke-linecap='square' stroke-linejoin='round' "
+                                  "stroke-miterlimit='2' fill-rule='evenodd' opacity='0.5' fill-opacity='0.5'>\n"
+                                  "<path d='M10 10 H40 V40 H10 Z M20 20 H30 V30 H20 Z' stroke-width='-1' "
+                                  "stroke-linejoin='arcs' fill-rule='odd' opacity='half' fill-opacity='1/2' "
+                                  "stroke-miterlimit='0.5' visibility='maybe' stroke='#12'/>\n"
+                                  "<path d='M50 50 L60 60' fill='none' stroke-linecap='miter' stroke-width='thick' "
+                                  "font-size='-3'/>\n"
+                                  "</g>"));
+  ASSERT_EQ(good.shapes.size(), 3u);
+  ASSERT_EQ(bad.shapes.size(), good.shapes.size());
+  for (size_t i = 0; i < good.shapes.size(); ++i) {
+    EXPECT_EQ(bad.shapes[i].outline.fill, good.shapes[i].outline.fill) << i;
+    EXPECT_NEAR(filledArea(bad.shapes[i].outline), filledArea(good.shapes[i].outline), 1e-6) << i;
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(bad.shapes[i].color[k], good.shapes[i].color[k]) << i;
+  }
+  const std::vector<std::string> expected = {
+      "test.svg:3: stroke: invalid colour '#12', ignored",
+      "test.svg:3: fill-opacity: expected a number or a percentage, got '1/2', ignored",
+      "test.svg:3: opacity: expected a number or a percentage, got 'half', ignored",
+      "test.svg:3: stroke-width: negative value '-1', ignored",
+      "test.svg:3: stroke-miterlimit: expected a number of at least 1, got '0.5', ignored",
+      "test.svg:3: fill-rule: unknown value 'odd', ignored",
+      "test.svg:3: stroke-linejoin: value 'arcs' not supported, ignored",
+      "test.svg:3: visibility: unknown value 'maybe', ignored",
+      "test.svg:4: font-size: negative size '-3', ignored",
+      "test.svg:4: stroke-width: expected a length, got 'thick', ignored",
+      "test.svg:4: stroke-linecap: unknown value 'miter', ignored"};
+  EXPECT_EQ(bad.warnings, expected) << allWarnings(bad);
+}
+
+TEST(SvgErrors, AnUnknownTransformDropsThatAttributeOnly) {
+  const Drawing d =
+      parseOk(svg("<g transform='translate(10 0)'>\n"
+                  "<rect width='10' height='10' fill='red' transform='translate(5 5) spin(30)'/>\n"
+                  "<g transform='scale(2' fill='lime'><rect width='10' height='10' transform='translate(0 20)'/></g>\n"
+                  "<rect width='10' height='10' transform='rotate(1 2)'/>\n"
+                  "</g>"));
+  ASSERT_EQ(d.shapes.size(), 3u);
+  const Box a = bounds(d.shapes[0].outline), b = bounds(d.shapes[1].outline), c = bounds(d.shapes[2].outline);
+  EXPECT_EQ(a.x0, 10);  // the parent's translation only
+  EXPECT_EQ(a.y0, 0);
+  expectColor(d.shapes[0], 1, 0, 0, 1, "the other attributes apply");
+  EXPECT_EQ(b.x0, 10);  // the group's bad transform dropped, the child's own kept
+  EXPECT_EQ(b.y0, 20);
+  EXPECT_EQ(b.x1, 20);
+  expectColor(d.shapes[1], 0, 1, 0, 1, "the group's fill applies");
+  EXPECT_EQ(c.x0, 10);
+  ASSERT_EQ(d.warnings.size(), 3u) << allWarnings(d);
+  EXPECT_EQ(d.warnings[0], "test.svg:3: transform: unknown transform spin() with 1 values, the attribute ignored");
+  EXPECT_EQ(d.warningDetails[1].attribute, "transform");
+  EXPECT_EQ(d.warningDetails[1].line, 4);
+  EXPECT_EQ(d.warningDetails[2].line, 5);
+}
+
+TEST(SvgErrors, BadPathDataDrawsUpToTheError) {
+  // SVG 2 §9.5.4: everything up to the last complete segment before the error.
+  Expected<Drawing> d = parseSvg(svg("<path d='M0 0 H40 V40 H0 Z M50 50 L 60 x'/>\n"
+                                     "<path d='M0 0 H50 V50 L 0 x'/>\n"
+                                     "<path d='M0 0 H50 V50 Q'/>\n"
+                                     "<path d='L 10 10'/>\n"
+                                     "<path d='M0 0 L 10 0 10 10 X 0 10'/>"),
+                                 "bad.svg");
+  ASSERT_TRUE(d) << d.error();
+  ASSERT_EQ(d->shapes.size(), 4u) << "a path without a moveto draws nothing";
+  EXPECT_NEAR(filledArea(d->shapes[0].outline), 1600, 1e-6) << "the square before the bad subpath";
+  EXPECT_NEAR(filledArea(d->shapes[1].outline), 1250, 1e-6) << "H and V, closed for the fill: a triangle";
+  EXPECT_NEAR(filledArea(d->shapes[2].outline), 1250, 1e-6) << "Q without its numbers";
+  EXPECT_NEAR(filledArea(d->shapes[3].outline), 50, 1e-6) << "the two lines before 'X'";
+  const std::vector<std::string> expected = {
+      "bad.svg:2: d: bad path data at character 31: expected a number for 'L', drawn up to the last segment before it",
+      "bad.svg:3: d: bad path data at character 18: expected a number for 'L', drawn up to the last segment before it",
+      "bad.svg:4: d: bad path data at the end: expected a number for 'Q', drawn up to the last segment before it",
+      "bad.svg:5: d: bad path data at character 1: path data must start with M or m, drawn up to the last segment "
+      "before it",
+      "bad.svg:6: d: bad path data at character 19: unknown command 'X', drawn up to the last segment before it"};
+  EXPECT_EQ(d->warnings, expected) << allWarnings(*d);
+}
+
+TEST(SvgErrors, BadLengthsAndPointsAreIgnored) {
+  const Drawing d = parseOk(svg("<rect x='left' y='2' width='10' height='10'/>\n"
+                                "<rect width='-5' height='10'/>\n"
+                                "<rect width='10' height='10' rx='-1' ry='2'/>\n"
+                                "<circle cx='5' cy='5' r='-1'/>\n"
+                                "<polygon points='0 0 10 0 10 10 x 5'/>\n"
+                                "<polygon points='0 0 10 0 10 10 20'/>\n"
+                                "<line x1='0' y1='0' x2='1 0' y2='10' fill='none' stroke='black'/>"));
+  ASSERT_EQ(d.shapes.size(), 5u) << "the width -5 rect and the r -1 circle are not drawn";
+  const Box a = bounds(d.shapes[0].outline);
+  EXPECT_EQ(a.x0, 0);
+  EXPECT_EQ(a.y0, 2);
+  // Four quarter circles of radius 2 in quadratics within the tolerance: within 2 pi r tol.
+  EXPECT_NEAR(filledArea(d.shapes[1].outline), 100 - (4 - std::numbers::pi) * 4, 4 * std::numbers::pi * d.tolerance)
+      << "rx from ry";
+  EXPECT_NEAR(filledArea(d.shapes[2].outline), 50, 1e-9) << "the pairs before the error";
+  EXPECT_NEAR(filledArea(d.shapes[3].outline), 50, 1e-9) << "the odd coordinate dropped";
+  EXPECT_NEAR(bounds(d.shapes[4].outline).x1, 0.5, 1e-9) << "x2 ignored: 0, a vertical line of width 1";
+  const std::vector<std::string> expected = {
+      "test.svg:2: x: expected a length, got 'left', ignored",
+      "test.svg:3: width: negative value '-5', ignored",
+      "test.svg:4: rx: negative value '-1', ignored",
+      "test.svg:5: r: negative value '-1', ignored",
+      "test.svg:6: points: expected a number at character 16, drawn up to the last pair before it",
+      "test.svg:7: points: an odd number of coordinates, the last one ignored",
+      "test.svg:8: x2: expected a length, got '1 0', ignored"};
+  EXPECT_EQ(d.warnings, expected) << allWarnings(d);
+}
+
+TEST(SvgErrors, BadRootAttributesAreIgnored) {
+  Expected<Drawing> d = parseSvg("<svg xmlns='http://www.w3.org/2000/svg' width='200' height='wide'\n"
+                                 "     viewBox='0 0 -10 10' fill='grean'>\n"
+                                 "<rect width='10' height='10'/></svg>",
+                                 "root.svg");
+  ASSERT_TRUE(d) << d.error();
+  ASSERT_EQ(d->shapes.size(), 1u);
+  expectColor(d->shapes[0], 0, 0, 0, 1, "the initial fill");
+  EXPECT_EQ(d->viewBox, (std::array<double, 4>{0, 0, 200, 150})) << "no viewBox: the size, 150 the default height";
+  EXPECT_EQ(d->width, 200);
+  EXPECT_EQ(d->height, 150);
+  const std::vector<std::string> expected = {
+      "root.svg:2: fill: unknown colour 'grean', ignored", "root.svg:1: height: expected a length, got 'wide', ignored",
+      "root.svg:2: viewBox: expected x y width height with positive sizes, got '0 0 -10 10', ignored"};
+  EXPECT_EQ(d->warnings.size(), expected.size()) << allWarnings(*d);
+  for (const std::string& e : expected)
+    EXPECT_NE(std::find(d->warnings.begin(), d->warnings.end(), e), d->warnings.end()) << e << "\n" << allWarnings(*d);
+  // A viewBox (or a size) no float placement can hold, found by fuzz_svg: ignored.
+  Expected<Drawing> far =
+      parseSvg("<svg xmlns='http://www.w3.org/2000/svg' width='1e-30' viewBox='1e308 0 100 100'/>", "far.svg");
+  ASSERT_TRUE(far) << far.error();
+  EXPECT_EQ(far->viewBox, (std::array<double, 4>{0, 0, 300, 150}));
+  EXPECT_EQ(far->warnings, (std::vector<std::string>{"far.svg:1: width: value '1e-30' out of range, ignored",
+                                                     "far.svg:1: viewBox: '1e308 0 100 100' out of range, ignored"}));
+  GlyphTables tables;
+  const ArtPlacement p = fitViewBox(addDrawing(tables, *far, "far.svg", nullptr), 256, 256);
+  EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.scale));
+}
+
+TEST(SvgErrors, OnlyMalformedXmlAndTheRootFail) {
+  // tinyxml2 names the line of the element it could not finish: the unclosed <g>.
+  Expected<Drawing> xml = parseSvg("<svg xmlns='http://www.w3.org/2000/svg'>\n<g>\n<rect/>\n</svg>\n", "bad.svg");
+  ASSERT_FALSE(xml);
+  EXPECT_NE(xml.error().find("bad.svg:2: malformed XML"), std::string::npos) << xml.error();
+  Expected<Drawing> attr =
+      parseSvg("<svg xmlns='http://www.w3.org/2000/svg'>\n<g>\n<rect width=3/>\n</g></svg>\n", "bad.svg");
+  ASSERT_FALSE(attr);
+  EXPECT_NE(attr.error().find("bad.svg:3: malformed XML"), std::string::npos) << attr.error();
+  Expected<Drawing> file = loadSvg(kSvgDir + "malformed.svg");
+  ASSERT_FALSE(file);
+  EXPECT_NE(file.error().find("malformed.svg:6: malformed XML"), std::string::npos) << file.error();
+  Expected<Drawing> root = parseSvg("<html/>", "bad.svg");
+  ASSERT_FALSE(root);
+  EXPECT_NE(root.error().find("bad.svg:1: the root element is <html>, not <svg>"), std::string::npos) << root.error();
+  Expected<Drawing> missing = loadSvg(kSvgDir + "no-such-file.svg");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().find("cannot open"), std::string::npos);
+  // What used to fail the file now draws: bad path data, an unknown colour.
+  Expected<Drawing> path = parseSvg(svg("<rect width='1' height='1'/>\n<path d='M 10 10 L 20 x'/>"), "bad.svg");
+  ASSERT_TRUE(path) << path.error();
+  EXPECT_EQ(path->shapes.size(), 1u);
+  ASSERT_EQ(path->warnings.size(), 1u);
+  EXPECT_NE(path->warnings[0].find("bad.svg:3: d: bad path data at character 14"), std::string::npos);
+}
+
+// A hundred invalid values spread over a drawing (every kind the rules above cover) draw the
+// same shapes, colours and outlines as the drawing without them, with one warning each.
+TEST(SvgErrors, AHundredBadValuesLoseNothingElse) {
+  // Four groups of four, one group per element (an attribute appears once per element; fill
+  // and opacity are the elements' own, so their bad values go in `style`, under the attribute).
+  const char* const badValues[4][4] = {
+      {"style='fill: grean'", "stroke='rgb(1,2)'", "stroke-width='-2'", "stroke-linecap='miter'"},
+      {"stroke-linejoin='x'", "fill-opacity='lots'", "stroke-opacity='1/2'", "transform='spin(3)'"},
+      {"stroke-miterlimit='0'", "visibility='maybe'", "font-size='big'", "color='#1234567'"},
+      {"style='opacity: half'", "stroke='#ggg'", "transform='matrix(1 2)'", "stroke-width='thick'"}};
+  constexpr int kElements = 25, kBad = 100;
+  std::string good = "<g fill='navy' stroke='orange' stroke-width='1.5' stroke-linejoin='round'>\n", bad = good;
+  int used = 0;
+  for (int i = 0; i < kElements; ++i) {
+    const double x = (i % 5) * 20, y = (i / 5) * 20;
+    char geometry[256];
+    switch (i % 3) {
+      case 0:
+        std::snprintf(geometry, sizeof(geometry), "<rect x='%g' y='%g' width='12' height='8' rx='2'", x, y);
+        break;
+      case 1: std::snprintf(geometry, sizeof(geometry), "<circle cx='%g' cy='%g' r='6'", x + 8, y + 8); break;
+      default:
+        std::snprintf(geometry, sizeof(geometry), "<path d='M%g %g l10 0 q5 5 0 10 z' fill-rule='evenodd'", x, y);
+    }
+    const std::string colour = " fill='" + std::string(i % 2 ? "teal" : "#c0ffee") + "' opacity='0.9'";
+    good += geometry + colour + "/>\n";
+    bad += geometry + colour;
+    for (const char* v : badValues[i % 4]) {
+      bad += std::string(" ") + v;
+      ++used;
+    }
+    bad += "/>\n";
+  }
+  good += "</g>";
+  bad += "</g>";
+  ASSERT_EQ(used, kBad);
+  const Drawing g = parseOk(svg(good)), b = parseOk(svg(bad));
+  EXPECT_TRUE(g.warnings.empty()) << allWarnings(g);
+  EXPECT_EQ(b.warnings.size(), size_t(kBad)) << allWarnings(b);
+  for (const SvgWarning& w : b.warningDetails) {
+    EXPECT_GE(w.line, 3);
+    EXPECT_FALSE(w.attribute.empty()) << w.text;
+    EXPECT_NE(w.text.find("test.svg:" + std::to_string(w.line) + ": " + w.attribute + ": "), std::string::npos)
+        << w.text;
+  }
+  ASSERT_EQ(b.shapes.size(), g.shapes.size());
+  EXPECT_EQ(g.shapes.size(), size_t(2 * kElements));
+  for (size_t i = 0; i < g.shapes.size(); ++i) {
+    const VectorShape &x = g.shapes[i], &y = b.shapes[i];
+    EXPECT_EQ(x.stroke, y.stroke) << i;
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(x.color[k], y.color[k]) << i;
+    EXPECT_EQ(x.outline.fill, y.outline.fill) << i;
+    ASSERT_EQ(x.outline.contours.size(), y.outline.contours.size()) << i;
+    for (size_t c = 0; c < x.outline.contours.size(); ++c) {
+      ASSERT_EQ(x.outline.contours[c].segments.size(), y.outline.contours[c].segments.size()) << i;
+      for (size_t s = 0; s < x.outline.contours[c].segments.size(); ++s)
+        for (int p = 0; p < 4; ++p) {
+          EXPECT_EQ(x.outline.contours[c].segments[s].p[p].x, y.outline.contours[c].segments[s].p[p].x);
+          EXPECT_EQ(x.outline.contours[c].segments[s].p[p].y, y.outline.contours[c].segments[s].p[p].y);
+        }
+    }
+  }
+}
+
+// ---- lengths (CSS Values 3 §6, SVG 2 §8.9) ------------------------------------------------------
+
+TEST(SvgLengths, AbsoluteUnitsEmExAndPercentages) {
+  const Drawing d = parseOk(svg("<rect width='1in' height='72pt'/>\n"
+                                "<rect width='25.4MM' height='2.54cm'/>\n"
+                                "<rect width='6pc' height='96px'/>\n"
+                                "<rect width='2em' height='2ex' font-size='20'/>\n"
+                                "<rect width='1em' height='1ex'/>\n"
+                                "<g font-size='10'><rect width='1em' height='1em' font-size='150%'/>"
+                                "<rect width='1em' height='1em' font-size='2em'/></g>\n"
+                                "<rect x='50%' y='50%' width='25%' height='10%'/>\n"
+                                "<circle cx='50%' cy='50%' r='10%'/>\n"
+                                "<line x1='0' y1='0' x2='0' y2='10' fill='none' stroke='black' stroke-width='5%'/>\n"
+                                "<g stroke-width='3'><line x1='0' y1='0' x2='0' y2='10' fill='none' "
+                                "stroke='black' stroke-width='inherit' style='stroke-width: 2em'/></g>",
+                                "0 0 200 100"));
+  ASSERT_EQ(d.shapes.size(), 11u);
+  auto size = [&](int i) {
+    const Box b = bounds(d.shapes[i].outline);
+    return std::pair<double, double>{b.x1 - b.x0, b.y1 - b.y0};
+  };
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(size(i).first, 96, 1e-9) << i << ": 96 px per inch";
+    EXPECT_NEAR(size(i).second, 96, 1e-9) << i;
+  }
+  EXPECT_NEAR(size(3).first, 40, 1e-9) << "em: the element's font-size";
+  EXPECT_NEAR(size(3).second, 20, 1e-9) << "ex: half an em";
+  EXPECT_NEAR(size(4).first, 16, 1e-9) << "the initial font-size, medium = 16 px";
+  EXPECT_NEAR(size(4).second, 8, 1e-9);
+  EXPECT_NEAR(size(5).first, 15, 1e-9) << "font-size 150% of the parent's 10";
+  EXPECT_NEAR(size(6).first, 20, 1e-9) << "font-size 2em of the parent's 10";
+  const Box r = bounds(d.shapes[7].outline);
+  EXPECT_NEAR(r.x0, 100, 1e-9) << "x: of the viewport's width";
+  EXPECT_NEAR(r.y0, 50, 1e-9) << "y: of its height";
+  EXPECT_NEAR(r.x1 - r.x0, 50, 1e-9);
+  EXPECT_NEAR(r.y1 - r.y0, 10, 1e-9);
+  const double diagonal = std::sqrt((200.0 * 200 + 100 * 100) / 2);  // SVG 2 §8.9: other lengths
+  EXPECT_NEAR(std::abs(outlineArea(d.shapes[8].outline)), std::numbers::pi * std::pow(0.1 * diagonal, 2),
+              2 * std::numbers::pi * 0.1 * diagonal * d.tolerance);
+  EXPECT_NEAR(size(9).first, 0.05 * diagonal, 1e-9) << "stroke-width: of the diagonal";
+  EXPECT_NEAR(size(10).first, 32, 1e-9) << "the style declaration over inherit";
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+}
+
+TEST(SvgLengths, RootSizesInUnitsAndInherit) {
+  const Drawing d =
+      parseOk("<svg xmlns='http://www.w3.org/2000/svg' width='2in' height='10em' font-size='8'>"
+              "<g stroke-width='7'><g stroke-width='inherit'><line x2='10' fill='none' stroke='red'/></g></g></svg>");
+  EXPECT_EQ(d.width, 192);
+  EXPECT_EQ(d.height, 80);
+  EXPECT_EQ(d.viewBox, (std::array<double, 4>{0, 0, 192, 80}));
+  ASSERT_EQ(d.shapes.size(), 1u);
+  const Box b = bounds(d.shapes[0].outline);
+  EXPECT_NEAR(b.y1 - b.y0, 7, 1e-9);
+  const Drawing p = parseOk("<svg xmlns='http://www.w3.org/2000/svg' width='100%' height='auto' viewBox='0 0 40 30'/>");
+  EXPECT_EQ(p.width, 40) << "a percentage of no containing block: the viewBox's size";
+  EXPECT_EQ(p.height, 30);
+  EXPECT_TRUE(p.warnings.empty()) << allWarnings(p);
 }
 
 // ---- strokes --------------------------------------------------------------------------------
@@ -387,6 +1028,7 @@ Expected<ImageRGBA8> rsvgReference(const std::string& file, double zoom, double 
 struct SvgCase {
   const char* file;
   double zoomX, zoomY;  // user point at the centre of the 8x view: a curved, busy spot
+  size_t warnings = 0;  // invalid values the file has on purpose (ignored by both renderers)
 };
 
 void PrintTo(const SvgCase& c, std::ostream* os) { *os << c.file; }
@@ -408,7 +1050,7 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
   std::vector<std::string> warnings;
   auto art = addSystemSvg(**sys, path, &warnings);
   ASSERT_TRUE(art) << art.error();
-  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_EQ(warnings.size(), c.warnings) << (warnings.empty() ? std::string() : warnings.front());
   const ArtSlot& slot = systemArt(**sys, *art);
   const ArtPlacement fit = fitViewBox(slot, kCanvas, kCanvas);
   for (double zoom : {1.0, 8.0}) {
@@ -443,10 +1085,14 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
 INSTANTIATE_TEST_SUITE_P(Files, SvgGolden,
                          ::testing::Values(SvgCase{"shapes.svg", 60, 72}, SvgCase{"holes.svg", 50, 44},
                                            SvgCase{"transforms.svg", 24, 24}, SvgCase{"arcs.svg", 24, 40},
-                                           SvgCase{"strokes.svg", 48, 12}, SvgCase{"layers.svg", 50, 50}),
+                                           SvgCase{"strokes.svg", 48, 12}, SvgCase{"layers.svg", 50, 50},
+                                           SvgCase{"colors.svg", 62, 72}, SvgCase{"units.svg", 50, 75},
+                                           SvgCase{"invalid-values.svg", 86, 36, 14}),
                          [](const auto& info) {
                            std::string n = info.param.file;
-                           return n.substr(0, n.find('.'));
+                           n = n.substr(0, n.find('.'));
+                           std::replace(n.begin(), n.end(), '-', '_');  // gtest names: letters, digits, '_'
+                           return n;
                          });
 
 // ---- the text system ------------------------------------------------------------------------
@@ -519,10 +1165,10 @@ TEST_F(VectorArtSystem, MalformedSvgKeepsWhatIsLoaded) {
   const GlyphTablesSize before = glyphTablesSize(glyphTables(**sys));
   const std::string bad = outputDir() + "/malformed.svg";
   std::ofstream(bad) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'>\n"
-                        "<rect width='5' height='5'/>\n<path d='M 1 1 L 2 2 Q'/>\n</svg>\n";
+                        "<rect width='5' height='5'/>\n<path d='M 1 1 L 2 2'>\n</svg>\n";
   auto failed = addSystemSvg(**sys, bad);
   ASSERT_FALSE(failed);
-  EXPECT_NE(failed.error().find("malformed.svg:3: d: bad path data"), std::string::npos) << failed.error();
+  EXPECT_NE(failed.error().find("malformed.svg:3: malformed XML"), std::string::npos) << failed.error();
   EXPECT_EQ(systemArtCount(**sys), 1u);
   const GlyphTablesSize after = glyphTablesSize(glyphTables(**sys));
   EXPECT_EQ(after.entries, before.entries);

@@ -76,12 +76,23 @@ struct VectorShape {
   int line = 0;                   // line of the element in the file
 };
 
+// One warning of the import, as data. An invalid value: "name:12: fill: unknown colour 'grean',
+// ignored" (line 12, attribute "fill"). An unsupported feature, once per file at its first use:
+// "name:3: text not supported, skipped" (attribute: the property that asked for it, e.g.
+// "filter", or empty for an element).
+struct SvgWarning {
+  int line = 0;           // line in the file
+  std::string attribute;  // the attribute or property ("fill", "d", "transform", "style" declarations by name)
+  std::string text;       // the readable message, as in Drawing::warnings
+};
+
 struct Drawing {
   std::vector<VectorShape> shapes;            // document order
   std::array<double, 4> viewBox{0, 0, 0, 0};  // x, y, width, height (user units)
   double width = 0, height = 0;               // intrinsic size in px (width/height, else the viewBox's)
   double tolerance = 0;                       // user units, what curves were converted with
-  std::vector<std::string> warnings;          // "name: feature not supported, skipped", each feature once
+  std::vector<std::string> warnings;          // readable, in file order: each SvgWarning's text
+  std::vector<SvgWarning> warningDetails;     // the same warnings with line and attribute as fields
 };
 
 struct SvgOptions {
@@ -92,14 +103,28 @@ struct SvgOptions {
 
 // What is supported: path (every command), rect (rounded), circle, ellipse, line, polyline,
 // polygon; g, nested transforms, viewBox (preserveAspectRatio xMidYMid meet); fill, stroke,
-// opacity, fill-opacity, stroke-opacity, fill-rule, stroke-width, stroke-linejoin,
-// stroke-linecap, stroke-miterlimit as attributes or in `style`, inherited as SVG does; colours
-// by name, #rgb, #rrggbb, rgb(r,g,b) / rgb(r%,g%,b%). Gradients, patterns, filters, text,
-// masks, clip paths, images, use, markers and nested svg are reported once in warnings and
-// skipped. Group opacity is applied per shape (overlapping children of a translucent group
-// blend with each other, which a renderer with offscreen groups would not do).
-// Errors: "name:line: what" for malformed XML and bad attribute values; bad path data names
-// the character position in the d attribute.
+// color, opacity, fill-opacity, stroke-opacity, fill-rule, stroke-width, stroke-linejoin,
+// stroke-linecap, stroke-miterlimit, font-size (for em and ex), visibility, display as
+// attributes or in `style`, inherited as SVG does, `inherit` everywhere. Colours as CSS Color 3
+// has them: the 147 keywords (ASCII case-insensitive), transparent, #rgb, #rgba, #rrggbb,
+// #rrggbbaa, rgb()/rgba(), hsl()/hsla(); currentColor (the element's `color`); a colour's
+// alpha multiplies with fill-opacity / stroke-opacity and opacity. Lengths: px, pt, pc, mm,
+// cm, in (96 px per inch), em and ex (against font-size, initially 16 px; ex = em / 2),
+// percentages of the viewport (the root's viewBox) as SVG defines them per attribute (x,
+// width, cx, rx... of its width, y, height, cy, ry... of its height, r and stroke-width of
+// sqrt((w^2 + h^2) / 2)). Gradients, patterns, filters, text, masks, clip paths, images, use,
+// markers and nested svg are reported once in warnings and skipped. Group opacity is applied
+// per shape (overlapping children of a translucent group blend with each other, which a
+// renderer with offscreen groups would not do).
+//
+// Errors, as SVG 2 §"Error processing" and CSS ("invalid values are ignored") have them: an
+// invalid or unsupported value of an attribute or property is ignored with one warning naming
+// name:line and the attribute, the element keeping the inherited or initial value (a bad
+// declaration in `style` leaves the presentation attribute in force); an unknown transform
+// drops that transform attribute only; bad path data draws the path up to the last complete
+// segment before the error (the warning names the character of d); a bad points list draws the
+// pairs before it. Only malformed XML and a root that is not <svg> fail: an Error
+// "name:line: what".
 Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const SvgOptions& options = {});
 Expected<Drawing> loadSvg(const std::string& path, const SvgOptions& options = {});
 

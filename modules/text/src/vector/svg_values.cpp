@@ -1,11 +1,14 @@
 // SVG attribute values: numbers, lengths, colours, transforms and path data (svg.h).
 //
-// Grammars: SVG 1.1 §4.2 (numbers, lengths), §4.4 (colour keywords and forms), §7.6
-// (transform lists), §8.3 (path data, with the implementation notes of Appendix F.6 for arcs).
+// Grammars: SVG 1.1 §4.2 (numbers), CSS Values 3 §6 (lengths), CSS Color Module Level 3 (colours:
+// §4.2 the functional and hex forms, §4.2.4 HSL to RGB, §4.3 the 147 extended colour keywords),
+// SVG 1.1 §7.6 (transform lists), §8.3 (path data, with the implementation notes of Appendix F.6
+// for arcs; SVG 2 §9.5.4 for errors: the path up to the last complete segment is kept).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include "glyph/stages.h"
 #include "vector/svg.h"
@@ -49,9 +52,10 @@ int argumentCount(char upperCommand) {
 
 struct NamedColor {
   const char* name;
-  uint32_t rgb;
+  uint32_t rgb;  // 0xRRGGBB
 };
-// SVG 1.1 §4.4 "Recognized color keyword names", sorted by name.
+// CSS Color 3 §4.3 "Extended color keywords" (the same list as SVG 1.1 §4.4), sorted by name
+// for the binary search (checked below: "grey" sorts after "green").
 constexpr NamedColor kColors[] = {
     {"aliceblue", 0xf0f8ff},
     {"antiquewhite", 0xfaebd7},
@@ -107,9 +111,9 @@ constexpr NamedColor kColors[] = {
     {"gold", 0xffd700},
     {"goldenrod", 0xdaa520},
     {"gray", 0x808080},
-    {"grey", 0x808080},
     {"green", 0x008000},
     {"greenyellow", 0xadff2f},
+    {"grey", 0x808080},
     {"honeydew", 0xf0fff0},
     {"hotpink", 0xff69b4},
     {"indianred", 0xcd5c5c},
@@ -201,6 +205,95 @@ constexpr NamedColor kColors[] = {
     {"yellow", 0xffff00},
     {"yellowgreen", 0x9acd32},
 };
+constexpr bool sortedByName(std::span<const NamedColor> t) {
+  for (size_t i = 1; i < t.size(); ++i)
+    if (!(std::string_view(t[i - 1].name) < std::string_view(t[i].name))) return false;
+  return true;
+}
+static_assert(sortedByName(kColors), "the colour keywords must be sorted by name");
+static_assert(std::size(kColors) == 147, "CSS Color 3 has 147 extended colour keywords");
+
+void setRgb(uint32_t v, float rgba[4]) {
+  for (int k = 0; k < 3; ++k) rgba[k] = float((v >> (16 - 8 * k)) & 0xFF) / 255.0f;
+}
+
+// #rgb, #rgba, #rrggbb, #rrggbbaa (CSS Color 3 §4.2.1; the forms with alpha from CSS Color 4).
+bool parseHexColor(std::string_view h, float rgba[4]) {
+  if ((h.size() != 3 && h.size() != 4 && h.size() != 6 && h.size() != 8) ||
+      h.find_first_not_of("0123456789abcdefABCDEF") != std::string_view::npos)
+    return false;
+  uint32_t v = 0;
+  std::from_chars(h.data(), h.data() + h.size(), v, 16);
+  if (h.size() <= 4) {  // each digit doubled: #f80 is #ff8800
+    uint32_t wide = 0;
+    for (size_t k = 0; k < h.size(); ++k) {
+      const size_t shift = h.size() - 1 - k;  // digit k from the left
+      wide |= (((v >> (4 * shift)) & 0xF) * 0x11) << (8 * shift);
+    }
+    v = wide;
+  }
+  const bool alpha = h.size() == 4 || h.size() == 8;
+  setRgb(alpha ? v >> 8 : v, rgba);
+  rgba[3] = alpha ? float(v & 0xFF) / 255.0f : 1.0f;
+  return true;
+}
+
+// CSS Color 3 §4.2.4: HSL to RGB, h in turns, s and l in 0..1.
+double hueToRgb(double m1, double m2, double h) {
+  if (h < 0) h += 1;
+  if (h > 1) h -= 1;
+  if (h * 6 < 1) return m1 + (m2 - m1) * h * 6;
+  if (h * 2 < 1) return m2;
+  if (h * 3 < 2) return m1 + (m2 - m1) * (2.0 / 3 - h) * 6;
+  return m1;
+}
+void hslToRgb(double h, double s, double l, float rgba[4]) {
+  const double m2 = l <= 0.5 ? l * (s + 1) : l + s - l * s, m1 = l * 2 - m2;
+  rgba[0] = float(hueToRgb(m1, m2, h + 1.0 / 3));
+  rgba[1] = float(hueToRgb(m1, m2, h));
+  rgba[2] = float(hueToRgb(m1, m2, h - 1.0 / 3));
+}
+
+// rgb(), rgba(), hsl(), hsla(): `name` lower case, `args` from the '(' on.
+bool parseColorFunction(std::string_view name, std::string_view args, float rgba[4]) {
+  const bool rgb = name == "rgb" || name == "rgba", hsl = name == "hsl" || name == "hsla";
+  if ((!rgb && !hsl) || args.size() < 2 || args.back() != ')') return false;
+  const std::string_view body = args.substr(1, args.size() - 2);
+  double v[4] = {0, 0, 0, 1};
+  bool percent[4] = {false, false, false, false};
+  size_t at = 0;
+  int n = 0;
+  for (; n < 4; ++n) {
+    size_t next = at;  // a separator counts only with a number after it
+    if (n > 0) {
+      skipSpaces(body, next);
+      if (next < body.size() && (body[next] == ',' || (n == 3 && body[next] == '/'))) ++next;
+    }
+    if (!parseNumber(body, next, v[n])) break;
+    at = next;
+    if (at < body.size() && body[at] == '%') {
+      percent[n] = true;
+      ++at;
+    } else if (hsl && n == 0 && equalsIgnoringCase(body.substr(at, 3), "deg")) {
+      at += 3;
+    }
+  }
+  skipSpaces(body, at);
+  if ((n != 3 && n != 4) || at != body.size()) return false;
+  rgba[3] = float(std::clamp(percent[3] ? v[3] / 100 : v[3], 0.0, 1.0));
+  if (rgb) {
+    // All numbers (0..255) or all percentages; out of range values are clamped (§4.2.1).
+    if (percent[0] != percent[1] || percent[0] != percent[2]) return false;
+    for (int k = 0; k < 3; ++k) rgba[k] = float(std::clamp(percent[k] ? v[k] / 100 : v[k] / 255, 0.0, 1.0));
+    return true;
+  }
+  // The hue a number of degrees (any value, taken modulo 360); saturation and lightness
+  // percentages, clamped to 0..100% (§4.2.4).
+  if (percent[0] || !percent[1] || !percent[2]) return false;
+  const double h = std::fmod(std::fmod(v[0], 360) + 360, 360) / 360;
+  hslToRgb(h, std::clamp(v[1] / 100, 0.0, 1.0), std::clamp(v[2] / 100, 0.0, 1.0), rgba);
+  return true;
+}
 
 }  // namespace
 
@@ -235,31 +328,56 @@ bool parseNumber(std::string_view s, size_t& at, double& out) {
   return true;
 }
 
-bool parseLength(std::string_view s, double& out) {
+bool equalsIgnoringCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::tolower((unsigned char)a[i]) != std::tolower((unsigned char)b[i])) return false;
+  return true;
+}
+
+bool parseLength(std::string_view s, Length& out) {
   s = trim(s);
   size_t at = 0;
-  if (!parseNumber(s, at, out)) return false;
+  if (!parseNumber(s, at, out.value)) return false;
   const std::string_view unit = s.substr(at);
-  // CSS absolute units at 96 px per inch (SVG 1.1 §7.10).
   const struct {
     const char* name;
-    double px;
-  } units[] = {{"", 1}, {"px", 1}, {"pt", 96.0 / 72}, {"pc", 16}, {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96}};
+    Unit unit;
+  } units[] = {{"", Unit::Px},   {"px", Unit::Px}, {"pt", Unit::Pt}, {"pc", Unit::Pc}, {"mm", Unit::Mm},
+               {"cm", Unit::Cm}, {"in", Unit::In}, {"em", Unit::Em}, {"ex", Unit::Ex}, {"%", Unit::Percent}};
   for (const auto& u : units)
-    if (unit == u.name) {
-      out *= u.px;
+    if (equalsIgnoringCase(unit, u.name)) {
+      out.unit = u.unit;
       return true;
     }
   return false;
 }
 
-bool parseNumberList(std::string_view s, std::vector<double>& out) {
+double resolveLength(const Length& l, double fontSize, double percentBase) {
+  switch (l.unit) {
+    case Unit::Px: return l.value;
+    case Unit::Pt: return l.value * 96 / 72;  // CSS Values 3 §6.2: 1in = 96px = 72pt = 6pc
+    case Unit::Pc: return l.value * 16;
+    case Unit::Mm: return l.value * 96 / 25.4;
+    case Unit::Cm: return l.value * 96 / 2.54;
+    case Unit::In: return l.value * 96;
+    case Unit::Em: return l.value * fontSize;
+    case Unit::Ex: return l.value * fontSize / 2;  // CSS: 0.5em where the x-height is not known
+    case Unit::Percent: return l.value / 100 * percentBase;
+  }
+  return l.value;
+}
+
+bool parseNumberList(std::string_view s, std::vector<double>& out, size_t* errorAt) {
   out.clear();
   size_t at = 0;
   skipSpaces(s, at);
   while (at < s.size()) {
     double v;
-    if (!parseNumber(s, at, v)) return false;
+    if (!parseNumber(s, at, v)) {
+      if (errorAt) *errorAt = at;
+      return false;
+    }
     out.push_back(v);
     skipSeparator(s, at);
   }
@@ -304,53 +422,38 @@ Expected<Affine> parseTransform(std::string_view s) {
   return m;
 }
 
-bool parseColor(std::string_view s, float rgb[3]) {
+bool parseColor(std::string_view s, float rgba[4]) {
   s = trim(s);
-  auto set = [&](uint32_t v) {
-    for (int k = 0; k < 3; ++k) rgb[k] = float((v >> (16 - 8 * k)) & 0xFF) / 255.0f;
-    return true;
-  };
-  if (!s.empty() && s[0] == '#') {
-    const std::string_view h = s.substr(1);
-    if ((h.size() != 3 && h.size() != 6) || h.find_first_not_of("0123456789abcdefABCDEF") != std::string_view::npos)
-      return false;
-    uint32_t v = 0;
-    std::from_chars(h.data(), h.data() + h.size(), v, 16);
-    if (h.size() == 3) v = ((v >> 8) & 0xF) * 0x110000 + ((v >> 4) & 0xF) * 0x1100 + (v & 0xF) * 0x11;
-    return set(v);
-  }
-  if (s.size() > 4 && s.substr(0, 4) == "rgb(" && s.back() == ')') {
-    const std::string_view body = s.substr(4, s.size() - 5);
-    size_t at = 0;
-    for (int k = 0; k < 3; ++k) {
-      double v;
-      if (!parseNumber(body, at, v)) return false;
-      const bool percent = at < body.size() && body[at] == '%';
-      if (percent) ++at;
-      rgb[k] = float(std::clamp(percent ? v / 100 : v / 255, 0.0, 1.0));
-      if (k < 2) skipSeparator(body, at);
-    }
-    skipSpaces(body, at);
-    return at == body.size();
-  }
+  if (!s.empty() && s[0] == '#') return parseHexColor(s.substr(1), rgba);
   std::string lower(s);
   for (char& c : lower) c = char(std::tolower((unsigned char)c));
+  if (lower == "transparent") {  // CSS Color 3 §4.2.3: rgba(0, 0, 0, 0)
+    std::fill(rgba, rgba + 4, 0.0f);
+    return true;
+  }
+  const size_t open = lower.find('(');
+  if (open != std::string::npos) return parseColorFunction(lower.substr(0, open), s.substr(open), rgba);
   const NamedColor* it =
       std::lower_bound(std::begin(kColors), std::end(kColors), lower,
                        [](const NamedColor& c, const std::string& n) { return n.compare(c.name) > 0; });
   if (it == std::end(kColors) || lower != it->name) return false;
-  return set(it->rgb);
+  setRgb(it->rgb, rgba);
+  rgba[3] = 1;
+  return true;
 }
 
-Expected<Path> parsePathData(std::string_view d, double tolerance) {
+Path parsePathData(std::string_view d, double tolerance, std::string* error) {
   Path path;
   Vec2 pen{0, 0}, start{0, 0}, lastControl{0, 0};
   char previous = 0;  // the previous command, for S/T reflection
   size_t at = 0;
   char command = 0;
+  // Everything before the bad segment is kept.
   auto fail = [&](size_t where, const std::string& what) {
-    if (where >= d.size()) return Error{"bad path data at the end: " + what};
-    return Error{"bad path data at character " + std::to_string(where + 1) + ": " + what};
+    if (error)
+      *error = where >= d.size() ? "bad path data at the end: " + what
+                                 : "bad path data at character " + std::to_string(where + 1) + ": " + what;
+    return std::move(path);
   };
   // A drawing command after Z (no moveto) starts a new subpath at the closed one's start.
   auto current = [&]() -> Subpath& {
