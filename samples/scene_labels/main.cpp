@@ -43,6 +43,8 @@ struct Options {
   uint32_t width = 960, height = 540;
   uint32_t resizeWidth = 0, resizeHeight = 0;  // --resize
   uint32_t msaa = 4;
+  std::string aa = "auto";  // auto | shading | mask | analytic
+  Compositing compositing = Compositing::Srgb;
   uint32_t holdMs = 0;
   ContextOptions context;
 };
@@ -213,7 +215,8 @@ int fail(const std::string& message) {
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
     "usage: meshtext-scene-labels [--frames N [--capture OUT.png | [--ready-file F] [--hold-ms MS] [--resize WxH]]]\n"
-    "       [--size WxH] [--msaa N] [--validation] [--device NAME] [--scene FILE.gltf]\n"
+    "       [--size WxH] [--msaa N] [--aa MODE] [--compositing srgb|linear] [--validation] [--device NAME]\n"
+    "       [--scene FILE.gltf]\n"
     "The town square of a glTF scene, lit, with a label above every building and HUD text (title, frame time,\n"
     "text statistics), all the text of a frame in one mesh-shader draw, depth-tested against the scene.\n"
     "Without --frames: a window with an orbit camera (drag, wheel, arrow keys, + and -) until it is closed.\n"
@@ -228,6 +231,10 @@ constexpr const char* kUsage =
     "  --resize WxH        windowed, with --frames: resize the window to WxH half-way through the N frames\n"
     "  --size WxH          the window or image in pixels (default 960x540)\n"
     "  --msaa N            samples per pixel: 1, 2, 4 or 8, as the device offers (default 4)\n"
+    "  --aa MODE           the text's anti-aliasing: shading, mask, analytic (exact area, any --msaa) or auto\n"
+    "                      (mask on GPUs, shading on CPU devices) (default auto)\n"
+    "  --compositing C     srgb: text blends in sRGB-encoded values (UNORM target), linear: in linear light\n"
+    "                      (sRGB target; with --capture only) (default srgb)\n"
     "  --validation        the Vulkan validation layer on; any message makes the exit code 3\n"
     "  --device NAME       part of the Vulkan device's name (default: $MESHTEXT_DEVICE, else the first discrete\n"
     "                      GPU, else the first that fits)\n"
@@ -259,6 +266,15 @@ std::string parse(int argc, char** argv, Options& o) {
       const std::string v = next();
       if (v != "1" && v != "2" && v != "4" && v != "8") return "--msaa is 1, 2, 4 or 8, got '" + v + "'";
       o.msaa = uint32_t(std::stoul(v));
+    } else if (a == "--aa") {
+      const std::string v = next();
+      if (v != "auto" && v != "shading" && v != "mask" && v != "analytic")
+        return "--aa is auto, shading, mask or analytic, got '" + v + "'";
+      o.aa = v;
+    } else if (a == "--compositing") {
+      const std::string v = next();
+      if (v != "srgb" && v != "linear") return "--compositing is srgb or linear, got '" + v + "'";
+      o.compositing = v == "srgb" ? Compositing::Srgb : Compositing::Linear;
     } else if (a == "--validation") o.context.validation = true;
     else if (a == "--device") o.context.deviceName = next();
     else if (a == "--size") {
@@ -274,6 +290,9 @@ std::string parse(int argc, char** argv, Options& o) {
     }
   }
   if (!o.capture.empty() && o.frames == 0) return "--capture needs --frames N";
+  // The window blits the target's bytes into a UNORM swapchain image: an sRGB target would be
+  // decoded on the way.
+  if (o.compositing == Compositing::Linear && o.capture.empty()) return "--compositing linear needs --capture";
   return {};
 }
 
@@ -307,7 +326,8 @@ int main(int argc, char** argv) {
   add<Transform>(app.registry, app.camera);
   app.orbit = scriptedOrbit(0);
 
-  RenderTargetDesc desc{opt.width, opt.height, VkSampleCountFlagBits(opt.msaa)};
+  RenderTargetDesc desc{opt.width, opt.height, VkSampleCountFlagBits(opt.msaa),
+                        opt.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
   std::unique_ptr<Window> window;
   if (!headless) {
     auto w = createWindow(ctx, WindowDesc{opt.width, opt.height, "meshtext scene_labels", true}, 2);
@@ -326,7 +346,11 @@ int main(int argc, char** argv) {
   textDesc.depthFormat = desc.depthFormat;
   textDesc.samples = desc.samples;
   textDesc.path = defaultBarycentricPath(ctx);
-  textDesc.antiAliasing = defaultAntiAliasing(ctx);
+  textDesc.antiAliasing = opt.aa == "auto"       ? defaultAntiAliasing(ctx)
+                          : opt.aa == "mask"     ? AntiAliasing::SampleMask
+                          : opt.aa == "analytic" ? AntiAliasing::Analytic
+                                                 : AntiAliasing::SampleShading;
+  textDesc.compositing = opt.compositing;
   auto text = createTextSystem(ctx, textDesc);
   if (!text) return fail(text.error());
   app.text = std::move(*text);

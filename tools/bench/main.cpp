@@ -56,10 +56,11 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";            // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing); analytic: (a)
-  std::string scene = "wrap";         // wrap | page | labels
-  std::string barycentrics = "auto";  // (a) only: VK_KHR_fragment_shader_barycentric where offered
-  bool pack = true;                   // (a) only: several one-glyphlet characters per mesh workgroup
+  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing); analytic: (a)
+  std::string scene = "wrap";  // wrap | page | labels
+  Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
+  std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
+  bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
   std::string json, chart, command;
 };
 
@@ -69,7 +70,8 @@ constexpr const char* kUsage =
     "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
-    "       [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH] [--chart PATH]\n"
+    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--validation]\n"
+    "       [--json PATH] [--chart PATH]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas. Per path and N: GPU time, CPU time, the pipelined frame time\n"
@@ -98,6 +100,8 @@ constexpr const char* kUsage =
     "                            the canvas filled once with lines of the first size, no overdraw (N is what\n"
     "                            fits; --n ignored); labels: 10,000 world labels in perspective under 20 HUD\n"
     "                            lines (--n ignored) (default wrap)\n"
+    "  --compositing srgb|linear  srgb: a UNORM target, blending in sRGB-encoded values; linear: an sRGB target,\n"
+    "                            blending in linear light (default srgb)\n"
     "  --barycentrics auto|on|off  (a)'s (u,v): on: VK_KHR_fragment_shader_barycentric (exit 1 where missing),\n"
     "                            off: the emulated per-primitive matrix; auto: the extension where offered\n"
     "                            (default auto)\n"
@@ -186,6 +190,10 @@ Args parse(int argc, char** argv) {
       if (v != "auto" && v != "shading" && v != "mask" && v != "analytic")
         usage("--aa is auto, shading, mask or analytic, got '" + v + "'");
       a.aa = v;
+    } else if (f == "--compositing") {
+      const std::string v = value();
+      if (v != "srgb" && v != "linear") usage("--compositing is srgb or linear, got '" + v + "'");
+      a.compositing = v == "srgb" ? Compositing::Srgb : Compositing::Linear;
     } else if (f == "--scene") {
       a.scene = value();
       if (a.scene != "wrap" && a.scene != "page" && a.scene != "labels")
@@ -415,7 +423,8 @@ int main(int argc, char** argv) {
   std::vector<uint8_t> emptyGlyph(corpus.glyphIds.size());
   for (size_t i = 0; i < emptyGlyph.size(); ++i) emptyGlyph[i] = emptyById[corpus.glyphIds[i]];
 
-  RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa), VK_FORMAT_R8G8B8A8_UNORM};
+  RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa),
+                      args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
   auto target = createRenderTarget(ctx, rd);
   if (!target) {
     std::fprintf(stderr, "meshtext-bench: %s\n", target.error().c_str());
@@ -426,6 +435,7 @@ int main(int argc, char** argv) {
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.path = BarycentricPath::Emulated;  // (b)-(d) have their own u,v attributes
+  pd.compositing = args.compositing;
   // (a), (b) and (c) run the same per-sample test in the same anti-aliasing mode, the faster
   // one on this device unless --aa says otherwise (docs/DESIGN.md §1 asks to measure both; a
   // baseline in the slower mode would be a weakened baseline). (d) shades once per pixel.

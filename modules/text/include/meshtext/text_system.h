@@ -49,6 +49,9 @@ struct Text {
   TextAlign align = TextAlign::Left;
   float color[4] = {1, 1, 1, 1};  // sRGB, straight alpha
   float wrapWidthPx = 0;          // 0: no wrapping
+  // Every line's baseline on a whole pixel row (the run's origin rounded, each line moved by
+  // less than half a pixel): at 9-12 px, steadier stems than sub-pixel baselines. Off by default.
+  bool snapBaseline = false;
   bool visible = true;
 };
 

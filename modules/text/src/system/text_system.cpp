@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "meshtext/transforms.h"
 #include "text_system_state.h"
@@ -400,6 +401,17 @@ void placeHud(TextSystem& sys, Entity e, const CachedLayout& cl, float sizePx, f
 
 // HUD: vector art first (components in order, shapes in document order), then text in
 // component order; every run a depth slice of its own, each later one nearer.
+// Moves each line of `layout` (its characters from `characters`) so that its baseline, at pixel
+// row originY - sizePx * baselineY, lies on a whole row; glyphs keep their offsets within it.
+void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> characters, float originY, float sizePx) {
+  for (const LayoutLine& line : layout.lines) {
+    const double row = std::round(originY - sizePx * line.baselineY);
+    const float shift = float((originY - row) / sizePx - line.baselineY);
+    for (uint32_t i = line.firstGlyph; i < line.firstGlyph + line.glyphCount && i < characters.size(); ++i)
+      characters[i].pen.y += shift;
+  }
+}
+
 void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
   size_t hudSlices = componentCount<Text>(registry);
   ::meshtext::view<VectorArt>(registry).each([&](Entity, VectorArt& a) {
@@ -439,11 +451,15 @@ void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
     anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
     const float depth = sliceDepth(k);
     const float originX = float(text.positionPx[0] - ax * text.sizePx);
-    const float originY = float(text.positionPx[1] + ay * text.sizePx);
+    float originY = float(text.positionPx[1] + ay * text.sizePx);
+    if (text.snapBaseline) originY = std::round(originY);
     placeHud(sys, e, cl, text.sizePx, originX, originY);
     gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
     run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
+    const size_t firstCharacter = sys.characters.size();
     appendCharacters(sys, cl, uint32_t(sys.runs.size()));
+    if (text.snapBaseline)
+      snapBaselines(cl.layout, std::span(sys.characters).subspan(firstCharacter), originY, text.sizePx);
     sys.stats.glyphlets += cl.glyphlets;
     sys.runs.push_back(run);
   });
