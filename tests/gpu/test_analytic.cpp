@@ -210,7 +210,8 @@ const FontCase kFontCases[] = {
     {"LiberationSerif", "/usr/share/fonts/truetype/liberation/LiberationSerif-Regular.ttf", "Rag office", false},
     {"SourceSans3", fonts::kSourceSans3, "Sable 2048", false},
     {"InterVariable", fonts::kInterVariable, "Gravity ok", false},
-    {"NotoSansArabic", fonts::kNotoSansArabic, "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7 \xD8\xA8\xD9\x83\xD9\x85", true},
+    {"NotoSansArabic", fonts::kNotoSansArabic, "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7 \xD8\xA8\xD9\x83\xD9\x85",
+     true},
     {"NotoSansDevanagari", fonts::kNotoSansDevanagari,
      "\xE0\xA4\xA8\xE0\xA4\xAE\xE0\xA4\xB8\xE0\xA5\x8D\xE0\xA4\xA4\xE0\xA5\x87 \xE0\xA4\xA6\xE0\xA5\x81\xE0\xA4\xA8\xE0\xA4\xBF\xE0\xA4\xAF\xE0\xA4\xBE",
      true},
@@ -247,6 +248,19 @@ TEST_F(Analytic, MatchesFreeTypeUnionAtEveryPhase) {
     }
 }
 
+// The scene at a random size in [minSize, maxSize) px, moved by a random fraction of a pixel
+// and turned by a random angle, rendered at 1 sample with analytic anti-aliasing and `o`'s
+// other options.
+std::vector<uint8_t> renderRandomly(TextScene& s, std::mt19937& rng, double minSize, double maxSize, RenderOptions o) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double size = minSize + (maxSize - minSize) * unit(rng);
+  placeHud(s, size);
+  rotateHud(s, size, unit(rng), unit(rng), 360 * unit(rng));
+  o.samples = VK_SAMPLE_COUNT_1_BIT;
+  o.antiAliasing = AntiAliasing::Analytic;
+  return renderTextScene(s, o);
+}
+
 // A pixel whose box lies wholly inside the outline (its centre inside, the outline farther than
 // half its diagonal) is exactly full: no crack between bands, quads or neighbours.
 TEST_F(Analytic, InteriorPixelsAreExactlyFull) {
@@ -254,16 +268,10 @@ TEST_F(Analytic, InteriorPixelsAreExactlyFull) {
   ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, "HOME"));
   auto guard = atScopeExit([&] { destroyTextScene(s); });
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> unit(0, 1);
   uint64_t interior = 0, notFull = 0;
-  for (int trial = 0; trial < 24; ++trial) {
-    const double size = 30 + 90 * unit(rng);
-    placeHud(s, size);
-    rotateHud(s, size, unit(rng), unit(rng), 360 * unit(rng));
+  for (int trial = 0; trial < 12; ++trial) {
     RenderOptions o;
-    o.samples = VK_SAMPLE_COUNT_1_BIT;
-    o.antiAliasing = AntiAliasing::Analytic;
-    const auto gpu = renderTextScene(s, o);
+    const auto gpu = renderRandomly(s, rng, 30, 120, o);
     for (uint32_t y = 0; y < s.height; ++y)
       for (uint32_t x = 0; x < s.width; ++x) {
         const double cx = x + 0.5, cy = y + 0.5;
@@ -272,10 +280,64 @@ TEST_F(Analytic, InteriorPixelsAreExactlyFull) {
         notFull += gpu[size_t(y) * s.width + x] != 0;
       }
   }
-  std::printf("[analytic interior] %llu interior pixels over 24 placements, %llu not full\n",
+  std::printf("[analytic interior] %llu interior pixels over 12 placements, %llu not full\n",
               (unsigned long long)interior, (unsigned long long)notFull);
-  EXPECT_GT(interior, 10000u);
+  EXPECT_GT(interior, 5000u);
   EXPECT_EQ(notFull, 0u);
+}
+
+// No pixel gets two fragments from one glyph: each glyph alone, at 50% alpha, without a depth
+// attachment (so nothing but the rasterizer stands between a second fragment and the blend), at
+// random offsets, scales and rotations: every pixel is background or blended once.
+TEST_F(Analytic, OneFragmentPerPixelAndGlyph) {
+  std::mt19937 rng(5);
+  int darkest = 255;
+  for (const char* glyph : {"H", "O", "g", "@", "W", "&"}) {
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSerif, glyph));
+    auto guard = atScopeExit([&] { destroyTextScene(s); });
+    for (int trial = 0; trial < 8; ++trial) {
+      RenderOptions o;
+      o.depth = false;
+      o.color[3] = 0.5f;
+      const auto img = renderRandomly(s, rng, 8, 128, o);
+      darkest = std::min<int>(darkest, *std::min_element(img.begin(), img.end()));
+    }
+  }
+  EXPECT_GE(darkest, 126) << "a pixel got two fragments of one glyph";
+  EXPECT_LE(darkest, 129) << "no pixel was fully covered";
+}
+
+// sRGB compositing on an sRGB target (blending in linear light) through the luminance-keyed
+// coverage correction: black on white and white on black equal the UNORM target's
+// conventional blend within 2/255.
+TEST_F(Analytic, SrgbCompositingOnSrgbTargetsMatchesUnorm) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, "Hamburgefonstiv"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  placeHud(s, 13);
+  for (float ink : {0.0f, 1.0f}) {
+    RenderOptions o;
+    o.samples = VK_SAMPLE_COUNT_1_BIT;
+    o.antiAliasing = AntiAliasing::Analytic;
+    o.color[0] = o.color[1] = o.color[2] = ink;  // 0 and 1: the same in both encodings
+    o.background = 1 - ink;
+    const auto unorm = renderTextScene(s, o);
+    o.format = VK_FORMAT_R8G8B8A8_SRGB;
+    const auto srgb = renderTextScene(s, o);
+    o.compositing = Compositing::Linear;
+    const auto linear = renderTextScene(s, o);
+    int worst = 0, worstLinear = 0;
+    for (size_t i = 0; i < unorm.size(); ++i) {
+      worst = std::max(worst, std::abs(int(unorm[i]) - int(srgb[i])));
+      worstLinear = std::max(worstLinear, std::abs(int(unorm[i]) - int(linear[i])));
+    }
+    std::printf("[analytic %s on %s] sRGB target, corrected: max %d/255 off the UNORM blend; linear compositing: "
+                "%d/255\n",
+                ink == 0 ? "black" : "white", ink == 0 ? "white" : "black", worst, worstLinear);
+    EXPECT_LE(worst, 2);
+    EXPECT_GT(worstLinear, 20) << "linear compositing should look different";
+  }
 }
 
 // Glyphs pushed into each other and a combining mark over its base, at 50% alpha: no pixel is

@@ -142,7 +142,8 @@ std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
 std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const BaselineTables& baselineTables,
                                 std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> sceneRuns,
                                 uint32_t width, uint32_t height, const RenderOptions& o) {
-  RenderTargetDesc desc{width, height, o.samples};
+  RenderTargetDesc desc{width, height, o.samples, o.format};
+  if (!o.depth) desc.depthFormat = VK_FORMAT_UNDEFINED;
   auto target = createRenderTarget(ctx, desc);
   EXPECT_TRUE(target) << target.error();
   if (!target) return {};
@@ -153,6 +154,7 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   pd.path = o.path;
   pd.antiAliasing = o.antiAliasing;
   pd.packGlyphlets = o.packGlyphlets;
+  pd.compositing = o.compositing;
   std::vector<gpu::GpuRun> runs(sceneRuns.begin(), sceneRuns.end());
   for (gpu::GpuRun& r : runs) {
     std::memcpy(&r.color, o.color, sizeof(o.color));
@@ -176,7 +178,7 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   }
   FrameRing ring = createFrameRing(ctx, 1);
   Frame& f = beginFrame(ctx, ring);
-  beginRendering(ctx, f.cmd, *target, ClearValues{});
+  beginRendering(ctx, f.cmd, *target, ClearValues{{o.background, o.background, o.background, 1}});
   if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, characters, runs);
   else recordText(ctx, f, pipeline, gpu, characters, runs, width, height);
   endRendering(ctx, f.cmd, *target);

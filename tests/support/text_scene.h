@@ -60,6 +60,10 @@ struct RenderOptions {
   bool packGlyphlets = true;      // TextPipelineDesc::packGlyphlets
   float shiftX = 0, shiftY = 0;   // whole image shifted by this many pixels (sub-pixel sampling)
   float color[4] = {0, 0, 0, 1};  // premultiplied linear
+  bool depth = true;              // false: no depth attachment (every fragment blends)
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+  Compositing compositing = Compositing::Srgb;
+  float background = 1;  // grey level of the clear colour (0 or 1 read the same in any encoding)
 };
 // Black text on white into an UNORM target; returns the red channel (255 = background).
 std::vector<uint8_t> renderTextScene(TextScene& scene, const RenderOptions& options);
