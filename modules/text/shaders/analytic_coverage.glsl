@@ -8,34 +8,23 @@
 // clampY = clamp to [-1/2, 1/2]: every crossing of a horizontal line right of a point adds
 // its direction to the point's winding number, so a curve contributes the part of the box row
 // left of it. A curve left of the box contributes nothing; one right of it contributes the
-// clamped change of y. The rest is integrated in closed form between the parameters where
-// x(t) or y(t) crosses the box's sides.
+// clamped change of y. The rest is cut at its x and y extrema into pieces monotone in both and
+// integrated in closed form between the parameters where x or y crosses the box's sides.
 #ifndef MESHTEXT_ANALYTIC_COVERAGE_GLSL
 #define MESHTEXT_ANALYTIC_COVERAGE_GLSL
 
 layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer BandRef { GpuBand b[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer CurveRef { GpuCurve c[]; };
 
-// Appends the roots in (0, 1) of a2 t^2 + a1 t + a0 (the cancellation-free form of the
-// quadratic formula; a near-zero a2 puts one root far outside the interval).
-void addRoots(float a2, float a1, float a0, inout float ts[10], inout uint n) {
-  float r0 = -1.0, r1 = -1.0;
-  if (a2 == 0.0) {
-    if (a1 != 0.0) r0 = -a0 / a1;
-  } else {
-    float d = a1 * a1 - 4.0 * a2 * a0;
-    if (d < 0.0) return;
-    float q = -0.5 * (a1 + (a1 >= 0.0 ? sqrt(d) : -sqrt(d)));
-    r0 = q / a2;
-    if (q != 0.0) r1 = a0 / q;
-  }
-  if (r0 > 0.0 && r0 < 1.0) ts[n++] = r0;
-  if (r1 > 0.0 && r1 < 1.0) ts[n++] = r1;
-}
-
 vec2 quadAt(vec2 a, vec2 c, vec2 b, float t) {
   float s = 1.0 - t;
   return s * s * a + 2.0 * s * t * c + t * t * b;
+}
+
+// The control point of the piece [t0, t1] of the quadratic (a, c, b) (blossom); its ends are
+// quadAt(t0) and quadAt(t1).
+vec2 pieceControl(vec2 a, vec2 c, vec2 b, float t0, float t1) {
+  return (1.0 - t0) * (1.0 - t1) * a + ((1.0 - t0) * t1 + t0 * (1.0 - t1)) * c + t0 * t1 * b;
 }
 
 // ∫_0^1 (x(s) + 1/2) y'(s) ds of the quadratic (a, c, b), in the power basis.
@@ -45,42 +34,60 @@ float rowIntegral(vec2 a, vec2 c, vec2 b) {
   return x0 * y1 + 0.5 * (2.0 * x0 * y2 + x1 * y1) + (2.0 * x1 * y2 + x2 * y1) / 3.0 + 0.5 * x2 * y2;
 }
 
-// One curve's contribution in the pixel frame (see the top of the file).
+// The parameter where a monotone quadratic coordinate (p0, p1, p2) takes the value v, clamped to
+// [0, 1] when v lies beyond an end (a constant one counts as growing) (the cancellation-free quadratic formula; of its two roots
+// the one in [0, 1]).
+float monotoneRoot(float p0, float p1, float p2, float v) {
+  if (p2 == p0) return v <= p0 ? 0.0 : 1.0;     // constant: taken as growing
+  if ((v - p0) * (p2 - p0) <= 0.0) return 0.0;  // at or before the start
+  if ((v - p2) * (p2 - p0) >= 0.0) return 1.0;  // at or past the end
+  float a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0), c = p0 - v;
+  if (abs(a) <= 1e-7 * abs(b)) return clamp(-c / b, 0.0, 1.0);
+  float q = -0.5 * (b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(max(b * b - 4.0 * a * c, 0.0)));
+  float r0 = q / a, r1 = q != 0.0 ? c / q : -1.0;
+  return clamp(r0 >= 0.0 && r0 <= 1.0 ? r0 : r1, 0.0, 1.0);
+}
+
+// A piece monotone in x and in y, in the pixel frame: clipped to the row |y| <= 1/2, then cut
+// where x crosses -1/2 and 1/2 (at most 3 parts: left of the box, inside it, right of it).
+float monotoneCoverage(vec2 a, vec2 c, vec2 b) {
+  if (max(a.y, b.y) <= -0.5 || min(a.y, b.y) >= 0.5 || max(a.x, b.x) <= -0.5) return 0.0;
+  if (min(a.x, b.x) >= 0.5) return clamp(b.y, -0.5, 0.5) - clamp(a.y, -0.5, 0.5);
+  float t0 = monotoneRoot(a.y, c.y, b.y, a.y < b.y ? -0.5 : 0.5);
+  float t1 = monotoneRoot(a.y, c.y, b.y, a.y < b.y ? 0.5 : -0.5);
+  vec2 s0 = quadAt(a, c, b, t0), s1 = quadAt(a, c, b, t1), sc = pieceControl(a, c, b, t0, t1);
+  float u0 = monotoneRoot(s0.x, sc.x, s1.x, -0.5), u1 = monotoneRoot(s0.x, sc.x, s1.x, 0.5);
+  float ua = min(u0, u1), ub = max(u0, u1);
+  vec2 pa = quadAt(s0, sc, s1, ua), pb = quadAt(s0, sc, s1, ub);
+  float inside = ub > ua ? rowIntegral(pa, pieceControl(s0, sc, s1, ua, ub), pb) : 0.0;
+  // The part right of the box adds its change of y: after ub where x grows, before ua else.
+  float right = s1.x >= s0.x ? s1.y - pb.y : pa.y - s0.y;
+  return inside + right;
+}
+
+// The parameter of a quadratic coordinate's extremum in (0, 1), else 1.
+float extremum(float p0, float p1, float p2) {
+  float d = p0 - 2.0 * p1 + p2;
+  float t = d != 0.0 ? (p0 - p1) / d : 1.0;
+  return t > 0.0 && t < 1.0 ? t : 1.0;
+}
+
+// One curve's contribution in the pixel frame (see the top of the file): cut at its x and y
+// extrema into at most 3 pieces monotone in both, each done in closed form. No arrays: a
+// dynamically indexed local array would live in slow local memory on GPUs.
 float curveCoverage(vec2 a, vec2 c, vec2 b) {
   float minX = min(a.x, min(b.x, c.x)), maxX = max(a.x, max(b.x, c.x));
   float minY = min(a.y, min(b.y, c.y)), maxY = max(a.y, max(b.y, c.y));
   if (maxX <= -0.5 || minY >= 0.5 || maxY <= -0.5) return 0.0;
   if (minX >= 0.5) return clamp(b.y, -0.5, 0.5) - clamp(a.y, -0.5, 0.5);
-  float ts[10];
-  uint n = 0u;
-  ts[n++] = 0.0;
-  vec2 p2 = a - 2.0 * c + b, p1 = 2.0 * (c - a);
-  addRoots(p2.x, p1.x, a.x + 0.5, ts, n);
-  addRoots(p2.x, p1.x, a.x - 0.5, ts, n);
-  addRoots(p2.y, p1.y, a.y + 0.5, ts, n);
-  addRoots(p2.y, p1.y, a.y - 0.5, ts, n);
-  ts[n++] = 1.0;
-  for (uint i = 1u; i < n; ++i)  // insertion sort of at most 10
-    for (uint j = i; j > 0u && ts[j - 1u] > ts[j]; --j) {
-      float t = ts[j];
-      ts[j] = ts[j - 1u];
-      ts[j - 1u] = t;
-    }
-  float sum = 0.0;
-  for (uint i = 1u; i < n; ++i) {
-    float t0 = ts[i - 1u], t1 = ts[i];
-    if (t1 <= t0) continue;
-    vec2 m = quadAt(a, c, b, 0.5 * (t0 + t1));
-    if (abs(m.y) > 0.5 || m.x <= -0.5) continue;
-    vec2 s0 = quadAt(a, c, b, t0), s1 = quadAt(a, c, b, t1);
-    if (m.x >= 0.5) {
-      sum += s1.y - s0.y;
-    } else {
-      // The piece [t0, t1] as a quadratic of its own (blossom), so the integral sees the
-      // small coordinates near the pixel, not the whole curve's.
-      vec2 sc = (1.0 - t0) * (1.0 - t1) * a + ((1.0 - t0) * t1 + t0 * (1.0 - t1)) * c + t0 * t1 * b;
-      sum += rowIntegral(s0, sc, s1);
-    }
+  float tx = extremum(a.x, c.x, b.x), ty = extremum(a.y, c.y, b.y);
+  float t1 = min(tx, ty), t2 = max(tx, ty);
+  vec2 p1 = quadAt(a, c, b, t1);
+  float sum = monotoneCoverage(a, pieceControl(a, c, b, 0.0, t1), p1);
+  if (t1 < 1.0) {
+    vec2 p2 = quadAt(a, c, b, t2);
+    sum += monotoneCoverage(p1, pieceControl(a, c, b, t1, t2), p2);
+    if (t2 < 1.0) sum += monotoneCoverage(p2, pieceControl(a, c, b, t2, 1.0), b);
   }
   return sum;
 }
