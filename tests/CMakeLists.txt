@@ -72,6 +72,9 @@ if(TARGET meshtext-scene-labels)
   add_dependencies(test_scene_labels meshtext-scene-labels)
 endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
+# Emboldening and stem darkening against FreeType's FT_Outline_EmboldenXY.
+meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
+target_link_libraries(test_embolden PRIVATE Freetype::Freetype)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line.

@@ -10,6 +10,7 @@ add_library(meshtext_text
   src/glyph/triangulate.cpp
   src/glyph/mesh.cpp
   src/glyph/glyphlets.cpp
+  src/glyph/embolden.cpp
   # layout/: shaping (HarfBuzz), paragraphs (FriBidi, libunibreak)
   src/layout/shaping.cpp
   src/layout/measure.cpp

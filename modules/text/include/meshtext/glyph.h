@@ -5,6 +5,7 @@
 // (y up, as in the font), unhinted; scale lives in the run transform (docs/DESIGN.md §4).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -202,6 +203,44 @@ double outlineArea(const Outline& outline);
 // across shared edges) so neighbouring triangles stay together. Triangle words:
 // gpu::packTriangle(local a, c, b, type), paint index 0 (bits 26-31, meshtext/gpu_types.h).
 GlyphletMesh buildGlyphlets(const GlyphMesh& mesh);
+
+// ---- Emboldening and stem darkening (glyph/embolden.cpp, docs/DESIGN.md §1) -------------------
+
+// The outline `strengthX` font units wider and `strengthY` higher, as FreeType documents
+// FT_Outline_EmboldenXY: every on-curve and control point moved outward along the bisector of
+// its two edges' normals, so that each edge moves out by strength / 2 (x and y of the shift
+// scaled separately). The fill side comes from the outline's orientation (the sign of
+// outlineArea); negative strengths thin. The number and kinds of segments stay the same, so
+// sharp corners and close contours can overlap afterwards: buildGlyphMesh resolves that. Sharp
+// corners are limited (embolden.cpp); an outline of zero area or a non-finite strength is
+// returned unchanged.
+Outline emboldenOutline(const Outline& outline, double strengthX, double strengthY);
+
+// FreeType's stem darkening curve (the CFF driver's `darkening-parameters`, ftdriver.h): four
+// control points (stem width, darkening amount), both in 1/1000 px; FreeType's defaults.
+struct DarkeningCurve {
+  std::array<std::array<double, 2>, 4> points{{{500, 400}, {1000, 275}, {1667, 275}, {2333, 0}}};
+};
+// The darkening amount in pixels of a stem `stemWidthPx` px wide: piecewise linear through the
+// curve's points, constant before the first and after the last. The amount is what the stem
+// grows by (half on each side): emboldenOutline's strength.
+double darkeningAmountPx(double stemWidthPx, const DarkeningCurve& curve = {});
+// The darkening amount in font units for a font whose stems are `stemWidthUnits` wide, drawn
+// at `pixelsPerEm`: darkeningAmountPx of the stem in pixels, back in font units. 0 for sizes or
+// units per em that are not above 0.
+double stemDarkeningAmount(double stemWidthUnits, double unitsPerEm, double pixelsPerEm,
+                           const DarkeningCurve& curve = {});
+
+// A font's stem width, the input of the darkening curve. FreeType's CFF driver uses the Private
+// DICT's StdVW, which its API does not give for CFF (FT_Get_PS_Font_Private: Type 1 only), so
+// for every font it is measured from the outline: the leftmost filled span at half the height
+// of 'l', else of 'I'; a font with neither gets kDefaultStemEm em.
+inline constexpr double kDefaultStemEm = 0.08;  // a regular weight's vertical stem, em
+struct StemWidth {
+  double units = 0;  // font units
+  enum Source : uint8_t { LowercaseL, CapitalI, Default } source = Default;
+};
+StemWidth fontStemWidth(const Font& font);
 
 // ---- One glyph of a font, all stages (glyph/mesh.cpp) ---------------------------------------
 
