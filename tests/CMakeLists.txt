@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
 add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp
-            support/font_file.cpp)
+            support/font_file.cpp support/freetype_embolden.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshtext_test_support PUBLIC meshtext::text meshtext::reference meshtext::scene meshtext_bench_paths
                       GTest::gtest PRIVATE Freetype::Freetype)
@@ -74,7 +74,8 @@ endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
 # Emboldening and stem darkening against FreeType's FT_Outline_EmboldenXY.
 meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
-target_link_libraries(test_embolden PRIVATE Freetype::Freetype)
+# Stem darkening drawn by the text system: ink against FreeType's darkening of the same amount.
+meshtext_test(test_darkening SOURCES glyph/test_darkening.cpp LABELS gpu)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line.
@@ -102,6 +103,19 @@ foreach(size 12 16 24)
       "^mae_edge=[01]\\.[0-9]+ p99=[01]\\.[0-9]+ max=[01]\\.[0-9]+ ink_ratio=(0\\.[5-9]|1\\.[0-4])[0-9]+ edge_pixels=[1-9][0-9]*\n$"
     FAIL_REGULAR_EXPRESSION "meshtext-render:|VUID")
 endforeach()
+
+# meshtext-render --darken: 10 px DejaVu Sans with the analytic mode against FreeType's plain
+# outlines: off, the same ink; on, the 1.374 times of FreeType's own darkening of the same
+# amount (test_darkening measures that ratio).
+foreach(darken off on)
+  add_test(NAME render_darken_${darken}_10px
+           COMMAND meshtext-render --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 10 --aa analytic
+                   --text "The quick brown fox jumps over the lazy dog" --darken ${darken} --compare-freetype
+                   --validation -o ${CMAKE_BINARY_DIR}/test-output/render_darken_${darken}_10px.png)
+  set_tests_properties(render_darken_${darken}_10px PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "meshtext-render:|VUID")
+endforeach()
+set_tests_properties(render_darken_off_10px PROPERTIES PASS_REGULAR_EXPRESSION " ink_ratio=(0\\.99|1\\.00)[0-9]* ")
+set_tests_properties(render_darken_on_10px PROPERTIES PASS_REGULAR_EXPRESSION " ink_ratio=1\\.3[6-8][0-9]* ")
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,
@@ -159,7 +173,7 @@ set_tests_properties(help_meshtext_bench_no_arguments PROPERTIES LABELS cpu TIME
 # kUsage's order: a flag dropped from the help fails here (add new flags to both).
 if(TARGET meshtext-render)
   string(CONCAT every_option "\n  --font .*\n  --face .*\n  --size .*\n  --text .*\n  --svg .*"
-         "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --compositing .*\n  --barycentrics .*"
+         "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --compositing .*\n  --darken .*\n  --barycentrics .*"
          "\n  --frames .*\n  --stats .*\n  --compare-freetype .*\n  --validation .*\n  -o .*\n  -h, --help ")
   add_test(NAME help_meshtext_render_lists_every_option COMMAND meshtext-render --help)
   set_tests_properties(help_meshtext_render_lists_every_option PROPERTIES LABELS cpu

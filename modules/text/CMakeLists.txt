@@ -29,7 +29,8 @@ add_library(meshtext_text
   src/gpu/indirect_renderer.cpp
   # system/: components -> per-frame characters and runs -> one draw
   src/system/text_system.cpp
-  src/system/validate.cpp)
+  src/system/validate.cpp
+  src/system/darkening.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(meshtext_text PUBLIC

@@ -4,7 +4,7 @@
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask|analytic]
-//                   [--compositing srgb|linear] [--barycentrics auto|on|off] [--frames N] [--stats]
+//                   [--compositing srgb|linear] [--darken on|off] [--barycentrics auto|on|off] [--frames N] [--stats]
 //                   [--compare-freetype] [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
@@ -45,6 +45,7 @@ struct Args {
   bool vertexPath = false;
   std::string aa = "auto";  // auto | shading | mask | analytic
   Compositing compositing = Compositing::Srgb;
+  bool darken = false;  // stem darkening (FreeType's CFF curve) at --size
   bool stats = false;
   bool validation = false;
   uint32_t frames = 1;                // > 1: render that many frames, --stats reports the median GPU time
@@ -79,6 +80,10 @@ constexpr const char* kUsage =
     "                              included); auto: mask on GPUs, shading on CPU devices (default auto)\n"
     "  --compositing srgb|linear   srgb: blend in sRGB-encoded values (UNORM target), as FreeType-based toolkits,\n"
     "                              browsers and librsvg do; linear: in linear light (sRGB target) (default srgb)\n"
+    "  --darken on|off             stem darkening: glyphs emboldened by FreeType's CFF darkening amount for the\n"
+    "                              font's stem width ('l') at --size, built per whole pixel size; meant for\n"
+    "                              --compositing linear; --compare-freetype still compares with the plain\n"
+    "                              outlines (default off)\n"
     "  --barycentrics auto|on|off  the mesh path's (u,v): on: VK_KHR_fragment_shader_barycentric (exit 1 where\n"
     "                              missing), off: the emulated per-primitive matrix; auto: the extension where\n"
     "                              offered (default auto)\n"
@@ -150,6 +155,10 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "srgb" && v != "linear") usage("--compositing is srgb or linear, got '" + v + "'");
       a.compositing = v == "srgb" ? Compositing::Srgb : Compositing::Linear;
+    } else if (f == "--darken") {
+      const std::string v = value();
+      if (v != "on" && v != "off") usage("--darken is on or off, got '" + v + "'");
+      a.darken = v == "on";
     } else if (f == "--stats") a.stats = true;
     else if (f == "--compare-freetype") a.compareFreetype = true;
     else if (f == "--validation") a.validation = true;
@@ -213,6 +222,12 @@ int main(int argc, char** argv) {
     }
     shaping = *s;
     slot = addFont(tables, *font);
+    if (args.darken) {
+      // The darkened slot of this size replaces the plain one (sizes past the curve keep it).
+      const double stem = fontStemWidth(*font).units;
+      if (const uint32_t ppem = darkeningPpem(args.size, stem, font->unitsPerEm))
+        slot = addDarkenedFont(tables, slot, stem, ppem);
+    }
     const LayoutFont chain[1] = {{&shaping}};
     layoutParagraphs(chain, args.text, {}, text);
     appendLayoutCharacters(text, {&slot.base, 1}, 0, textChars);
@@ -292,6 +307,7 @@ int main(int argc, char** argv) {
     for (uint32_t id : ids) {
       if (seen[id]++) continue;
       Expected<GlyphOutline> o = loadGlyphOutline(slot.font, id);
+      if (o && slot.darken != 0) o->outline = emboldenOutline(o->outline, slot.darken, slot.darken);
       Expected<GlyphMesh> m = o ? buildGlyphMesh(o->outline, slot.options) : Expected<GlyphMesh>(Error{o.error()});
       if (!m) continue;  // failures reported above
       Status set = setIndirectGlyph(indirectTables, slot.base + id, *m, float(em));

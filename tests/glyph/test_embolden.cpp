@@ -8,96 +8,17 @@
 #include <algorithm>
 #include <cmath>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_OUTLINE_H
-
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
 #include "support/fonts.h"
+#include "support/freetype_embolden.h"
 
 namespace meshtext {
 namespace {
 
 namespace fonts = test::fonts;
-
-// ---- FreeType's side ---------------------------------------------------------------------------
-
-// FreeType coordinates are 64 times font units here, so that FreeType's fixed-point shifts and
-// its integer midpoints of implied on-curve points keep 1/64 of a font unit.
-constexpr double kSub = 64;
-
-struct Decomposed {
-  Outline* out;
-  Vec2 pen;
-};
-Vec2 at(const FT_Vector* v) { return {double(v->x) / kSub, double(v->y) / kSub}; }
-void add(void* user, Segment s, const FT_Vector* to) {
-  Decomposed* d = static_cast<Decomposed*>(user);
-  s.p[0] = d->pen;
-  d->out->contours.back().segments.push_back(s);
-  d->pen = at(to);
-}
-int moveTo(const FT_Vector* to, void* user) {
-  Decomposed* d = static_cast<Decomposed*>(user);
-  d->out->contours.push_back({});
-  d->pen = at(to);
-  return 0;
-}
-int lineTo(const FT_Vector* to, void* user) {
-  add(user, {Segment::Line, {{}, at(to), {}, {}}}, to);
-  return 0;
-}
-int conicTo(const FT_Vector* c, const FT_Vector* to, void* user) {
-  add(user, {Segment::Quadratic, {{}, at(c), at(to), {}}}, to);
-  return 0;
-}
-int cubicTo(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
-  add(user, {Segment::Cubic, {{}, at(c1), at(c2), at(to)}}, to);
-  return 0;
-}
-
-Outline decompose(FT_Outline& o) {
-  Outline out;
-  Decomposed d{&out, {}};
-  FT_Outline_Funcs funcs{moveTo, lineTo, conicTo, cubicTo, 0, 0};
-  EXPECT_EQ(FT_Outline_Decompose(&o, &funcs, &d), 0);
-  std::erase_if(out.contours, [](const Contour& c) { return c.segments.empty(); });
-  for (Contour& c : out.contours) {
-    const Vec2 first = c.segments.front().p[0], last = c.segments.back().end();
-    if (first.x != last.x || first.y != last.y) c.segments.push_back({Segment::Line, {last, first, {}, {}}});
-  }
-  return out;
-}
-
-struct FreetypeFont {
-  FT_Library library = nullptr;
-  FT_Face face = nullptr;
-  explicit FreetypeFont(const char* path) {
-    EXPECT_EQ(FT_Init_FreeType(&library), 0);
-    EXPECT_EQ(FT_New_Face(library, path, 0, &face), 0) << path;
-  }
-  ~FreetypeFont() {
-    if (face) FT_Done_Face(face);
-    FT_Done_FreeType(library);
-  }
-};
-
-// The glyph's unscaled outline before and after FT_Outline_EmboldenXY(strength, strength).
-struct Pair {
-  Outline before, after;
-};
-bool freetypePair(FreetypeFont& f, uint32_t glyph, double strength, Pair& pair) {
-  if (FT_Load_Glyph(f.face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) return false;
-  FT_Outline& o = f.face->glyph->outline;
-  if (f.face->glyph->format != FT_GLYPH_FORMAT_OUTLINE || o.n_contours == 0) return false;
-  for (int i = 0; i < o.n_points; ++i) o.points[i].x *= FT_Pos(kSub), o.points[i].y *= FT_Pos(kSub);
-  pair.before = decompose(o);
-  const FT_Pos s = FT_Pos(std::lround(strength * kSub));
-  EXPECT_EQ(FT_Outline_EmboldenXY(&o, s, s), 0);
-  pair.after = decompose(o);
-  return true;
-}
+using test::FreetypeFont;
+using test::Pair;
 
 // ---- Where the two algorithms agree -------------------------------------------------------------
 
@@ -180,16 +101,16 @@ struct FontCase {
 
 void compareWithFreetype(const FontCase& fc) {
   FreetypeFont f(fc.path);
-  ASSERT_TRUE(f.face);
-  const double em = f.face->units_per_EM;
+  ASSERT_TRUE(f.face != nullptr);
+  const double em = f.unitsPerEm();
   for (double strengthEm : {0.005, 0.02, 0.04}) {
     const double strength = strengthEm * em;
     Agreement a;
     double worstArea = 0;
     uint32_t glyphs = 0;
-    for (uint32_t g = 1; g < std::min<uint32_t>(uint32_t(f.face->num_glyphs), 600); g += fc.glyphStep) {
+    for (uint32_t g = 1; g < std::min<uint32_t>(f.glyphCount(), 600); g += fc.glyphStep) {
       Pair ft;
-      if (!freetypePair(f, g, strength, ft)) continue;
+      if (!test::freetypePair(f, g, strength, ft)) continue;
       const Outline ours = emboldenOutline(ft.before, strength, strength);
       comparePoints(ft, ours, strength, a);
       const double theirArea = std::abs(signedOutlineArea(ft.after)), myArea = std::abs(signedOutlineArea(ours));

@@ -64,8 +64,22 @@ struct FontSlot {
   uint32_t base = 0;           // global glyph index of the font's glyph 0
   std::vector<uint8_t> state;  // per glyph id: 0 not built, 1 built, 2 failed (shows .notdef)
   MeshOptions options;         // tolerance from the font's units per em
+  // Stem darkening: every glyph of this slot is emboldened by this many font units before it is
+  // built (emboldenOutline, x and y alike); 0: the font's own outlines.
+  double darken = 0;
 };
 FontSlot addFont(GlyphTables& tables, Font font);
+
+// ---- Darkened glyphs (gpu/glyph_cache.cpp, docs/DESIGN.md §2 "Stem darkening") ---------------
+
+// Darkened glyphs are separate entries per font and whole pixel size: the size a slot is built
+// for is `pixelsPerEm` rounded to the nearest whole pixel (at least 1), or 0 where the font's
+// stems (`stemWidthUnits`, fontStemWidth) are wide enough at that size to get no darkening
+// (darkeningAmountPx 0, FreeType's curve past 2.333 px), so no darkened slot is needed.
+uint32_t darkeningPpem(double pixelsPerEm, double stemWidthUnits, double unitsPerEm);
+// A slot of `font`'s glyphs darkened for `ppem` (> 0) pixels per em: its entries appended empty
+// (glyphs built on first use, like addFont's), darken = stemDarkeningAmount at that size.
+FontSlot addDarkenedFont(GlyphTables& tables, const FontSlot& font, double stemWidthUnits, uint32_t ppem);
 
 struct GlyphBuildError {
   uint32_t glyphId;

@@ -133,6 +133,19 @@ void destroyTextSystem(const Context& ctx, TextSystem& system);
 Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, const FontOptions& options = {},
                                std::vector<FontId> fallbacks = {});
 
+// ---- Stem darkening (system/darkening.cpp, docs/DESIGN.md §2 "Stem darkening") ------------
+//
+// Off by default. On, HUD Text and constant-screen-size Label3D draw their glyphs emboldened by
+// FreeType's stem darkening amount for their size (darkeningAmountPx of the font's stem width,
+// meshtext/glyph.h), built on first use per font and whole pixel size (addDarkenedFont); labels
+// sized in metres per em and sizes where the curve gives 0 keep the plain glyphs. Advances and
+// layout do not change: each glyph grows by half the amount on every side. Meant for
+// Compositing::Linear: FreeType darkens stems to make up for the thinning of linear alpha
+// blending and gamma correction, and warns that without them glyphs appear heavy and fuzzy
+// (ftdriver.h, no-stem-darkening).
+void setStemDarkening(TextSystem& system, bool on);
+bool stemDarkening(const TextSystem& system);
+
 struct TextView {
   glm::mat4 view{1.0f}, projection{1.0f};  // world -> camera, camera -> clip (Vulkan)
   glm::vec3 cameraPosition{0.0f};          // world

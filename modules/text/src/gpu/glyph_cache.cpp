@@ -1,5 +1,9 @@
 // Glyphs built on first use: a font's entries go into the tables empty, and each glyph is
 // loaded, resolved, triangulated and split into glyphlets the first time it is asked for.
+// Darkened slots are the same font's glyphs again, emboldened before they are built.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
 
 #include "meshtext/glyph_tables.h"
 
@@ -14,12 +18,30 @@ FontSlot addFont(GlyphTables& tables, Font font) {
   return slot;
 }
 
+uint32_t darkeningPpem(double pixelsPerEm, double stemWidthUnits, double unitsPerEm) {
+  if (!(pixelsPerEm > 0 && unitsPerEm > 0) || !std::isfinite(pixelsPerEm)) return 0;
+  const double ppem = std::max(1.0, std::round(pixelsPerEm));
+  if (ppem > 1e6 || stemDarkeningAmount(stemWidthUnits, unitsPerEm, ppem) <= 0) return 0;
+  return uint32_t(ppem);
+}
+
+FontSlot addDarkenedFont(GlyphTables& tables, const FontSlot& font, double stemWidthUnits, uint32_t ppem) {
+  assert(ppem > 0);
+  FontSlot slot = addFont(tables, font.font);
+  slot.darken = stemDarkeningAmount(stemWidthUnits, font.font.unitsPerEm, ppem);
+  return slot;
+}
+
 namespace {
 Expected<GlyphletMesh> build(const FontSlot& slot, uint32_t id) {
   Expected<GlyphOutline> outline = loadGlyphOutline(slot.font, id);
   if (!outline) return Error{outline.error()};
+  if (slot.darken != 0) outline->outline = emboldenOutline(outline->outline, slot.darken, slot.darken);
   Expected<GlyphMesh> mesh = buildGlyphMesh(outline->outline, slot.options);
-  if (!mesh) return Error{slot.font.name + ": glyph " + std::to_string(id) + ": " + mesh.error()};
+  if (!mesh) {
+    const std::string darkened = slot.darken != 0 ? " darkened by " + std::to_string(slot.darken) + " units" : "";
+    return Error{slot.font.name + ": glyph " + std::to_string(id) + darkened + ": " + mesh.error()};
+  }
   return buildGlyphlets(*mesh);
 }
 }  // namespace

@@ -130,12 +130,6 @@ void anchorPoint(const TextLayout& l, double blockWidth, TextAnchor a, double& x
   y = row == 0 ? top : row == 1 ? (top + bottom) / 2 : bottom;
 }
 
-void appendCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t run) {
-  const auto& glyphs = cl.layout.glyphs;
-  for (size_t i = 0; i < glyphs.size(); ++i)
-    sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
-}
-
 // A plane in the world: run-space point (x, y) -> p + s ((x - ax) right + (y - ay) up).
 glm::mat4 planeToWorld(glm::vec3 p, glm::vec3 right, glm::vec3 up, float s, double ax, double ay) {
   glm::mat4 model(1.0f);
@@ -346,8 +340,9 @@ void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const 
   run.clip = {1, 1, 0, 0};
   run.flags = MT_RUN_WORLD;
   run.depth = label.depthTested ? std::max(0.0f, clip.z / clip.w - kLabelDepthBias) : kAlwaysVisibleDepth;
-  appendCharacters(sys, cl, uint32_t(sys.runs.size()));
-  sys.stats.glyphlets += cl.glyphlets;
+  // Darkened glyphs only at a known pixel size (constant screen size).
+  sys.stats.glyphlets +=
+      appendRunCharacters(sys, cl, label.constantScreenSize ? label.size : 0.0f, uint32_t(sys.runs.size()));
   sys.runs.push_back(run);
 }
 
@@ -443,8 +438,7 @@ void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
     placeHud(sys, e, cl, text.sizePx, originX, originY);
     gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
     run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
-    appendCharacters(sys, cl, uint32_t(sys.runs.size()));
-    sys.stats.glyphlets += cl.glyphlets;
+    sys.stats.glyphlets += appendRunCharacters(sys, cl, text.sizePx, uint32_t(sys.runs.size()));
     sys.runs.push_back(run);
   });
 }

@@ -61,6 +61,17 @@ struct HudPlacement {
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
 };
 
+// Stem darkening (darkening.cpp): darkened slots per (font, whole pixel size), made on first use.
+struct Darkening {
+  bool on = false;
+  std::vector<double> stems;                     // per system font: fontStemWidth (units), < 0 until measured
+  std::unordered_map<uint64_t, FontSlot> slots;  // key: font index << 32 | ppem (darkeningPpem)
+  // Per run, reused: the fonts its glyphs can come from and their darkened slots (null: plain).
+  std::vector<uint32_t> runFonts;
+  std::vector<FontSlot*> runSlots;
+  std::vector<uint32_t> pending;
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
   std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
@@ -89,7 +100,14 @@ struct TextSystem {
   CachedLayout emptyLayout;
   std::vector<HudPlacement> hudPlacements;  // per entity index  // measureText of a font the system does not have
   TextStats stats;
+  Darkening darkening;
 };
+
+// ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
+// Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on
+// and sizePx > 0, the glyphs of the darkened slots of that size (built here when new), else the
+// layout's own. Returns the glyphlets the characters launch.
+uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& layout, float sizePx, uint32_t run);
 
 // ---- Checks of components' input (validate.cpp) --------------------------------------------
 // Each appends the component's problems to `out` and returns false when it must be skipped.
