@@ -61,6 +61,7 @@ if(TARGET meshtext-scene-labels)
 endif()
 meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 
 # cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
 add_test(NAME InstallAndConsume

@@ -206,6 +206,49 @@ TEST_F(DiagnosticsTest, InvalidUtf8IsReportedWithItsOffsetAndDrawnAsReplacement)
   EXPECT_EQ(d[0].value, "invalid UTF-8 at byte 2 (0xFE)");
 }
 
+// A world component without a Transform was never visited (views named both types): now it is
+// reported and skipped. A bad clip rectangle or tint is reported like any other field.
+TEST_F(DiagnosticsTest, MissingTransformBadClipAndTintAreReportedAndSkipped) {
+  std::vector<std::string> warnings;
+  auto art = addSystemSvg(*sys, std::string(MESHTEXT_SOURCE_DIR) + "/tests/svg/shapes.svg", &warnings);
+  ASSERT_TRUE(art) << art.error();
+  const Entity bare = createEntity(registry);
+  Label3D& l = add<Label3D>(registry, bare);
+  l.utf8 = "no transform";
+  l.font = font;
+  const Entity bareArt = createEntity(registry);
+  add<VectorArt3D>(registry, bareArt).art = *art;
+  const Entity clipped = text("clip"), inverted = text("inverted");
+  textOf(clipped).clipPx = ClipRectPx{0, kNaN, 10, 10};
+  textOf(inverted).clipPx = ClipRectPx{20, 0, 10, 10};
+  const Entity tinted = createEntity(registry);
+  add<VectorArt>(registry, tinted).art = *art;
+  get<VectorArt>(registry, tinted).tint[3] = kInf;
+  label("placed");
+  const auto d = frame();
+  ASSERT_EQ(d.size(), 5u);
+  struct Want {
+    Entity entity;
+    TextComponent component;
+    const char *field, *value;
+  };
+  for (const Want& x :
+       {Want{bare, TextComponent::Label3D, "Transform", "missing"},
+        Want{bareArt, TextComponent::VectorArt3D, "Transform", "missing"},
+        Want{clipped, TextComponent::Text, "clipPx.y0", "NaN"}, Want{inverted, TextComponent::Text, "clipPx.x1", "10"},
+        Want{tinted, TextComponent::VectorArt, "tint[3]", "inf"}})
+    expectNames(*about(d, x.entity), x.entity, x.component, x.field, x.value);
+  for (const TextDiagnostic& x : d) EXPECT_TRUE(x.skipped) << x.message;
+  EXPECT_NE(about(d, bare)->message.find("updateTransforms"), std::string::npos) << about(d, bare)->message;
+  EXPECT_NE(about(d, inverted)->message.find("clipPx.x0 = 20"), std::string::npos) << about(d, inverted)->message;
+  EXPECT_EQ(textStats(*sys).runs, 1u) << "only the placed label";
+  EXPECT_TRUE(frame().empty()) << "reported once";
+  add<Transform>(registry, bare);
+  updateTransforms(registry);
+  EXPECT_TRUE(frame().empty());
+  EXPECT_EQ(textStats(*sys).runs, 2u) << "drawn once it has a Transform";
+}
+
 // The message names the file and the operating system's reason (strerror of errno).
 TEST_F(DiagnosticsTest, FontFileErrorsCarryTheSystemsReason) {
   auto missing = addSystemFont(*sys, "/nonexistent/font.ttf");

@@ -39,6 +39,25 @@ struct FontId {
 
 enum class TextAnchor : uint8_t { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
 
+// A clip rectangle in framebuffer pixels (y down): [x0, x1) x [y0, y1) is kept, tested per
+// sample. x1 == x0 or y1 == y0 keeps nothing.
+struct ClipRectPx {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+// Sets the run's clip rectangle and MT_RUN_CLIP (a clip), or clears both (none).
+void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip);
+
+// ---- HUD draw order ---------------------------------------------------------------------------
+//
+// HUD components (Text and VectorArt) are drawn after everything in the world, in this order,
+// each one over the ones before it:
+//   1. by `layer`, lower layers first (any int; 0 by default);
+//   2. within a layer, every VectorArt before every Text (a panel under its caption);
+//   3. then in creation order: the order in which prepareText first saw the component
+//      (components added between two frames: in the order they were added). A component
+//      keeps its place while its entity lives and prepareText sees it every frame; removing
+//      others does not move it. A VectorArt's shapes stay together, in document order.
+
 // HUD text, framebuffer pixels (y down).
 struct Text {
   std::string utf8;
@@ -50,6 +69,8 @@ struct Text {
   float color[4] = {1, 1, 1, 1};  // sRGB, straight alpha
   float wrapWidthPx = 0;          // 0: no wrapping
   bool visible = true;
+  int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)
+  std::optional<ClipRectPx> clipPx;  // none: not clipped
 };
 
 // A label in the world, at its entity's world position (Transform::world) plus an offset.
@@ -93,6 +114,9 @@ struct TextStats {
 //     components): finite                                          else skipped
 //   color, opacity, fadeStartMeters, fadeEndMeters: not NaN, and
 //     color finite                                                 else skipped
+//   tint (VectorArt): finite                                        else skipped
+//   clipPx (Text, VectorArt): finite, x1 >= x0 and y1 >= y0         else skipped
+//   Label3D, VectorArt3D: a Transform on the entity                 else skipped
 //   utf8: valid UTF-8 (RFC 3629)       else drawn, each invalid sequence as U+FFFD
 // Text and VectorArt are checked when visible (and Text when its string is not empty), Label3D
 // when its string is not empty; invalid UTF-8 is found when the string is laid out for a frame

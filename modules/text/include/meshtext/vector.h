@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -127,13 +128,28 @@ struct ArtPlacement {
 };
 ArtPlacement fitViewBox(const ArtSlot& art, uint32_t width, uint32_t height);
 
+// How a drawing's shapes are coloured and cut when appended as runs.
+struct ArtPaint {
+  float opacity = 1;                 // times every shape's alpha
+  float tint[4] = {1, 1, 1, 1};      // times every shape's colour, component by component (sRGB, straight)
+  std::optional<ClipRectPx> clipPx;  // framebuffer pixels; none: not clipped (MT_RUN_CLIP)
+};
+
 // Appends one character and one HUD run per non-empty shape of `art`, in document order,
 // placed by `placement` (pixels, y down); shape k gets depth `depth - k * depthStep` (later
-// shapes nearer, so they blend over earlier ones). Colours: straight sRGB times `opacity`,
-// made premultiplied, linear when `linearColor` (sRGB targets).
-void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, float opacity, bool linearColor, uint32_t width,
-                  uint32_t height, float depth, float depthStep, std::vector<gpu::GpuCharacter>& characters,
-                  std::vector<gpu::GpuRun>& runs);
+// shapes nearer, so they blend over earlier ones). Colours: straight sRGB times the tint,
+// alpha times the opacity, made premultiplied, linear when `linearColor` (sRGB targets).
+void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, const ArtPaint& paint, bool linearColor,
+                  uint32_t width, uint32_t height, float depth, float depthStep,
+                  std::vector<gpu::GpuCharacter>& characters, std::vector<gpu::GpuRun>& runs);
+// The same with only an opacity: no tint, no clip.
+inline void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, float opacity, bool linearColor,
+                         uint32_t width, uint32_t height, float depth, float depthStep,
+                         std::vector<gpu::GpuCharacter>& characters, std::vector<gpu::GpuRun>& runs) {
+  ArtPaint paint;
+  paint.opacity = opacity;
+  appendHudArt(art, placement, paint, linearColor, width, height, depth, depthStep, characters, runs);
+}
 
 // ---- Components (system/text_system.cpp) ----------------------------------------------------
 
@@ -142,7 +158,8 @@ struct ArtId {
   bool valid() const { return index != UINT32_MAX; }
 };
 
-// HUD vector art, framebuffer pixels (y down). Drawn before HUD text, components in order.
+// HUD vector art, framebuffer pixels (y down). Drawn with HUD text by layer, art before text
+// within a layer, then in creation order (text_system.h, "HUD draw order").
 struct VectorArt {
   ArtId art;
   float positionPx[2] = {0, 0};  // where the anchor point of the viewBox goes
@@ -150,6 +167,11 @@ struct VectorArt {
   TextAnchor anchor = TextAnchor::TopLeft;
   float opacity = 1;
   bool visible = true;
+  int32_t layer = 0;  // HUD draw order
+  // Multiplied into every shape's colour, component by component (sRGB, straight alpha):
+  // a drawing in white takes the tint's colour (symbolic icons), black stays black.
+  float tint[4] = {1, 1, 1, 1};
+  std::optional<ClipRectPx> clipPx;  // none: not clipped
 };
 
 // Vector art in the world: the drawing in its entity's XY plane (Transform::world), user

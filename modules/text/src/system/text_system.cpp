@@ -1,12 +1,14 @@
 // The text system: Text (HUD) and Label3D (world) components, and the vector art components
 // VectorArt (HUD) and VectorArt3D (world) -> per-frame characters and runs -> one
 // mesh-shader draw (docs/DESIGN.md §2). World labels and world art come first, sorted back to
-// front (translucent ones blend correctly), then HUD art and HUD text at the near plane.
+// front (translucent ones blend correctly), then HUD art and HUD text at the near plane, by
+// layer, art before text, then creation order (text_system.h, "HUD draw order").
 // Every vector-art shape is a run of its own: its colour, and a depth slice nearer than the
 // shape before it, so shapes blend in document order (vector.h).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include "meshtext/transforms.h"
 #include "text_system_state.h"
@@ -167,6 +169,16 @@ const ArtSlot* artFor(const TextSystem& sys, ArtId id) {
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
 
+void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip) {
+  if (clip) {
+    run.clip = {clip->x0, clip->y0, clip->x1, clip->y1};
+    run.flags |= MT_RUN_CLIP;
+  } else {
+    run.clip = {1, 1, 0, 0};
+    run.flags &= ~MT_RUN_CLIP;
+  }
+}
+
 Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineDesc& desc) {
   TextSystemPtr sys(new TextSystem);
   auto pipeline = createTextPipeline(ctx, desc);
@@ -278,12 +290,12 @@ ViewBasis viewBasis(const TextView& view) {
 void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
   std::vector<std::pair<uint32_t, Entity>>& labels = sys.worldOrder;
   labels.clear();
-  ::meshtext::view<Label3D, Transform>(registry).each([&](Entity e, Label3D& label, Transform& t) {
+  ::meshtext::view<Label3D>(registry).each([&](Entity e, Label3D& label) {
     sys.stats.components++;
     if (label.utf8.empty()) return;
-    if (!checkLabel(sys, label, t.world, sys.problems))
-      return reportProblems(sys, e, TextComponent::Label3D, sys.problems);
-    const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
+    const Transform* t = tryGet<Transform>(registry, e);
+    if (!checkLabel(sys, label, t, sys.problems)) return reportProblems(sys, e, TextComponent::Label3D, sys.problems);
+    const glm::vec3 p = glm::vec3(t->world[3]) + label.offsetWorld;
     const float dist = glm::length(p - view.cameraPosition);
     if (dist >= label.fadeEndMeters) return;
     uint32_t key;
@@ -293,13 +305,14 @@ void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
   radixSortDescending(labels, sys.worldScratch);
   std::vector<std::pair<uint32_t, Entity>>& arts = sys.artOrder;
   arts.clear();
-  ::meshtext::view<VectorArt3D, Transform>(registry).each([&](Entity e, VectorArt3D& art, Transform& t) {
+  ::meshtext::view<VectorArt3D>(registry).each([&](Entity e, VectorArt3D& art) {
     sys.stats.components++;
-    checkWorldArt(sys, art, t.world, sys.problems);
+    const Transform* t = tryGet<Transform>(registry, e);
+    checkWorldArt(sys, art, t, sys.problems);
     const bool bad = !sys.problems.empty();
     reportProblems(sys, e, TextComponent::VectorArt3D, sys.problems);
     if (bad || art.opacity <= 0) return;
-    const float dist = glm::length(glm::vec3(t.world[3]) + art.offsetWorld - view.cameraPosition);
+    const float dist = glm::length(glm::vec3(t->world[3]) + art.offsetWorld - view.cameraPosition);
     uint32_t key;
     std::memcpy(&key, &dist, sizeof(key));
     arts.push_back({key, e});
@@ -398,55 +411,115 @@ void placeHud(TextSystem& sys, Entity e, const CachedLayout& cl, float sizePx, f
   sys.hudPlacements[index] = {e.bits, sys.frame, &cl, sizePx, originX, originY};
 }
 
-// HUD: vector art first (components in order, shapes in document order), then text in
-// component order; every run a depth slice of its own, each later one nearer.
+// A HUD component's place in creation order: handed out when prepareText first sees it (or
+// sees it again after a frame without it), kept while its entity lives.
+uint64_t hudSequence(TextSystem& sys, HudKind kind, Entity e) {
+  std::vector<HudSequenceMemo>& memos = sys.hudSequences[kind];
+  const uint32_t index = entityIndex(e);
+  if (index >= memos.size()) memos.resize(index + 1);
+  HudSequenceMemo& m = memos[index];
+  if (m.entityBits != e.bits || m.frame + 1 < sys.frame) m = {e.bits, sys.nextHudSequence++, sys.frame};
+  m.frame = sys.frame;
+  return m.sequence;
+}
+
+// The pool's components in the order they were added (its dense array forward: the view
+// walks it backwards), each with its place in creation order.
+template <class C>
+void gatherHudPool(TextSystem& sys, Registry& registry, HudKind kind) {
+  const Pool<C>* pool = findPool<C>(registry);
+  if (!pool) return;
+  for (size_t i = 0; i < pool->size(); ++i)
+    sys.hudOrder.push_back({pool->data[i].layer, kind, hudSequence(sys, kind, pool->dense[i]), pool->dense[i]});
+}
+
+// The frame's HUD components in draw order (text_system.h, "HUD draw order"): layer, art before
+// text, creation order. Already in order when nothing was removed and layers are equal, so the
+// sort usually costs one pass.
+void gatherHud(TextSystem& sys, Registry& registry) {
+  sys.hudOrder.clear();
+  gatherHudPool<VectorArt>(sys, registry, kHudArt);
+  gatherHudPool<Text>(sys, registry, kHudText);
+  auto before = [](const HudItem& a, const HudItem& b) {
+    return std::tie(a.layer, a.kind, a.sequence) < std::tie(b.layer, b.kind, b.sequence);
+  };
+  if (!std::is_sorted(sys.hudOrder.begin(), sys.hudOrder.end(), before))
+    std::sort(sys.hudOrder.begin(), sys.hudOrder.end(), before);
+}
+
+// Depth slices of the HUD (docs/DESIGN.md §2): slice k of n at kHudDepth (n - k) / (n + 1), so
+// each later slice is nearer and passes LESS over the ones drawn before it.
+struct HudSlices {
+  size_t count = 0;
+  float depth(size_t slice) const { return kHudDepth * float(count - slice) / float(count + 1); }
+  float step() const { return kHudDepth / float(count + 1); }
+};
+
+// One HUD drawing: its shapes from `slice` on, one run each.
+void emitHudArt(TextSystem& sys, const TextView& view, Entity e, const VectorArt& a, const HudSlices& slices,
+                size_t slice) {
+  if (!a.visible) return;
+  checkArt(sys, a, sys.problems);
+  const bool bad = !sys.problems.empty();
+  reportProblems(sys, e, TextComponent::VectorArt, sys.problems);
+  if (bad || a.opacity <= 0) return;
+  const ArtSlot& art = *artFor(sys, a.art);
+  double ax, ay;
+  artAnchor(art, a.anchor, ax, ay);  // y up: the pixel y of the anchor is position + scale * (-ay)
+  const ArtPlacement placement{float(a.positionPx[0] - a.scale * ax), float(a.positionPx[1] + a.scale * ay), a.scale};
+  ArtPaint paint;
+  paint.opacity = a.opacity;
+  std::copy(a.tint, a.tint + 4, paint.tint);
+  paint.clipPx = a.clipPx;
+  const size_t before = sys.runs.size();
+  appendHudArt(art, placement, paint, sys.linearColor, view.width, view.height, slices.depth(slice), slices.step(),
+               sys.characters, sys.runs);
+  sys.stats.shapes += uint32_t(sys.runs.size() - before);
+  sys.stats.glyphlets += artGlyphlets(art);
+}
+
+// One HUD text as a run at depth slice `slice`.
+void emitHudText(TextSystem& sys, const TextView& view, Entity e, const Text& text, float depth) {
+  if (!text.visible || text.utf8.empty()) return;
+  if (!checkText(sys, text, sys.problems)) return reportProblems(sys, e, TextComponent::Text, sys.problems);
+  const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
+  const CachedLayout& cl = componentLayout(sys, sys.textMemos, e, text, wrapEm, text.align);
+  checkUtf8(cl, sys.problems);
+  reportProblems(sys, e, TextComponent::Text, sys.problems);
+  double ax, ay;
+  anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
+  const float originX = float(text.positionPx[0] - ax * text.sizePx);
+  const float originY = float(text.positionPx[1] + ay * text.sizePx);
+  placeHud(sys, e, cl, text.sizePx, originX, originY);
+  gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
+  run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
+  clipRun(run, text.clipPx);
+  appendCharacters(sys, cl, uint32_t(sys.runs.size()));
+  sys.stats.glyphlets += cl.glyphlets;
+  sys.runs.push_back(run);
+}
+
+// HUD art and text in draw order, every run a depth slice of its own, each later one nearer.
+// A drawing takes one slice per shape whether drawn or not, a text one.
 void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
-  size_t hudSlices = componentCount<Text>(registry);
-  ::meshtext::view<VectorArt>(registry).each([&](Entity, VectorArt& a) {
-    if (const ArtSlot* art = artFor(sys, a.art)) hudSlices += art->colors.size();
-  });
-  auto sliceDepth = [&](size_t slice) { return kHudDepth * float(hudSlices - slice) / float(hudSlices + 1); };
-  size_t hudIndex = 0;
-  ::meshtext::view<VectorArt>(registry).each([&](Entity e, VectorArt& a) {
+  gatherHud(sys, registry);
+  HudSlices slices;
+  for (const HudItem& item : sys.hudOrder) {
+    const ArtSlot* art = item.kind == kHudArt ? artFor(sys, get<VectorArt>(registry, item.entity).art) : nullptr;
+    slices.count += item.kind == kHudText ? 1 : art ? art->colors.size() : 0;
+  }
+  size_t slice = 0;
+  for (const HudItem& item : sys.hudOrder) {
     sys.stats.components++;
+    if (item.kind == kHudText) {
+      emitHudText(sys, view, item.entity, get<Text>(registry, item.entity), slices.depth(slice++));
+      continue;
+    }
+    const VectorArt& a = get<VectorArt>(registry, item.entity);
+    emitHudArt(sys, view, item.entity, a, slices, slice);
     const ArtSlot* art = artFor(sys, a.art);
-    const size_t first = hudIndex;
-    hudIndex += art ? art->colors.size() : 0;
-    if (!a.visible) return;
-    checkArt(sys, a, sys.problems);
-    const bool bad = !sys.problems.empty();
-    reportProblems(sys, e, TextComponent::VectorArt, sys.problems);
-    if (bad || a.opacity <= 0) return;
-    double ax, ay;
-    artAnchor(*art, a.anchor, ax, ay);  // y up: the pixel y of the anchor is position + scale * (-ay)
-    const ArtPlacement placement{float(a.positionPx[0] - a.scale * ax), float(a.positionPx[1] + a.scale * ay), a.scale};
-    const size_t before = sys.runs.size();
-    appendHudArt(*art, placement, a.opacity, sys.linearColor, view.width, view.height, sliceDepth(first),
-                 kHudDepth / float(hudSlices + 1), sys.characters, sys.runs);
-    sys.stats.shapes += uint32_t(sys.runs.size() - before);
-    sys.stats.glyphlets += artGlyphlets(*art);
-  });
-  ::meshtext::view<Text>(registry).each([&](Entity e, Text& text) {
-    sys.stats.components++;
-    const size_t k = hudIndex++;
-    if (!text.visible || text.utf8.empty()) return;
-    if (!checkText(sys, text, sys.problems)) return reportProblems(sys, e, TextComponent::Text, sys.problems);
-    const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
-    const CachedLayout& cl = componentLayout(sys, sys.textMemos, e, text, wrapEm, text.align);
-    checkUtf8(cl, sys.problems);
-    reportProblems(sys, e, TextComponent::Text, sys.problems);
-    double ax, ay;
-    anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
-    const float depth = sliceDepth(k);
-    const float originX = float(text.positionPx[0] - ax * text.sizePx);
-    const float originY = float(text.positionPx[1] + ay * text.sizePx);
-    placeHud(sys, e, cl, text.sizePx, originX, originY);
-    gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
-    run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
-    appendCharacters(sys, cl, uint32_t(sys.runs.size()));
-    sys.stats.glyphlets += cl.glyphlets;
-    sys.runs.push_back(run);
-  });
+    slice += art ? art->colors.size() : 0;
+  }
 }
 
 // Glyphs built this frame reach the GPU before the draw. When they cannot (VulkanError), the

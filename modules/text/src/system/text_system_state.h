@@ -61,6 +61,21 @@ struct HudPlacement {
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
 };
 
+// One HUD component of the frame in draw order (text_system.h, "HUD draw order").
+enum HudKind : uint8_t { kHudArt = 0, kHudText = 1 };  // art before text within a layer
+struct HudItem {
+  int32_t layer = 0;
+  HudKind kind = kHudArt;
+  uint64_t sequence = 0;  // creation order (HudSequenceMemo)
+  Entity entity;
+};
+// A HUD component's place in creation order, kept while prepareText sees it every frame.
+struct HudSequenceMemo {
+  uint32_t entityBits = 0xFFFFFFFFu;
+  uint64_t sequence = 0;
+  uint64_t frame = 0;  // TextSystem::frame of the prepareText that saw it last
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
   std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
@@ -86,17 +101,24 @@ struct TextSystem {
   std::vector<TextDiagnostic> diagnostics;
   std::vector<DiagnosticMemo> diagnosticMemos[4];
   std::vector<InputProblem> problems;
-  CachedLayout emptyLayout;
-  std::vector<HudPlacement> hudPlacements;  // per entity index  // measureText of a font the system does not have
+  CachedLayout emptyLayout;                 // measureText of a font the system does not have
+  std::vector<HudPlacement> hudPlacements;  // per entity index
+  // HUD draw order: this frame's components sorted, per kind and entity index their place in
+  // creation order, and the next place to hand out.
+  std::vector<HudItem> hudOrder;
+  std::vector<HudSequenceMemo> hudSequences[2];
+  uint64_t nextHudSequence = 0;
   TextStats stats;
 };
 
 // ---- Checks of components' input (validate.cpp) --------------------------------------------
 // Each appends the component's problems to `out` and returns false when it must be skipped.
 bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem>& out);
-bool checkLabel(const TextSystem& sys, const Label3D& label, const glm::mat4& world, std::vector<InputProblem>& out);
+// World components: `transform` is their entity's (null: it has none, and they are skipped).
+bool checkLabel(const TextSystem& sys, const Label3D& label, const Transform* transform,
+                std::vector<InputProblem>& out);
 bool checkArt(const TextSystem& sys, const VectorArt& art, std::vector<InputProblem>& out);
-bool checkWorldArt(const TextSystem& sys, const VectorArt3D& art, const glm::mat4& world,
+bool checkWorldArt(const TextSystem& sys, const VectorArt3D& art, const Transform* transform,
                    std::vector<InputProblem>& out);
 // Invalid UTF-8 in the string a layout was made of (drawn with U+FFFD, not skipped).
 void checkUtf8(const CachedLayout& layout, std::vector<InputProblem>& out);

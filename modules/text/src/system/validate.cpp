@@ -26,6 +26,8 @@ constexpr const char* kColor[] = {"color[0]", "color[1]", "color[2]", "color[3]"
 constexpr const char* kOffsetWorld[] = {"offsetWorld[0]", "offsetWorld[1]", "offsetWorld[2]"};
 constexpr const char* kWorldTranslation[] = {"Transform::world[3][0]", "Transform::world[3][1]",
                                              "Transform::world[3][2]"};
+constexpr const char* kTint[] = {"tint[0]", "tint[1]", "tint[2]", "tint[3]"};
+constexpr const char* kClipPx[] = {"clipPx.x0", "clipPx.y0", "clipPx.x1", "clipPx.y1"};
 
 template <size_t N>
 void finite(const char* const (&fields)[N], const float* v, std::vector<InputProblem>& out) {
@@ -53,6 +55,28 @@ void art(const TextSystem& sys, ArtId id, std::vector<InputProblem>& out) {
   const std::string have = " (the system has " + std::to_string(sys.arts.size()) + " drawings)";
   out.push_back({"art", (id.valid() ? std::to_string(id.index) : std::string("not set")) + have,
                  "must be an ArtId from addSystemArt or addSystemSvg"});
+}
+
+// A clip rectangle: finite corners, x1 >= x0 and y1 >= y0 (equal: nothing is kept).
+void clip(const std::optional<ClipRectPx>& rect, std::vector<InputProblem>& out) {
+  if (!rect) return;
+  const float v[4] = {rect->x0, rect->y0, rect->x1, rect->y1};
+  const size_t first = out.size();
+  finite(kClipPx, v, out);
+  if (out.size() != first) return;
+  if (rect->x1 < rect->x0)
+    out.push_back({"clipPx.x1", floatText(rect->x1), "must not be below clipPx.x0 = " + floatText(rect->x0)});
+  if (rect->y1 < rect->y0)
+    out.push_back({"clipPx.y1", floatText(rect->y1), "must not be below clipPx.y0 = " + floatText(rect->y0)});
+}
+
+// A world component's entity must have a Transform: it places the component.
+bool placed(const char* component, const Transform* transform, std::vector<InputProblem>& out) {
+  if (transform) return true;
+  out.push_back({"Transform", "missing",
+                 std::string("a ") + component + " is placed by its entity's Transform (add one; updateTransforms " +
+                     "computes its world matrix)"});
+  return false;
 }
 
 bool drawable(const std::vector<InputProblem>& problems, size_t first) {
@@ -111,15 +135,17 @@ bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem
   finite(kColor, text.color, out);
   if (!(std::isfinite(text.wrapWidthPx) && text.wrapWidthPx >= 0))
     out.push_back({"wrapWidthPx", floatText(text.wrapWidthPx), "must be finite and not negative (0: no wrapping)"});
+  clip(text.clipPx, out);
   return drawable(out, first);
 }
 
-bool checkLabel(const TextSystem& sys, const Label3D& label, const glm::mat4& world, std::vector<InputProblem>& out) {
+bool checkLabel(const TextSystem& sys, const Label3D& label, const Transform* transform,
+                std::vector<InputProblem>& out) {
   const size_t first = out.size();
   font(sys, label.font, out);
   positive("size", label.size, out);
   finite(kOffsetWorld, &label.offsetWorld[0], out);
-  finite(kWorldTranslation, &world[3][0], out);
+  if (placed("Label3D", transform, out)) finite(kWorldTranslation, &transform->world[3][0], out);
   finite(kColor, label.color, out);
   notNan("fadeStartMeters", label.fadeStartMeters, out);
   notNan("fadeEndMeters", label.fadeEndMeters, out);
@@ -132,16 +158,18 @@ bool checkArt(const TextSystem& sys, const VectorArt& a, std::vector<InputProble
   positive("scale", a.scale, out);
   finite(kPositionPx, a.positionPx, out);
   notNan("opacity", a.opacity, out);
+  finite(kTint, a.tint, out);
+  clip(a.clipPx, out);
   return drawable(out, first);
 }
 
-bool checkWorldArt(const TextSystem& sys, const VectorArt3D& a, const glm::mat4& world,
+bool checkWorldArt(const TextSystem& sys, const VectorArt3D& a, const Transform* transform,
                    std::vector<InputProblem>& out) {
   const size_t first = out.size();
   art(sys, a.art, out);
   positive("metresPerUnit", a.metresPerUnit, out);
   finite(kOffsetWorld, &a.offsetWorld[0], out);
-  finite(kWorldTranslation, &world[3][0], out);
+  if (placed("VectorArt3D", transform, out)) finite(kWorldTranslation, &transform->world[3][0], out);
   notNan("opacity", a.opacity, out);
   return drawable(out, first);
 }

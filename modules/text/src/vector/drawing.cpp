@@ -47,17 +47,20 @@ ArtPlacement fitViewBox(const ArtSlot& art, uint32_t width, uint32_t height) {
   return p;
 }
 
-void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, float opacity, bool linearColor, uint32_t width,
-                  uint32_t height, float depth, float depthStep, std::vector<gpu::GpuCharacter>& characters,
-                  std::vector<gpu::GpuRun>& runs) {
+void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, const ArtPaint& paint, bool linearColor,
+                  uint32_t width, uint32_t height, float depth, float depthStep,
+                  std::vector<gpu::GpuCharacter>& characters, std::vector<gpu::GpuRun>& runs) {
   for (uint32_t k = 0; k < art.colors.size(); ++k) {
     if (art.glyphlets[k] == 0) continue;
-    const gpu::vec4 p = premultipliedColor(art.colors[k].data(), opacity, linearColor);
+    const std::array<float, 4>& c = art.colors[k];
+    const float tinted[4] = {c[0] * paint.tint[0], c[1] * paint.tint[1], c[2] * paint.tint[2], c[3] * paint.tint[3]};
+    const gpu::vec4 p = premultipliedColor(tinted, paint.opacity, linearColor);
     const float color[4] = {p.x, p.y, p.z, p.w};
     // The run's origin is user point (0, 0); its y is up, the tables' y is the SVG's negated.
     characters.push_back({{0, 0}, art.base + k, uint32_t(runs.size())});
     runs.push_back(hudRun(placement.x, placement.y, placement.scale, width, height, color,
                           depth - float(k) * depthStep));
+    clipRun(runs.back(), paint.clipPx);
   }
 }
 
