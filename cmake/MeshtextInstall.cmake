@@ -26,3 +26,6 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/meshtextConfig.cmake.i
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/meshtextConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/meshtextConfig.cmake ${PROJECT_BINARY_DIR}/meshtextConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshtext)
+# README.md's integration example as a project of its own (samples/hello_text/CMakeLists.txt).
+install(FILES ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp ${PROJECT_SOURCE_DIR}/samples/hello_text/CMakeLists.txt
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/meshtext/samples/hello_text)

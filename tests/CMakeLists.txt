@@ -62,6 +62,15 @@ endif()
 meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+# README.md's integration example: the README's lines are the sample's, and the sample runs.
+add_test(NAME readme_matches_hello_text COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
+         ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp)
+set_tests_properties(readme_matches_hello_text PROPERTIES LABELS cpu)
+if(TARGET meshtext-hello-text)
+  meshtext_test(test_hello_text SOURCES system/test_hello_text.cpp LABELS gpu)
+  target_compile_definitions(test_hello_text PRIVATE MESHTEXT_HELLO_TEXT_EXE="$<TARGET_FILE:meshtext-hello-text>")
+  add_dependencies(test_hello_text meshtext-hello-text)
+endif()
 
 # cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
 add_test(NAME InstallAndConsume
@@ -132,7 +141,7 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 # ignores the exit code), and check_help.sh for the rest (help_exit_*): exit 0, nothing on
 # stderr, -h the same text, a bad argument the same text on stderr under the problem, exit 2.
 # meshtext-bench with no arguments prints the help too, rather than starting the full run.
-foreach(program meshtext-render meshtext-demo meshtext-scene-labels meshtext-glyphcheck meshtext-glyphbench
+foreach(program meshtext-render meshtext-demo meshtext-hello-text meshtext-scene-labels meshtext-glyphcheck meshtext-glyphbench
         meshtext-textbench meshtext-bench)
   if(NOT TARGET ${program})  # the samples are optional (MESHTEXT_BUILD_SAMPLES)
     continue()

@@ -17,3 +17,8 @@ cmake -S "$consumer" -B "$tmp/build" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" 
 cmake --build "$tmp/build" > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 "$tmp/build/consumer"
 "$tmp/build/scene_consumer"
+# The installed sample (README.md's example) builds as a project of its own.
+sample="$tmp/prefix/share/meshtext/samples/hello_text"
+cmake -S "$sample" -B "$tmp/sample" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" "${options[@]}" > "$tmp/sample.log" &&
+  cmake --build "$tmp/sample" >> "$tmp/sample.log" || { cat "$tmp/sample.log"; exit 1; }
+"$tmp/sample/meshtext-hello-text" --help | head -1
