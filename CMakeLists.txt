@@ -14,6 +14,16 @@ endif()
 option(MESHTEXT_BUILD_TESTS "Build meshtext's tests" ${MESHTEXT_TOP_LEVEL})
 option(MESHTEXT_BUILD_SAMPLES "Build meshtext's samples" ${MESHTEXT_TOP_LEVEL})
 option(MESHTEXT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
+# meshtext::engine, meshtext::text and meshtext::scene as shared libraries (default: static;
+# BUILD_SHARED_LIBS sets the default). Every symbol keeps the default visibility: the ECS's
+# per-type ids (componentTypeId, a function-local static of a header template) must be one
+# object across the libraries and the program, which hidden visibility would split.
+option(MESHTEXT_SHARED "Build meshtext's libraries as shared libraries" ${BUILD_SHARED_LIBS})
+if(MESHTEXT_SHARED)
+  set(MESHTEXT_LIBRARY_TYPE SHARED)
+else()
+  set(MESHTEXT_LIBRARY_TYPE STATIC)
+endif()
 # Sanitizers for every target, e.g. "address,undefined" (the sanitize and fuzz presets). Any
 # undefined behaviour aborts: a report that scrolls by in a passing test is no report.
 set(MESHTEXT_SANITIZERS "" CACHE STRING "-fsanitize= list for every target (clang)")

@@ -2,9 +2,10 @@
 #   find_package(meshtext CONFIG REQUIRED)                    # meshtext::engine, meshtext::text
 #   find_package(meshtext CONFIG REQUIRED COMPONENTS scene)   # also meshtext::scene
 #   target_link_libraries(app PRIVATE meshtext::text)
-# The libraries are static, so their private dependencies come along as link-only entries;
-# meshtextConfig.cmake finds every one of them again (all Debian packages), GLFW and tinygltf
-# only for the scene component.
+# Static libraries (the default) bring their private dependencies along as link-only entries,
+# so meshtextConfig.cmake finds every one of them again (all Debian packages), GLFW and tinygltf
+# only for the scene component. With MESHTEXT_SHARED the libraries go to lib/ as .so files
+# (LIBRARY) and the consumer links only them and their public dependencies.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -12,9 +13,15 @@ set_target_properties(meshtext_engine PROPERTIES EXPORT_NAME engine)
 set_target_properties(meshtext_text PROPERTIES EXPORT_NAME text)
 set_target_properties(meshtext_harfbuzz PROPERTIES EXPORT_NAME harfbuzz)
 set_target_properties(meshtext_scene PROPERTIES EXPORT_NAME scene)
+# Shared: each installed library finds the others beside it (a program's RUNPATH does not reach
+# the dependencies of the libraries it loads).
+if(MESHTEXT_SHARED)
+  set_target_properties(meshtext_engine meshtext_text meshtext_scene PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 install(TARGETS meshtext_engine meshtext_text meshtext_harfbuzz EXPORT meshtextTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS meshtext_scene EXPORT meshtextSceneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS meshtext_scene EXPORT meshtextSceneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Public headers; meshtext/gpu_types.h is the header the shaders share with C++.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/meshtext ${PROJECT_SOURCE_DIR}/modules/text/include/meshtext
                   ${PROJECT_SOURCE_DIR}/scene/include/meshtext

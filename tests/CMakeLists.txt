@@ -76,6 +76,11 @@ endif()
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
 set_tests_properties(InstallAndConsume PROPERTIES LABELS cpu TIMEOUT 300)
+# The same with the libraries shared (MESHTEXT_SHARED), in a build of its own (build/install-shared).
+add_test(NAME InstallAndConsumeShared
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install_shared.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
+set_tests_properties(InstallAndConsumeShared PROPERTIES LABELS cpu TIMEOUT 900)
 if(TARGET meshtext-scene-labels)
   meshtext_test(test_scene_labels SOURCES scene/test_scene_labels.cpp LABELS gpu)
   target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")

@@ -17,6 +17,15 @@ cmake -S "$consumer" -B "$tmp/build" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" 
 cmake --build "$tmp/build" > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 "$tmp/build/consumer"
 "$tmp/build/scene_consumer"
+# Shared libraries (MESHTEXT_SHARED): installed as .so files, and what the consumer loads.
+if [ "$(cached MESHTEXT_SHARED)" = ON ]; then
+  for lib in engine text scene; do
+    ls "$tmp"/prefix/lib*/libmeshtext_$lib.so > /dev/null || { echo "no libmeshtext_$lib.so installed"; exit 1; }
+  done
+  ldd "$tmp/build/consumer" | grep -q "libmeshtext_text.so => $tmp/prefix" ||
+    { echo "the consumer does not load the installed libmeshtext_text.so:"; ldd "$tmp/build/consumer"; exit 1; }
+  echo "shared: the consumer loads $(ldd "$tmp/build/consumer" | grep -c "libmeshtext_.*=> $tmp/prefix") libraries of the prefix"
+fi
 # The installed sample (README.md's example) builds as a project of its own.
 sample="$tmp/prefix/share/meshtext/samples/hello_text"
 cmake -S "$sample" -B "$tmp/sample" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" "${options[@]}" > "$tmp/sample.log" &&

@@ -1,6 +1,6 @@
 # meshtext::text — the product: glyph building, glyph tables, shaping and layout, vector
 # art, the one-draw text pipelines and the text system. A folder per stage (docs/DESIGN.md §5).
-add_library(meshtext_text
+add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   # glyph/: outline -> fill-region resolution -> curve splitting -> CDT -> glyphlets
   src/glyph/font.cpp
   src/glyph/outline.cpp
@@ -38,6 +38,7 @@ pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
 target_link_libraries(meshtext_text PUBLIC meshtext::engine meshtext::harfbuzz
   PRIVATE Freetype::Freetype CGAL::CGAL PkgConfig::FRIBIDI PkgConfig::UNIBREAK tinyxml2::tinyxml2)
+target_compile_definitions(meshtext_text PRIVATE VK_NO_PROTOTYPES)  # Vulkan through ctx.vk only
 
 # The text pipeline: task + mesh + fragment, in both barycentric paths and both AA modes;
 # the indirect vertex path in both AA modes.

@@ -1,11 +1,19 @@
 // Builds glyphs into glyph tables through the installed package (headless: meshtext::text
-// only) and prints what it got; exits non-zero if anything is off.
+// only) and prints what it got; exits non-zero if anything is off. It also calls a Vulkan
+// prototype of its own, after meshtext's headers have included vulkan.h: that compiles only if
+// the package leaves the prototypes to its users (VK_NO_PROTOTYPES stays meshtext's).
 #include <cstdio>
 
 #include "meshtext/text.h"
 
 int main() {
   using namespace meshtext;
+  uint32_t apiVersion = 0;
+  if (vkEnumerateInstanceVersion(&apiVersion) != VK_SUCCESS || VK_API_VERSION_MAJOR(apiVersion) != 1) {
+    std::printf("consumer: vkEnumerateInstanceVersion failed (version %u)\n", apiVersion);
+    return 1;
+  }
+  std::printf("consumer: the loader offers Vulkan 1.%u\n", VK_API_VERSION_MINOR(apiVersion));
   // A unit square with a quadratic bump on top, font units (unitsPerEm 1000).
   Outline o;
   Contour c;

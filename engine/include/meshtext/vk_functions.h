@@ -1,14 +1,14 @@
 // meshtext engine — the Vulkan function table.
 //
-// The engine never calls a Vulkan prototype: VK_NO_PROTOTYPES is set and every call goes
-// through Context::vk, loaded with vkGetInstanceProcAddr / vkGetDeviceProcAddr. Tests
-// replace entries of this table to count recorded commands (draws, dispatches) and to inject
-// faults (device loss, out-of-memory) without touching the engine.
+// meshtext never calls a Vulkan prototype: every call goes through Context::vk, loaded with
+// vkGetInstanceProcAddr / vkGetDeviceProcAddr from libvulkan.so.1 opened at run time. Its own
+// libraries compile with VK_NO_PROTOTYPES (a private definition of their CMake targets), so a
+// call that bypassed the table would not compile; this header does not define it, so code
+// that includes meshtext's headers keeps vulkan.h's prototypes (and links libvulkan itself to
+// call them). Tests replace entries of this table to count recorded commands (draws,
+// dispatches) and to inject faults (device loss, out-of-memory) without touching the engine.
 #pragma once
 
-#ifndef VK_NO_PROTOTYPES
-#define VK_NO_PROTOTYPES
-#endif
 #include <vulkan/vulkan.h>
 
 #include <stdexcept>
