@@ -478,7 +478,7 @@ void emitHudArt(TextSystem& sys, const TextView& view, Entity e, const VectorArt
   sys.stats.glyphlets += artGlyphlets(art);
 }
 
-// One HUD text as a run at depth slice `slice`.
+// One HUD text as a run at `depth` (its slice).
 void emitHudText(TextSystem& sys, const TextView& view, Entity e, const Text& text, float depth) {
   if (!text.visible || text.utf8.empty()) return;
   if (!checkText(sys, text, sys.problems)) return reportProblems(sys, e, TextComponent::Text, sys.problems);
