@@ -62,11 +62,26 @@ endif()
 meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+# README.md's integration example: the README's lines are the sample's, and the sample runs.
+add_test(NAME readme_matches_hello_text COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
+         ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp)
+set_tests_properties(readme_matches_hello_text PROPERTIES LABELS cpu)
+if(TARGET meshtext-hello-text)
+  meshtext_test(test_hello_text SOURCES system/test_hello_text.cpp LABELS gpu)
+  target_compile_definitions(test_hello_text PRIVATE MESHTEXT_HELLO_TEXT_EXE="$<TARGET_FILE:meshtext-hello-text>")
+  add_dependencies(test_hello_text meshtext-hello-text)
+endif()
 
 # cmake --install exports a package an outside project finds with find_package(meshtext CONFIG).
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
 set_tests_properties(InstallAndConsume PROPERTIES LABELS cpu TIMEOUT 300)
+# The same with the libraries shared (MESHTEXT_SHARED), in a build of its own (build/install-shared).
+add_test(NAME InstallAndConsumeShared
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install_shared.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer)
+set_tests_properties(InstallAndConsumeShared PROPERTIES LABELS cpu TIMEOUT 900)
 if(TARGET meshtext-scene-labels)
   meshtext_test(test_scene_labels SOURCES scene/test_scene_labels.cpp LABELS gpu)
   target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
@@ -162,7 +177,7 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 # ignores the exit code), and check_help.sh for the rest (help_exit_*): exit 0, nothing on
 # stderr, -h the same text, a bad argument the same text on stderr under the problem, exit 2.
 # meshtext-bench with no arguments prints the help too, rather than starting the full run.
-foreach(program meshtext-render meshtext-demo meshtext-scene-labels meshtext-glyphcheck meshtext-glyphbench
+foreach(program meshtext-render meshtext-demo meshtext-hello-text meshtext-scene-labels meshtext-glyphcheck meshtext-glyphbench
         meshtext-textbench meshtext-bench)
   if(NOT TARGET ${program})  # the samples are optional (MESHTEXT_BUILD_SAMPLES)
     continue()
