@@ -30,6 +30,15 @@ uint64_t floatKey(Vec2 p) {
   return (uint64_t(bx) << 32) | by;
 }
 
+// The resolved pieces as the GPU sees them (floats), for analytic anti-aliasing.
+std::vector<BoundaryCurve> boundaryOf(const std::vector<Piece>& pieces) {
+  std::vector<BoundaryCurve> out;
+  out.reserve(pieces.size());
+  auto f2 = [](Vec2 p) { return gpu::vec2{float(p.x), float(p.y)}; };
+  for (const Piece& p : pieces) out.push_back({f2(p.a), f2(p.c), f2(p.b)});
+  return out;
+}
+
 }  // namespace
 
 Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& options, MeshStats* stats) {
@@ -57,9 +66,7 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
     if (!resolved) return Error{resolved.error()};
   }
   std::vector<Piece>& kept = resolved->pieces;
-  mesh.boundary.reserve(kept.size());
-  auto f2 = [](Vec2 p) { return gpu::vec2{float(p.x), float(p.y)}; };
-  for (const Piece& p : kept) mesh.boundary.push_back({f2(p.a), f2(p.c), f2(p.b)});
+  mesh.boundary = boundaryOf(kept);
   Expected<int> rounds = splitOverlappingCurves(kept, options.tolerance / 8, options.maxSplitRounds);
   if (!rounds) return Error{rounds.error()};
   if (stats) {
