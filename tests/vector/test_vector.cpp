@@ -1033,13 +1033,24 @@ struct SvgCase {
 
 void PrintTo(const SvgCase& c, std::ostream* os) { *os << c.file; }
 
-class SvgGolden : public VulkanTest, public ::testing::WithParamInterface<SvgCase> {};
+class SvgGolden : public VulkanTest, public ::testing::WithParamInterface<SvgCase> {
+ protected:
+  void matchesRsvg(AntiAliasing aa);
+};
 
+// Through the MSAA pipeline (4x, sample shading) and analytic anti-aliasing (on the same 4x
+// target: every sample gets the pixel's exact area).
 TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
+  for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::Analytic}) matchesRsvg(aa);
+}
+
+void SvgGolden::matchesRsvg(AntiAliasing aa) {
   const SvgCase& c = GetParam();
   const std::string path = kSvgDir + c.file;
+  const char* mode = aa == AntiAliasing::Analytic ? "analytic" : "msaa4";
   TextPipelineDesc pd;
   pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // blend in sRGB-encoded values, as cairo does
+  pd.antiAliasing = aa;
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
   // Destroyed on every way out (a failed assertion too: the validation layer reports what
@@ -1072,13 +1083,14 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
     ASSERT_TRUE(ref) << ref.error();
     ASSERT_EQ(ref->width, kCanvas);
     const EdgeError e = compareImages(got.image, *ref);
-    std::printf("svg_mae file=%s zoom=%gx mae=%.4f edge_pixels=%u flat_off=%.4f%% shapes=%u\n", c.file, zoom, e.mean,
-                e.edgePixels, 100 * e.flatBad, got.stats.shapes);
+    std::printf("svg_mae file=%s mode=%s zoom=%gx mae=%.4f edge_pixels=%u flat_off=%.4f%% shapes=%u\n", c.file, mode,
+                zoom, e.mean, e.edgePixels, 100 * e.flatBad, got.stats.shapes);
     const bool ok = e.mean <= kTolerance && e.flatBad <= 0.005 && e.edgePixels > 0;
-    EXPECT_TRUE(ok) << c.file << " at " << zoom << "x: mean edge error " << e.mean << " (tolerance " << kTolerance
-                    << "), flat pixels off " << e.flatBad;
+    EXPECT_TRUE(ok) << c.file << " (" << mode << ") at " << zoom << "x: mean edge error " << e.mean << " (tolerance "
+                    << kTolerance << "), flat pixels off " << e.flatBad;
     if (!ok || std::getenv("MESHTEXT_SVG_IMAGES"))
-      writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + std::to_string(int(zoom)) + "x", got.image, *ref);
+      writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + mode + "_" + std::to_string(int(zoom)) + "x",
+                got.image, *ref);
   }
 }
 
