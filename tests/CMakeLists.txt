@@ -86,6 +86,17 @@ if(TARGET meshtext-scene-labels)
   meshtext_test(test_scene_labels SOURCES scene/test_scene_labels.cpp LABELS gpu)
   target_compile_definitions(test_scene_labels PRIVATE MESHTEXT_SCENE_LABELS_EXE="$<TARGET_FILE:meshtext-scene-labels>")
   add_dependencies(test_scene_labels meshtext-scene-labels)
+  # The sample scene's text options reach the text system: analytic anti-aliasing at 1 sample
+  # draws validation-clean, and --darken on changes the image (heavier HUD text and labels).
+  add_test(NAME scene_labels_darken_changes_the_image
+           COMMAND sh -c "mkdir -p '${CMAKE_BINARY_DIR}/test-output' && \
+                          '$<TARGET_FILE:meshtext-scene-labels>' --frames 3 --msaa 1 --aa analytic --validation \
+                          --capture '${CMAKE_BINARY_DIR}/test-output/scene_plain.png' > /dev/null && \
+                          '$<TARGET_FILE:meshtext-scene-labels>' --frames 3 --msaa 1 --aa analytic --darken on \
+                          --validation --capture '${CMAKE_BINARY_DIR}/test-output/scene_dark.png' > /dev/null && \
+                          ! cmp -s '${CMAKE_BINARY_DIR}/test-output/scene_plain.png' \
+                          '${CMAKE_BINARY_DIR}/test-output/scene_dark.png'")
+  set_tests_properties(scene_labels_darken_changes_the_image PROPERTIES LABELS gpu)
 endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
 # Emboldening and stem darkening against FreeType's FT_Outline_EmboldenXY.

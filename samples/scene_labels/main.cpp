@@ -45,6 +45,7 @@ struct Options {
   uint32_t msaa = 4;
   std::string aa = "auto";  // auto | shading | mask | analytic
   Compositing compositing = Compositing::Srgb;
+  bool darken = false;  // stem darkening (setStemDarkening)
   uint32_t holdMs = 0;
   ContextOptions context;
 };
@@ -215,8 +216,8 @@ int fail(const std::string& message) {
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
     "usage: meshtext-scene-labels [--frames N [--capture OUT.png | [--ready-file F] [--hold-ms MS] [--resize WxH]]]\n"
-    "       [--size WxH] [--msaa N] [--aa MODE] [--compositing srgb|linear] [--validation] [--device NAME]\n"
-    "       [--scene FILE.gltf]\n"
+    "       [--size WxH] [--msaa N] [--aa MODE] [--compositing srgb|linear] [--darken on|off] [--validation]\n"
+    "       [--device NAME] [--scene FILE.gltf]\n"
     "The town square of a glTF scene, lit, with a label above every building and HUD text (title, frame time,\n"
     "text statistics), all the text of a frame in one mesh-shader draw, depth-tested against the scene.\n"
     "Without --frames: a window with an orbit camera (drag, wheel, arrow keys, + and -) until it is closed.\n"
@@ -235,6 +236,7 @@ constexpr const char* kUsage =
     "                      (mask on GPUs, shading on CPU devices) (default auto)\n"
     "  --compositing C     srgb: text blends in sRGB-encoded values (UNORM target), linear: in linear light\n"
     "                      (sRGB target; with --capture only) (default srgb)\n"
+    "  --darken on|off     stem darkening of HUD text and screen-sized labels, FreeType's CFF curve (default off)\n"
     "  --validation        the Vulkan validation layer on; any message makes the exit code 3\n"
     "  --device NAME       part of the Vulkan device's name (default: $MESHTEXT_DEVICE, else the first discrete\n"
     "                      GPU, else the first that fits)\n"
@@ -275,6 +277,10 @@ std::string parse(int argc, char** argv, Options& o) {
       const std::string v = next();
       if (v != "srgb" && v != "linear") return "--compositing is srgb or linear, got '" + v + "'";
       o.compositing = v == "srgb" ? Compositing::Srgb : Compositing::Linear;
+    } else if (a == "--darken") {
+      const std::string v = next();
+      if (v != "on" && v != "off") return "--darken is on or off, got '" + v + "'";
+      o.darken = v == "on";
     } else if (a == "--validation") o.context.validation = true;
     else if (a == "--device") o.context.deviceName = next();
     else if (a == "--size") {
@@ -354,6 +360,7 @@ int main(int argc, char** argv) {
   auto text = createTextSystem(ctx, textDesc);
   if (!text) return fail(text.error());
   app.text = std::move(*text);
+  setStemDarkening(*app.text, opt.darken);
   app.scripted = opt.frames > 0;
   if (Status s = addText(app); !s) return fail(s.error());
   FrameRing ring = createFrameRing(ctx, 2);
