@@ -34,25 +34,30 @@ double ink(const std::vector<uint8_t>& img) {
   return sum;
 }
 
-// placeHud's placement (sizePx) moved by (dx, dy) pixels and rotated by `degrees` about the
-// canvas centre.
+// The run at pixel origin (ox, oy), sizePx per em, turned `radians` counter-clockwise on screen:
+// pixel = origin + sizePx (c x - s y, -(s x + c y)), as reference::placeRun places glyphs.
+void placeTurned(TextScene& s, double sizePx, double ox, double oy, double radians) {
+  const double c = std::cos(radians), sn = std::sin(radians), w = s.width, h = s.height;
+  float* m = s.runs[0].transform.m;
+  std::fill(m, m + 16, 0.0f);
+  m[0] = float(2 / w * sizePx * c);  // d clip / d x
+  m[1] = float(2 / h * -sizePx * sn);
+  m[4] = float(2 / w * -sizePx * sn);  // d clip / d y
+  m[5] = float(2 / h * -sizePx * c);
+  m[10] = 1;
+  m[12] = float(2 * ox / w - 1);
+  m[13] = float(2 * oy / h - 1);
+  m[15] = 1;
+}
+
+// placeHud's placement (sizePx) moved by (dx, dy) pixels and rotated by `degrees` (clockwise
+// on screen) about the canvas centre.
 void rotateHud(TextScene& s, double sizePx, double dx, double dy, double degrees) {
   const double a = degrees * 3.14159265358979 / 180, c = std::cos(a), sn = std::sin(a);
-  // pixel = C + R (origin - C + sizePx * (x, -y)); clip = 2 pixel / size - 1.
   const double w = s.width, h = s.height, cx = w / 2, cy = h / 2;
-  float* m = s.runs[0].transform.m;
-  const double originX = (m[12] + 1) * w / 2 + dx, originY = (m[13] + 1) * h / 2 + dy;
-  const double tx = originX - cx, ty = originY - cy;
-  const double px0 = cx + c * tx - sn * ty, py0 = cy + sn * tx + c * ty;  // pixel of run (0, 0)
-  std::fill(m, m + 16, 0.0f);
-  m[0] = float(2 / w * c * sizePx);  // d clip.x / d x
-  m[1] = float(2 / h * sn * sizePx);
-  m[4] = float(2 / w * sn * sizePx);  // d clip.x / d y (pixel y = -sizePx * y before rotating)
-  m[5] = float(2 / h * -c * sizePx);
-  m[10] = 1;
-  m[12] = float(2 * px0 / w - 1);
-  m[13] = float(2 * py0 / h - 1);
-  m[15] = 1;
+  const float* m = s.runs[0].transform.m;
+  const double tx = (m[12] + 1) * w / 2 + dx - cx, ty = (m[13] + 1) * h / 2 + dy - cy;
+  placeTurned(s, sizePx, cx + c * tx - sn * ty, cy + sn * tx + c * ty, -a);
 }
 
 // Exact coverage by `n` samples per pixel of the R2 low-discrepancy sequence (M. Roberts,
@@ -167,32 +172,13 @@ struct PhaseStats {
 // The run at pixel origin (ox, oy) turned `radians` counter-clockwise: the GPU image (analytic,
 // 1 sample) against FreeType's.
 EdgeError compareWithFreeType(TextScene& s, double size, double ox, double oy, double radians) {
-  const double c = std::cos(radians), sn = std::sin(radians), w = s.width, h = s.height;
-  // pixel = origin + size (c x - s y, -(s x + c y)), as reference::placeRun places the glyphs.
-  float* m = s.runs[0].transform.m;
-  std::fill(m, m + 16, 0.0f);
-  m[0] = float(2 / w * size * c);
-  m[1] = float(2 / h * -size * sn);
-  m[4] = float(2 / w * -size * sn);
-  m[5] = float(2 / h * -size * c);
-  m[10] = 1;
-  m[12] = float(2 * ox / w - 1);
-  m[13] = float(2 * oy / h - 1);
-  m[15] = 1;
+  placeTurned(s, size, ox, oy, radians);
   RenderOptions o;
   o.samples = VK_SAMPLE_COUNT_1_BIT;
   o.antiAliasing = AntiAliasing::Analytic;
   const auto gpu = renderTextScene(s, o);
-  std::vector<Outline> outlines;
-  const RunPlacement run{&s.font, s.text.glyphIds, s.text.characters, size, ox, oy};
-  Expected<std::vector<OutlinePlacement>> placed = placeRun(run, outlines, radians);
-  EXPECT_TRUE(placed) << placed.error();
-  if (!placed) return {};
-  Expected<CoverageImage> cov = areaCoverage(*placed, s.width, s.height);
-  EXPECT_TRUE(cov) << cov.error();
-  if (!cov) return {};
-  const TextColors colors;
-  const std::vector<uint8_t> ref = compositeCoverage(*cov, colors, 1);
+  const std::vector<uint8_t> ref = freetypeCoverage(s, size, ox, oy, radians);
+  const TextColors colors;  // black on white, as both images are
   Expected<EdgeError> e = edgeError({gpu, s.width, s.height, 1}, {ref, s.width, s.height, 1}, colors);
   EXPECT_TRUE(e) << e.error();
   return e ? *e : EdgeError{};

@@ -237,9 +237,14 @@ std::vector<uint8_t> freetypeCoverage(const TextScene& s) {
   // hudRun: pixel = (ox + size * em.x, oy - size * em.y).
   const float* m = s.runs[0].transform.m;
   const double size = m[0] * s.width / 2.0, ox = (m[12] + 1.0) * s.width / 2.0, oy = (m[13] + 1.0) * s.height / 2.0;
-  const RunPlacement run{&s.font, s.text.glyphIds, s.text.characters, size, ox, oy};
+  return freetypeCoverage(s, size, ox, oy, 0);
+}
+
+std::vector<uint8_t> freetypeCoverage(const TextScene& s, double sizePx, double originX, double originY,
+                                      double radians) {
+  const RunPlacement run{&s.font, s.text.glyphIds, s.text.characters, sizePx, originX, originY};
   std::vector<Outline> outlines;
-  Expected<std::vector<OutlinePlacement>> placed = placeRun(run, outlines);
+  Expected<std::vector<OutlinePlacement>> placed = placeRun(run, outlines, radians);
   EXPECT_TRUE(placed) << placed.error();
   if (!placed) return {};
   Expected<CoverageImage> cov = areaCoverage(*placed, s.width, s.height);

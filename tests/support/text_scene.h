@@ -90,6 +90,10 @@ std::vector<uint8_t> sceneSamplesNearOutline(const TextScene& scene, VkSampleCou
 // positions, 255 = background: areaCoverage (meshtext/reference.h) at 16x, so overlapping
 // glyphs give the area of their union. HUD runs only.
 std::vector<uint8_t> freetypeCoverage(const TextScene& scene);
+// The same for the run placed at pixel origin (originX, originY), sizePx per em, turned
+// `radians` counter-clockwise on screen (reference::placeRun); any affine run.
+std::vector<uint8_t> freetypeCoverage(const TextScene& scene, double sizePx, double originX, double originY,
+                                      double radians);
 
 // Mean absolute coverage difference (0..1) over edge pixels: pixels that either image has
 // neither empty nor full. Returns {mean, edge pixel count}.

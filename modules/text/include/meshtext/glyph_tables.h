@@ -51,8 +51,6 @@ void setGlyphEntry(GlyphTables& tables, uint32_t globalIndex, const gpu::GpuGlyp
 // Appends one font: glyphs[id] is glyph id's glyphlets (missing ids past glyphs.size(), up to
 // glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
 // glyph index = base + glyph id.
-// The number of bands for a boundary of `curves` pieces: one for every 2 curves, 1 to 32.
-uint32_t bandCountFor(size_t curves);
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount, double unitsPerEm);
 
 // ---- Glyphs built on first use (gpu/glyph_cache.cpp) ----------------------------------------

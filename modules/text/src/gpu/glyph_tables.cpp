@@ -22,9 +22,10 @@ GlyphTablesUpload newSince(const GlyphTables& t, const GlyphTablesSize& s) {
           range(now.triangles, s.triangles), range(now.bands, s.bands),         range(now.curves, s.curves)};
 }
 
-uint32_t bandCountFor(size_t curves) { return uint32_t(std::clamp<size_t>((curves + 1) / 2, 1, 32)); }
-
 namespace {
+
+// The number of bands for a boundary of `curves` pieces: one for every 2 curves, 1 to 32.
+uint32_t bandCountFor(size_t curves) { return uint32_t(std::clamp<size_t>((curves + 1) / 2, 1, 32)); }
 
 // The glyph's boundary in horizontal bands over the entry's bounds (docs/DESIGN.md §3): a curve
 // goes into every band its control points' y range reaches, and records the lowest. Each band
