@@ -3,10 +3,13 @@
 // with the camera moving, (1) strings unchanged and (2) every string changed every frame;
 // or (--paragraph) the first prepareText of one HUD paragraph of 10^3 to 10^6 characters of
 // prose-like text wrapped at 380 px in 16 px, whose time per character shows whether layout
-// stays linear. Not a test: it prints numbers.
+// stays linear; or (--items) the Registry feeder against the item spans
+// (meshtext/text_items.h) for N components, half world labels, half HUD texts, strings
+// unchanged. Not a test: it prints numbers.
 //
 //   meshtext-textbench [--labels N] [--frames F] [--font FILE]
 //   meshtext-textbench --paragraph [--max N] [--font FILE]
+//   meshtext-textbench --items [--labels N] [--frames F] [--font FILE]
 //   meshtext-textbench --help    (kUsage: every option, its value and default)
 #include <algorithm>
 #include <cstdio>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../cpu_time.h"
 #include "meshtext/text.h"
 
 using namespace meshtext;
@@ -25,16 +29,22 @@ namespace {
 constexpr const char* kUsage =
     "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
+    "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
     "changed every frame, after a warm-up pass; prints the median of each (a benchmark, not a test).\n"
     "With --paragraph: the first prepareText of one HUD Text of prose-like text (one paragraph, 16 px, wrapped at\n"
     "380 px) of 10^3, 10^4, ... characters up to --max, each string new to the layout cache, its glyphs built\n"
     "beforehand by a warm-up text; prints chars, ms and ns/char (layout linear in the length: ns/char flat).\n"
+    "With --items: N components (N/2 world labels, N/2 HUD texts, strings unchanged, the camera moving) through\n"
+    "prepareText of meshtext's Registry (the feeder) and through item spans built each frame from arrays of the\n"
+    "bench's own (structure of arrays, 64-bit ids); prints the median CPU time of the thread for each, and for\n"
+    "building each path's spans alone.\n"
     "\n"
-    "  --labels N    world labels (default 10000)\n"
+    "  --labels N    world labels; with --items, components (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
+    "  --items       the Registry feeder against item spans\n"
     "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
     "  -h, --help    print this help and exit\n"
@@ -90,11 +100,103 @@ int paragraphBench(const Context& ctx, TextSystem& sys, FontId font, size_t maxC
   return 0;
 }
 
+// The camera of frame f: circling the labels' grid.
+void moveCamera(TextView& view, uint32_t f) {
+  const float a = 0.01f * float(f);
+  view.cameraPosition = glm::vec3(60 * std::sin(a), 20, 60 * std::cos(a) - 50);
+  view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
+}
+
+// The median of `frames` calls of `run(f)`, the first not counted, in ms of this thread's CPU
+// time (the machines the numbers come from are shared: wall time would count waiting for a core).
+template <class Run>
+double medianMs(uint32_t frames, Run run) {
+  std::vector<double> ms;
+  for (uint32_t f = 0; f < frames; ++f) {
+    const double start = cpuSeconds();
+    run(f);
+    ms.push_back((cpuSeconds() - start) * 1e3);
+  }
+  std::sort(ms.begin() + 1, ms.end());
+  return ms[1 + (ms.size() - 1) / 2];
+}
+
+// The item benchmark (--items): the same N components in meshtext's Registry and in the
+// bench's own arrays (what an engine with another ECS has), each path on a system of its own.
+int itemsBench(const Context& ctx, TextSystem& registrySys, TextSystem& itemSys, FontId font, uint32_t n,
+               uint32_t frames) {
+  struct Soa {  // the other ECS: one array per field, ids of its own
+    std::vector<uint64_t> id;
+    std::vector<std::string> utf8;
+    std::vector<glm::mat4> world;
+    std::vector<glm::vec2> screen;
+  } soa;
+  Registry registry;
+  for (uint32_t i = 0; i < n; ++i) {
+    soa.id.push_back(0x9E3779B97F4A7C15ull * (i + 1));
+    soa.utf8.push_back((i % 2 ? "Building " : "HUD ") + std::to_string(i % 1000));
+    soa.world.push_back(glm::translate(glm::mat4(1), glm::vec3(float(i % 100) - 50, 0, -float(i / 100))));
+    soa.screen.push_back({float(i % 97) * 19.0f, float(i % 89) * 12.0f});
+    const Entity e = createEntity(registry);
+    if (i % 2) {
+      add<Transform>(registry, e).world = soa.world[i];
+      Label3D& l = add<Label3D>(registry, e);
+      l.utf8 = soa.utf8[i];
+      l.font = font;
+    } else {
+      Text& t = add<Text>(registry, e);
+      t.utf8 = soa.utf8[i];
+      t.font = font;
+      t.positionPx[0] = soa.screen[i].x, t.positionPx[1] = soa.screen[i].y;
+    }
+  }
+  std::vector<TextItem> texts;
+  std::vector<LabelItem> labels;
+  auto fill = [&] {
+    texts.clear();
+    labels.clear();
+    for (uint32_t i = 0; i < n; ++i)
+      if (i % 2) {
+        LabelItem& l = labels.emplace_back();
+        l.key = soa.id[i], l.utf8 = soa.utf8[i], l.world = &soa.world[i], l.font = font;
+      } else {
+        TextItem& t = texts.emplace_back();
+        t.key = soa.id[i], t.utf8 = soa.utf8[i], t.font = font;
+        t.positionPx[0] = soa.screen[i].x, t.positionPx[1] = soa.screen[i].y;
+      }
+  };
+  TextView view;
+  view.width = 1920;
+  view.height = 1080;
+  view.projection = perspectiveVulkan(0.9f, 1920.0f / 1080.0f, 0.1f, 1000.0f);
+  auto feeder = [&](uint32_t f) {
+    moveCamera(view, f);
+    prepareText(ctx, registrySys, registry, view);
+  };
+  auto spans = [&](uint32_t f) {
+    moveCamera(view, f);
+    fill();
+    prepareText(ctx, itemSys, TextFrameItems{texts, labels, {}, {}}, view);
+  };
+  medianMs(frames, feeder);  // warm-up: layouts, glyphs, states
+  medianMs(frames, spans);
+  const double feederMs = medianMs(frames, feeder), spanMs = medianMs(frames, spans);
+  const double fillMs = medianMs(frames, [&](uint32_t) { fill(); });
+  TextItemVectors gathered;
+  const double gatherMs = medianMs(frames, [&](uint32_t) { gatherRegistryItems(registry, gathered); });
+  const TextStats& s = textStats(itemSys);
+  std::printf("device: %s\ncomponents=%u characters=%u runs=%u\n", ctx.properties.deviceName, n, s.characters, s.runs);
+  std::printf("prepareText median: Registry feeder %.3f ms, item spans %.3f ms (building the spans %.3f ms; the\n"
+              "feeder's gatherRegistryItems %.3f ms)\n",
+              feederMs, spanMs, fillMs, gatherMs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   uint32_t labels = 10000, frames = 60, maxChars = 1000000;
-  bool paragraph = false;
+  bool paragraph = false, items = false;
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   // One argument at a time (not pairs), so that a lone --help or a trailing flag is seen
   // rather than skipped into a benchmark run.
@@ -104,8 +206,8 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a == "--paragraph") {
-      paragraph = true;
+    if (a == "--paragraph" || a == "--items") {
+      (a == "--items" ? items : paragraph) = true;
       continue;
     }
     if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max")
@@ -139,6 +241,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", fontId.error().c_str());
     return 1;
   }
+  if (items) {
+    auto second = createTextSystem(**ctx, TextPipelineDesc{});
+    Expected<FontId> secondFont = second ? addSystemFont(**second, font) : Expected<FontId>(Error{second.error()});
+    int rc = 1;
+    if (secondFont) rc = itemsBench(**ctx, **sys, **second, *fontId, labels, frames);
+    else std::fprintf(stderr, "meshtext-textbench: %s\n", secondFont.error().c_str());
+    if (second) destroyTextSystem(**ctx, **second);
+    destroyTextSystem(**ctx, **sys);
+    destroyContext(**ctx);
+    return rc;
+  }
   if (paragraph) {
     const int rc = paragraphBench(**ctx, **sys, *fontId, maxChars);
     destroyTextSystem(**ctx, **sys);
@@ -163,9 +276,7 @@ int main(int argc, char** argv) {
   auto measure = [&](bool changeStrings) {
     std::vector<double> ms;
     for (uint32_t f = 0; f < frames; ++f) {
-      const float a = 0.01f * float(f);
-      view.cameraPosition = glm::vec3(60 * std::sin(a), 20, 60 * std::cos(a) - 50);
-      view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
+      moveCamera(view, f);
       if (changeStrings)
         for (uint32_t i = 0; i < labels; ++i)
           get<Label3D>(registry, entities[i]).utf8 = "Bldg " + std::to_string((i + f * 7919) % 100000);

@@ -5,6 +5,7 @@
 //   meshtext/layout.h        shaping and paragraph layout, carets, hit tests
 //   meshtext/renderer.h      glyph tables on the GPU; the one-draw text pipelines
 //   meshtext/text_system.h   Text / Label3D components and the text system
+//   meshtext/text_items.h    the text system fed by any ECS: a frame's items as spans
 //   meshtext/vector.h        vector art: SVG import, strokes, VectorArt components
 //   meshtext/gpu_types.h     limits and GPU structs shared by C++ and GLSL
 //
@@ -16,5 +17,6 @@
 #include "meshtext/gpu_types.h"
 #include "meshtext/layout.h"
 #include "meshtext/renderer.h"
+#include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"

@@ -58,9 +58,9 @@ void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip);
 //      keeps its place while its entity lives and prepareText sees it every frame; removing
 //      others does not move it. A VectorArt's shapes stay together, in document order.
 
-// HUD text, framebuffer pixels (y down).
-struct Text {
-  std::string utf8;
+// HUD text, framebuffer pixels (y down): its string and the fields below, which the text
+// system's items share (TextItem, meshtext/text_items.h).
+struct TextFields {
   FontId font;
   float sizePx = 16;             // pixels per em
   float positionPx[2] = {0, 0};  // where the anchor point of the text block goes
@@ -75,10 +75,13 @@ struct Text {
   int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)
   std::optional<ClipRectPx> clipPx;  // none: not clipped
 };
-
-// A label in the world, at its entity's world position (Transform::world) plus an offset.
-struct Label3D {
+struct Text : TextFields {
   std::string utf8;
+};
+
+// A label in the world, at its entity's world position (Transform::world) plus an offset: its
+// string and these fields (shared with LabelItem).
+struct Label3DFields {
   FontId font;
   glm::vec3 offsetWorld{0.0f};     // metres, added to the entity's world position
   bool billboard = true;           // faces the camera; else lies in the entity's XY plane
@@ -90,6 +93,9 @@ struct Label3D {
   bool hideFromBehind = false;             // world-oriented labels seen from behind: hide, else turn
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
+};
+struct Label3D : Label3DFields {
+  std::string utf8;
 };
 
 struct TextStats {
@@ -131,7 +137,8 @@ enum class TextComponent : uint8_t { Text, Label3D, VectorArt, VectorArt3D };
 const char* componentName(TextComponent component);  // "Text", "Label3D", ...
 
 struct TextDiagnostic {
-  Entity entity;  // the component's entity
+  Entity entity;     // the component's entity (kNullEntity for items: meshtext/text_items.h)
+  uint64_t key = 0;  // the item's key (for components: Entity::bits)
   TextComponent component;
   std::string field;                 // "font", "sizePx", "positionPx[1]", "color[3]", "utf8", ...
   std::string value;                 // the offending value as text: "nan", "-16", "3 (2 fonts)", ...
@@ -186,6 +193,8 @@ struct TextView {
 // When the glyph tables cannot reach the GPU (VulkanError: out of memory, device lost) the
 // frame's characters are dropped (recordTextSystem then records nothing) and the error is
 // rethrown; the new glyphs stay pending and the next prepareText uploads them again.
+// A feeder of the item entry point (meshtext/text_items.h): the Registry's components become
+// items keyed by Entity::bits (gatherRegistryItems), then prepareText of the items.
 void prepareText(const Context& ctx, TextSystem& system, Registry& registry, const TextView& view);
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
 

@@ -93,28 +93,24 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   return sys.cache.emplace(key, std::move(entry)).first->second;
 }
 
-// A component's layout: the entity's memo when it still matches, else the cache (and a new
-// memo). `memos` is the system's, per entity index, for this component type.
+// An item's layout: its memo when it still matches, else the cache (and a new memo).
 template <class C>
-const CachedLayout& componentLayout(TextSystem& sys, std::vector<LayoutMemo>& memos, Entity e, const C& c,
-                                    double wrapEm, TextAlign align) {
-  const uint32_t index = e.bits & kEntityIndexMask;
-  if (index >= memos.size()) memos.resize(index + 1);
-  LayoutMemo& memo = memos[index];
+const CachedLayout& itemLayout(TextSystem& sys, LayoutMemo& memo, const C& c, double wrapEm, TextAlign align) {
   CachedLayout* m = memo.layout;
-  if (m && memo.entityBits == e.bits && memo.generation == sys.cacheGeneration && m->font.index == c.font.index &&
-      m->wrapEm == wrapEm && m->align == align && m->utf8 == c.utf8) {
+  if (m && memo.generation == sys.cacheGeneration && m->font.index == c.font.index && m->wrapEm == wrapEm &&
+      m->align == align && m->utf8 == c.utf8) {
     m->lastUsedFrame = sys.frame;
     return *m;
   }
   CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align);
-  memo = {&l, sys.cacheGeneration, e.bits};
+  memo = {&l, sys.cacheGeneration};
   return l;
 }
 
-// Sorts (key, entity) pairs by key, descending, in linear time (LSD radix, 8 bits a pass):
+// Sorts (key, item) pairs by key, descending, in linear time (LSD radix, 8 bits a pass, stable):
 // labels are ordered back to front every frame, for every label.
-void radixSortDescending(std::vector<std::pair<uint32_t, Entity>>& v, std::vector<std::pair<uint32_t, Entity>>& tmp) {
+void radixSortDescending(std::vector<std::pair<uint32_t, uint32_t>>& v,
+                         std::vector<std::pair<uint32_t, uint32_t>>& tmp) {
   tmp.resize(v.size());
   for (int shift = 0; shift < 32; shift += 8) {
     uint32_t count[257] = {};
@@ -226,7 +222,7 @@ const TextLayout& measureText(TextSystem& sys, FontId font, std::string_view utf
 
 Expected<TextMetricsPx> measureTextPx(TextSystem& sys, FontId font, std::string_view utf8, float sizePx,
                                       float wrapWidthPx, TextAlign align) {
-  Text t;
+  TextItem t;
   t.font = font;
   t.sizePx = sizePx;
   t.wrapWidthPx = wrapWidthPx;
@@ -240,11 +236,14 @@ Expected<TextMetricsPx> measureTextPx(TextSystem& sys, FontId font, std::string_
   return out;
 }
 
-std::optional<TextBoundsPx> textBounds(const TextSystem& sys, Entity e) {
-  const uint32_t index = entityIndex(e);
-  if (index >= sys.hudPlacements.size()) return std::nullopt;
-  const HudPlacement& p = sys.hudPlacements[index];
-  if (p.entityBits != e.bits || p.frame != sys.frame || !p.layout) return std::nullopt;
+std::optional<TextBoundsPx> textBounds(const TextSystem& sys, Entity e) { return textBounds(sys, uint64_t(e.bits)); }
+
+std::optional<TextBoundsPx> textBounds(const TextSystem& sys, uint64_t key) {
+  const ItemTable& table = sys.items[int(TextComponent::Text)];
+  const uint32_t slot = findItem(table, key);
+  if (slot == kNoSlot) return std::nullopt;
+  const HudPlacement& p = table.slots[slot].placement;
+  if (p.frame != sys.frame || !p.layout) return std::nullopt;
   TextMetricsPx m;
   measureLayoutPx(p.layout->layout, p.sizePx, m);
   TextBoundsPx b;
@@ -282,47 +281,55 @@ ViewBasis viewBasis(const TextView& view) {
 // World labels and world art that can be visible, each list sorted back to front (distance
 // keys, descending). A non-negative float's bits order like the float, so distances sort as
 // 32-bit keys.
-void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
-  std::vector<std::pair<uint32_t, Entity>>& labels = sys.worldOrder;
+void gatherWorld(TextSystem& sys, const TextFrameItems& items, const TextView& view) {
+  std::vector<std::pair<uint32_t, uint32_t>>& labels = sys.worldOrder;
   labels.clear();
-  ::meshtext::view<Label3D>(registry).each([&](Entity e, Label3D& label) {
+  const std::vector<uint32_t>& labelSlots = sys.items[int(TextComponent::Label3D)].frameSlots;
+  for (uint32_t i = 0; i < items.labels.size(); ++i) {
+    const LabelItem& label = items.labels[i];
+    if (labelSlots[i] == kNoSlot) continue;  // a repeated key (reportDuplicates)
     sys.stats.components++;
-    if (label.utf8.empty()) return;
-    const Transform* t = tryGet<Transform>(registry, e);
-    if (!checkLabel(sys, label, t, sys.problems)) return reportProblems(sys, e, TextComponent::Label3D, sys.problems);
-    const glm::vec3 p = glm::vec3(t->world[3]) + label.offsetWorld;
+    if (label.utf8.empty()) continue;
+    if (!checkLabel(sys, label, sys.problems)) {
+      reportProblems(sys, TextComponent::Label3D, labelSlots[i], sys.problems);
+      continue;
+    }
+    const glm::vec3 p = glm::vec3((*label.world)[3]) + label.offsetWorld;
     const float dist = glm::length(p - view.cameraPosition);
-    if (dist >= label.fadeEndMeters) return;
+    if (dist >= label.fadeEndMeters) continue;
     uint32_t key;
     std::memcpy(&key, &dist, sizeof(key));
-    labels.push_back({key, e});
-  });
+    labels.push_back({key, i});
+  }
   radixSortDescending(labels, sys.worldScratch);
-  std::vector<std::pair<uint32_t, Entity>>& arts = sys.artOrder;
+  std::vector<std::pair<uint32_t, uint32_t>>& arts = sys.artOrder;
   arts.clear();
-  ::meshtext::view<VectorArt3D>(registry).each([&](Entity e, VectorArt3D& art) {
+  const std::vector<uint32_t>& artSlots = sys.items[int(TextComponent::VectorArt3D)].frameSlots;
+  for (uint32_t i = 0; i < items.worldArts.size(); ++i) {
+    const WorldArtItem& art = items.worldArts[i];
+    if (artSlots[i] == kNoSlot) continue;
     sys.stats.components++;
-    const Transform* t = tryGet<Transform>(registry, e);
-    checkWorldArt(sys, art, t, sys.problems);
+    checkWorldArt(sys, art, sys.problems);
     const bool bad = !sys.problems.empty();
-    reportProblems(sys, e, TextComponent::VectorArt3D, sys.problems);
-    if (bad || art.opacity <= 0) return;
-    const float dist = glm::length(glm::vec3(t->world[3]) + art.offsetWorld - view.cameraPosition);
+    reportProblems(sys, TextComponent::VectorArt3D, artSlots[i], sys.problems);
+    if (bad || art.opacity <= 0) continue;
+    const float dist = glm::length(glm::vec3((*art.world)[3]) + art.offsetWorld - view.cameraPosition);
     uint32_t key;
     std::memcpy(&key, &dist, sizeof(key));
-    arts.push_back({key, e});
-  });
+    arts.push_back({key, i});
+  }
   radixSortDescending(arts, sys.worldScratch);
 }
 
 // One world label as a run: placed in the camera's plane (billboard) or its entity's, faded by
 // distance, sized in pixels or metres per em. Skipped when behind the camera or faded out.
-void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const ViewBasis& vb, uint32_t key, Entity e) {
+void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& view, const ViewBasis& vb, uint32_t key,
+               uint32_t index) {
   float dist;
   std::memcpy(&dist, &key, sizeof(dist));
-  Label3D& label = get<Label3D>(registry, e);
-  const Transform& t = get<Transform>(registry, e);
-  const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
+  const LabelItem& label = items.labels[index];
+  const glm::mat4& world = *label.world;
+  const glm::vec3 p = glm::vec3(world[3]) + label.offsetWorld;
   const glm::vec4 clip = vb.viewProj * glm::vec4(p, 1.0f);
   if (clip.w <= 0) return;  // behind the camera
   float fade = 1.0f;
@@ -331,8 +338,8 @@ void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const 
   if (fade <= 0) return;
   glm::vec3 right = vb.cameraRight, up = vb.cameraUp;
   if (!label.billboard) {
-    right = glm::normalize(glm::vec3(t.world[0]));
-    up = glm::normalize(glm::vec3(t.world[1]));
+    right = glm::normalize(glm::vec3(world[0]));
+    up = glm::normalize(glm::vec3(world[1]));
     const glm::vec3 normal = glm::cross(right, up);
     if (glm::dot(normal, view.cameraPosition - p) < 0) {  // seen from behind
       if (label.hideFromBehind) return;
@@ -342,9 +349,11 @@ void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const 
   // Metres per em: constant screen size scales with the depth (clip w): 1 px at depth w is
   // 2 w / (H * P11) metres.
   const float s = label.constantScreenSize ? label.size * 2.0f * clip.w / (float(view.height) * vb.p11) : label.size;
-  const CachedLayout& cl = componentLayout(sys, sys.labelMemos, e, label, 0.0, TextAlign::Center);
+  const uint32_t slot = sys.items[int(TextComponent::Label3D)].frameSlots[index];
+  const CachedLayout& cl =
+      itemLayout(sys, sys.items[int(TextComponent::Label3D)].slots[slot].layout, label, 0.0, TextAlign::Center);
   checkUtf8(cl, sys.problems);
-  reportProblems(sys, e, TextComponent::Label3D, sys.problems);
+  reportProblems(sys, TextComponent::Label3D, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
   const glm::mat4 m = vb.viewProj * planeToWorld(p, right, up, s, ax, ay);
@@ -362,12 +371,11 @@ void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const 
 
 // World art in its entity's XY plane; depth from the transform, each shape nudged nearer
 // than the one before (in NDC, by (k + 1) kLabelDepthBias) so that they blend in order.
-void emitWorldArt(TextSystem& sys, Registry& registry, const TextView& view, const ViewBasis& vb, Entity e) {
-  const VectorArt3D& a = get<VectorArt3D>(registry, e);
-  const Transform& t = get<Transform>(registry, e);
+void emitWorldArt(TextSystem& sys, const WorldArtItem& a, const TextView& view, const ViewBasis& vb) {
+  const glm::mat4& world = *a.world;
   const ArtSlot& art = *artFor(sys, a.art);
-  const glm::vec3 p = glm::vec3(t.world[3]) + a.offsetWorld;
-  const glm::vec3 right = glm::normalize(glm::vec3(t.world[0])), up = glm::normalize(glm::vec3(t.world[1]));
+  const glm::vec3 p = glm::vec3(world[3]) + a.offsetWorld;
+  const glm::vec3 right = glm::normalize(glm::vec3(world[0])), up = glm::normalize(glm::vec3(world[1]));
   const float s = a.metresPerUnit;
   double ax, ay;
   artAnchor(art, a.anchor, ax, ay);
@@ -388,54 +396,32 @@ void emitWorldArt(TextSystem& sys, Registry& registry, const TextView& view, con
 }
 
 // Labels and art merged back to front (both lists are sorted by distance, descending).
-void emitWorld(TextSystem& sys, Registry& registry, const TextView& view, const ViewBasis& vb) {
-  const std::vector<std::pair<uint32_t, Entity>>& labels = sys.worldOrder;
-  const std::vector<std::pair<uint32_t, Entity>>& arts = sys.artOrder;
+void emitWorld(TextSystem& sys, const TextFrameItems& items, const TextView& view, const ViewBasis& vb) {
+  const std::vector<std::pair<uint32_t, uint32_t>>& labels = sys.worldOrder;
+  const std::vector<std::pair<uint32_t, uint32_t>>& arts = sys.artOrder;
   for (size_t li = 0, ai = 0; li < labels.size() || ai < arts.size();) {
     if (ai < arts.size() && (li == labels.size() || arts[ai].first > labels[li].first))
-      emitWorldArt(sys, registry, view, vb, arts[ai++].second);
+      emitWorldArt(sys, items.worldArts[arts[ai++].second], view, vb);
     else {
-      emitLabel(sys, registry, view, vb, labels[li].first, labels[li].second);
+      emitLabel(sys, items, view, vb, labels[li].first, labels[li].second);
       ++li;
     }
   }
 }
 
-void placeHud(TextSystem& sys, Entity e, const CachedLayout& cl, float sizePx, float originX, float originY) {
-  const uint32_t index = entityIndex(e);
-  if (index >= sys.hudPlacements.size()) sys.hudPlacements.resize(index + 1);
-  sys.hudPlacements[index] = {e.bits, sys.frame, &cl, sizePx, originX, originY};
-}
-
-// A HUD component's place in creation order: handed out when prepareText first sees it (or
-// sees it again after a frame without it), kept while its entity lives.
-uint64_t hudSequence(TextSystem& sys, HudKind kind, Entity e) {
-  std::vector<HudSequenceMemo>& memos = sys.hudSequences[kind];
-  const uint32_t index = entityIndex(e);
-  if (index >= memos.size()) memos.resize(index + 1);
-  HudSequenceMemo& m = memos[index];
-  if (m.entityBits != e.bits || m.frame + 1 < sys.frame) m = {e.bits, sys.nextHudSequence++, sys.frame};
-  m.frame = sys.frame;
-  return m.sequence;
-}
-
-// The pool's components in the order they were added (its dense array forward: the view
-// walks it backwards), each with its place in creation order.
-template <class C>
-void gatherHudPool(TextSystem& sys, Registry& registry, HudKind kind) {
-  const Pool<C>* pool = findPool<C>(registry);
-  if (!pool) return;
-  for (size_t i = 0; i < pool->size(); ++i)
-    sys.hudOrder.push_back({pool->data[i].layer, kind, hudSequence(sys, kind, pool->dense[i]), pool->dense[i]});
-}
-
-// The frame's HUD components in draw order (text_system.h, "HUD draw order"): layer, art before
+// The frame's HUD items in draw order (text_system.h, "HUD draw order"): layer, art before
 // text, creation order. Already in order when nothing was removed and layers are equal, so the
-// sort usually costs one pass.
-void gatherHud(TextSystem& sys, Registry& registry) {
+// sort usually costs one pass. Items with a repeated key are left out.
+void gatherHud(TextSystem& sys, const TextFrameItems& items) {
   sys.hudOrder.clear();
-  gatherHudPool<VectorArt>(sys, registry, kHudArt);
-  gatherHudPool<Text>(sys, registry, kHudText);
+  const ItemTable& arts = sys.items[int(TextComponent::VectorArt)];
+  for (uint32_t i = 0; i < items.arts.size(); ++i)
+    if (arts.frameSlots[i] != kNoSlot)
+      sys.hudOrder.push_back({items.arts[i].layer, kHudArt, arts.slots[arts.frameSlots[i]].sequence, i});
+  const ItemTable& texts = sys.items[int(TextComponent::Text)];
+  for (uint32_t i = 0; i < items.texts.size(); ++i)
+    if (texts.frameSlots[i] != kNoSlot)
+      sys.hudOrder.push_back({items.texts[i].layer, kHudText, texts.slots[texts.frameSlots[i]].sequence, i});
   auto before = [](const HudItem& a, const HudItem& b) {
     return std::tie(a.layer, a.kind, a.sequence) < std::tie(b.layer, b.kind, b.sequence);
   };
@@ -452,12 +438,12 @@ struct HudSlices {
 };
 
 // One HUD drawing: its shapes from `slice` on, one run each.
-void emitHudArt(TextSystem& sys, const TextView& view, Entity e, const VectorArt& a, const HudSlices& slices,
+void emitHudArt(TextSystem& sys, const TextView& view, uint32_t slot, const ArtItem& a, const HudSlices& slices,
                 size_t slice) {
   if (!a.visible) return;
   checkArt(sys, a, sys.problems);
   const bool bad = !sys.problems.empty();
-  reportProblems(sys, e, TextComponent::VectorArt, sys.problems);
+  reportProblems(sys, TextComponent::VectorArt, slot, sys.problems);
   if (bad || a.opacity <= 0) return;
   const ArtSlot& art = *artFor(sys, a.art);
   double ax, ay;
@@ -486,19 +472,20 @@ void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> charac
 }
 
 // One HUD text as a run at `depth` (its slice).
-void emitHudText(TextSystem& sys, const TextView& view, Entity e, const Text& text, float depth) {
+void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const TextItem& text, float depth) {
   if (!text.visible || text.utf8.empty()) return;
-  if (!checkText(sys, text, sys.problems)) return reportProblems(sys, e, TextComponent::Text, sys.problems);
+  if (!checkText(sys, text, sys.problems)) return reportProblems(sys, TextComponent::Text, slot, sys.problems);
   const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
-  const CachedLayout& cl = componentLayout(sys, sys.textMemos, e, text, wrapEm, text.align);
+  ItemState& state = sys.items[int(TextComponent::Text)].slots[slot];
+  const CachedLayout& cl = itemLayout(sys, state.layout, text, wrapEm, text.align);
   checkUtf8(cl, sys.problems);
-  reportProblems(sys, e, TextComponent::Text, sys.problems);
+  reportProblems(sys, TextComponent::Text, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
   const float originX = float(text.positionPx[0] - ax * text.sizePx);
   float originY = float(text.positionPx[1] + ay * text.sizePx);
   if (text.snapBaseline) originY = std::round(originY);
-  placeHud(sys, e, cl, text.sizePx, originX, originY);
+  state.placement = {sys.frame, &cl, text.sizePx, originX, originY};
   gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
   run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
   clipRun(run, text.clipPx);
@@ -511,22 +498,24 @@ void emitHudText(TextSystem& sys, const TextView& view, Entity e, const Text& te
 
 // HUD art and text in draw order, every run a depth slice of its own, each later one nearer.
 // A drawing takes one slice per shape whether drawn or not, a text one.
-void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
-  gatherHud(sys, registry);
+void emitHud(TextSystem& sys, const TextFrameItems& items, const TextView& view) {
+  gatherHud(sys, items);
   HudSlices slices;
   for (const HudItem& item : sys.hudOrder) {
-    const ArtSlot* art = item.kind == kHudArt ? artFor(sys, get<VectorArt>(registry, item.entity).art) : nullptr;
+    const ArtSlot* art = item.kind == kHudArt ? artFor(sys, items.arts[item.index].art) : nullptr;
     slices.count += item.kind == kHudText ? 1 : art ? art->colors.size() : 0;
   }
+  const std::vector<uint32_t>& textSlots = sys.items[int(TextComponent::Text)].frameSlots;
+  const std::vector<uint32_t>& artSlots = sys.items[int(TextComponent::VectorArt)].frameSlots;
   size_t slice = 0;
   for (const HudItem& item : sys.hudOrder) {
     sys.stats.components++;
     if (item.kind == kHudText) {
-      emitHudText(sys, view, item.entity, get<Text>(registry, item.entity), slices.depth(slice++));
+      emitHudText(sys, view, textSlots[item.index], items.texts[item.index], slices.depth(slice++));
       continue;
     }
-    const VectorArt& a = get<VectorArt>(registry, item.entity);
-    emitHudArt(sys, view, item.entity, a, slices, slice);
+    const ArtItem& a = items.arts[item.index];
+    emitHudArt(sys, view, artSlots[item.index], a, slices, slice);
     const ArtSlot* art = artFor(sys, a.art);
     slice += art ? art->colors.size() : 0;
   }
@@ -557,22 +546,61 @@ void evictLayouts(TextSystem& sys) {
   }
 }
 
-}  // namespace
+// Every item's state found (or made) by its key; repeated keys reported.
+void resolveFrameItems(TextSystem& sys, const TextFrameItems& items) {
+  auto resolve = [&](TextComponent c, auto span) {
+    resolveItems(sys.items[int(c)], span, sys.frame, sys.nextHudSequence, sys.duplicates);
+    reportDuplicates(sys, c);
+  };
+  resolve(TextComponent::VectorArt, items.arts);  // HUD kinds first: creation order as it always was
+  resolve(TextComponent::Text, items.texts);
+  resolve(TextComponent::Label3D, items.labels);
+  resolve(TextComponent::VectorArt3D, items.worldArts);
+}
 
-void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const TextView& view) {
+// States of items not given for a while are dropped, like evictLayouts: keys that change
+// every frame would otherwise grow the tables by one state per item per frame, so past twice
+// the items they keep only what the last two frames gave.
+void evictItemState(TextSystem& sys, const TextFrameItems& items) {
+  const size_t given[4] = {items.texts.size(), items.labels.size(), items.arts.size(), items.worldArts.size()};
+  for (int c = 0; c < 4; ++c) {
+    ItemTable& t = sys.items[c];
+    const size_t limit = 2 * given[c] + 4096;
+    if (t.slots.size() <= limit && sys.frame % 256 != 0) continue;
+    const uint64_t keep = t.slots.size() > limit ? 2 : kCacheKeepFrames;
+    if (sys.frame > keep) dropItems(t, sys.frame - keep);
+  }
+}
+
+void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& items, const TextView& view,
+                  bool entityKeys) {
   sys.frame++;
   sys.stats = TextStats{};
   sys.diagnostics.clear();
   sys.characters.clear();
   sys.runs.clear();
+  sys.entityKeys = entityKeys;
+  resolveFrameItems(sys, items);
   const ViewBasis vb = viewBasis(view);
-  gatherWorld(sys, registry, view);
-  emitWorld(sys, registry, view, vb);
-  emitHud(sys, registry, view);
+  gatherWorld(sys, items, view);
+  emitWorld(sys, items, view, vb);
+  emitHud(sys, items, view);
   uploadGlyphs(ctx, sys);
   evictLayouts(sys);
+  evictItemState(sys, items);
   sys.stats.runs = uint32_t(sys.runs.size());
   sys.stats.characters = uint32_t(sys.characters.size());
+}
+
+}  // namespace
+
+void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const TextView& view) {
+  gatherRegistryItems(registry, sys.registryItems);
+  prepareItems(ctx, sys, sys.registryItems.items(), view, true);
+}
+
+void prepareText(const Context& ctx, TextSystem& sys, const TextFrameItems& items, const TextView& view) {
+  prepareItems(ctx, sys, items, view, false);
 }
 
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& sys, const TextView& view) {

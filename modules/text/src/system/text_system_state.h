@@ -2,11 +2,13 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"
 
@@ -31,11 +33,10 @@ struct CachedLayout {
   uint32_t invalidByte = UINT32_MAX;  // byte offset of the first invalid UTF-8 sequence of utf8
 };
 
-// What a component was last laid out with: checked against the component before use.
+// What an item was last laid out with: checked against the item before use.
 struct LayoutMemo {
   CachedLayout* layout = nullptr;
-  uint64_t generation = 0;            // TextSystem::cacheGeneration when it was stored
-  uint32_t entityBits = 0xFFFFFFFFu;  // the entity (index and version) it belongs to
+  uint64_t generation = 0;  // TextSystem::cacheGeneration when it was stored
 };
 
 // One problem of a component's input, found by the checks of validate.cpp.
@@ -47,19 +48,64 @@ struct InputProblem {
   uint32_t byte = UINT32_MAX;  // utf8: first invalid byte
 };
 
-// What a component reported last (once per component and change): hash of its problems.
-struct DiagnosticMemo {
-  uint32_t entityBits = 0xFFFFFFFFu;
-  uint64_t hash = 0;  // 0: nothing wrong last time
-};
-
 // Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels.
 struct HudPlacement {
-  uint32_t entityBits = 0xFFFFFFFFu;
   uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it
   const CachedLayout* layout = nullptr;
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
 };
+
+// ---- State per item (item_state.cpp; meshtext/text_items.h) -----------------------------------
+//
+// What the system remembers of one item between frames, per kind of item and key.
+struct ItemState {
+  uint64_t key = 0;
+  uint64_t seenFrame = 0;          // the last prepareText given the key
+  uint64_t duplicateFrame = 0;     // the last prepareText given the key twice
+  bool duplicateReported = false;  // since the key was last given only once
+  LayoutMemo layout;               // Text, Label3D
+  uint64_t problemsHash = 0;       // what it reported last (FNV-1a of its problems); 0: nothing wrong
+  uint64_t sequence = 0;           // HUD creation order
+  HudPlacement placement;          // Text: textBounds
+};
+
+constexpr uint32_t kNoSlot = UINT32_MAX;
+
+// The states of one kind of item: slots found by key through an open-addressing index (linear
+// probing; slot + 1, 0 empty; a power of two, at least twice the slots), and per position of
+// this frame's span the slot its item has (kNoSlot: a repeated key, skipped). Last frame's
+// slots per position are tried first: an engine usually gives its items in the same order.
+struct ItemTable {
+  std::vector<ItemState> slots;
+  std::vector<uint32_t> index;
+  std::vector<uint32_t> frameSlots, lastFrameSlots;
+};
+
+// The slot of `key`, kNoSlot when the table has none.
+uint32_t findItem(const ItemTable& table, uint64_t key);
+// Gives every item of a frame's span its slot (a new one for a new key). A new slot, or one not given last frame, gets creation-order place `nextSequence++`.
+// A key given twice: frameSlots is kNoSlot for the later item, and the key is appended to
+// `duplicates`.
+template <class Item>
+void resolveItems(ItemTable& table, std::span<const Item> items, uint64_t frame, uint64_t& nextSequence,
+                  std::vector<uint64_t>& duplicates);
+// Drops the states not given since frame `keepAfter` (exclusive) and rebuilds the index.
+void dropItems(ItemTable& table, uint64_t keepAfter);
+
+// One step of resolveItems, for item `position` with `key` (item_state.cpp).
+uint32_t resolveItem(ItemTable& table, uint32_t position, uint64_t key, uint64_t frame, uint64_t& nextSequence);
+
+template <class Item>
+void resolveItems(ItemTable& table, std::span<const Item> items, uint64_t frame, uint64_t& nextSequence,
+                  std::vector<uint64_t>& duplicates) {
+  table.lastFrameSlots.swap(table.frameSlots);
+  table.frameSlots.resize(items.size());
+  for (size_t i = 0; i < items.size(); ++i) {
+    const uint32_t slot = resolveItem(table, uint32_t(i), items[i].key, frame, nextSequence);
+    table.frameSlots[i] = slot;
+    if (slot == kNoSlot) duplicates.push_back(items[i].key);
+  }
+}
 
 // Stem darkening (darkening.cpp): darkened slots per (font, whole pixel size), made on first use.
 struct Darkening {
@@ -72,19 +118,13 @@ struct Darkening {
   std::vector<uint32_t> pending;
 };
 
-// One HUD component of the frame in draw order (text_system.h, "HUD draw order").
+// One HUD item of the frame in draw order (text_system.h, "HUD draw order").
 enum HudKind : uint8_t { kHudArt = 0, kHudText = 1 };  // art before text within a layer
 struct HudItem {
   int32_t layer = 0;
   HudKind kind = kHudArt;
-  uint64_t sequence = 0;  // creation order (HudSequenceMemo)
-  Entity entity;
-};
-// A HUD component's place in creation order, kept while prepareText sees it every frame.
-struct HudSequenceMemo {
-  uint32_t entityBits = 0xFFFFFFFFu;
-  uint64_t sequence = 0;
-  uint64_t frame = 0;  // TextSystem::frame of the prepareText that saw it last
+  uint64_t sequence = 0;  // creation order (ItemState::sequence)
+  uint32_t index = 0;     // the item's position in its span
 };
 
 struct TextSystem {
@@ -100,24 +140,22 @@ struct TextSystem {
   // Per frame, reused (no allocation once warmed up).
   std::vector<gpu::GpuCharacter> characters;
   std::vector<gpu::GpuRun> runs;
-  std::vector<std::pair<uint32_t, Entity>> worldOrder, worldScratch;  // (distance key, label): radix sort
-  std::vector<std::pair<uint32_t, Entity>> artOrder;                  // (distance key, world vector art), likewise
+  std::vector<std::pair<uint32_t, uint32_t>> worldOrder, worldScratch;  // (distance key, label item): radix sort
+  std::vector<std::pair<uint32_t, uint32_t>> artOrder;                  // (distance key, world art item), likewise
   std::vector<uint32_t> pendingGlyphs;
   std::string key;
-  // Per entity index: the cached layout its Text / Label3D used last (valid while the
-  // entity's version and the cache generation match).
-  std::vector<LayoutMemo> textMemos, labelMemos;
-  // Bad input: this frame's new diagnostics, per component type and entity index what was
-  // reported last, and the checks' scratch.
+  // Per kind of item (TextComponent): the items' states by key, and this frame's repeated keys.
+  ItemTable items[4];
+  std::vector<uint64_t> duplicates;
+  // Diagnostics name items by entity (the Registry feeder: key = Entity::bits) or by key.
+  bool entityKeys = false;
+  TextItemVectors registryItems;  // the Registry feeder's spans, reused
+  // Bad input: this frame's new diagnostics and the checks' scratch.
   std::vector<TextDiagnostic> diagnostics;
-  std::vector<DiagnosticMemo> diagnosticMemos[4];
   std::vector<InputProblem> problems;
-  CachedLayout emptyLayout;                 // measureText of a font the system does not have
-  std::vector<HudPlacement> hudPlacements;  // per entity index
-  // HUD draw order: this frame's components sorted, per kind and entity index their place in
-  // creation order, and the next place to hand out.
+  CachedLayout emptyLayout;  // measureText of a font the system does not have
+  // HUD draw order: this frame's items sorted, and the next place in creation order.
   std::vector<HudItem> hudOrder;
-  std::vector<HudSequenceMemo> hudSequences[2];
   uint64_t nextHudSequence = 0;
   TextStats stats;
   Darkening darkening;
@@ -130,19 +168,20 @@ struct TextSystem {
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& layout, float sizePx, uint32_t run);
 
 // ---- Checks of components' input (validate.cpp) --------------------------------------------
-// Each appends the component's problems to `out` and returns false when it must be skipped.
-bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem>& out);
-// World components: `transform` is their entity's (null: it has none, and they are skipped).
-bool checkLabel(const TextSystem& sys, const Label3D& label, const Transform* transform,
-                std::vector<InputProblem>& out);
-bool checkArt(const TextSystem& sys, const VectorArt& art, std::vector<InputProblem>& out);
-bool checkWorldArt(const TextSystem& sys, const VectorArt3D& art, const Transform* transform,
-                   std::vector<InputProblem>& out);
+// Each appends the item's problems to `out` and returns false when it must be skipped.
+bool checkText(const TextSystem& sys, const TextItem& text, std::vector<InputProblem>& out);
+// World items: without a world matrix they are skipped.
+bool checkLabel(const TextSystem& sys, const LabelItem& label, std::vector<InputProblem>& out);
+bool checkArt(const TextSystem& sys, const ArtItem& art, std::vector<InputProblem>& out);
+bool checkWorldArt(const TextSystem& sys, const WorldArtItem& art, std::vector<InputProblem>& out);
 // Invalid UTF-8 in the string a layout was made of (drawn with U+FFFD, not skipped).
 void checkUtf8(const CachedLayout& layout, std::vector<InputProblem>& out);
 bool fontExists(const TextSystem& sys, FontId font);
-// Counts and reports `problems` of one component: a diagnostic per problem when they differ
-// from what this component reported last; then clears `problems`.
-void reportProblems(TextSystem& sys, Entity e, TextComponent component, std::vector<InputProblem>& problems);
+// Counts and reports `problems` of the item in `slot` of its kind's table: a diagnostic per
+// problem when they differ from what it reported last; then clears `problems`.
+void reportProblems(TextSystem& sys, TextComponent component, uint32_t slot, std::vector<InputProblem>& problems);
+// Counts and reports the frame's repeated keys of `component` (sys.duplicates, then cleared):
+// once while a key stays repeated frame after frame.
+void reportDuplicates(TextSystem& sys, TextComponent component);
 
 }  // namespace meshtext

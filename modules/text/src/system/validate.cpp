@@ -70,9 +70,10 @@ void clip(const std::optional<ClipRectPx>& rect, std::vector<InputProblem>& out)
     out.push_back({"clipPx.y1", floatText(rect->y1), "must not be below clipPx.y0 = " + floatText(rect->y0)});
 }
 
-// A world component's entity must have a Transform: it places the component.
-bool placed(const char* component, const Transform* transform, std::vector<InputProblem>& out) {
-  if (transform) return true;
+// A world component's entity must have a Transform (an item its world matrix): it places the
+// component.
+bool placed(const char* component, const glm::mat4* world, std::vector<InputProblem>& out) {
+  if (world) return true;
   out.push_back({"Transform", "missing",
                  std::string("a ") + component + " is placed by its entity's Transform (add one; updateTransforms " +
                      "computes its world matrix)"});
@@ -99,16 +100,25 @@ uint64_t problemsHash(const std::vector<InputProblem>& problems) {
   return h | 1;
 }
 
-TextDiagnostic diagnostic(Entity e, TextComponent component, const InputProblem& p) {
+// "Text of entity 3 (version 0)" (the Registry feeder) or "Text of key 42".
+std::string itemName(const TextSystem& sys, TextComponent component, uint64_t key) {
+  const Entity e{uint32_t(key)};
+  return std::string(componentName(component)) +
+         (sys.entityKeys
+              ? " of entity " + std::to_string(entityIndex(e)) + " (version " + std::to_string(entityVersion(e)) + ")"
+              : " of key " + std::to_string(key));
+}
+
+TextDiagnostic diagnostic(const TextSystem& sys, uint64_t key, TextComponent component, const InputProblem& p) {
   TextDiagnostic d;
-  d.entity = e;
+  d.key = key;
+  d.entity = sys.entityKeys ? Entity{uint32_t(key)} : kNullEntity;
   d.component = component;
   d.field = p.field;
   d.value = p.value;
   d.byteOffset = p.byte;
   d.skipped = p.skip;
-  d.message = std::string(componentName(component)) + " of entity " + std::to_string(entityIndex(e)) + " (version " +
-              std::to_string(entityVersion(e)) + "): " + p.field + " = " + p.value + ": " + p.rule +
+  d.message = itemName(sys, component, key) + ": " + p.field + " = " + p.value + ": " + p.rule +
               (p.skip ? "; the component is not drawn" : "; drawn with U+FFFD in its place");
   return d;
 }
@@ -127,7 +137,7 @@ const char* componentName(TextComponent component) {
 
 bool fontExists(const TextSystem& sys, FontId id) { return id.valid() && id.index < sys.fonts.size(); }
 
-bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem>& out) {
+bool checkText(const TextSystem& sys, const TextItem& text, std::vector<InputProblem>& out) {
   const size_t first = out.size();
   font(sys, text.font, out);
   positive("sizePx", text.sizePx, out);
@@ -139,20 +149,19 @@ bool checkText(const TextSystem& sys, const Text& text, std::vector<InputProblem
   return drawable(out, first);
 }
 
-bool checkLabel(const TextSystem& sys, const Label3D& label, const Transform* transform,
-                std::vector<InputProblem>& out) {
+bool checkLabel(const TextSystem& sys, const LabelItem& label, std::vector<InputProblem>& out) {
   const size_t first = out.size();
   font(sys, label.font, out);
   positive("size", label.size, out);
   finite(kOffsetWorld, &label.offsetWorld[0], out);
-  if (placed("Label3D", transform, out)) finite(kWorldTranslation, &transform->world[3][0], out);
+  if (placed("Label3D", label.world, out)) finite(kWorldTranslation, &(*label.world)[3][0], out);
   finite(kColor, label.color, out);
   notNan("fadeStartMeters", label.fadeStartMeters, out);
   notNan("fadeEndMeters", label.fadeEndMeters, out);
   return drawable(out, first);
 }
 
-bool checkArt(const TextSystem& sys, const VectorArt& a, std::vector<InputProblem>& out) {
+bool checkArt(const TextSystem& sys, const ArtItem& a, std::vector<InputProblem>& out) {
   const size_t first = out.size();
   art(sys, a.art, out);
   positive("scale", a.scale, out);
@@ -163,13 +172,12 @@ bool checkArt(const TextSystem& sys, const VectorArt& a, std::vector<InputProble
   return drawable(out, first);
 }
 
-bool checkWorldArt(const TextSystem& sys, const VectorArt3D& a, const Transform* transform,
-                   std::vector<InputProblem>& out) {
+bool checkWorldArt(const TextSystem& sys, const WorldArtItem& a, std::vector<InputProblem>& out) {
   const size_t first = out.size();
   art(sys, a.art, out);
   positive("metresPerUnit", a.metresPerUnit, out);
   finite(kOffsetWorld, &a.offsetWorld[0], out);
-  if (placed("VectorArt3D", transform, out)) finite(kWorldTranslation, &transform->world[3][0], out);
+  if (placed("VectorArt3D", a.world, out)) finite(kWorldTranslation, &(*a.world)[3][0], out);
   notNan("opacity", a.opacity, out);
   return drawable(out, first);
 }
@@ -182,23 +190,37 @@ void checkUtf8(const CachedLayout& layout, std::vector<InputProblem>& out) {
   out.push_back({"utf8", b, "must be valid UTF-8 (RFC 3629)", false, layout.invalidByte});
 }
 
-void reportProblems(TextSystem& sys, Entity e, TextComponent component, std::vector<InputProblem>& problems) {
-  std::vector<DiagnosticMemo>& memos = sys.diagnosticMemos[int(component)];
-  const uint32_t index = entityIndex(e);
+void reportProblems(TextSystem& sys, TextComponent component, uint32_t slot, std::vector<InputProblem>& problems) {
+  ItemState& item = sys.items[int(component)].slots[slot];
   if (problems.empty()) {
-    if (index < memos.size()) memos[index].hash = 0;  // fixed: a later problem is reported again
+    item.problemsHash = 0;  // fixed: a later problem is reported again
     return;
   }
   sys.stats.invalidComponents++;
-  if (index >= memos.size()) memos.resize(index + 1);
-  DiagnosticMemo& memo = memos[index];
   const uint64_t hash = problemsHash(problems);
-  if (memo.entityBits != e.bits || memo.hash != hash) {
-    for (const InputProblem& p : problems) sys.diagnostics.push_back(diagnostic(e, component, p));
+  if (item.problemsHash != hash) {
+    for (const InputProblem& p : problems) sys.diagnostics.push_back(diagnostic(sys, item.key, component, p));
     sys.stats.diagnostics += uint32_t(problems.size());
-    memo = {e.bits, hash};
+    item.problemsHash = hash;
   }
   problems.clear();
+}
+
+void reportDuplicates(TextSystem& sys, TextComponent component) {
+  ItemTable& table = sys.items[int(component)];
+  for (uint64_t key : sys.duplicates) {
+    sys.stats.components++;
+    sys.stats.invalidComponents++;
+    ItemState& first = table.slots[findItem(table, key)];
+    if (first.duplicateReported) continue;  // this streak of frames with the key repeated
+    first.duplicateReported = true;
+    const InputProblem p{"key", std::to_string(key),
+                         std::string("must be unique among the frame's ") + componentName(component) +
+                             " items (an earlier item has it)"};
+    sys.diagnostics.push_back(diagnostic(sys, key, component, p));
+    sys.stats.diagnostics++;
+  }
+  sys.duplicates.clear();
 }
 
 std::span<const TextDiagnostic> textDiagnostics(const TextSystem& sys) { return sys.diagnostics; }
