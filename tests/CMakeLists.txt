@@ -64,6 +64,7 @@ meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 # README.md's integration example: the README's lines are the sample's, and the sample runs.
 add_test(NAME readme_matches_hello_text COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp)

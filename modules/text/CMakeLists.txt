@@ -29,6 +29,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/gpu/indirect_renderer.cpp
   # system/: components -> per-frame characters and runs -> one draw
   src/system/text_system.cpp
+  src/system/glyph_budget.cpp
   src/system/item_state.cpp
   src/system/registry_items.cpp
   src/system/validate.cpp

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "support/coverage.h"
+#include "support/fonts.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -265,6 +266,28 @@ std::pair<double, uint32_t> meanEdgeError(const std::vector<uint8_t>& a, const s
     n++;
   }
   return {n ? sum / n : 0.0, n};
+}
+
+TextSystemPtr createTestTextSystem(Context& ctx, FontId& font, const TextPipelineDesc& desc) {
+  Expected<TextSystemPtr> s = createTextSystem(ctx, desc);
+  EXPECT_TRUE(s) << s.error();
+  if (!s) return nullptr;
+  Expected<FontId> f = addSystemFont(**s, fonts::kDejaVuSans);
+  EXPECT_TRUE(f) << f.error();
+  if (!f) {
+    destroyTextSystem(ctx, **s);
+    return nullptr;
+  }
+  font = *f;
+  return std::move(*s);
+}
+
+std::vector<uint8_t> drawTextSystem(Context& ctx, TextSystem& system, const TextView& view, RenderTarget& target) {
+  FrameRing ring = createFrameRing(ctx, 1);
+  auto ringGuard = atScopeExit([&] { destroyFrameRing(ctx, ring); });
+  return captureFrame(
+             ctx, ring, target, [&](Frame& f) { recordTextSystem(ctx, f, system, view); }, ClearValues{{0, 0, 0, 1}})
+      .rgba;
 }
 
 }  // namespace meshtext::test

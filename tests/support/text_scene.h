@@ -41,6 +41,13 @@ struct TextScene {
   uint32_t width = 0, height = 0;
 };
 
+// A text system with DejaVu Sans (its id in `font`) for tests of the text system; a failure
+// fails the calling test and gives null.
+TextSystemPtr createTestTextSystem(Context& ctx, FontId& font, const TextPipelineDesc& desc = {});
+// The one frame of a text-system test: `target` cleared to opaque black, `system`'s draw
+// recorded (prepareText already called), read back (RGBA8, top row first).
+std::vector<uint8_t> drawTextSystem(Context& ctx, TextSystem& system, const TextView& view, RenderTarget& target);
+
 // Loads `fontPath`, lays out `utf8` and builds its glyphs (mesh and baseline). The run
 // transform is set by placeHud or placePerspective.
 bool loadTextScene(Context& ctx, TextScene& scene, const std::string& fontPath, const std::string& utf8);

@@ -9,7 +9,7 @@
 
 #include "alloc_count.h"
 #include "meshtext/text.h"
-#include "support/fonts.h"
+#include "support/text_scene.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -158,16 +158,12 @@ class ItemsTest : public VulkanTest {
     VulkanTest::TearDown();
   }
   TextSystemPtr makeSystem() {
-    Expected<TextSystemPtr> s = createTextSystem(*ctx, TextPipelineDesc{});
-    EXPECT_TRUE(s) << s.error();
+    TextSystemPtr s = createTestTextSystem(*ctx, font);
     if (!s) return nullptr;
-    Expected<FontId> f = addSystemFont(**s, fonts::kDejaVuSans);
-    EXPECT_TRUE(f) << f.error();
-    font = f ? *f : FontId{};
     Expected<Drawing> d = parseSvg(kSquaresSvg, "squares.svg");
     EXPECT_TRUE(d) << d.error();
-    if (d) art = addSystemArt(**s, *d, "squares.svg");
-    return std::move(*s);
+    if (d) art = addSystemArt(*s, *d, "squares.svg");
+    return s;
   }
   // One frame: `prepare` then the draw, read back (RGBA8).
   template <class Prepare>
@@ -176,17 +172,8 @@ class ItemsTest : public VulkanTest {
     EXPECT_TRUE(target) << target.error();
     if (!target) return {};
     auto targetGuard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
-    FrameRing ring = createFrameRing(*ctx, 1);
-    auto ringGuard = atScopeExit([&] { destroyFrameRing(*ctx, ring); });
-    Frame& f = beginFrame(*ctx, ring);
     prepare();
-    beginRendering(*ctx, f.cmd, *target, ClearValues{{0, 0, 0, 1}});
-    recordTextSystem(*ctx, f, sys, view);
-    endRendering(*ctx, f.cmd, *target);
-    recordReadback(*ctx, f.cmd, *target);
-    submitFrame(*ctx, ring, f);
-    waitFrames(*ctx, ring);
-    return readPixels(*ctx, *target);
+    return drawTextSystem(*ctx, sys, view, *target);
   }
   TextSystemPtr sysA, sysB;  // A: meshtext's Registry; B: the second ECS's spans
   FontId font;

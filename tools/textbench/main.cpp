@@ -10,6 +10,7 @@
 //   meshtext-textbench [--labels N] [--frames F] [--font FILE]
 //   meshtext-textbench --paragraph [--max N] [--font FILE]
 //   meshtext-textbench --items [--labels N] [--frames F] [--font FILE]
+//   meshtext-textbench --budget B [--labels N] [--font FILE]
 //   meshtext-textbench --help    (kUsage: every option, its value and default)
 #include <algorithm>
 #include <cstdio>
@@ -30,6 +31,7 @@ constexpr const char* kUsage =
     "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
+    "       meshtext-textbench --budget B [--labels N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
     "changed every frame, after a warm-up pass; prints the median of each (a benchmark, not a test).\n"
@@ -40,11 +42,15 @@ constexpr const char* kUsage =
     "prepareText of meshtext's Registry (the feeder) and through item spans built each frame from arrays of the\n"
     "bench's own (structure of arrays, 64-bit ids); prints the median CPU time of the thread for each, and for\n"
     "building each path's spans alone.\n"
+    "With --budget B: one HUD text of N distinct CJK ideographs (from U+4E00; --font a CJK font) shown at once,\n"
+    "frames until every glyph is built, with a glyph budget of B a frame (0: none); prints the frames, the\n"
+    "slowest and the total prepareText CPU ms and the glyph tables' bytes.\n"
     "\n"
     "  --labels N    world labels; with --items, components (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --items       the Registry feeder against item spans\n"
+    "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget)\n"
     "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
     "  -h, --help    print this help and exit\n"
@@ -192,11 +198,45 @@ int itemsBench(const Context& ctx, TextSystem& registrySys, TextSystem& itemSys,
   return 0;
 }
 
+// The glyph budget benchmark (--budget): frames until a text of n new glyphs is whole.
+int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, uint32_t budget) {
+  if (budget) setGlyphBuildBudget(sys, budget);
+  std::string text;
+  for (uint32_t c = 0x4E00; c < 0x4E00 + n; ++c) {  // UTF-8 of a 3-byte code point
+    text += char(0xE0 | (c >> 12));
+    text += char(0x80 | ((c >> 6) & 0x3F));
+    text += char(0x80 | (c & 0x3F));
+  }
+  TextItem item;
+  item.utf8 = text;
+  item.font = font;
+  item.wrapWidthPx = 1800;
+  TextView view;
+  view.width = 1920;
+  view.height = 1080;
+  double slowest = 0, total = 0;
+  uint32_t frames = 0;
+  do {
+    const double start = cpuSeconds();
+    prepareText(ctx, sys, TextFrameItems{std::span(&item, 1), {}, {}, {}}, view);
+    const double ms = (cpuSeconds() - start) * 1e3;
+    slowest = std::max(slowest, ms), total += ms, frames++;
+  } while (textStats(sys).glyphsWaiting > 0 && frames < 100000);
+  const GlyphTables& t = glyphTables(sys);
+  const size_t bytes = t.entries.size() * sizeof(t.entries[0]) + t.glyphlets.size() * sizeof(t.glyphlets[0]) +
+                       t.vertices.size() * sizeof(t.vertices[0]) + t.triangles.size() * sizeof(t.triangles[0]) +
+                       t.bands.size() * sizeof(t.bands[0]) + t.curves.size() * sizeof(t.curves[0]);
+  std::printf("device: %s\nglyphs=%u budget=%u frames=%u slowest=%.1f ms total=%.1f ms tables=%.2f MiB\n",
+              ctx.properties.deviceName, n, budget, frames, slowest, total, double(bytes) / (1 << 20));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   uint32_t labels = 10000, frames = 60, maxChars = 1000000;
   bool paragraph = false, items = false;
+  uint32_t budget = UINT32_MAX;  // --budget: UINT32_MAX when not given
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   // One argument at a time (not pairs), so that a lone --help or a trailing flag is seen
   // rather than skipped into a benchmark run.
@@ -210,7 +250,7 @@ int main(int argc, char** argv) {
       (a == "--items" ? items : paragraph) = true;
       continue;
     }
-    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max")
+    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget")
       return usage("unknown argument '" + a + "'");
     if (i + 1 >= argc) return usage(a + " needs a value");
     const char* v = argv[++i];
@@ -221,10 +261,10 @@ int main(int argc, char** argv) {
     // Whole numbers only; --frames at least 2, since the first frame of a pass is not counted.
     char* end = nullptr;
     const unsigned long n = std::strtoul(v, &end, 10);
-    const unsigned long least = a == "--frames" ? 2 : 1;
+    const unsigned long least = a == "--frames" ? 2 : a == "--budget" ? 0 : 1;
     if (!*v || *end || n < least || n > 10000000)
       return usage(a + " wants a whole number from " + std::to_string(least) + ", got '" + v + "'");
-    (a == "--labels" ? labels : a == "--frames" ? frames : maxChars) = uint32_t(n);
+    (a == "--labels" ? labels : a == "--frames" ? frames : a == "--budget" ? budget : maxChars) = uint32_t(n);
   }
   auto ctx = createContext({});
   if (!ctx) {
@@ -240,6 +280,12 @@ int main(int argc, char** argv) {
   if (!fontId) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", fontId.error().c_str());
     return 1;
+  }
+  if (budget != UINT32_MAX) {
+    const int rc = budgetBench(**ctx, **sys, *fontId, labels, budget);
+    destroyTextSystem(**ctx, **sys);
+    destroyContext(**ctx);
+    return rc;
   }
   if (items) {
     auto second = createTextSystem(**ctx, TextPipelineDesc{});

@@ -59,9 +59,11 @@ uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, u
 // when first asked for and their entries rewritten then.
 struct FontSlot {
   Font font;
-  uint32_t base = 0;           // global glyph index of the font's glyph 0
-  std::vector<uint8_t> state;  // per glyph id: 0 not built, 1 built, 2 failed (shows .notdef)
-  MeshOptions options;         // tolerance from the font's units per em
+  uint32_t base = 0;  // global glyph index of the font's glyph 0
+  // Per glyph id: 0 not built, 1 built, 2 failed (shows .notdef), 3 not built and waiting for
+  // a frame's glyph budget (the text system's; built like 0).
+  std::vector<uint8_t> state;
+  MeshOptions options;  // tolerance from the font's units per em
   // Stem darkening: every glyph of this slot is emboldened by this many font units before it is
   // built (emboldenOutline, x and y alike); 0: the font's own outlines.
   double darken = 0;
@@ -83,7 +85,7 @@ struct GlyphBuildError {
   uint32_t glyphId;
   std::string message;  // names the font and the glyph
 };
-// Builds the listed glyphs not built yet. A glyph that cannot be loaded or resolved shows
+// Builds the listed glyphs not built yet (state 0 or 3). A glyph that cannot be loaded or resolved shows
 // the font's .notdef (glyph 0) instead, and is reported once in `errors` (may be null).
 // Returns how many glyphs were built by this call.
 uint32_t buildGlyphs(GlyphTables& tables, FontSlot& slot, std::span<const uint32_t> glyphIds,

@@ -104,6 +104,9 @@ struct TextStats {
   uint32_t draws = 0;            // text draws recorded this frame (1, or 0 without text)
   uint32_t shapedThisFrame = 0;  // layouts computed (cache misses)
   uint32_t glyphsBuiltThisFrame = 0;
+  // Glyphs the frame's text needs that wait for a later frame's glyph budget (drawn as nothing
+  // until built; setGlyphBuildBudget).
+  uint32_t glyphsWaiting = 0;
   uint32_t shapes = 0;  // vector-art shapes drawn (one run each)
   // Bad input (textDiagnostics below): components skipped or drawn with U+FFFD this frame
   // (every frame while the input stays bad), and diagnostics first reported this frame.
@@ -180,6 +183,34 @@ Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, cons
 void setStemDarkening(TextSystem& system, bool on);
 bool stemDarkening(const TextSystem& system);
 
+// ---- Threads ---------------------------------------------------------------------------------
+//
+// A TextSystem is used by one thread at a time: no two calls that take the same system
+// (prepareText, recordTextSystem, measureText, prewarm*, addSystem*, the inspection calls) may
+// overlap. Two systems share nothing but the Context, whose queue Vulkan requires to be used by
+// one thread at a time (vkQueueSubmit, vkQueueWaitIdle: the glyph-table upload submits). The
+// text system starts no thread of its own: glyphs are built on the thread that calls
+// prepareText, measureText or prewarm* (docs/DESIGN.md §7).
+
+// ---- Glyph building (system/glyph_budget.cpp) ---------------------------------------------
+//
+// Glyphs are built on first use, by the prepareText whose text first needs them (and by
+// measureText). Without a budget (the default) a frame builds all it needs, so it may stall
+// for a batch of new glyphs. With one, a frame builds at most `glyphsPerFrame` glyphs (0: none;
+// measureText between two frames counts against the later one's): the rest wait, in the order
+// they were first needed, and the next frames build them first. A waiting glyph draws nothing
+// (its characters are in the frame, pointing at the empty entry its font was added with;
+// TextStats::glyphsWaiting counts the glyphs) and draws itself from the frame that builds it;
+// it never shows another glyph. prewarmText / prewarmFont build ahead of time (a loading
+// screen), whatever the budget; the next prepareText uploads what they built.
+void setGlyphBuildBudget(TextSystem& system, uint32_t glyphsPerFrame);  // UINT32_MAX: no budget
+// Builds every glyph `utf8` needs in `font` as the text system lays it out (fallback fonts
+// included; wrapping and alignment change no glyph); returns how many were built. An Error
+// names a font the system does not have.
+Expected<uint32_t> prewarmText(TextSystem& system, FontId font, std::string_view utf8);
+// Builds every glyph of the font not built yet; returns how many were built.
+Expected<uint32_t> prewarmFont(TextSystem& system, FontId font);
+
 struct TextView {
   glm::mat4 view{1.0f}, projection{1.0f};  // world -> camera, camera -> clip (Vulkan)
   glm::vec3 cameraPosition{0.0f};          // world
@@ -187,8 +218,8 @@ struct TextView {
 };
 
 // Gathers the components of `registry` (Transform::world must be up to date), lays out what
-// changed, builds glyphs not built yet (all of a frame's new glyphs in one batch, uploaded
-// before the draw: a new glyph never shows late, and one frame stalls for that one batch),
+// changed, builds glyphs not built yet (all of a frame's new glyphs in one batch, or as many as
+// the glyph budget allows, uploaded before the draw: a glyph built in a frame draws in it),
 // and fills the per-frame buffers. Then recordTextSystem records the one draw.
 // When the glyph tables cannot reach the GPU (VulkanError: out of memory, device lost) the
 // frame's characters are dropped (recordTextSystem then records nothing) and the error is

@@ -50,7 +50,7 @@ uint32_t buildGlyphs(GlyphTables& tables, FontSlot& slot, std::span<const uint32
                      std::vector<GlyphBuildError>* errors) {
   uint32_t built = 0;
   auto ensure = [&](uint32_t id) {
-    if (id >= slot.state.size() || slot.state[id] != 0) return;
+    if (id >= slot.state.size() || slot.state[id] == 1 || slot.state[id] == 2) return;  // built or failed
     Expected<GlyphletMesh> g = build(slot, id);
     if (g) {
       setGlyphEntry(tables, slot.base + id, appendGlyphData(tables, *g, slot.font.unitsPerEm));

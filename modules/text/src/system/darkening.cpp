@@ -57,9 +57,12 @@ bool stemDarkening(const TextSystem& sys) { return sys.darkening.on; }
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float sizePx, uint32_t run) {
   const auto& glyphs = cl.layout.glyphs;
   if (!sys.darkening.on || !(sizePx > 0) || glyphs.empty()) {
-    for (size_t i = 0; i < glyphs.size(); ++i)
+    uint64_t glyphlets = 0;  // a layout with glyphs that waited: what its glyphs launch now
+    for (size_t i = 0; i < glyphs.size(); ++i) {
       sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
-    return cl.glyphlets;
+      if (!cl.complete) glyphlets += sys.tables.entries[cl.globalGlyphs[i]].glyphletCount;
+    }
+    return cl.complete ? cl.glyphlets : glyphlets;
   }
   Darkening& d = sys.darkening;
   runFonts(sys, cl, sizePx);
@@ -70,8 +73,10 @@ uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float size
     const uint32_t base = sys.fonts[d.runFonts[k]]->slot.base;
     d.pending.clear();
     for (uint32_t g : cl.globalGlyphs)
-      if (fontOfGlyph(sys, g) == k && dark->state[g - base] == 0) d.pending.push_back(g - base);
-    if (!d.pending.empty()) sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, *dark, d.pending, nullptr);
+      if (fontOfGlyph(sys, g) == k &&
+          (dark->state[g - base] == kGlyphNotBuilt || dark->state[g - base] == kGlyphWaiting))
+        d.pending.push_back(g - base);
+    if (!d.pending.empty()) requestGlyphs(sys, *dark, d.pending);
   }
   uint64_t glyphlets = 0;
   for (size_t i = 0; i < glyphs.size(); ++i) {

@@ -76,10 +76,10 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
     SystemFont& f = *sys.fonts[ids[c]];
     sys.pendingGlyphs.clear();
     for (const GlyphPlacement& g : entry.layout.glyphs)
-      if (g.font == c && g.glyphId < f.slot.state.size() && f.slot.state[g.glyphId] == 0)
+      if (g.font == c && g.glyphId < f.slot.state.size() &&
+          (f.slot.state[g.glyphId] == kGlyphNotBuilt || f.slot.state[g.glyphId] == kGlyphWaiting))
         sys.pendingGlyphs.push_back(g.glyphId);
-    if (!sys.pendingGlyphs.empty())
-      sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, f.slot, sys.pendingGlyphs, nullptr);
+    if (!sys.pendingGlyphs.empty()) entry.complete &= requestGlyphs(sys, f.slot, sys.pendingGlyphs);
   }
   // Glyph ids past the font's entries would read another font's glyphs or past the tables
   // (here and in the task shader): HarfBuzz's glyph count (maxp) can exceed FreeType's (a
@@ -218,6 +218,37 @@ Expected<ArtId> addSystemSvg(TextSystem& sys, const std::string& path, std::vect
 const TextLayout& measureText(TextSystem& sys, FontId font, std::string_view utf8, float sizePx, float wrapWidthPx,
                               TextAlign align) {
   return layoutFor(sys, font, utf8, wrapWidthPx > 0 ? wrapWidthPx / sizePx : 0.0, align).layout;
+}
+
+Expected<uint32_t> prewarmText(TextSystem& sys, FontId font, std::string_view utf8) {
+  if (!fontExists(sys, font))
+    return Error{"prewarmText: font " + std::to_string(font.index) + ": not one of the system's " +
+                 std::to_string(sys.fonts.size()) + " fonts"};
+  GlyphBudget& budget = sys.glyphBudget;
+  const uint32_t left = budget.left, before = sys.stats.glyphsBuiltThisFrame;
+  budget.left = UINT32_MAX;  // outside any frame's budget
+  const CachedLayout& cl = layoutFor(sys, font, utf8, 0.0, TextAlign::Left);
+  // A layout made earlier may have left glyphs waiting.
+  thread_local std::vector<LayoutFont> chain;
+  thread_local std::vector<uint32_t> ids;
+  fontChain(sys, font, chain, ids);
+  for (const GlyphPlacement& g : cl.layout.glyphs)
+    requestGlyphs(sys, sys.fonts[ids[g.font]]->slot, std::span(&g.glyphId, 1));
+  budget.left = left;
+  return sys.stats.glyphsBuiltThisFrame - before;
+}
+
+Expected<uint32_t> prewarmFont(TextSystem& sys, FontId font) {
+  if (!fontExists(sys, font))
+    return Error{"prewarmFont: font " + std::to_string(font.index) + ": not one of the system's " +
+                 std::to_string(sys.fonts.size()) + " fonts"};
+  FontSlot& slot = sys.fonts[font.index]->slot;
+  GlyphBudget& budget = sys.glyphBudget;
+  const uint32_t left = budget.left, before = sys.stats.glyphsBuiltThisFrame;
+  budget.left = UINT32_MAX;
+  for (uint32_t id = 0; id < slot.state.size(); ++id) requestGlyphs(sys, slot, std::span(&id, 1));
+  budget.left = left;
+  return sys.stats.glyphsBuiltThisFrame - before;
 }
 
 Expected<TextMetricsPx> measureTextPx(TextSystem& sys, FontId font, std::string_view utf8, float sizePx,
@@ -580,6 +611,7 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   sys.characters.clear();
   sys.runs.clear();
   sys.entityKeys = entityKeys;
+  startGlyphBudget(sys);
   resolveFrameItems(sys, items);
   const ViewBasis vb = viewBasis(view);
   gatherWorld(sys, items, view);
@@ -588,6 +620,7 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   uploadGlyphs(ctx, sys);
   evictLayouts(sys);
   evictItemState(sys, items);
+  finishGlyphBudget(sys);
   sys.stats.runs = uint32_t(sys.runs.size());
   sys.stats.characters = uint32_t(sys.characters.size());
 }

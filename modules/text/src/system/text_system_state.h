@@ -31,6 +31,7 @@ struct CachedLayout {
   double wrapEm = 0;
   TextAlign align = TextAlign::Left;
   uint32_t invalidByte = UINT32_MAX;  // byte offset of the first invalid UTF-8 sequence of utf8
+  bool complete = true;               // no glyph was left waiting (glyphlets counts every glyph)
 };
 
 // What an item was last laid out with: checked against the item before use.
@@ -127,6 +128,23 @@ struct HudItem {
   uint32_t index = 0;     // the item's position in its span
 };
 
+// FontSlot::state of a glyph (meshtext/glyph_tables.h).
+constexpr uint8_t kGlyphNotBuilt = 0, kGlyphWaiting = 3;
+
+// The per-frame glyph budget (glyph_budget.cpp): glyphs left to build this frame, and the
+// glyphs waiting, oldest first from `next` (slots: a system font's or a darkened one, whose
+// addresses do not change).
+struct WaitingGlyph {
+  FontSlot* slot;
+  uint32_t id;
+};
+struct GlyphBudget {
+  uint32_t perFrame = UINT32_MAX;
+  uint32_t left = UINT32_MAX;
+  std::vector<WaitingGlyph> waiting;
+  size_t next = 0;
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
   std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
@@ -159,7 +177,17 @@ struct TextSystem {
   uint64_t nextHudSequence = 0;
   TextStats stats;
   Darkening darkening;
+  GlyphBudget glyphBudget;
 };
+
+// ---- Glyph budget (glyph_budget.cpp) -----------------------------------------------------------
+// Builds the glyphs of `ids` in `slot` not built yet while this frame's budget lasts; the rest
+// wait (FontSlot::state kGlyphWaiting). Returns false when any was left waiting.
+bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> ids);
+// A frame's start: the budget renewed, spent first on the glyphs waiting longest.
+void startGlyphBudget(TextSystem& sys);
+// A frame's end: TextStats::glyphsWaiting.
+void finishGlyphBudget(TextSystem& sys);
 
 // ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
 // Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on
