@@ -234,6 +234,34 @@ TEST_F(Analytic, MatchesFreeTypeUnionAtEveryPhase) {
     }
 }
 
+// 1000 px, the largest size of the measurement: two characters of each Latin and CFF font, one
+// phase upright and one at 7 degrees (the reference alone is 2.5 * 10^8 sub-pixels a glyph).
+TEST_F(Analytic, MatchesFreeTypeAt1000Px) {
+  std::mt19937 rng(1000);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double size = 1000, seven = 7 * 3.14159265358979 / 180;
+  for (const FontCase& fc : kFontCases) {
+    if (fc.joins) continue;
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, fc.font, std::string(fc.text, 2))) << fc.font;
+    auto guard = atScopeExit([&] { destroyTextScene(s); });
+    placeHud(s, size);
+    const float* m = s.runs[0].transform.m;
+    const double ox = (m[12] + 1) * s.width / 2, oy = (m[13] + 1) * s.height / 2;
+    PhaseStats st;
+    st.add(compareWithFreeType(s, size, ox + unit(rng), oy + unit(rng), 0));
+    const double rise = std::ceil(std::sin(seven) * s.width);
+    s.height += uint32_t(rise);
+    st.add(compareWithFreeType(s, size, ox + unit(rng), oy + rise + unit(rng), seven));
+    const double mean = st.meanSum / st.n;
+    std::printf("[analytic vs FreeType] %-18s %5gpx: mean %.2f%% p99 %.2f%% max %.2f%% ink %.4f (worst %.4f)\n",
+                fc.name, size, 100 * mean, 100 * st.p99, 100 * st.max, st.inkSum / st.n, st.worstInk);
+    EXPECT_LE(mean, 0.015) << fc.name;
+    EXPECT_LE(st.p99, 0.05) << fc.name;
+    EXPECT_NEAR(st.worstInk, 1.0, 0.01) << fc.name;
+  }
+}
+
 // The scene at a random size in [minSize, maxSize) px, moved by a random fraction of a pixel
 // and turned by a random angle, rendered at 1 sample with analytic anti-aliasing and `o`'s
 // other options.

@@ -154,10 +154,13 @@ Expected<GlyphOutline> loadGlyphOutline(const Font& font, uint32_t glyphId);
 // ---- Cubics to quadratics (glyph/outline.cpp) -----------------------------------------------
 
 // The curve tolerance is tied to the largest size text is drawn at: an error of at most
-// maxErrorPixels px at maxPixelsPerEm px/em (default 1/8 px at 1000 px/em = 1/8000 em).
+// maxErrorPixels px at maxPixelsPerEm px/em (default 1/16 px at 1000 px/em = 1/16000 em). A
+// boundary moved by d px changes a pixel's coverage by up to d: against FreeType's exact area of
+// Source Sans 3 at 1000 px, 1/8 px left a p99 edge error of 7%, 1/16 px leaves 3.1% for 12%
+// more glyph bytes than 1/8 (tests/gpu/test_analytic.cpp, docs/DESIGN.md §7).
 struct CurveTolerance {
   double maxPixelsPerEm = 1000;
-  double maxErrorPixels = 0.125;
+  double maxErrorPixels = 1.0 / 16;
 };
 // The tolerance in font units for a font of `unitsPerEm`.
 double curveToleranceUnits(double unitsPerEm, const CurveTolerance& tolerance = {});
