@@ -296,6 +296,31 @@ TEST(PerfBench, QuickRunReportsEveryPathAndN) {
     }
 }
 
+// --darken on: path (a) draws the darkened glyphs of the page's size (their tables come on top of
+// the plain ones), off: the plain ones.
+TEST(PerfBench, DarkenDrawsDarkenedGlyphs) {
+  const char* bench = std::getenv("MESHTEXT_BENCH");
+  double bytes[2] = {};
+  for (int on = 0; on < 2; ++on) {
+    const std::string json = outputDir() + "/bench_darken_" + std::to_string(on) + ".json";
+    std::remove(json.c_str());
+    const std::string cmd = std::string(bench ? bench : MESHTEXT_BENCH_EXE) +
+                            " --paths a --scene page --width 320 --height 120 --sizes 12 --frames 2 --min-ms 0 "
+                            "--warmup 1 --validation --darken " +
+                            (on ? "on" : "off") + " --json " + json + " > " + outputDir() + "/bench_darken.txt 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (output in bench_darken.txt)";
+    std::ifstream in(json);
+    ASSERT_TRUE(in) << json;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("darken").get<bool>(), on == 1);
+    EXPECT_EQ(j.at("validation_messages").get<int>(), 0);
+    ASSERT_EQ(j.at("results").size(), 1u);
+    bytes[on] = j.at("results")[0].at("glyph_bytes").get<double>();
+  }
+  std::printf("[darken] glyph bytes off %.0f, on %.0f\n", bytes[0], bytes[1]);
+  EXPECT_GT(bytes[1], bytes[0] * 1.5);  // the darkened copy of every corpus glyph
+}
+
 // --min-ms: measured frames go on past --frames until they span the time asked for.
 TEST(PerfBench, MinimumTimeMeasuresMoreFrames) {
   const std::string json = outputDir() + "/bench_min_ms.json";

@@ -61,6 +61,7 @@ struct Args {
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
+  bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   std::string json, chart, command;
 };
 
@@ -107,6 +108,9 @@ constexpr const char* kUsage =
     "                            (default auto)\n"
     "  --pack on|off             (a): several one-glyphlet characters per mesh workgroup, or one glyphlet each\n"
     "                            (default on)\n"
+    "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
+    "                            amount for their size, as the text system's setStemDarkening does (world\n"
+    "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -206,12 +210,17 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
+    } else if (f == "--darken") {
+      const std::string v = value();
+      if (v != "on" && v != "off") usage("--darken is on or off, got '" + v + "'");
+      a.darken = v == "on";
     } else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
     else if (f == "--chart") a.chart = value();
     else usage("unknown argument '" + f + "'");
   }
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
+  if (a.darken && a.paths != "a") usage("--darken on applies to path (a) only: add --paths a");
   return a;
 }
 
@@ -230,6 +239,7 @@ struct Scene {
   std::vector<gpu::GpuCharacter> characters;
   std::vector<gpu::GpuRun> runs;
   std::vector<uint32_t> runSlots;  // size index of each run (path (d))
+  std::vector<float> runSizes;     // px per em of each HUD run, 0 for world labels (--darken)
   uint64_t emptyCharacters = 0;    // spaces: characters without outline
 };
 
@@ -262,6 +272,7 @@ Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& siz
     const float color[4] = {grey, grey, grey, 1};
     s.runs.push_back(hudRun(float(margin), float(baseline), size, width, height, color, 0.5f));
     s.runSlots.push_back(slot);
+    s.runSizes.push_back(size);
     const double limit = (width - 2 * margin) / size;
     double x = 0;
     while (s.characters.size() < n) {
@@ -303,6 +314,7 @@ Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, con
     }
     s.runs.push_back(run);
     s.runSlots.push_back(0);
+    s.runSizes.push_back(0);
   }
   // The HUD on top of everything: depth slice 0 (strict LESS against the labels' depths).
   Scene hud = buildScene(corpus, UINT64_MAX, {16.0f}, width, height, emptyGlyph, false, 20);
@@ -314,8 +326,34 @@ Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, con
   }
   s.runs.insert(s.runs.end(), hud.runs.begin(), hud.runs.end());
   s.runSlots.insert(s.runSlots.end(), hud.runSlots.begin(), hud.runSlots.end());
+  s.runSizes.insert(s.runSizes.end(), hud.runSizes.begin(), hud.runSizes.end());
   s.emptyCharacters += hud.emptyCharacters;
   return s;
+}
+
+// --darken: every HUD run's characters moved to the darkened slot of its size (built on first
+// use, as the text system does per font and whole pixel size; sizes the curve leaves plain and
+// world labels keep the plain glyphs). `bases` holds the darkened slots made so far, as (ppem,
+// the slot's global glyph base).
+void darkenScene(Scene& s, GlyphTables& tables, const FontSlot& plain, const std::vector<uint32_t>& glyphIds,
+                 std::vector<std::pair<uint32_t, uint32_t>>& bases) {
+  const double stem = fontStemWidth(plain.font).units;
+  std::vector<uint32_t> runShift(s.runs.size(), 0);
+  for (size_t r = 0; r < s.runs.size(); ++r) {
+    const uint32_t ppem = s.runSizes[r] > 0 ? darkeningPpem(s.runSizes[r], stem, plain.font.unitsPerEm) : 0;
+    if (ppem == 0) continue;
+    auto it = std::find_if(bases.begin(), bases.end(), [&](const auto& b) { return b.first == ppem; });
+    if (it == bases.end()) {
+      FontSlot dark = addDarkenedFont(tables, plain, stem, ppem);
+      std::vector<GlyphBuildError> errors;
+      buildGlyphs(tables, dark, glyphIds, &errors);
+      for (const GlyphBuildError& e : errors)
+        std::fprintf(stderr, "meshtext-bench: %s (darkened, drawn as .notdef)\n", e.message.c_str());
+      it = bases.insert(bases.end(), {ppem, dark.base});
+    }
+    runShift[r] = it->second - plain.base;
+  }
+  for (gpu::GpuCharacter& c : s.characters) c.glyph += runShift[c.run];
 }
 
 struct Stats {
@@ -495,12 +533,12 @@ int main(int argc, char** argv) {
   const VkDeviceSize targetBytes = target->color.bytes + target->resolve.bytes + target->depth.bytes;
   std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux (target %.1f MiB), scene %s, >= %u frames and >= %.0f ms "
               "(at most %u frames) after %u warm-up, 2 in flight, (a) AA %s, (b)-(c) AA %s, (a) (u,v) from %s, "
-              "glyphlets %s\n",
+              "glyphlets %s%s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa,
               double(targetBytes) / (1 << 20), args.scene.c_str(), args.frames, args.minMs, kMaxFrames, args.warmup,
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
-              args.pack ? "packed" : "one per mesh workgroup");
+              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -514,9 +552,15 @@ int main(int argc, char** argv) {
     fixedScene = buildScene(corpus, UINT64_MAX, {args.sizes[0]}, args.width, args.height, emptyGlyph, false);
   if (args.scene == "labels") fixedScene = buildLabelScene(corpus, args.width, args.height, emptyGlyph);
   if (args.scene != "wrap") ns = {fixedScene.characters.size()};
+  std::vector<std::pair<uint32_t, uint32_t>> darkBases;  // --darken: (ppem, slot base)
   for (uint64_t n : ns) {
-    const Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
-                                             : fixedScene;
+    Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
+                                       : fixedScene;
+    if (args.darken) {
+      darkenScene(scene, tables, slot, distinct, darkBases);
+      syncGlyphTables(ctx, gpuTables, tables);
+      std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
+    }
     if (args.paths.find('a') != std::string::npos) {
       // What (a) launches (nothing is culled: the scene lies in the canvas).
       const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
@@ -703,6 +747,7 @@ int main(int argc, char** argv) {
                      {"width", args.width},
                      {"height", args.height},
                      {"msaa", args.msaa},
+                     {"darken", args.darken},
                      {"frames", args.frames},
                      {"min_measured_ms", args.minMs},
                      {"warmup", args.warmup},
