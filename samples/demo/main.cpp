@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   TextPipelineDesc pd;
   pd.samples = desc.samples;
   pd.path = defaultBarycentricPath(c);
-  pd.antiAliasing = defaultAntiAliasing(c);
+  pd.antiAliasing = AntiAliasing::Auto;  // at 4x: defaultMsaaAntiAliasing
   auto pipeline = createTextPipeline(c, pd);
   if (!mesh || !pipeline) {
     std::fprintf(stderr, "meshtext-demo: %s\n", !mesh ? mesh.error().c_str() : pipeline.error().c_str());

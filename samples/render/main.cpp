@@ -77,7 +77,8 @@ constexpr const char* kUsage =
     "  --aa auto|shading|mask|analytic\n"
     "                              shading: per-sample invocations; mask: one per pixel writing gl_SampleMask;\n"
     "                              analytic: one quad per glyph, the exact area of each pixel (any --msaa, 1\n"
-    "                              included); auto: mask on GPUs, shading on CPU devices (default auto)\n"
+    "                              included); auto: analytic at --msaa 1, else mask on GPUs and shading on CPU\n"
+    "                              devices (defaultAntiAliasing; --path vertex: mask or shading) (default auto)\n"
     "  --compositing srgb|linear   srgb: blend in sRGB-encoded values (UNORM target), as FreeType-based toolkits,\n"
     "                              browsers and librsvg do; linear: in linear light (sRGB target) (default srgb)\n"
     "  --darken on|off             stem darkening: glyphs emboldened by FreeType's CFF darkening amount for the\n"
@@ -267,7 +268,7 @@ int main(int argc, char** argv) {
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.compositing = args.compositing;
-  pd.antiAliasing = args.aa == "auto"       ? defaultAntiAliasing(c)
+  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
                     : args.aa == "mask"     ? AntiAliasing::SampleMask
                     : args.aa == "analytic" ? AntiAliasing::Analytic
                                             : AntiAliasing::SampleShading;

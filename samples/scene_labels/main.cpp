@@ -233,7 +233,7 @@ constexpr const char* kUsage =
     "  --size WxH          the window or image in pixels (default 960x540)\n"
     "  --msaa N            samples per pixel: 1, 2, 4 or 8, as the device offers (default 4)\n"
     "  --aa MODE           the text's anti-aliasing: shading, mask, analytic (exact area, any --msaa) or auto\n"
-    "                      (mask on GPUs, shading on CPU devices) (default auto)\n"
+    "                      (analytic at --msaa 1, else mask on GPUs and shading on CPU devices) (default auto)\n"
     "  --compositing C     srgb: text blends in sRGB-encoded values (UNORM target), linear: in linear light\n"
     "                      (sRGB target; with --capture only) (default srgb)\n"
     "  --darken on|off     stem darkening of HUD text and screen-sized labels, FreeType's CFF curve (default off)\n"
@@ -352,7 +352,7 @@ int main(int argc, char** argv) {
   textDesc.depthFormat = desc.depthFormat;
   textDesc.samples = desc.samples;
   textDesc.path = defaultBarycentricPath(ctx);
-  textDesc.antiAliasing = opt.aa == "auto"       ? defaultAntiAliasing(ctx)
+  textDesc.antiAliasing = opt.aa == "auto"       ? AntiAliasing::Auto
                           : opt.aa == "mask"     ? AntiAliasing::SampleMask
                           : opt.aa == "analytic" ? AntiAliasing::Analytic
                                                  : AntiAliasing::SampleShading;

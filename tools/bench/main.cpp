@@ -56,7 +56,7 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing); analytic: (a)
+  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultMsaaAntiAliasing); analytic: (a)
   std::string scene = "wrap";  // wrap | page | labels
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
@@ -477,7 +477,7 @@ int main(int argc, char** argv) {
   // (a), (b) and (c) run the same per-sample test in the same anti-aliasing mode, the faster
   // one on this device unless --aa says otherwise (docs/DESIGN.md §1 asks to measure both; a
   // baseline in the slower mode would be a weakened baseline). (d) shades once per pixel.
-  pd.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(ctx)
+  pd.antiAliasing = args.aa == "auto"   ? defaultMsaaAntiAliasing(ctx)
                     : args.aa == "mask" ? AntiAliasing::SampleMask
                                         : AntiAliasing::SampleShading;
   const bool sampleMask = pd.antiAliasing == AntiAliasing::SampleMask;

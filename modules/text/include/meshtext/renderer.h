@@ -58,10 +58,13 @@ enum class AntiAliasing : uint8_t {
   // the pixel from the glyph's resolved boundary (docs/DESIGN.md §1): FreeType's coverage at
   // one sample, at any sample count (every sample gets the pixel's coverage).
   Analytic,
+  // Chosen by createTextPipeline for the device and the target (defaultAntiAliasing below).
+  Auto,
 };
-// SampleMask on GPUs (the faster on the H100), SampleShading on CPU devices (on lavapipe neither
-// wins clearly from 10^4 characters; the earlier default is kept, docs/DESIGN.md §1).
-inline AntiAliasing defaultAntiAliasing(const Context& ctx) {
+// The per-sample mode of MSAA targets: SampleMask on GPUs (the faster on the NVIDIA GPU),
+// SampleShading on CPU devices (on lavapipe neither wins clearly from 10^4 characters; the
+// earlier default is kept, docs/DESIGN.md §1).
+inline AntiAliasing defaultMsaaAntiAliasing(const Context& ctx) {
   return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? AntiAliasing::SampleShading
                                                                   : AntiAliasing::SampleMask;
 }
@@ -85,12 +88,22 @@ inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
   return compositing == Compositing::Linear || blendsInLinearLight(colorFormat);
 }
 
+struct TextPipelineDesc;
+// What AntiAliasing::Auto becomes for `desc` on this device (docs/DESIGN.md §1, "Defaults"):
+//   1 sample: Analytic (the per-sample modes have one coverage level there: aliased text);
+//   Compositing::Srgb on a target that blends in linear light: Analytic (the only mode that can
+//     correct the coverage; the others are refused there);
+//   else (MSAA): defaultMsaaAntiAliasing, Loop-Blinn triangles tested per sample (on the
+//     NVIDIA GPU the faster for every scene of meshtext-bench, docs/PERFORMANCE.md).
+// A mode other than Auto is returned as it is.
+AntiAliasing defaultAntiAliasing(const Context& ctx, const TextPipelineDesc& desc);
+
 struct TextPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
-  BarycentricPath path = BarycentricPath::Emulated;         // defaultBarycentricPath(ctx): the faster
-  AntiAliasing antiAliasing = AntiAliasing::SampleShading;  // defaultAntiAliasing(ctx): the faster
+  BarycentricPath path = BarycentricPath::Emulated;  // defaultBarycentricPath(ctx): the faster
+  AntiAliasing antiAliasing = AntiAliasing::Auto;    // resolved by createTextPipeline (defaultAntiAliasing)
   // Several one-glyphlet characters share a mesh workgroup while their vertices and
   // triangles fit its outputs (text.task.glsl); false gives every glyphlet its own (the
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).

@@ -48,8 +48,11 @@ Status setIndirectGlyph(IndirectTables& t, uint32_t index, const GlyphMesh& mesh
   return Ok{};
 }
 
-Expected<IndirectRenderer> createIndirectRenderer(const Context& ctx, const TextPipelineDesc& desc,
+Expected<IndirectRenderer> createIndirectRenderer(const Context& ctx, const TextPipelineDesc& requested,
                                                   const IndirectTables& tables) {
+  // Auto: the per-sample mode of the device (the indirect path has no analytic mode).
+  TextPipelineDesc desc = requested;
+  if (desc.antiAliasing == AntiAliasing::Auto) desc.antiAliasing = defaultMsaaAntiAliasing(ctx);
   if (!ctx.features.multiDrawIndirect)
     return Error{std::string(ctx.properties.deviceName) + " lacks multiDrawIndirect or drawIndirectFirstInstance"};
   if (!(ctx.limits.colorSampleCounts & desc.samples))

@@ -27,7 +27,16 @@ constexpr VkShaderStageFlags kTextPushStages = VK_SHADER_STAGE_TASK_BIT_EXT | VK
                                                VK_SHADER_STAGE_FRAGMENT_BIT;
 }  // namespace
 
-Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc) {
+AntiAliasing defaultAntiAliasing(const Context& ctx, const TextPipelineDesc& desc) {
+  if (desc.antiAliasing != AntiAliasing::Auto) return desc.antiAliasing;
+  if (desc.samples == VK_SAMPLE_COUNT_1_BIT) return AntiAliasing::Analytic;
+  if (desc.compositing == Compositing::Srgb && blendsInLinearLight(desc.colorFormat)) return AntiAliasing::Analytic;
+  return defaultMsaaAntiAliasing(ctx);
+}
+
+Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& requested) {
+  TextPipelineDesc desc = requested;
+  desc.antiAliasing = defaultAntiAliasing(ctx, requested);
   const bool bary = desc.path == BarycentricPath::Extension;
   if (bary && !ctx.features.barycentrics)
     return Error{std::string(ctx.properties.deviceName) + " has no VK_KHR_fragment_shader_barycentric"};
