@@ -24,6 +24,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   # gpu/: glyph tables (CPU and GPU), the mesh-shader pipeline, the indirect vertex path
   src/gpu/glyph_tables.cpp
   src/gpu/glyph_cache.cpp
+  src/gpu/joins.cpp
   src/gpu/gpu_tables.cpp
   src/gpu/mesh_renderer.cpp
   src/gpu/indirect_renderer.cpp

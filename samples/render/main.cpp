@@ -295,7 +295,12 @@ int main(int argc, char** argv) {
     appendHudArt(art, fitViewBox(art, width, height), 1.0f, linearColors, width, height, 0.9f,
                  0.3f / float(art.colors.size() + 1), chars, runs);
   }
+  const size_t textStart = chars.size();
   chars.insert(chars.end(), textChars.begin(), textChars.end());
+  // Analytic: glyphs that overlap (joins) drawn as their join variants, so they sum to the union.
+  JoinVariants joins;
+  if (defaultAntiAliasing(c, pd) == AntiAliasing::Analytic)
+    applyJoinVariants(tables, joins, std::span(chars).subspan(textStart));
 
   GpuGlyphTables gpuTables;
   TextPipeline pipeline;

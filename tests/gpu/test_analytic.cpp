@@ -225,10 +225,7 @@ TEST_F(Analytic, MatchesFreeTypeUnionAtEveryPhase) {
       std::printf("[analytic vs FreeType] %-18s %5gpx: mean %.2f%% p99 %.2f%% max %.2f%% ink %.4f (worst %.4f)\n",
                   fc.name, size, 100 * mean, 100 * st.p99, 100 * st.max, ink, st.worstInk);
       EXPECT_LE(mean, 0.015) << fc.name << " " << size << "px";
-      // Where joined glyphs overlap, the sum of their coverages counts the overlap twice
-      // before the clamp to 1 (docs/DESIGN.md §7): the mean holds, single pixels at the joins
-      // and the ink do not (Noto Sans Arabic: p99 up to 31%, ink up to +2.5%).
-      if (fc.joins) continue;
+      // Joined glyphs overlap: their join variants (applyJoinVariants) make the sum the union.
       EXPECT_LE(st.p99, 0.05) << fc.name << " " << size << "px";
       EXPECT_NEAR(st.worstInk, 1.0, 0.01) << fc.name << " " << size << "px";
     }
@@ -361,6 +358,42 @@ TEST_F(Analytic, SrgbCompositingOnSrgbTargetsMatchesUnorm) {
 
 // Glyphs pushed into each other and a combining mark over its base, at 50% alpha: no pixel is
 // darker than one blend of the union.
+// A translucent run whose glyphs overlap (squeezed Latin, Arabic joins, the Devanagari
+// headline) against FreeType's union at the same opacity: never darker (an overlap blended or
+// counted twice), nor lighter, by more than 2/255; without join variants the overlaps show.
+TEST_F(Analytic, TranslucentOverlapsMatchTheUnion) {
+  for (const FontCase& fc : kFontCases) {
+    if (!fc.joins && std::string(fc.name) != "DejaVuSerif") continue;
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, fc.font, fc.text)) << fc.font;
+    auto guard = atScopeExit([&] { destroyTextScene(s); });
+    if (!fc.joins)
+      for (auto& c : s.text.characters) c.pen.x *= 0.8f;
+    placeHud(s, 40);
+    const std::vector<uint8_t> ref = freetypeCoverage(s);
+    RenderOptions o;
+    o.samples = VK_SAMPLE_COUNT_1_BIT;
+    o.antiAliasing = AntiAliasing::Analytic;
+    o.color[3] = 0.5f;
+    int darker[2] = {}, lighter[2] = {};
+    for (int joins = 1; joins >= 0; --joins) {
+      o.joinVariants = joins == 1;
+      const auto img = renderTextScene(s, o);
+      for (size_t i = 0; i < img.size(); ++i) {
+        const double expect = 255.0 * (1.0 - 0.5 * (1.0 - ref[i] / 255.0));  // the union at 50%
+        darker[joins] = std::max(darker[joins], int(std::lround(expect - img[i])));
+        lighter[joins] = std::max(lighter[joins], int(std::lround(img[i] - expect)));
+      }
+    }
+    std::printf("[analytic translucent] %-18s darkest %d/255 under the union (%d without join variants), "
+                "lightest %d/255 over\n",
+                fc.name, darker[1], darker[0], lighter[1]);
+    EXPECT_LE(darker[1], 2) << fc.name;
+    EXPECT_LE(lighter[1], 2) << fc.name;
+    EXPECT_GT(darker[0], 8) << fc.name << ": the scene has no overlap to test";
+  }
+}
+
 TEST_F(Analytic, TranslucentRunBlendsOnce) {
   TextScene s;
   ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSerif, "Wolf AVA fi a\xCC\x88\xCC\x81"));

@@ -136,7 +136,11 @@ void placePerspective(TextScene& s, uint32_t width, uint32_t height) {
 }
 
 std::vector<uint8_t> renderTextScene(TextScene& s, const RenderOptions& o) {
-  return renderText(*s.ctx, s.gpu, s.baseline, s.text.characters, s.runs, s.width, s.height, o);
+  if (o.antiAliasing != AntiAliasing::Analytic || !o.joinVariants || o.vertexBaseline)
+    return renderText(*s.ctx, s.gpu, s.baseline, s.text.characters, s.runs, s.width, s.height, o);
+  s.joined = s.text.characters;
+  if (applyJoinVariants(s.tables, s.joins, s.joined) > 0) syncGlyphTables(*s.ctx, s.gpu, s.tables);
+  return renderText(*s.ctx, s.gpu, s.baseline, s.joined, s.runs, s.width, s.height, o);
 }
 
 std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const BaselineTables& baselineTables,

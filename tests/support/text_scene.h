@@ -36,8 +36,10 @@ struct TextScene {
     std::vector<gpu::GpuCharacter> characters;  // the layout as run 0
     std::vector<uint32_t> glyphIds;             // the font's glyph id of each character
   } text;
-  std::vector<GlyphOutline> outlines;  // by glyph id, loaded for the glyphs the text uses
-  std::vector<gpu::GpuRun> runs;       // runs[0]: the string's placement
+  JoinVariants joins;                     // the join variants renderTextScene made (analytic runs)
+  std::vector<gpu::GpuCharacter> joined;  // scratch: text.characters with join variants
+  std::vector<GlyphOutline> outlines;     // by glyph id, loaded for the glyphs the text uses
+  std::vector<gpu::GpuRun> runs;          // runs[0]: the string's placement
   uint32_t width = 0, height = 0;
 };
 
@@ -63,6 +65,9 @@ struct RenderOptions {
   bool depth = true;              // false: no depth attachment (every fragment blends)
   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   Compositing compositing = Compositing::Srgb;
+  // Analytic: the characters drawn with join variants (applyJoinVariants), as the text system
+  // draws them; false: the plain glyphs (overlaps counted twice).
+  bool joinVariants = true;
   float background = 1;  // grey level of the clear colour (0 or 1 read the same in any encoding)
 };
 // Black text on white into an UNORM target; returns the red channel (255 = background).

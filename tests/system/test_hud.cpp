@@ -171,6 +171,39 @@ TEST_F(HudTest, ClipRectanglesInEveryAntiAliasingMode) {
   }
 }
 
+// Joined glyphs (an Arabic word) drawn by an analytic system use their join variants (entries
+// appended past the fonts' glyphs, meshtext/glyph_tables.h), darkened ones too; MSAA systems,
+// whose samples cover the union anyway, draw the plain glyphs and make no variants.
+TEST_F(HudTest, AnalyticSystemsDrawJoinedGlyphsAsTheirUnion) {
+  const std::string word = "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7";  // U+0645 U+0631 U+062D U+0628 U+0627
+  for (bool darken : {false, true}) {
+    size_t entries[2] = {};
+    for (AntiAliasing aa : {AntiAliasing::SampleShading, AntiAliasing::Analytic}) {
+      makeSystem(aa);
+      setStemDarkening(*sys, darken);
+      Expected<FontId> arabic = addSystemFont(*sys, fonts::kNotoSansArabic);
+      ASSERT_TRUE(arabic) << arabic.error();
+      registry = Registry{};
+      Text& t = add<Text>(registry, createEntity(registry));
+      t.utf8 = word;
+      t.font = *arabic;
+      t.sizePx = 12;
+      (void)render();
+      const bool analytic = aa == AntiAliasing::Analytic;
+      entries[analytic] = glyphTables(*sys).entries.size();
+      if (darken) continue;
+      uint32_t variants = 0;
+      const size_t fontEnd = fontSlot(*sys, *arabic).base + fontSlot(*sys, *arabic).state.size();
+      for (const gpu::GpuCharacter& c : frameCharacters(*sys)) variants += c.glyph >= fontEnd;
+      std::printf("[joins] aa=%d: %u of %zu characters drawn as join variants\n", int(aa), variants,
+                  frameCharacters(*sys).size());
+      EXPECT_EQ(variants > 0, analytic);
+    }
+    std::printf("[joins] darken=%d: %zu entries (MSAA), %zu (analytic)\n", int(darken), entries[0], entries[1]);
+    EXPECT_GT(entries[1], entries[0]) << "darken " << darken;
+  }
+}
+
 // Each shape's colour times the tint, component by component (sRGB, straight alpha), over
 // black: white becomes the tint, orange (255, 128, 0) its product; alpha scales both.
 TEST_F(HudTest, TintMultipliesEveryShapesColour) {

@@ -51,7 +51,9 @@ struct Contour {
   std::vector<Segment> segments;
 };
 
-enum class FillRule : uint8_t { NonZero, EvenOdd };
+// NonZero and EvenOdd as TrueType, CFF and SVG define them; Positive fills where the winding
+// number is above 0 (an outline minus reversed contours: a difference of two resolved regions).
+enum class FillRule : uint8_t { NonZero, EvenOdd, Positive };
 
 struct Outline {
   std::vector<Contour> contours;

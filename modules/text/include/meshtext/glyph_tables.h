@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "meshtext/glyph.h"
@@ -88,5 +89,33 @@ struct GlyphBuildError {
 // Returns how many glyphs were built by this call.
 uint32_t buildGlyphs(GlyphTables& tables, FontSlot& slot, std::span<const uint32_t> glyphIds,
                      std::vector<GlyphBuildError>* errors);
+
+// ---- Glyphs that overlap in a run (gpu/joins.cpp, docs/DESIGN.md §1 "Overlapping glyphs") --
+
+// Analytic anti-aliasing sums, at a pixel, the coverage of the run's glyphs that reach it
+// (MT_ANALYTIC_NEIGHBOURS): the area of their union where they do not overlap, but an overlap
+// (an Arabic join, a Devanagari headline, a script font's connection) is counted twice. A join
+// variant of a character's glyph is that glyph minus the glyphs of the next
+// MT_ANALYTIC_NEIGHBOURS characters of its run that overlap it, at their offsets: the variants
+// of a run are disjoint and together fill the union, so their sum is its exact area. A variant
+// is an entry of its own, appended to the tables like a glyph (triangles for the MSAA paths,
+// bands for the analytic one), and cached by the glyphs and their offsets.
+struct JoinVariants {
+  // Key: the glyph, then each overlapping neighbour's glyph and offset (float bits); value:
+  // the variant's global index, or the glyph itself where the ink does not overlap.
+  std::unordered_map<std::string, uint32_t> byKey;
+  uint32_t built = 0;   // variants made
+  uint32_t failed = 0;  // differences that could not be resolved (the plain glyph is kept)
+  std::string key;      // scratch
+};
+
+// The glyph's resolved boundary as the tables hold it (each curve once, glyph-local font units).
+void glyphBoundary(const GlyphTables& tables, uint32_t globalIndex, std::vector<BoundaryCurve>& out);
+
+// For `characters`, all of one run and in the run's order (pens in em of the run's space), the
+// glyph of each character that overlaps a glyph of the next MT_ANALYTIC_NEIGHBOURS characters is
+// replaced by its join variant (built on first use; the glyphs must be built). Returns the
+// number of characters changed.
+uint32_t applyJoinVariants(GlyphTables& tables, JoinVariants& variants, std::span<gpu::GpuCharacter> characters);
 
 }  // namespace meshtext

@@ -277,7 +277,9 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   return w;
 }
 
-bool filled(int w, FillRule rule) { return rule == FillRule::NonZero ? w != 0 : (w & 1) != 0; }
+bool filled(int w, FillRule rule) {
+  return rule == FillRule::NonZero ? w != 0 : rule == FillRule::EvenOdd ? (w & 1) != 0 : w > 0;
+}
 
 // Step 1: every pair of pieces whose boxes (widened by eps) overlap is intersected; the points
 // found go into `points`, and each piece gets a Split per point in its interior. An Error when

@@ -57,10 +57,12 @@ bool stemDarkening(const TextSystem& sys) { return sys.darkening.on; }
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float sizePx, uint32_t run) {
   const auto& glyphs = cl.layout.glyphs;
   if (!sys.darkening.on || !(sizePx > 0) || glyphs.empty()) {
+    const std::vector<uint32_t>& ids = cl.joinedGlyphs.empty() ? cl.globalGlyphs : cl.joinedGlyphs;
     for (size_t i = 0; i < glyphs.size(); ++i)
-      sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
+      sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, ids[i], run});
     return cl.glyphlets;
   }
+  const size_t first = sys.characters.size();
   Darkening& d = sys.darkening;
   runFonts(sys, cl, sizePx);
   // Build what is new, one batch per darkened slot (buildGlyphs shows .notdef for failures).
@@ -80,8 +82,11 @@ uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float size
     if (k < d.runFonts.size() && d.runSlots[k])
       global = d.runSlots[k]->base + (global - sys.fonts[d.runFonts[k]]->slot.base);
     sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, global, run});
-    glyphlets += sys.tables.entries[global].glyphletCount;
   }
+  // The darkened glyphs overlap as the plain ones do: their variants, found per frame (cached).
+  joinRunCharacters(sys, first);
+  for (size_t i = first; i < sys.characters.size(); ++i)
+    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   return glyphlets;
 }
 

@@ -41,6 +41,21 @@ void fontChain(const TextSystem& sys, FontId font, std::vector<LayoutFont>& chai
   }
 }
 
+// Analytic pipelines: the layout's glyphs with join variants where they overlap, once per layout
+// (variants depend only on the glyphs and their offsets in em, not on size or placement).
+void joinLayoutGlyphs(TextSystem& sys, CachedLayout& entry) {
+  if (sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic) return;
+  std::vector<gpu::GpuCharacter>& chars = sys.joinScratch;
+  chars.clear();
+  for (size_t i = 0; i < entry.globalGlyphs.size(); ++i) {
+    const GlyphPlacement& g = entry.layout.glyphs[i];
+    chars.push_back({{float(g.x), float(g.y)}, entry.globalGlyphs[i], 0});
+  }
+  if (applyJoinVariants(sys.tables, sys.joins, chars) == 0) return;
+  entry.joinedGlyphs.clear();
+  for (const gpu::GpuCharacter& c : chars) entry.joinedGlyphs.push_back(c.glyph);
+}
+
 // The cached layout of a string; lays it out (and builds its glyphs) on a miss.
 CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, double wrapEm, TextAlign align) {
   std::string& key = sys.key;
@@ -88,7 +103,9 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
     const FontSlot& slot = sys.fonts[ids[g.font]]->slot;
     entry.globalGlyphs.push_back(slot.base + (g.glyphId < slot.state.size() ? g.glyphId : 0));
   }
-  for (uint32_t g : entry.globalGlyphs) entry.glyphlets += sys.tables.entries[g].glyphletCount;
+  joinLayoutGlyphs(sys, entry);
+  for (uint32_t g : entry.joinedGlyphs.empty() ? entry.globalGlyphs : entry.joinedGlyphs)
+    entry.glyphlets += sys.tables.entries[g].glyphletCount;
   sys.stats.shapedThisFrame++;
   return sys.cache.emplace(key, std::move(entry)).first->second;
 }
@@ -161,6 +178,11 @@ const ArtSlot* artFor(const TextSystem& sys, ArtId id) {
 }
 
 }  // namespace
+
+void joinRunCharacters(TextSystem& sys, size_t first) {
+  if (sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic || sys.characters.size() - first < 2) return;
+  applyJoinVariants(sys.tables, sys.joins, std::span(sys.characters).subspan(first));
+}
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
 

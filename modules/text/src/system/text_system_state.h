@@ -21,7 +21,10 @@ struct SystemFont {
 struct CachedLayout {
   TextLayout layout;
   std::vector<uint32_t> globalGlyphs;  // per layout glyph: the global glyph index
-  uint64_t glyphlets = 0;              // launched by the whole layout (statistics)
+  // Analytic pipelines: globalGlyphs with join variants where glyphs overlap (applyJoinVariants);
+  // empty when none changed.
+  std::vector<uint32_t> joinedGlyphs;
+  uint64_t glyphlets = 0;  // launched by the whole layout (statistics)
   uint64_t lastUsedFrame = 0;
   // What it was laid out for (components' memos compare against these).
   std::string utf8;
@@ -121,7 +124,14 @@ struct TextSystem {
   uint64_t nextHudSequence = 0;
   TextStats stats;
   Darkening darkening;
+  JoinVariants joins;                          // analytic pipelines: glyphs that overlap in a run
+  std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 };
+
+// ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
+// With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their
+// join variants (meshtext/glyph_tables.h); otherwise nothing happens.
+void joinRunCharacters(TextSystem& sys, size_t first);
 
 // ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
 // Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on
