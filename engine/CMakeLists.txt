@@ -2,6 +2,7 @@
 # transforms and cameras. It knows nothing of text (docs/DESIGN.md §5).
 add_library(meshtext_engine ${MESHTEXT_LIBRARY_TYPE}
   src/context.cpp
+  src/external.cpp
   src/resources.cpp
   src/frames.cpp
   src/pipelines.cpp

@@ -13,9 +13,12 @@
 #include <cstring>
 #include <sstream>
 
+#include "context_steps.h"
 #include "meshtext/engine.h"
 
 namespace meshtext {
+
+using detail::loadInto;
 
 namespace {
 
@@ -110,11 +113,6 @@ Candidate inspect(const VulkanFunctions& vk, VkPhysicalDevice pd) {
   if (!found) missing.push_back("a graphics queue");
   for (size_t i = 0; i < missing.size(); ++i) c.missing += (i ? ", " : "") + missing[i];
   return c;
-}
-
-template <class T>
-void loadInto(T& slot, PFN_vkVoidFunction fn) {
-  slot = reinterpret_cast<T>(fn);
 }
 
 // ---- The steps of createContext (docs/CONTRIBUTING.md §13), in the order it runs them -------
@@ -276,33 +274,6 @@ struct DeviceCapabilities {
   std::string driverName;  // VkPhysicalDeviceDriverProperties driverName + driverInfo
 };
 
-// The mesh-shader and core limits the engine sizes its work by, copied into DeviceLimits.
-DeviceLimits deviceLimits(const VkPhysicalDeviceMeshShaderPropertiesEXT& meshProps, const VkPhysicalDeviceLimits& dl) {
-  DeviceLimits L;
-  L.maxTaskWorkGroupInvocations = meshProps.maxTaskWorkGroupInvocations;
-  L.maxTaskWorkGroupTotalCount = meshProps.maxTaskWorkGroupTotalCount;
-  L.maxTaskPayloadSize = meshProps.maxTaskPayloadSize;
-  L.maxMeshWorkGroupInvocations = meshProps.maxMeshWorkGroupInvocations;
-  L.maxMeshWorkGroupTotalCount = meshProps.maxMeshWorkGroupTotalCount;
-  for (int i = 0; i < 3; ++i) {
-    L.maxTaskWorkGroupCount[i] = meshProps.maxTaskWorkGroupCount[i];
-    L.maxMeshWorkGroupCount[i] = meshProps.maxMeshWorkGroupCount[i];
-  }
-  L.maxMeshOutputVertices = meshProps.maxMeshOutputVertices;
-  L.maxMeshOutputPrimitives = meshProps.maxMeshOutputPrimitives;
-  L.maxPreferredTaskWorkGroupInvocations = meshProps.maxPreferredTaskWorkGroupInvocations;
-  L.maxPreferredMeshWorkGroupInvocations = meshProps.maxPreferredMeshWorkGroupInvocations;
-  L.prefersLocalInvocationVertexOutput = meshProps.prefersLocalInvocationVertexOutput;
-  L.prefersLocalInvocationPrimitiveOutput = meshProps.prefersLocalInvocationPrimitiveOutput;
-  L.colorSampleCounts = dl.framebufferColorSampleCounts & dl.framebufferDepthSampleCounts;
-  L.timestampPeriodNs = dl.timestampPeriod;
-  L.maxStorageBufferRange = dl.maxStorageBufferRange;
-  L.maxPushConstantsSize = dl.maxPushConstantsSize;
-  L.standardSampleLocations = dl.standardSampleLocations;
-  L.maxDrawIndirectCount = dl.maxDrawIndirectCount;
-  return L;
-}
-
 // Queries the optional features, the mesh-shader limits and the driver of the chosen device,
 // and decides which optional features to turn on (DeviceFeatures), so the device is created
 // with exactly those.
@@ -322,7 +293,7 @@ DeviceCapabilities queryCapabilities(const VulkanFunctions& vk, const Candidate&
 
   DeviceCapabilities caps;
   caps.driverName = std::string(driver.driverName) + " " + driver.driverInfo;
-  caps.limits = deviceLimits(meshProps, chosen.props.limits);
+  caps.limits = detail::deviceLimits(meshProps, chosen.props.limits);
 
   uint32_t qn = 0;
   vk.GetPhysicalDeviceQueueFamilyProperties(chosen.device, &qn, nullptr);
@@ -349,19 +320,6 @@ std::vector<const char*> deviceExtensionNames(const DeviceFeatures& F) {
   if (F.barycentrics) deviceExtensions.push_back(VK_KHR_FRAGMENT_SHADER_BARYCENTRIC_EXTENSION_NAME);
   if (F.swapchain) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   return deviceExtensions;
-}
-
-// One loader per MT_VK_DEVICE_FUNCTIONS entry, in the list's order: a table, because as
-// statements its 86 loads would make one function over readability-function-size's 80.
-using DeviceLoader = void (*)(VulkanFunctions&, VkDevice);
-#define MT_VK_LOAD_DEVICE(name) \
-  [](VulkanFunctions& vk, VkDevice device) { loadInto(vk.name, vk.GetDeviceProcAddr(device, "vk" #name)); },
-constexpr DeviceLoader kDeviceLoaders[] = {MT_VK_DEVICE_FUNCTIONS(MT_VK_LOAD_DEVICE)};
-#undef MT_VK_LOAD_DEVICE
-
-// Loads the device-level functions of `device` into the table, past the loader's dispatch.
-void loadDeviceFunctions(VulkanFunctions& vk, VkDevice device) {
-  for (DeviceLoader load : kDeviceLoaders) load(vk, device);
 }
 
 // Creates the logical device with the required features and the optional ones of ctx.features,
@@ -406,9 +364,53 @@ Status createDeviceAndQueue(Context& ctx) {
   if (r != VK_SUCCESS)
     return Error{"vkCreateDevice failed on " + std::string(ctx.properties.deviceName) + ": " + vkResultName(r)};
 
-  loadDeviceFunctions(vk, ctx.device);
+  detail::loadDeviceFunctions(vk, ctx.device);
   vk.GetDeviceQueue(ctx.device, ctx.queueFamily, 0, &ctx.queue);
   return Ok{};
+}
+
+}  // namespace
+
+namespace detail {
+
+// The mesh-shader and core limits the engine sizes its work by, copied into DeviceLimits.
+DeviceLimits deviceLimits(const VkPhysicalDeviceMeshShaderPropertiesEXT& meshProps, const VkPhysicalDeviceLimits& dl) {
+  DeviceLimits L;
+  L.maxTaskWorkGroupInvocations = meshProps.maxTaskWorkGroupInvocations;
+  L.maxTaskWorkGroupTotalCount = meshProps.maxTaskWorkGroupTotalCount;
+  L.maxTaskPayloadSize = meshProps.maxTaskPayloadSize;
+  L.maxMeshWorkGroupInvocations = meshProps.maxMeshWorkGroupInvocations;
+  L.maxMeshWorkGroupTotalCount = meshProps.maxMeshWorkGroupTotalCount;
+  for (int i = 0; i < 3; ++i) {
+    L.maxTaskWorkGroupCount[i] = meshProps.maxTaskWorkGroupCount[i];
+    L.maxMeshWorkGroupCount[i] = meshProps.maxMeshWorkGroupCount[i];
+  }
+  L.maxMeshOutputVertices = meshProps.maxMeshOutputVertices;
+  L.maxMeshOutputPrimitives = meshProps.maxMeshOutputPrimitives;
+  L.maxPreferredTaskWorkGroupInvocations = meshProps.maxPreferredTaskWorkGroupInvocations;
+  L.maxPreferredMeshWorkGroupInvocations = meshProps.maxPreferredMeshWorkGroupInvocations;
+  L.prefersLocalInvocationVertexOutput = meshProps.prefersLocalInvocationVertexOutput;
+  L.prefersLocalInvocationPrimitiveOutput = meshProps.prefersLocalInvocationPrimitiveOutput;
+  L.colorSampleCounts = dl.framebufferColorSampleCounts & dl.framebufferDepthSampleCounts;
+  L.timestampPeriodNs = dl.timestampPeriod;
+  L.maxStorageBufferRange = dl.maxStorageBufferRange;
+  L.maxPushConstantsSize = dl.maxPushConstantsSize;
+  L.standardSampleLocations = dl.standardSampleLocations;
+  L.maxDrawIndirectCount = dl.maxDrawIndirectCount;
+  return L;
+}
+
+// One loader per MT_VK_DEVICE_FUNCTIONS entry, in the list's order: a table, because as
+// statements its 86 loads would make one function over readability-function-size's 80.
+using DeviceLoader = void (*)(VulkanFunctions&, VkDevice);
+#define MT_VK_LOAD_DEVICE(name) \
+  [](VulkanFunctions& vk, VkDevice device) { loadInto(vk.name, vk.GetDeviceProcAddr(device, "vk" #name)); },
+constexpr DeviceLoader kDeviceLoaders[] = {MT_VK_DEVICE_FUNCTIONS(MT_VK_LOAD_DEVICE)};
+#undef MT_VK_LOAD_DEVICE
+
+// Loads the device-level functions of `device` into the table, past the loader's dispatch.
+void loadDeviceFunctions(VulkanFunctions& vk, VkDevice device) {
+  for (DeviceLoader load : kDeviceLoaders) load(vk, device);
 }
 
 // The command pool for one-shot uploads (transient, resettable), on the queue's family.
@@ -421,7 +423,7 @@ VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, ui
   return pool;
 }
 
-}  // namespace
+}  // namespace detail
 
 Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) {
   auto ctx = std::make_unique<Context>();
@@ -452,7 +454,7 @@ Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) 
     destroyContext(*ctx);
     return Error{device.error()};
   }
-  ctx->transientPool = createTransientPool(ctx->vk, ctx->device, ctx->queueFamily);
+  ctx->transientPool = detail::createTransientPool(ctx->vk, ctx->device, ctx->queueFamily);
   return ctx;
 }
 
@@ -462,6 +464,16 @@ void waitIdleForTeardown(const Context& ctx) {
 
 void destroyContext(Context& ctx) {
   VulkanFunctions& vk = ctx.vk;
+  if (ctx.external) {  // the engine's instance and device: only meshtext's pool goes
+    if (ctx.device && ctx.transientPool) {
+      waitIdleForTeardown(ctx);
+      vk.DestroyCommandPool(ctx.device, ctx.transientPool, nullptr);
+    }
+    ctx.transientPool = VK_NULL_HANDLE;
+    ctx.device = VK_NULL_HANDLE;
+    ctx.instance = VK_NULL_HANDLE;
+    return;
+  }
   if (ctx.device) {
     waitIdleForTeardown(ctx);
     if (ctx.transientPool) vk.DestroyCommandPool(ctx.device, ctx.transientPool, nullptr);

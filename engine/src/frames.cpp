@@ -1,5 +1,6 @@
 // Frames in flight, the per-frame upload arena, GPU timestamps and pipeline statistics.
 #include <algorithm>
+#include <cassert>
 #include <string>
 
 #include "meshtext/engine.h"
@@ -57,7 +58,24 @@ UploadSlice allocateUpload(const Context& ctx, UploadArena& a, VkDeviceSize size
   return s;
 }
 
+UploadSlice allocateUpload(const Context& ctx, const FrameUpload& upload, VkDeviceSize size, VkDeviceSize alignment) {
+  if (upload.arena) return allocateUpload(ctx, *upload.arena, size, alignment);
+  assert(upload.allocate && "FrameUpload needs an arena or an allocate function");
+  return upload.allocate(upload.user, size, alignment);
+}
+
+void retireBuffer(const FrameUpload& upload, Buffer& buffer) {
+  if (upload.arena) upload.arena->retired.push_back(buffer);
+  else upload.retire(upload.user, buffer);
+  buffer = Buffer{};
+}
+
 void resetUploadArena(const Context& ctx, UploadArena& a) {
+  // The frame's fence has signalled, and with it every submission before it on the queue
+  // (a fence signal's first scope holds all earlier commands in submission order, Vulkan spec
+  // "Fences"): nothing reads the retired buffers any more.
+  for (Buffer& b : a.retired) destroyBuffer(ctx, b);
+  a.retired.clear();
   if (a.blocks.size() > 1) {
     // Several blocks were needed: replace them by one that holds them all.
     VkDeviceSize total = 0;
@@ -80,6 +98,7 @@ void resetUploadArena(const Context& ctx, UploadArena& a) {
 
 void destroyUploadArena(const Context& ctx, UploadArena& a) {
   for (Buffer& b : a.blocks) destroyBuffer(ctx, b);
+  for (Buffer& b : a.retired) destroyBuffer(ctx, b);
   a = UploadArena{};
 }
 

@@ -85,7 +85,10 @@ VkPipeline build(const Context& ctx, const PipelineDesc& desc, Stages& stages,
   rendering.pColorAttachmentFormats = &desc.colorFormat;
   rendering.depthAttachmentFormat = desc.depthFormat;
 
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                                    desc.renderPass ? nullptr : &rendering};
+  info.renderPass = desc.renderPass;  // ignored (null) with dynamic rendering
+  info.subpass = desc.subpass;
   info.stageCount = static_cast<uint32_t>(stages.infos.size());
   info.pStages = stages.infos.data();
   info.pVertexInputState = vertexInput;

@@ -75,6 +75,7 @@ struct DeviceFeatures {
   bool timestamps = false;  // graphics queue has timestampValidBits > 0
   bool swapchain = false;
   bool multiDrawIndirect = false;  // multiDrawIndirect + drawIndirectFirstInstance enabled
+  bool dynamicRendering = true;    // pipelines for vkCmdBeginRendering (else only for render passes)
 };
 
 struct DeviceLimits {
@@ -120,12 +121,63 @@ struct Context {
   // device, and teardown does not throw. Mutable: any call on a const Context& may be the
   // one that finds the loss.
   mutable std::string deviceLost;
+  // True for a context made by wrapContext: instance, device and queue are the engine's, and
+  // destroyContext releases only what meshtext created on them (the one-shot command pool).
+  bool external = false;
 };
 
 // Creates instance, device and queue. A missing loader, layer or a device without
 // VK_EXT_mesh_shader is an Error naming what is missing (and which devices were seen).
 Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options);
 void destroyContext(Context& ctx);
+
+// ---- Bring your own Vulkan (engine/src/external.cpp) ------------------------------------------
+//
+// An engine that has its own instance and device hands them to meshtext instead of letting
+// createContext make new ones. meshtext then calls Vulkan through the engine's loader (every
+// call still goes through Context::vk, filled from the two entry points below), allocates its
+// buffers and pipelines on the engine's device, and never destroys the engine's objects.
+//
+// What the device must have been created with (checked on the engine's device, from
+// `deviceInfo`, each missing one named in the Error):
+//   - Vulkan 1.3: the physical device's apiVersion and `instanceApiVersion` >= 1.3 (meshtext
+//     loads the core 1.3 entry points: vkCmdBeginRendering, vkCmdPipelineBarrier2, ...);
+//   - the device extension VK_EXT_mesh_shader with meshShader and taskShader enabled;
+//   - synchronization2, maintenance4 (Vulkan13Features or the extension feature structs) and
+//     bufferDeviceAddress (Vulkan12Features or VkPhysicalDeviceBufferDeviceAddressFeatures);
+//   - a graphics queue family (`queueFamily`).
+// Optional, used when enabled: dynamicRendering (without it the text pipeline needs
+// TextPipelineDesc::renderPass: draws inside the engine's VkRenderPass), sampleRateShading (AntiAliasing::SampleShading needs it;
+// createTextPipeline names it otherwise), VK_KHR_fragment_shader_barycentric with
+// fragmentShaderBarycentric, pipelineStatisticsQuery and meshShaderQueries, multiDrawIndirect
+// with drawIndirectFirstInstance (the benchmark's indirect path).
+//
+// Threads: meshtext submits to `queue` only in the one-shot paths (uploadToBuffer,
+// GlyphUploads::OneShot of the text system, destroy's waits); Vulkan requires those calls
+// not to overlap the engine's own use of the queue (externally synchronized). A text system
+// made with GlyphUploads::InCommandBuffer submits nothing while frames run.
+struct ExternalVulkan {
+  VkInstance instance = VK_NULL_HANDLE;
+  uint32_t instanceApiVersion = 0;  // VkApplicationInfo::apiVersion the instance was created with
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;  // of queueFamily; meshtext's one-shot uploads go here
+  uint32_t queueFamily = UINT32_MAX;
+  // The engine's loader (libvulkan's, volk's, ...). getDeviceProcAddr may be null: then it is
+  // taken from getInstanceProcAddr(instance, "vkGetDeviceProcAddr").
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+  PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
+  // What `device` was created with: its extension names, pEnabledFeatures and the feature
+  // structs of its pNext chain. Vulkan cannot be asked which features a device has enabled,
+  // so this is how meshtext checks them. Read during wrapContext only.
+  const VkDeviceCreateInfo* deviceInfo = nullptr;
+};
+
+// A Context on the engine's objects (Context::external). Error: a null handle or entry point
+// (named by its field), or everything the device lacks, each by its Vulkan name
+// ("VK_EXT_mesh_shader", "meshShader", "bufferDeviceAddress", "vkCmdDrawMeshTasksEXT", ...).
+// Context::validation stays null: validation messages go to the engine's own messenger.
+Expected<std::unique_ptr<Context>> wrapContext(const ExternalVulkan& external);
 // Waits until the device has finished all its work, for teardown: never throws (a lost
 // device answers at once with VK_ERROR_DEVICE_LOST, which is ignored). Destroy functions of
 // objects frames may still use (the text system) call it first.
@@ -238,6 +290,9 @@ std::vector<uint8_t> readPixels(const Context& ctx, const RenderTarget& target);
 void imageBarrier(const Context& ctx, VkCommandBuffer cmd, Image& image, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                   VkAccessFlags2 dstAccess, VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+// One global memory barrier (synchronization2): what srcStage wrote before, visible to dstStage.
+void memoryBarrier(const Context& ctx, VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 void setViewportScissor(const Context& ctx, VkCommandBuffer cmd, uint32_t width, uint32_t height);
 
 // The standard sample locations of the Vulkan spec ("Multisampling", standard sample
@@ -275,10 +330,32 @@ struct UploadSlice {
 // Out of memory for a new block: VulkanError, and the arena and its slices stay as they were.
 struct UploadArena {
   std::vector<Buffer> blocks;  // blocks.back() is the one being filled
-  VkDeviceSize used = 0;       // in blocks.back()
-  VkDeviceSize peak = 0;       // bytes handed out this frame, all blocks
+  // Buffers the frame's commands may still read that their owner replaced (a glyph table
+  // grown in a command buffer): destroyed by the next resetUploadArena, after the fence.
+  std::vector<Buffer> retired;
+  VkDeviceSize used = 0;  // in blocks.back()
+  VkDeviceSize peak = 0;  // bytes handed out this frame, all blocks
 };
 UploadSlice allocateUpload(const Context& ctx, UploadArena& arena, VkDeviceSize size, VkDeviceSize alignment = 16);
+
+// Where a frame's transient data goes: meshtext's UploadArena of the frame's slot (`arena`,
+// Frame::upload), or an engine's own per-frame ring (`allocate` and `retire`, with `user`).
+// The engine's slices must be host-visible and coherent, mapped (`data`), from a buffer made
+// with STORAGE_BUFFER, SHADER_DEVICE_ADDRESS and TRANSFER_SRC usage (`address`, `buffer`,
+// `offset`), `alignment`-aligned, and stay valid until the GPU has finished the frame. A buffer
+// handed to `retire` may still be read by the frame's commands: destroy it (destroyBuffer, or
+// vkDestroyBuffer + vkFreeMemory) once the frame's fence has signalled.
+struct FrameUpload {
+  UploadArena* arena = nullptr;
+  UploadSlice (*allocate)(void* user, VkDeviceSize bytes, VkDeviceSize alignment) = nullptr;
+  void (*retire)(void* user, const Buffer& buffer) = nullptr;
+  void* user = nullptr;
+};
+// From `upload.arena`, else `upload.allocate`; a VulkanError when memory runs out.
+UploadSlice allocateUpload(const Context& ctx, const FrameUpload& upload, VkDeviceSize size,
+                           VkDeviceSize alignment = 16);
+// Hands `buffer` to the frame (destroyed when the frame's memory is next reset) and nulls it.
+void retireBuffer(const FrameUpload& upload, Buffer& buffer);
 void resetUploadArena(const Context& ctx, UploadArena& arena);  // frame's fence must have signalled
 void destroyUploadArena(const Context& ctx, UploadArena& arena);
 
@@ -386,6 +463,10 @@ struct PipelineDesc {
   bool depthWrite = false;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  // Null: for dynamic rendering with the formats above. Else the render pass and subpass the
+  // pipeline is drawn in (its attachments must have those formats and sample count).
+  VkRenderPass renderPass = VK_NULL_HANDLE;
+  uint32_t subpass = 0;
   std::vector<VkSpecializationMapEntry> specialization;  // applied to every stage
   std::vector<uint8_t> specializationData;
 };

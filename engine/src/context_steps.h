@@ -1,0 +1,21 @@
+// Internal (not installed): the steps createContext (context.cpp) and wrapContext
+// (external.cpp) share.
+#pragma once
+
+#include "meshtext/engine.h"
+
+namespace meshtext::detail {
+
+template <class T>
+void loadInto(T& slot, PFN_vkVoidFunction fn) {
+  slot = reinterpret_cast<T>(fn);
+}
+
+// The mesh-shader and core limits the engine sizes its work by, copied into DeviceLimits.
+DeviceLimits deviceLimits(const VkPhysicalDeviceMeshShaderPropertiesEXT& meshProps, const VkPhysicalDeviceLimits& dl);
+// Loads the device-level functions of `device` into the table, past the loader's dispatch.
+void loadDeviceFunctions(VulkanFunctions& vk, VkDevice device);
+// The command pool for one-shot uploads (transient, resettable), on the queue's family.
+VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, uint32_t queueFamily);
+
+}  // namespace meshtext::detail
