@@ -63,10 +63,20 @@ meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sa
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+# The engine's own instance, device and command buffers, made with libvulkan's prototypes.
+meshtext_test(test_external_vulkan SOURCES system/test_external_vulkan.cpp LABELS gpu sanitize-ci)
+target_link_libraries(test_external_vulkan PRIVATE Vulkan::Vulkan)
+meshtext_test(test_depth_views SOURCES system/test_depth_views.cpp LABELS gpu sanitize-ci)
 # README.md's integration example: the README's lines are the sample's, and the sample runs.
 add_test(NAME readme_matches_hello_text COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp)
 set_tests_properties(readme_matches_hello_text PROPERTIES LABELS cpu)
+# README.md's "Existing Vulkan" example: lines of test_external_vulkan, which runs them.
+foreach(part external_setup external_frame)
+  add_test(NAME readme_matches_${part} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
+           ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/system/test_external_vulkan.cpp ${part})
+  set_tests_properties(readme_matches_${part} PROPERTIES LABELS cpu)
+endforeach()
 if(TARGET meshtext-hello-text)
   meshtext_test(test_hello_text SOURCES system/test_hello_text.cpp LABELS gpu)
   target_compile_definitions(test_hello_text PRIVATE MESHTEXT_HELLO_TEXT_EXE="$<TARGET_FILE:meshtext-hello-text>")

@@ -1,14 +1,17 @@
 #!/bin/sh
-# README.md's integration example is samples/hello_text/main.cpp's lines between
-# "// readme: begin" and "// readme: end", two spaces of indentation less: the sample is
-# built and run by the tests (HelloText.DrawsTheHudTextAndTheLabel), so the README shows code that works.
-# Arguments: README.md, the sample. Prints the difference and exits 1 when they differ.
-readme=$1 sample=$2
+# README.md's integration examples are lines of code the tests build and run, so the README
+# shows code that works: samples/hello_text/main.cpp's lines between "// readme: begin" and
+# "// readme: end" (HelloText.DrawsTheHudTextAndTheLabel runs it), and those of a test between
+# "// readme NAME: begin" and "// readme NAME: end", two spaces of indentation less.
+# Arguments: README.md, the source, and NAME (default hello_text: the README block between
+# "<!-- NAME: begin" and "<!-- NAME: end -->"). Prints the difference and exits 1 when they differ.
+readme=$1 sample=$2 name=${3:-hello_text}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-sed -n '/^ *\/\/ readme: begin$/,/^ *\/\/ readme: end$/p' "$sample" | sed '1d;$d' | sed 's/^  //' >"$tmp/sample"
+if [ "$name" = hello_text ]; then marker="readme"; else marker="readme $name"; fi
+sed -n "/^ *\/\/ $marker: begin\$/,/^ *\/\/ $marker: end\$/p" "$sample" | sed '1d;$d' | sed 's/^  //' >"$tmp/sample"
 # The README's block: the marker line, ```cpp, the code, ```, the end marker.
-sed -n '/^<!-- hello_text: begin/,/^<!-- hello_text: end -->$/p' "$readme" | sed '1,2d' | sed '$d' | sed '$d' >"$tmp/readme"
+sed -n "/^<!-- $name: begin/,/^<!-- $name: end -->\$/p" "$readme" | sed '1,2d' | sed '$d' | sed '$d' >"$tmp/readme"
 if [ ! -s "$tmp/sample" ] || [ ! -s "$tmp/readme" ]; then
   echo "check_readme_snippet: no snippet found (markers missing in $sample or $readme)" >&2
   exit 1

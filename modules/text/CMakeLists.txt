@@ -29,6 +29,9 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/gpu/indirect_renderer.cpp
   # system/: components -> per-frame characters and runs -> one draw
   src/system/text_system.cpp
+  src/system/views.cpp
+  src/system/depth.cpp
+  src/system/recording.cpp
   src/system/validate.cpp
   src/system/darkening.cpp)
 add_library(meshtext::text ALIAS meshtext_text)

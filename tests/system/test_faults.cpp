@@ -275,6 +275,45 @@ TEST_F(Faults, OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded) {
   shutDown();
 }
 
+// GlyphUploads::InCommandBuffer: out of memory while recording the uploads is met before
+// anything is recorded or changed; the frame draws nothing, and the next one uploads it all
+// and draws what the one-shot path draws.
+TEST_F(Faults, OutOfMemoryRecordingGlyphUploadsChangesNothing) {
+  Registry bigger;
+  addText(bigger, "Hello, limits", sans);
+  addText(bigger, ideographs(100), cjk);
+  const std::vector<uint8_t> expected = render(bigger);  // the fixture's one-shot system
+  TextPipelineDesc pd;
+  pd.samples = VK_SAMPLE_COUNT_1_BIT;
+  auto made = createTextSystem(*ctx, pd, TextSystemOptions{.glyphUploads = GlyphUploads::InCommandBuffer});
+  ASSERT_TRUE(made) << made.error();
+  TextSystem& recorded = **made;
+  ASSERT_TRUE(addSystemFont(recorded, fonts::kDejaVuSans) && addSystemFont(recorded, fonts::kNotoSansCjk));
+  // Two frames: out of memory at the first allocation, then the same frame again.
+  std::vector<uint8_t> image;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    Frame& f = beginFrame(*ctx, ring);
+    prepareText(*ctx, recorded, bigger, view);  // no queue, nothing to fail
+    if (attempt == 0) {
+      arm("vkAllocateMemory", 1, VK_ERROR_OUT_OF_DEVICE_MEMORY);
+      EXPECT_VULKAN_ERROR(recordTextUploads(*ctx, f.cmd, FrameUpload{&f.upload}, recorded),
+                          VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkAllocateMemory failed");
+      EXPECT_EQ(gpuGlyphTables(recorded).uploaded.glyphlets, 0u) << "nothing counts as uploaded";
+      EXPECT_EQ(gpuGlyphTables(recorded).glyphlets.buffer, VK_NULL_HANDLE) << "no table was made";
+    } else {
+      recordTextUploads(*ctx, f.cmd, FrameUpload{&f.upload}, recorded);
+    }
+    beginRendering(*ctx, f.cmd, target, ClearValues{});
+    recordTextDraw(*ctx, f.cmd, recorded);
+    EXPECT_EQ(textStats(recorded).draws, attempt == 0 ? 0u : 1u);
+    image = finish(f);
+  }
+  EXPECT_EQ(image, expected);
+  destroyTextSystem(*ctx, recorded);
+  made->reset();
+  shutDown();
+}
+
 // The device is lost while a glyph table grows (the wait before copying the old table): the
 // new buffer is released, the error names the table, and teardown is clean.
 TEST_F(Faults, DeviceLostGrowingTheGlyphTablesLeaksNothing) {

@@ -11,7 +11,7 @@
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
-//                  [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH]
+//                  [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
@@ -26,6 +26,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,7 @@ struct Args {
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
+  uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
 };
 
@@ -70,7 +72,7 @@ constexpr const char* kUsage =
     "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
-    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--validation]\n"
+    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
     "       [--json PATH] [--chart PATH]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
@@ -107,6 +109,8 @@ constexpr const char* kUsage =
     "                            (default auto)\n"
     "  --pack on|off             (a): several one-glyphlet characters per mesh workgroup, or one glyphlet each\n"
     "                            (default on)\n"
+    "  --views V                 (a): V views side by side (split screen, each W/V x H), the characters uploaded\n"
+    "                            once, a run table and one draw per view; prints the cost per view (default 1)\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -206,7 +210,8 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
-    } else if (f == "--validation") a.validation = true;
+    } else if (f == "--views") a.views = parseUint(f, value(), 1, 64);
+    else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
     else if (f == "--chart") a.chart = value();
     else usage("unknown argument '" + f + "'");
@@ -358,6 +363,34 @@ const char* pathName(char p) {
 
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Path (a) into `views` views side by side (split screen): the characters go up once, each
+// view gets a run table of its own (here the same runs: the text system places them per view
+// on the CPU, text_system.h "Several views") and one draw in its tile of the target. Returns
+// the draws recorded.
+uint32_t recordMeshViews(const Context& ctx, Frame& frame, const TextPipeline& mesh, const GpuGlyphTables& tables,
+                         std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                         uint32_t views, uint32_t width, uint32_t height) {
+  if (views == 1) return recordText(ctx, frame, mesh, tables, characters, runs, width, height).characters ? 1 : 0;
+  if (characters.empty()) return 0;
+  const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
+  std::memcpy(chars.data, characters.data(), characters.size_bytes());
+  const uint32_t tile = width / views;
+  uint32_t draws = 0;
+  for (uint32_t v = 0; v < views; ++v) {
+    const UploadSlice r = allocateUpload(ctx, frame.upload, std::max<size_t>(runs.size_bytes(), 16), 16);
+    std::memcpy(r.data, runs.data(), runs.size_bytes());
+    const VkViewport viewport{float(v * tile), 0, float(tile), float(height), 0, 1};
+    ctx.vk.CmdSetViewport(frame.cmd, 0, 1, &viewport);
+    draws += recordTextMeshDraw(ctx, frame.cmd, mesh, tables, chars.address, uint32_t(characters.size()), r.address,
+                                runs.size(), tile, height)
+                     .characters
+                 ? 1
+                 : 0;
+  }
+  setViewportScissor(ctx, frame.cmd, width, height);
+  return draws;
 }
 
 }  // namespace
@@ -576,10 +609,8 @@ int main(int argc, char** argv) {
           case 'a':
             // Building = copying characters and runs into the arena; the same call records
             // its three commands (bind, push, draw), well under a microsecond.
-            draws = recordText(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.width, args.height)
-                            .characters
-                        ? 1
-                        : 0;
+            draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
+                                    args.height);
             b = msSince(tb);
             break;
           case 'b':
@@ -638,6 +669,11 @@ int main(int argc, char** argv) {
       results.push_back(r);
       std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
                    r.gpu.median, r.cpu.median, r.frames);
+      if (p == 'a' && args.views > 1)
+        std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
+                    "draws %u\n",
+                    (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
+                    r.build.median / args.views, r.draws);
     }
   }
 
@@ -680,6 +716,7 @@ int main(int argc, char** argv) {
     j["build_ns_per_char"] = nsPerChar;
     j["frame_ms"] = r.frameMs;
     j["draws_per_frame"] = r.draws;
+    if (r.path == 'a') j["views"] = args.views;
     j["frames_measured"] = r.frames;
     j["measured_ms"] = r.measuredMs;
     j["glyph_bytes"] = r.glyphBytes;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ namespace {
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
-    "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n"
+    "usage: meshtext-textbench [--labels N] [--frames F] [--views V] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
@@ -34,6 +35,8 @@ constexpr const char* kUsage =
     "\n"
     "  --labels N    world labels (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
+    "  --views V     views per prepareText, cameras 6.4 cm apart (two eyes, split screen); the labels' time is\n"
+    "                then for all V, and the line after it the cost per view past the first (default 1)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
@@ -93,7 +96,7 @@ int paragraphBench(const Context& ctx, TextSystem& sys, FontId font, size_t maxC
 }  // namespace
 
 int main(int argc, char** argv) {
-  uint32_t labels = 10000, frames = 60, maxChars = 1000000;
+  uint32_t labels = 10000, frames = 60, maxChars = 1000000, views = 1;
   bool paragraph = false;
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   // One argument at a time (not pairs), so that a lone --help or a trailing flag is seen
@@ -108,7 +111,7 @@ int main(int argc, char** argv) {
       paragraph = true;
       continue;
     }
-    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max")
+    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--views")
       return usage("unknown argument '" + a + "'");
     if (i + 1 >= argc) return usage(a + " needs a value");
     const char* v = argv[++i];
@@ -122,7 +125,7 @@ int main(int argc, char** argv) {
     const unsigned long least = a == "--frames" ? 2 : 1;
     if (!*v || *end || n < least || n > 10000000)
       return usage(a + " wants a whole number from " + std::to_string(least) + ", got '" + v + "'");
-    (a == "--labels" ? labels : a == "--frames" ? frames : maxChars) = uint32_t(n);
+    (a == "--labels" ? labels : a == "--frames" ? frames : a == "--views" ? views : maxChars) = uint32_t(n);
   }
   auto ctx = createContext({});
   if (!ctx) {
@@ -160,30 +163,38 @@ int main(int argc, char** argv) {
   view.width = 1920;
   view.height = 1080;
   view.projection = perspectiveVulkan(0.9f, 1920.0f / 1080.0f, 0.1f, 1000.0f);
-  auto measure = [&](bool changeStrings) {
+  std::vector<TextView> eyes;
+  auto measure = [&](bool changeStrings, uint32_t viewCount) {
     std::vector<double> ms;
     for (uint32_t f = 0; f < frames; ++f) {
       const float a = 0.01f * float(f);
-      view.cameraPosition = glm::vec3(60 * std::sin(a), 20, 60 * std::cos(a) - 50);
-      view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
+      eyes.assign(viewCount, view);
+      for (uint32_t v = 0; v < viewCount; ++v) {
+        eyes[v].cameraPosition = glm::vec3(60 * std::sin(a) + 0.064f * float(v), 20, 60 * std::cos(a) - 50);
+        eyes[v].view = glm::lookAt(eyes[v].cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
+      }
       if (changeStrings)
         for (uint32_t i = 0; i < labels; ++i)
           get<Label3D>(registry, entities[i]).utf8 = "Bldg " + std::to_string((i + f * 7919) % 100000);
       const CpuTimer t;
-      prepareText(**ctx, **sys, registry, view);
+      prepareText(**ctx, **sys, registry, std::span<const TextView>(eyes));
       ms.push_back(t.elapsedMs());
     }
     std::sort(ms.begin() + 1, ms.end());  // frame 0 warms caches
     return ms[1 + (ms.size() - 1) / 2];
   };
-  measure(false);  // warm-up: every string laid out and every glyph built once
-  const double unchanged = measure(false);
-  const double changed = measure(true);
+  measure(false, 1);  // warm-up: every string laid out and every glyph built once
+  const double unchanged = measure(false, views);
+  const double changed = measure(true, views);
+  const double single = views > 1 ? measure(false, 1) : unchanged;
   const TextStats& s = textStats(**sys);
   std::printf("device: %s\nlabels=%u characters=%u runs=%u\n", (*ctx)->properties.deviceName, labels, s.characters,
               s.runs);
   std::printf("prepareText median: unchanged strings %.3f ms, all strings changed %.3f ms (%.1f ns/char unchanged)\n",
               unchanged, changed, unchanged * 1e6 / std::max(1u, s.characters));
+  if (views > 1)
+    std::printf("views=%u: unchanged strings %.3f ms for one view, %.3f ms per further view (%.1f ns per run)\n", views,
+                single, (unchanged - single) / (views - 1), (unchanged - single) / (views - 1) * 1e6 / s.runs);
   destroyTextSystem(**ctx, **sys);
   destroyContext(**ctx);
   return 0;

@@ -81,7 +81,13 @@ vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size) {
 // Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
 // glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds
 // their coverage to this glyph's (text_analytic.frag.glsl).
+// Without a depth attachment nothing stops the later glyph's quad from adding the same sum
+// again, so each glyph then carries only its own coverage (specialization constant 5, false:
+// touching glyphs blend as 1 - (1 - a)(1 - b), as they do in most renderers).
+layout(constant_id = 5) const bool kSumNeighbours = true;
+
 uint reachingNeighbours(uint index, GpuCharacter c, GpuGlyphEntry e) {
+  if (!kSumNeighbours) return 0u;
   GpuRun run = RunRef(pc.runs).r[c.run];
   vec2 reach = 2.0 * pixelReach(run.transform, vec4(c.pen, e.invUnitsPerEm, 0.0), e.bounds.xy,
                                 max(e.bounds.z - e.bounds.x, e.bounds.w - e.bounds.y)) * e.invUnitsPerEm;

@@ -44,6 +44,15 @@ struct GpuGlyphTables {
 // the entries go up last, so the GPU tables stay as they were or consistent with part of the
 // new data; nothing uploaded before is lost, and the rest is retried by the next call.
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& gpu, GlyphTables& tables);
+// The same uploads recorded into `cmd` (outside a rendering pass) instead of submitted and
+// waited for: staging bytes from `upload`, a table that grows copied into its new buffer on the
+// GPU (the old one retired to `upload`), entries rewritten in place; a barrier before (earlier
+// commands' reads and copies on the queue, in submission order) and one after (the copies, for
+// the task, mesh and fragment stages). No commands when nothing is new. Out of memory
+// (VulkanError) is met before anything is recorded or changed: the tables stay as they were.
+// The uploaded counts advance when recording: `cmd` must then be submitted.
+void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& gpu,
+                             GlyphTables& tables);
 void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& gpu);
 
 // ---- The text pipeline: all text of a frame in one mesh-shader draw (gpu/mesh_renderer.cpp) -
@@ -85,9 +94,20 @@ inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
   return compositing == Compositing::Linear || blendsInLinearLight(colorFormat);
 }
 
+// Depth conventions (docs/DESIGN.md §2 "Depth slices"). The text pipeline tests and writes
+// depth with a strict compare, so that within a run (one depth slice) the first write wins:
+//   depthCompare  VK_COMPARE_OP_LESS (standard Z: near 0, far 1, clear to 1) or
+//                 VK_COMPARE_OP_GREATER (reversed Z: near 1, far 0, clear to 0); the text
+//                 system puts its slices at the near end of whichever it is. Others: an Error.
+//   depthFormat   any depth format the device offers as an attachment (D32_SFLOAT,
+//                 D32_SFLOAT_S8_UINT, D24_UNORM_S8_UINT, X8_D24_UNORM_PACK32, D16_UNORM,
+//                 D16_UNORM_S8_UINT), or VK_FORMAT_UNDEFINED for a pass without depth (HUD
+//                 text: draw order alone decides; overlapping glyphs of one translucent run
+//                 blend twice, and analytic anti-aliasing does not sum touching glyphs).
 struct TextPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
   BarycentricPath path = BarycentricPath::Emulated;         // defaultBarycentricPath(ctx): the faster
   AntiAliasing antiAliasing = AntiAliasing::SampleShading;  // defaultAntiAliasing(ctx): the faster
@@ -96,7 +116,14 @@ struct TextPipelineDesc {
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).
   bool packGlyphlets = true;
   Compositing compositing = Compositing::Srgb;
+  // Drawn inside dynamic rendering (null, the default) or inside this subpass of the engine's
+  // VkRenderPass, whose colour and depth attachments have the formats and sample count above.
+  VkRenderPass renderPass = VK_NULL_HANDLE;
+  uint32_t subpass = 0;
 };
+
+// Reversed Z: a depth attachment compared with GREATER (near 1).
+bool reversedDepth(const TextPipelineDesc& desc);
 
 struct TextPipeline {
   TextPipelineDesc desc;
@@ -104,8 +131,11 @@ struct TextPipeline {
   VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
-// Error when the path needs barycentrics the device lacks, the sample count is unusable, or
-// sRGB compositing is asked of a target that blends in linear light with an MSAA mode.
+// Error when the path needs barycentrics the device lacks, the sample count is unusable,
+// SampleShading is asked of a device without sampleRateShading, no render pass is given on a
+// device without dynamicRendering, the depth format is not a
+// depth attachment format of the device or the compare is neither LESS nor GREATER, or sRGB
+// compositing is asked of a target that blends in linear light with an MSAA mode.
 Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc);
 void destroyTextPipeline(const Context& ctx, TextPipeline& pipeline);
 
@@ -123,6 +153,13 @@ struct TextDrawInfo {
 TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pipeline, const GpuGlyphTables& tables,
                         std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
                         uint32_t viewportWidth, uint32_t viewportHeight);
+
+// recordText's draw alone, for characters and runs already in the frame's memory (device
+// addresses): binds the pipeline, pushes the constants and records the one draw (none for no
+// characters). Inside rendering. The limits are recordText's.
+TextDrawInfo recordTextMeshDraw(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
+                                const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
+                                VkDeviceAddress runs, size_t runCount, uint32_t viewportWidth, uint32_t viewportHeight);
 
 // A run for pixel-space text (HUD): em units at `sizePx` pixels per em, the run's origin at
 // pixel (x, y) (y down on screen, y up inside the run), premultiplied linear colour.

@@ -153,7 +153,26 @@ struct TextSystemDeleter {
 };
 using TextSystemPtr = std::unique_ptr<TextSystem, TextSystemDeleter>;
 
-Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineDesc& pipeline);
+// How glyphs built by prepareText reach the GPU glyph tables.
+enum class GlyphUploads : uint8_t {
+  // prepareText copies them itself, in a one-shot command buffer on ctx.queue that it waits
+  // for (and waits for the queue to idle before a table grows or an entry is rewritten), so
+  // recordTextSystem can be called inside the rendering pass. The default.
+  OneShot,
+  // prepareText touches no queue; recordTextUploads records the copies (and a table's growth)
+  // into the engine's command buffer, before its rendering pass, behind pipeline barriers
+  // that order them after earlier frames' reads on the same queue. A table replaced by a
+  // larger one is handed to the frame's memory (FrameUpload) to be freed once the frame is done.
+  InCommandBuffer,
+};
+struct TextSystemOptions {
+  GlyphUploads glyphUploads = GlyphUploads::OneShot;
+};
+
+// `pipeline` fixes the target the text is drawn into: colour and depth formats, sample count,
+// depth compare (renderer.h, "Depth conventions"). Errors are createTextPipeline's.
+Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineDesc& pipeline,
+                                         const TextSystemOptions& options = {});
 // Waits for the device first (waitIdleForTeardown: never throws, also after a device loss).
 void destroyTextSystem(const Context& ctx, TextSystem& system);
 // Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file.
@@ -187,6 +206,37 @@ struct TextView {
 // frame's characters are dropped (recordTextSystem then records nothing) and the error is
 // rethrown; the new glyphs stay pending and the next prepareText uploads them again.
 void prepareText(const Context& ctx, TextSystem& system, Registry& registry, const TextView& view);
+
+// ---- Several views, and recording into the engine's own command buffers ---------------------
+//
+// One prepareText for every view the frame draws text into (split screen, a render-to-texture
+// panel, two eyes): components are gathered, laid out and their characters made once; each
+// view gets only runs of its own (one GpuRun, 112 bytes, per component, or per shape of vector
+// art): world labels placed for its camera (billboards face it, constant-size labels keep their
+// pixel size in it, fading and "behind the camera" by it), HUD runs mapped to its framebuffer
+// size (positions stay in pixels from the top left; clip rectangles too). The order of world
+// components is back to front for views[0] in every view: translucent world text that overlaps
+// on screen blends in that order in the other views. Every view shares one prepareText's
+// glyph tables. views[v].width / height are that view's framebuffer pixels.
+void prepareText(const Context& ctx, TextSystem& system, Registry& registry, std::span<const TextView> views);
+
+// Before the rendering pass (no pass may be active on `cmd`): puts this frame's characters
+// (once) and each view's runs into `upload`, and, with GlyphUploads::InCommandBuffer, records
+// the glyph-table uploads into `cmd` (copies and barriers). `upload` must stay valid until the
+// GPU has finished `cmd`. Call once per prepareText.
+// Out of memory or a lost device (VulkanError): nothing is recorded, the frame's characters
+// are dropped (recordTextDraw draws nothing), and the glyphs stay pending for the next frame.
+void recordTextUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, TextSystem& system);
+// Inside the engine's rendering pass (dynamic rendering whose attachments have the formats and
+// sample count of the system's TextPipelineDesc, viewport and scissor set by the engine):
+// exactly one vkCmdDrawMeshTasksEXT for view `view` (an index into prepareText's views), none
+// when the frame has no characters. Each view's draw costs its push constants and the one
+// draw; nothing is laid out or uploaded again.
+void recordTextDraw(const Context& ctx, VkCommandBuffer cmd, TextSystem& system, uint32_t view = 0);
+
+// The convenient path: recordTextUploads into frame.upload (with GlyphUploads::InCommandBuffer
+// it uploads pending glyphs with a one-shot command buffer instead, since it is called inside
+// the pass) and recordTextDraw of view 0 at view's size.
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
 
 // Lays out with the system's cache (as prepareText does): for UI code measuring strings.
@@ -213,9 +263,10 @@ std::optional<TextBoundsPx> textBounds(const TextSystem& system, Entity entity);
 
 // This frame's counts (prepareText and recordTextSystem fill them).
 const TextStats& textStats(const TextSystem& system);
-// This frame's characters and runs as prepareText left them (what recordTextSystem draws).
+// This frame's characters and runs as prepareText left them (what recordTextSystem draws);
+// frameRuns of view v (an index into prepareText's views) for the views after the first.
 std::span<const gpu::GpuCharacter> frameCharacters(const TextSystem& system);
-std::span<const gpu::GpuRun> frameRuns(const TextSystem& system);
+std::span<const gpu::GpuRun> frameRuns(const TextSystem& system, uint32_t view = 0);
 // The glyph tables on the CPU and on the GPU, and the pipeline the system draws with.
 const GlyphTables& glyphTables(const TextSystem& system);
 const GpuGlyphTables& gpuGlyphTables(const TextSystem& system);

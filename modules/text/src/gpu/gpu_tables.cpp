@@ -1,7 +1,9 @@
 // GPU glyph tables on the device: the four tables of docs/DESIGN.md §3 in device-local storage
 // buffers, grown by doubling and filled with what the CPU tables (glyph_tables.cpp) gained.
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <cstring>
 
 #include "meshtext/renderer.h"
 
@@ -47,7 +49,117 @@ void uploadTail(const Context& ctx, const Buffer& buffer, size_t& uploaded, cons
   uploaded = bytes;
 }
 
+// One table as recordGlyphTableUploads walks them: its buffer, what the GPU has, what the CPU
+// has, the bytes.
+struct TableRef {
+  Buffer* buffer;
+  size_t* uploaded;
+  size_t need;
+  const uint8_t* data;
+  const char* name;
+};
+
+template <class T>
+TableRef tableRef(Buffer& buffer, size_t& uploaded, const std::vector<T>& table, const char* name) {
+  return {&buffer, &uploaded, table.size() * sizeof(T), reinterpret_cast<const uint8_t*>(table.data()), name};
+}
+
+std::array<TableRef, 6> tableRefs(GpuGlyphTables& g, const GlyphTables& t) {
+  return {tableRef(g.glyphlets, g.uploaded.glyphlets, t.glyphlets, "the glyphlet table"),
+          tableRef(g.vertices, g.uploaded.vertices, t.vertices, "the glyph vertex table"),
+          tableRef(g.triangles, g.uploaded.triangles, t.triangles, "the glyph triangle table"),
+          tableRef(g.bands, g.uploaded.bands, t.bands, "the glyph band table"),
+          tableRef(g.curves, g.uploaded.curves, t.curves, "the glyph curve table"),
+          tableRef(g.entries, g.uploaded.entries, t.entries, "the glyph entry table")};
+}
+
+constexpr VkPipelineStageFlags2 kTextReadStages = VK_PIPELINE_STAGE_2_TASK_SHADER_BIT_EXT |
+                                                  VK_PIPELINE_STAGE_2_MESH_SHADER_BIT_EXT |
+                                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+
+VkDeviceSize align16(size_t bytes) { return (VkDeviceSize(bytes) + 15) & ~VkDeviceSize(15); }
+
+// The grown buffers of the tables that outgrow theirs (empty where one fits), all created
+// before any is used: out of memory leaves none behind.
+std::array<Buffer, 6> growBuffers(const Context& ctx, const std::array<TableRef, 6>& refs) {
+  std::array<Buffer, 6> grown{};
+  try {
+    for (size_t i = 0; i < refs.size(); ++i)
+      if (refs[i].need > refs[i].buffer->size)
+        grown[i] = createBuffer(ctx, std::max<VkDeviceSize>({refs[i].need, refs[i].buffer->size * 2, 4096}),
+                                kTableUsage, MemoryUse::DeviceLocal, refs[i].name);
+  } catch (...) {
+    for (Buffer& b : grown) destroyBuffer(ctx, b);
+    throw;
+  }
+  return grown;
+}
+
+// Copies what each old buffer holds into its grown one and retires the old (the frame's
+// commands before this copy may still read it). True when any grew.
+bool recordGrowth(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload,
+                  const std::array<TableRef, 6>& refs, std::array<Buffer, 6>& grown) {
+  bool any = false;
+  for (size_t i = 0; i < refs.size(); ++i) {
+    if (!grown[i].buffer) continue;
+    Buffer& old = *refs[i].buffer;
+    const VkBufferCopy copy{0, 0, VkDeviceSize(*refs[i].uploaded)};
+    if (old.buffer && copy.size) ctx.vk.CmdCopyBuffer(cmd, old.buffer, grown[i].buffer, 1, &copy);
+    if (old.buffer) retireBuffer(upload, old);
+    old = grown[i];
+    any = true;
+  }
+  return any;
+}
+
 }  // namespace
+
+void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& g,
+                             GlyphTables& t) {
+  const std::array<TableRef, 6> refs = tableRefs(g, t);
+  constexpr size_t kEntry = sizeof(gpu::GpuGlyphEntry);
+  // Entries rewritten in place within what the GPU already has (the tail covers the rest).
+  size_t dirtyBegin = 0, dirtyEnd = 0;
+  if (t.dirtyBegin < t.dirtyEnd && t.dirtyBegin * kEntry < g.uploaded.entries)
+    dirtyBegin = t.dirtyBegin * kEntry, dirtyEnd = std::min(t.dirtyEnd * kEntry, g.uploaded.entries);
+  VkDeviceSize staging = align16(dirtyEnd - dirtyBegin);
+  for (const TableRef& r : refs) staging += align16(r.need - *r.uploaded);
+  if (staging == 0) {
+    t.dirtyBegin = SIZE_MAX;
+    t.dirtyEnd = 0;
+    return;
+  }
+  // Everything that can fail comes first, before anything is recorded or changed.
+  const UploadSlice slice = allocateUpload(ctx, upload, staging, 16);
+  std::array<Buffer, 6> grown = growBuffers(ctx, refs);
+
+  // Earlier frames' shader reads (entries are rewritten in place) and earlier copies into the
+  // tables (read by the growth copies) come before these copies: a barrier's first scope
+  // holds every command earlier in submission order on the queue (Vulkan spec,
+  // "Execution and Memory Dependencies").
+  memoryBarrier(ctx, cmd, kTextReadStages | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  if (recordGrowth(ctx, cmd, upload, refs, grown))  // rewritten entries land after the copy of the old ones
+    memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  VkDeviceSize offset = 0;
+  auto put = [&](const Buffer& dst, size_t dstOffset, const uint8_t* bytes, size_t size) {
+    if (size == 0) return;
+    std::memcpy(static_cast<uint8_t*>(slice.data) + offset, bytes, size);
+    const VkBufferCopy copy{slice.offset + offset, dstOffset, size};
+    ctx.vk.CmdCopyBuffer(cmd, slice.buffer, dst.buffer, 1, &copy);
+    offset += align16(size);
+  };
+  for (const TableRef& r : refs) {
+    put(*r.buffer, *r.uploaded, r.data + *r.uploaded, r.need - *r.uploaded);
+    *r.uploaded = r.need;
+  }
+  put(g.entries, dirtyBegin, reinterpret_cast<const uint8_t*>(t.entries.data()) + dirtyBegin, dirtyEnd - dirtyBegin);
+  t.dirtyBegin = SIZE_MAX;
+  t.dirtyEnd = 0;
+  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTextReadStages,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
 
 void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   // Out of memory or device loss part way leaves the GPU tables consistent: all grow

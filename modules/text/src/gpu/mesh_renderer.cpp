@@ -25,7 +25,41 @@ namespace meshtext {
 namespace {
 constexpr VkShaderStageFlags kTextPushStages = VK_SHADER_STAGE_TASK_BIT_EXT | VK_SHADER_STAGE_MESH_BIT_EXT |
                                                VK_SHADER_STAGE_FRAGMENT_BIT;
+
+bool hasDepth(VkFormat f) {
+  switch (f) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
+    default: return false;
+  }
+}
+
+// The depth settings of desc (renderer.h, "Depth conventions"): an Error naming the format or
+// the compare the device or the slices cannot use.
+Status checkDepth(const Context& ctx, const TextPipelineDesc& desc) {
+  if (desc.depthFormat == VK_FORMAT_UNDEFINED) return Ok{};
+  if (!hasDepth(desc.depthFormat))
+    return Error{"depthFormat " + std::to_string(int(desc.depthFormat)) + " is not a depth format"};
+  VkFormatProperties props{};
+  ctx.vk.GetPhysicalDeviceFormatProperties(ctx.physicalDevice, desc.depthFormat, &props);
+  if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+    return Error{"depthFormat " + std::to_string(int(desc.depthFormat)) + " is not a depth attachment format of " +
+                 ctx.properties.deviceName};
+  if (desc.depthCompare != VK_COMPARE_OP_LESS && desc.depthCompare != VK_COMPARE_OP_GREATER)
+    return Error{"depthCompare " + std::to_string(int(desc.depthCompare)) +
+                 " is neither VK_COMPARE_OP_LESS (standard Z) nor VK_COMPARE_OP_GREATER (reversed Z): the text "
+                 "system's depth slices need a strict compare"};
+  return Ok{};
+}
 }  // namespace
+
+bool reversedDepth(const TextPipelineDesc& desc) {
+  return desc.depthFormat != VK_FORMAT_UNDEFINED && desc.depthCompare == VK_COMPARE_OP_GREATER;
+}
 
 Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& desc) {
   const bool bary = desc.path == BarycentricPath::Extension;
@@ -33,6 +67,15 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
     return Error{std::string(ctx.properties.deviceName) + " has no VK_KHR_fragment_shader_barycentric"};
   if (!(ctx.limits.colorSampleCounts & desc.samples))
     return Error{"MSAA " + std::to_string(desc.samples) + "x is not offered by " + ctx.properties.deviceName};
+  if (Status depth = checkDepth(ctx, desc); !depth) return Error{depth.error()};
+  if (!desc.renderPass && !ctx.features.dynamicRendering)
+    return Error{std::string(ctx.properties.deviceName) +
+                 " was not created with dynamicRendering: give TextPipelineDesc::renderPass (the engine's render "
+                 "pass) or enable the feature"};
+  if (desc.antiAliasing == AntiAliasing::SampleShading && !ctx.features.sampleRateShading)
+    return Error{"AntiAliasing::SampleShading needs the sampleRateShading feature, which " +
+                 std::string(ctx.properties.deviceName) +
+                 " was not created with (use SampleMask or Analytic, or enable it)"};
   const bool mask = desc.antiAliasing == AntiAliasing::SampleMask;
   const bool analytic = desc.antiAliasing == AntiAliasing::Analytic;
   if (mask && desc.samples > VK_SAMPLE_COUNT_8_BIT) return Error{"the sample-mask path handles up to 8 samples"};
@@ -56,7 +99,8 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
   };
   specialize(1, desc.packGlyphlets);
   specialize(3, analytic);
-  specialize(4, correct);  // text_analytic.frag.glsl
+  specialize(4, correct);                                  // text_analytic.frag.glsl
+  specialize(5, desc.depthFormat != VK_FORMAT_UNDEFINED);  // text.mesh.glsl kSumNeighbours
 
   if (analytic) {
     p.pipeline = createMeshPipeline(ctx, pd, shaderCode(text_task), shaderCode(text_mesh_analytic),
@@ -80,27 +124,35 @@ void destroyTextPipeline(const Context& ctx, TextPipeline& p) {
 TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pipeline, const GpuGlyphTables& tables,
                         std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
                         uint32_t viewportWidth, uint32_t viewportHeight) {
-  TextDrawInfo info;
-  info.characters = uint32_t(characters.size());
-  if (characters.empty()) return info;
-  if (pipeline.desc.antiAliasing == AntiAliasing::Analytic && characters.size() > MT_ANALYTIC_MAX_CHARACTERS)
-    vkCheckFailed("recordText: more characters than the analytic per-primitive word can index",
-                  VK_ERROR_TOO_MANY_OBJECTS, __FILE__, __LINE__);
-  if (runs.size() > MT_MAX_RUNS)  // the run index must fit the per-primitive word
-    vkCheckFailed("recordText: more runs than the per-primitive word can index", VK_ERROR_TOO_MANY_OBJECTS, __FILE__,
-                  __LINE__);
-
+  if (characters.empty()) return TextDrawInfo{};
   const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
   std::memcpy(chars.data, characters.data(), characters.size_bytes());
   const UploadSlice runSlice = allocateUpload(ctx, frame.upload, std::max<size_t>(runs.size_bytes(), 16), 16);
   std::memcpy(runSlice.data, runs.data(), runs.size_bytes());
+  return recordTextMeshDraw(ctx, frame.cmd, pipeline, tables, chars.address, uint32_t(characters.size()),
+                            runSlice.address, runs.size(), viewportWidth, viewportHeight);
+}
+
+TextDrawInfo recordTextMeshDraw(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
+                                const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
+                                VkDeviceAddress runs, size_t runCount, uint32_t viewportWidth,
+                                uint32_t viewportHeight) {
+  TextDrawInfo info;
+  info.characters = characterCount;
+  if (characterCount == 0) return info;
+  if (pipeline.desc.antiAliasing == AntiAliasing::Analytic && characterCount > MT_ANALYTIC_MAX_CHARACTERS)
+    vkCheckFailed("recordText: more characters than the analytic per-primitive word can index",
+                  VK_ERROR_TOO_MANY_OBJECTS, __FILE__, __LINE__);
+  if (runCount > MT_MAX_RUNS)  // the run index must fit the per-primitive word
+    vkCheckFailed("recordText: more runs than the per-primitive word can index", VK_ERROR_TOO_MANY_OBJECTS, __FILE__,
+                  __LINE__);
 
   // Task grid: one workgroup per MT_TASK_WORKGROUP_SIZE characters, linearized over 2D
   // within maxTaskWorkGroupCount (10 million characters need 312,500 workgroups, more than
   // one dimension's 65,535 on the H100). The fewest rows, then the narrowest width that
   // holds them, so padding workgroups (which exit at once) are fewer than the rows:
   // 312,500 = 62,500 x 5 exactly, where a full-width 65,536 x 5 grid would launch 15,180 more.
-  const uint64_t groups = (characters.size() + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
+  const uint64_t groups = (uint64_t(characterCount) + MT_TASK_WORKGROUP_SIZE - 1) / MT_TASK_WORKGROUP_SIZE;
   const uint64_t maxX = ctx.limits.maxTaskWorkGroupCount[0];
   const uint64_t rows = (groups + maxX - 1) / maxX;
   info.taskGroupsY = uint32_t(rows);
@@ -111,8 +163,8 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
                   __FILE__, __LINE__);
 
   gpu::TextPush push{};
-  push.characters = chars.address;
-  push.runs = runSlice.address;
+  push.characters = characters;
+  push.runs = runs;
   push.entries = tables.entries.address;
   push.glyphlets = tables.glyphlets.address;
   push.vertices = tables.vertices.address;
@@ -123,9 +175,9 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
   push.taskGroupsX = info.taskGroupsX;
   push.viewport = {float(viewportWidth), float(viewportHeight)};
 
-  ctx.vk.CmdBindPipeline(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
-  ctx.vk.CmdPushConstants(frame.cmd, pipeline.layout, kTextPushStages, 0, sizeof(push), &push);
-  ctx.vk.CmdDrawMeshTasksEXT(frame.cmd, info.taskGroupsX, info.taskGroupsY, 1);
+  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
+  ctx.vk.CmdPushConstants(cmd, pipeline.layout, kTextPushStages, 0, sizeof(push), &push);
+  ctx.vk.CmdDrawMeshTasksEXT(cmd, info.taskGroupsX, info.taskGroupsY, 1);
   return info;
 }
 

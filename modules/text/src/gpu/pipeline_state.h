@@ -7,8 +7,8 @@
 
 namespace meshtext::detail {
 
-// The target's formats and samples, premultiplied-alpha blending, and strict LESS with depth
-// writes: within a run (one depth slice) the first write wins, so overlapping glyphs of
+// The target's formats and samples, premultiplied-alpha blending, and a strict compare (LESS,
+// or GREATER for reversed Z) with depth writes: within a run (one depth slice) the first write wins, so overlapping glyphs of
 // translucent text are blended once (docs/DESIGN.md §2). The anti-aliasing mode of
 // curve_test.glsl: sample-rate shading (minSampleShading 1) or once per pixel with
 // gl_SampleMask (minSampleShading 0; the sample count is specialization constant 0); analytic
@@ -25,7 +25,9 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
   pd.blend = BlendMode::PremultipliedAlpha;
   pd.depthTest = desc.depthFormat != VK_FORMAT_UNDEFINED;
   pd.depthWrite = pd.depthTest;
-  pd.depthCompare = VK_COMPARE_OP_LESS;
+  pd.depthCompare = desc.depthCompare;
+  pd.renderPass = desc.renderPass;
+  pd.subpass = desc.subpass;
   const uint32_t samples = uint32_t(desc.samples);
   pd.specialization = {{0, 0, sizeof(uint32_t)}};
   pd.specializationData.resize(sizeof(uint32_t));

@@ -6,6 +6,7 @@
 // Every vector-art shape is a run of its own: its colour, and a depth slice nearer than the
 // shape before it, so shapes blend in document order (vector.h).
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -18,14 +19,6 @@ namespace meshtext {
 
 namespace {
 
-// Depth slices (NDC, standard Z with LESS): HUD runs below kHudDepth, later runs nearer
-// (so drawn on top); labels that ignore depth just behind them; depth-tested labels at
-// their anchor's depth.
-constexpr float kHudDepth = 1e-3f;
-constexpr float kAlwaysVisibleDepth = 2e-3f;
-constexpr float kLabelDepthBias = 1e-6f;  // towards the camera, so a label at a wall stays in front
-// Always-visible world art: shape slices between kAlwaysVisibleDepth and this (behind HUD).
-constexpr float kAlwaysVisibleArtNear = 1.5e-3f;
 constexpr uint64_t kCacheKeepFrames = 600;
 
 void fontChain(const TextSystem& sys, FontId font, std::vector<LayoutFont>& chain, std::vector<uint32_t>& ids) {
@@ -174,12 +167,15 @@ void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip) {
   }
 }
 
-Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineDesc& desc) {
+Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineDesc& desc,
+                                         const TextSystemOptions& options) {
   TextSystemPtr sys(new TextSystem);
   auto pipeline = createTextPipeline(ctx, desc);
   if (!pipeline) return Error{pipeline.error()};
   sys->pipeline = *pipeline;
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
+  sys->depth = depthSlices(desc);
+  sys->glyphUploads = options.glyphUploads;
   return sys;
 }
 
@@ -262,14 +258,6 @@ std::optional<TextBoundsPx> textBounds(const TextSystem& sys, Entity e) {
   return b;
 }
 
-namespace {
-
-// What every world run needs of the view: the view-projection and the camera's axes.
-struct ViewBasis {
-  glm::mat4 viewProj;
-  glm::vec3 cameraRight, cameraUp;  // world, unit length
-  float p11;                        // |projection[1][1]|: pixels to metres at a depth
-};
 ViewBasis viewBasis(const TextView& view) {
   const glm::mat4 viewProj = view.projection * view.view;
   const glm::mat4 cameraWorld = glm::inverse(view.view);
@@ -278,6 +266,50 @@ ViewBasis viewBasis(const TextView& view) {
   const float p11 = std::abs(view.projection[1][1]);
   return {viewProj, cameraRight, cameraUp, p11};
 }
+
+bool labelPose(const Label3D& label, const Transform& t, const TextView& view, const ViewBasis& vb, LabelPose& pose) {
+  const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
+  const float dist = glm::length(p - view.cameraPosition);
+  const glm::vec4 clip = vb.viewProj * glm::vec4(p, 1.0f);
+  if (clip.w <= 0) return false;  // behind the camera
+  float fade = 1.0f;
+  if (dist > label.fadeStartMeters)
+    fade = std::clamp((label.fadeEndMeters - dist) / (label.fadeEndMeters - label.fadeStartMeters), 0.0f, 1.0f);
+  if (fade <= 0) return false;
+  glm::vec3 right = vb.cameraRight, up = vb.cameraUp;
+  if (!label.billboard) {
+    right = glm::normalize(glm::vec3(t.world[0]));
+    up = glm::normalize(glm::vec3(t.world[1]));
+    const glm::vec3 normal = glm::cross(right, up);
+    if (glm::dot(normal, view.cameraPosition - p) < 0) {  // seen from behind
+      if (label.hideFromBehind) return false;
+      right = -right;  // turned to read correctly
+    }
+  }
+  // Metres per em: constant screen size scales with the depth (clip w): 1 px at depth w is
+  // 2 w / (H * P11) metres.
+  const float s = label.constantScreenSize ? label.size * 2.0f * clip.w / (float(view.height) * vb.p11) : label.size;
+  pose = {p, right, up, s, fade, clip};
+  return true;
+}
+
+gpu::GpuRun labelRun(const TextSystem& sys, const Label3D& label, const LabelPose& pose, const ViewBasis& vb, double ax,
+                     double ay) {
+  const glm::mat4 m = vb.viewProj * planeToWorld(pose.position, pose.right, pose.up, pose.metresPerEm, ax, ay);
+  gpu::GpuRun run{};
+  std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
+  run.color = premultipliedColor(label.color, pose.fade, sys.linearColor);
+  run.clip = {1, 1, 0, 0};
+  run.flags = MT_RUN_WORLD;
+  const DepthSlices& d = sys.depth;
+  const float z = pose.clip.z / pose.clip.w;  // the engine's convention already
+  run.depth = !label.depthTested ? d.stored(d.alwaysVisible)
+              : d.reversed       ? std::min(1.0f, z + d.bias)
+                                 : std::max(0.0f, z - d.bias);
+  return run;
+}
+
+namespace {
 
 // World labels and world art that can be visible, each list sorted back to front (distance
 // keys, descending). A non-negative float's bits order like the float, so distances sort as
@@ -292,7 +324,7 @@ void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
     if (!checkLabel(sys, label, t, sys.problems)) return reportProblems(sys, e, TextComponent::Label3D, sys.problems);
     const glm::vec3 p = glm::vec3(t->world[3]) + label.offsetWorld;
     const float dist = glm::length(p - view.cameraPosition);
-    if (dist >= label.fadeEndMeters) return;
+    if ((sys.views.size() > 1 ? nearestCameraDistance(sys, p) : dist) >= label.fadeEndMeters) return;
     uint32_t key;
     std::memcpy(&key, &dist, sizeof(key));
     labels.push_back({key, e});
@@ -316,48 +348,24 @@ void gatherWorld(TextSystem& sys, Registry& registry, const TextView& view) {
 }
 
 // One world label as a run: placed in the camera's plane (billboard) or its entity's, faded by
-// distance, sized in pixels or metres per em. Skipped when behind the camera or faded out.
-void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const ViewBasis& vb, uint32_t key, Entity e) {
-  float dist;
-  std::memcpy(&dist, &key, sizeof(dist));
+// distance, sized in pixels or metres per em. Skipped when behind the camera or faded out in
+// every view; a view where it is not drawn gets a culled run.
+void emitLabel(TextSystem& sys, Registry& registry, const TextView& view, const ViewBasis& vb, Entity e) {
   Label3D& label = get<Label3D>(registry, e);
   const Transform& t = get<Transform>(registry, e);
-  const glm::vec3 p = glm::vec3(t.world[3]) + label.offsetWorld;
-  const glm::vec4 clip = vb.viewProj * glm::vec4(p, 1.0f);
-  if (clip.w <= 0) return;  // behind the camera
-  float fade = 1.0f;
-  if (dist > label.fadeStartMeters)
-    fade = std::clamp((label.fadeEndMeters - dist) / (label.fadeEndMeters - label.fadeStartMeters), 0.0f, 1.0f);
-  if (fade <= 0) return;
-  glm::vec3 right = vb.cameraRight, up = vb.cameraUp;
-  if (!label.billboard) {
-    right = glm::normalize(glm::vec3(t.world[0]));
-    up = glm::normalize(glm::vec3(t.world[1]));
-    const glm::vec3 normal = glm::cross(right, up);
-    if (glm::dot(normal, view.cameraPosition - p) < 0) {  // seen from behind
-      if (label.hideFromBehind) return;
-      right = -right;  // turned to read correctly
-    }
-  }
-  // Metres per em: constant screen size scales with the depth (clip w): 1 px at depth w is
-  // 2 w / (H * P11) metres.
-  const float s = label.constantScreenSize ? label.size * 2.0f * clip.w / (float(view.height) * vb.p11) : label.size;
+  LabelPose pose;
+  const bool here = labelPose(label, t, view, vb, pose);
+  if (!here && (sys.views.size() == 1 || !labelInLaterView(sys, label, t))) return;
   const CachedLayout& cl = componentLayout(sys, sys.labelMemos, e, label, 0.0, TextAlign::Center);
   checkUtf8(cl, sys.problems);
   reportProblems(sys, e, TextComponent::Label3D, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
-  const glm::mat4 m = vb.viewProj * planeToWorld(p, right, up, s, ax, ay);
-  gpu::GpuRun run{};
-  std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
-  run.color = premultipliedColor(label.color, fade, sys.linearColor);
-  run.clip = {1, 1, 0, 0};
-  run.flags = MT_RUN_WORLD;
-  run.depth = label.depthTested ? std::max(0.0f, clip.z / clip.w - kLabelDepthBias) : kAlwaysVisibleDepth;
+  if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(sys.runs.size()), e, ax, ay});
   // Darkened glyphs only at a known pixel size (constant screen size).
   sys.stats.glyphlets +=
       appendRunCharacters(sys, cl, label.constantScreenSize ? label.size : 0.0f, uint32_t(sys.runs.size()));
-  sys.runs.push_back(run);
+  sys.runs.push_back(here ? labelRun(sys, label, pose, vb, ax, ay) : culledRun());
 }
 
 // World art in its entity's XY plane; depth from the transform, each shape nudged nearer
@@ -371,18 +379,17 @@ void emitWorldArt(TextSystem& sys, Registry& registry, const TextView& view, con
   const float s = a.metresPerUnit;
   double ax, ay;
   artAnchor(art, a.anchor, ax, ay);
-  const glm::mat4 m = vb.viewProj * planeToWorld(p, right, up, s, ax, ay);
+  const glm::mat4 model = planeToWorld(p, right, up, s, ax, ay);
   const size_t first = sys.runs.size();
-  appendHudArt(art, {}, a.opacity, sys.linearColor, view.width, view.height, kAlwaysVisibleDepth,
-               (kAlwaysVisibleDepth - kAlwaysVisibleArtNear) / float(art.colors.size() + 1), sys.characters, sys.runs);
+  const DepthSlices& d = sys.depth;
+  appendHudArt(art, {}, a.opacity, sys.linearColor, view.width, view.height, d.stored(d.alwaysVisible),
+               d.nearer((d.alwaysVisible - d.alwaysVisibleArtNear) / float(art.colors.size() + 1)), sys.characters,
+               sys.runs);
   for (size_t r = first; r < sys.runs.size(); ++r) {
-    gpu::GpuRun& run = sys.runs[r];
-    const float bias = float(r - first + 1) * kLabelDepthBias;
-    glm::mat4 biased = m;
-    for (int c = 0; c < 4; ++c) biased[c][2] -= bias * biased[c][3];
-    std::memcpy(run.transform.m, &biased[0][0], sizeof(run.transform.m));
-    run.flags = MT_RUN_WORLD | (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
+    sys.runs[r].flags = MT_RUN_WORLD | (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
   }
+  placeWorldArt(sys.depth, vb.viewProj * model, std::span(sys.runs).subspan(first));
+  if (sys.views.size() > 1) sys.artSources.push_back({uint32_t(first), uint32_t(sys.runs.size() - first), model});
   sys.stats.shapes += uint32_t(sys.runs.size() - first);
   sys.stats.glyphlets += artGlyphlets(art);
 }
@@ -395,7 +402,7 @@ void emitWorld(TextSystem& sys, Registry& registry, const TextView& view, const 
     if (ai < arts.size() && (li == labels.size() || arts[ai].first > labels[li].first))
       emitWorldArt(sys, registry, view, vb, arts[ai++].second);
     else {
-      emitLabel(sys, registry, view, vb, labels[li].first, labels[li].second);
+      emitLabel(sys, registry, view, vb, labels[li].second);
       ++li;
     }
   }
@@ -446,9 +453,10 @@ void gatherHud(TextSystem& sys, Registry& registry) {
 // Depth slices of the HUD (docs/DESIGN.md §2): slice k of n at kHudDepth (n - k) / (n + 1), so
 // each later slice is nearer and passes LESS over the ones drawn before it.
 struct HudSlices {
+  const DepthSlices& d;
   size_t count = 0;
-  float depth(size_t slice) const { return kHudDepth * float(count - slice) / float(count + 1); }
-  float step() const { return kHudDepth / float(count + 1); }
+  float depth(size_t slice) const { return d.stored(d.hud * float(count - slice) / float(count + 1)); }
+  float step() const { return d.nearer(d.hud / float(count + 1)); }
 };
 
 // One HUD drawing: its shapes from `slice` on, one run each.
@@ -513,7 +521,7 @@ void emitHudText(TextSystem& sys, const TextView& view, Entity e, const Text& te
 // A drawing takes one slice per shape whether drawn or not, a text one.
 void emitHud(TextSystem& sys, Registry& registry, const TextView& view) {
   gatherHud(sys, registry);
-  HudSlices slices;
+  HudSlices slices{sys.depth};
   for (const HudItem& item : sys.hudOrder) {
     const ArtSlot* art = item.kind == kHudArt ? artFor(sys, get<VectorArt>(registry, item.entity).art) : nullptr;
     slices.count += item.kind == kHudText ? 1 : art ? art->colors.size() : 0;
@@ -560,30 +568,35 @@ void evictLayouts(TextSystem& sys) {
 }  // namespace
 
 void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, const TextView& view) {
+  prepareText(ctx, sys, registry, std::span(&view, 1));
+}
+
+void prepareText(const Context& ctx, TextSystem& sys, Registry& registry, std::span<const TextView> views) {
+  assert(!views.empty() && "prepareText needs a view");
   sys.frame++;
   sys.stats = TextStats{};
   sys.diagnostics.clear();
   sys.characters.clear();
   sys.runs.clear();
-  const ViewBasis vb = viewBasis(view);
+  beginViews(sys, views);
+  const TextView& view = views[0];
+  const ViewBasis& vb = sys.viewBases[0];
   gatherWorld(sys, registry, view);
   emitWorld(sys, registry, view, vb);
+  sys.firstHudRun = sys.runs.size();
   emitHud(sys, registry, view);
-  uploadGlyphs(ctx, sys);
+  placeLaterViews(sys, registry);
+  if (sys.glyphUploads == GlyphUploads::OneShot) uploadGlyphs(ctx, sys);
   evictLayouts(sys);
   sys.stats.runs = uint32_t(sys.runs.size());
   sys.stats.characters = uint32_t(sys.characters.size());
 }
 
-void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& sys, const TextView& view) {
-  const TextDrawInfo info =
-      recordText(ctx, frame, sys.pipeline, sys.gpu, sys.characters, sys.runs, view.width, view.height);
-  sys.stats.draws = info.characters ? 1 : 0;
-}
-
 const TextStats& textStats(const TextSystem& sys) { return sys.stats; }
 std::span<const gpu::GpuCharacter> frameCharacters(const TextSystem& sys) { return sys.characters; }
-std::span<const gpu::GpuRun> frameRuns(const TextSystem& sys) { return sys.runs; }
+std::span<const gpu::GpuRun> frameRuns(const TextSystem& sys, uint32_t view) {
+  return view == 0 ? std::span<const gpu::GpuRun>(sys.runs) : std::span<const gpu::GpuRun>(sys.viewRuns.at(view - 1));
+}
 const GlyphTables& glyphTables(const TextSystem& sys) { return sys.tables; }
 const GpuGlyphTables& gpuGlyphTables(const TextSystem& sys) { return sys.gpu; }
 const TextPipeline& textPipeline(const TextSystem& sys) { return sys.pipeline; }

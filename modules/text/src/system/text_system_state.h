@@ -87,6 +87,58 @@ struct HudSequenceMemo {
   uint64_t frame = 0;  // TextSystem::frame of the prepareText that saw it last
 };
 
+// The depth values of the text system's slices in the pipeline's convention (renderer.h,
+// "Depth conventions"; docs/DESIGN.md §2 "Depth slices"). Values are written as standard-Z
+// distances from the near plane (0 = near) and stored() maps them: 1 - d for reversed Z.
+struct DepthSlices {
+  bool reversed = false;
+  float hud = 1e-3f;                     // HUD runs in (0, hud)
+  float alwaysVisible = 2e-3f;           // world labels that ignore depth
+  float alwaysVisibleArtNear = 1.5e-3f;  // always-visible world art: shapes in (this, alwaysVisible)
+  float bias = 1e-6f;                    // depth-tested labels and art: this much nearer
+  float stored(float d) const { return reversed ? 1.0f - d : d; }
+  float nearer(float step) const { return reversed ? -step : step; }  // a step towards the near plane, as stored
+};
+DepthSlices depthSlices(const TextPipelineDesc& desc);
+
+// What the views after the first need to place a run of their own (views.cpp).
+struct LabelSource {
+  uint32_t run;
+  Entity entity;
+  double ax, ay;  // the layout's anchor point, em
+};
+struct ArtSource {
+  uint32_t firstRun, runCount;
+  glm::mat4 model;  // run space -> world
+};
+
+// What every world run needs of a view: the view-projection and the camera's axes.
+struct ViewBasis {
+  glm::mat4 viewProj;
+  glm::vec3 cameraRight, cameraUp;  // world, unit length
+  float p11;                        // |projection[1][1]|: pixels to metres at a depth
+};
+ViewBasis viewBasis(const TextView& view);
+
+// A label's placement in one view: false when it is not drawn there (behind the camera, faded
+// out, or seen from behind with hideFromBehind).
+struct LabelPose {
+  glm::vec3 position, right, up;  // world
+  float metresPerEm = 0, fade = 1;
+  glm::vec4 clip{0.0f};  // the position in clip space
+};
+bool labelPose(const Label3D& label, const Transform& t, const TextView& view, const ViewBasis& vb, LabelPose& pose);
+// The label's run in that view, its layout anchored at (ax, ay) em.
+gpu::GpuRun labelRun(const TextSystem& sys, const Label3D& label, const LabelPose& pose, const ViewBasis& vb, double ax,
+                     double ay);
+
+// Per-frame GPU addresses recordTextUploads left for recordTextDraw.
+struct FrameAddresses {
+  uint64_t frame = 0;  // TextSystem::frame they were uploaded for (0: none yet)
+  VkDeviceAddress characters = 0;
+  std::vector<VkDeviceAddress> runs;  // per view
+};
+
 struct TextSystem {
   std::vector<std::unique_ptr<SystemFont>> fonts;
   std::vector<ArtSlot> arts;  // vector art (meshtext/vector.h)
@@ -121,7 +173,34 @@ struct TextSystem {
   uint64_t nextHudSequence = 0;
   TextStats stats;
   Darkening darkening;
+  // Depth conventions and how glyphs reach the GPU (createTextSystem).
+  DepthSlices depth;
+  GlyphUploads glyphUploads = GlyphUploads::OneShot;
+  // Views of this frame (prepareText): views[0] is the one runs are made for; views after it
+  // get their own runs in viewRuns[v - 1], from the sources recorded by the gather.
+  std::vector<TextView> views;
+  std::vector<ViewBasis> viewBases;
+  std::vector<std::vector<gpu::GpuRun>> viewRuns;
+  std::vector<LabelSource> labelSources;
+  std::vector<ArtSource> artSources;
+  size_t firstHudRun = 0;
+  FrameAddresses uploaded;
 };
+
+// ---- Views (views.cpp) --------------------------------------------------------------------------
+// True when the label is drawn in one of the views after the first.
+bool labelInLaterView(const TextSystem& sys, const Label3D& label, const Transform& t);
+// The smallest distance from the label's position to a camera of the frame's views.
+float nearestCameraDistance(const TextSystem& sys, glm::vec3 position);
+// Starts a frame's views: their bases, and empty runs and sources for the later ones.
+void beginViews(TextSystem& sys, std::span<const TextView> views);
+// Fills viewRuns for views 1.. from the runs of view 0 and the sources.
+void placeLaterViews(TextSystem& sys, Registry& registry);
+// The transforms of a world drawing's shape runs: `clipFromRun` with shape k biased (k + 1)
+// depth biases nearer, so that shapes blend in document order.
+void placeWorldArt(const DepthSlices& depth, const glm::mat4& clipFromRun, std::span<gpu::GpuRun> runs);
+// The run that draws nothing in a view (all of it behind the eye: the task shader culls it).
+gpu::GpuRun culledRun();
 
 // ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
 // Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on
