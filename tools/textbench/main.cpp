@@ -184,9 +184,14 @@ int main(int argc, char** argv) {
     return ms[1 + (ms.size() - 1) / 2];
   };
   measure(false, 1);  // warm-up: every string laid out and every glyph built once
-  const double unchanged = measure(false, views);
+  // With several views, one view and all views alternate three times (the best of each), so
+  // that the machine's noise does not land on one of them.
+  double unchanged = measure(false, views), single = unchanged;
+  for (int pass = 0; views > 1 && pass < 3; ++pass) {
+    single = std::min(pass ? single : 1e30, measure(false, 1));
+    unchanged = std::min(pass ? unchanged : 1e30, measure(false, views));
+  }
   const double changed = measure(true, views);
-  const double single = views > 1 ? measure(false, 1) : unchanged;
   const TextStats& s = textStats(**sys);
   std::printf("device: %s\nlabels=%u characters=%u runs=%u\n", (*ctx)->properties.deviceName, labels, s.characters,
               s.runs);
