@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -170,6 +171,7 @@ TEST_F(DepthViewsTest, ReversedZAndNarrowFormatsDrawTheDefaultImage) {
       const Pixels image = render(desc, view, wallDepth(view));
       const std::string name = "depth_" + std::to_string(int(format)) + (rev ? "_reversed" : "");
       const size_t diff = differingBytes(image, expected);
+      std::printf("[depth] %s: %zu bytes differ from LESS D32_SFLOAT\n", name.c_str(), diff);
       EXPECT_EQ(diff, 0u) << name;
       if (diff) writeOnFailure(image, view.width, view.height, name);
       // The slices follow the direction: each later HUD run nearer (larger when reversed).
