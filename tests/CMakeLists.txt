@@ -63,8 +63,9 @@ meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sa
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
-# The engine's own instance, device and command buffers, made with libvulkan's prototypes.
-meshtext_test(test_external_vulkan SOURCES system/test_external_vulkan.cpp LABELS gpu sanitize-ci)
+# The engine's own instance, device and command buffers, made with libvulkan's prototypes (a
+# second instance in the process: not in sanitize-ci until it has run under ASan and LSan).
+meshtext_test(test_external_vulkan SOURCES system/test_external_vulkan.cpp LABELS gpu)
 target_link_libraries(test_external_vulkan PRIVATE Vulkan::Vulkan)
 meshtext_test(test_depth_views SOURCES system/test_depth_views.cpp LABELS gpu sanitize-ci)
 # README.md's integration example: the README's lines are the sample's, and the sample runs.
