@@ -261,7 +261,7 @@ TEST_F(Faults, OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded) {
   arm("vkAllocateMemory", 1, VK_ERROR_OUT_OF_DEVICE_MEMORY);
   Frame& f = beginFrame(*ctx, ring);
   EXPECT_VULKAN_ERROR(prepareText(*ctx, *sys, bigger, view), VK_ERROR_OUT_OF_DEVICE_MEMORY,
-                      "vkAllocateMemory failed: VK_ERROR_OUT_OF_DEVICE_MEMORY while allocating 9.8 KiB for the "
+                      "vkAllocateMemory failed: VK_ERROR_OUT_OF_DEVICE_MEMORY while allocating 10.6 KiB for the "
                       "glyphlet table");
   EXPECT_EQ(gpuGlyphTables(*sys).glyphlets.buffer, tablesBefore.glyphlets.buffer) << "the old table is kept";
   EXPECT_EQ(gpuGlyphTables(*sys).uploaded.glyphlets, tablesBefore.uploaded.glyphlets);
