@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
 add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp
-            support/font_file.cpp support/freetype_embolden.cpp)
+            support/font_file.cpp support/freetype_embolden.cpp support/svg_compare.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshtext_test_support PUBLIC meshtext::text meshtext::reference meshtext::scene meshtext_bench_paths
                       GTest::gtest PRIVATE Freetype::Freetype)

@@ -26,10 +26,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "meshtext/reference.h"
 #include "meshtext/vector.h"
 #include "support/fonts.h"
+#include "support/svg_compare.h"
 #include "support/vk_test.h"
 
 namespace meshtext::test {
@@ -540,7 +542,7 @@ TEST(SvgErrors, InvalidPropertiesKeepTheInheritedValue) {
   const Drawing bad = parseOk(svg("<g stroke='blue' stroke-width='4' stroke-linecap='square' stroke-linejoin='round' "
                                   "stroke-miterlimit='2' fill-rule='evenodd' opacity='0.5' fill-opacity='0.5'>\n"
                                   "<path d='M10 10 H40 V40 H10 Z M20 20 H30 V30 H20 Z' stroke-width='-1' "
-                                  "stroke-linejoin='arcs' fill-rule='odd' opacity='half' fill-opacity='1/2' "
+                                  "stroke-linejoin='miter-round' fill-rule='odd' opacity='half' fill-opacity='1/2' "
                                   "stroke-miterlimit='0.5' visibility='maybe' stroke='#12'/>\n"
                                   "<path d='M50 50 L60 60' fill='none' stroke-linecap='miter' stroke-width='thick' "
                                   "font-size='-3'/>\n"
@@ -559,11 +561,13 @@ TEST(SvgErrors, InvalidPropertiesKeepTheInheritedValue) {
       "test.svg:3: stroke-width: negative value '-1', ignored",
       "test.svg:3: stroke-miterlimit: expected a number of at least 1, got '0.5', ignored",
       "test.svg:3: fill-rule: unknown value 'odd', ignored",
-      "test.svg:3: stroke-linejoin: value 'arcs' not supported, ignored",
+      "test.svg:3: stroke-linejoin: unknown value 'miter-round', ignored",
       "test.svg:3: visibility: unknown value 'maybe', ignored",
       "test.svg:4: font-size: negative size '-3', ignored",
       "test.svg:4: stroke-width: expected a length, got 'thick', ignored",
-      "test.svg:4: stroke-linecap: unknown value 'miter', ignored"};
+      "test.svg:4: stroke-linecap: unknown value 'miter', ignored",
+      "test.svg:2: opacity: group opacity applied to each shape (overlapping shapes of the group show through each "
+      "other)"};
   EXPECT_EQ(bad.warnings, expected) << allWarnings(bad);
 }
 
@@ -823,6 +827,222 @@ TEST(SvgLengths, RootSizesInUnitsAndInherit) {
   EXPECT_TRUE(p.warnings.empty()) << allWarnings(p);
 }
 
+// ---- viewports, use, symbol, switch, style sheets, dashes -----------------------------------
+
+std::string root(const std::string& attributes, const std::string& body) {
+  return "<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink' " + attributes + ">\n" +
+         body + "\n</svg>\n";
+}
+
+double totalArea(const Drawing& d) {
+  double a = 0;
+  for (const VectorShape& s : d.shapes) a += filledArea(s.outline);
+  return a;
+}
+
+TEST(SvgViewport, PreserveAspectRatioPlacesTheViewBox) {
+  // A 100 x 100 viewBox in a 200 x 100 viewport: the drawing's box is the viewport in user units.
+  auto box = [](const std::string& par) {
+    return parseOk(root("width='200' height='100' viewBox='0 0 100 100' preserveAspectRatio='" + par + "'",
+                        "<rect width='100' height='100'/>"))
+        .viewBox;
+  };
+  EXPECT_EQ(box("xMinYMid meet"), (std::array<double, 4>{0, 0, 200, 100}));
+  EXPECT_EQ(box("xMidYMid"), (std::array<double, 4>{-50, 0, 200, 100}));
+  EXPECT_EQ(box("xMaxYMin meet"), (std::array<double, 4>{-100, 0, 200, 100}));
+  EXPECT_EQ(box("xMidYMin slice"), (std::array<double, 4>{0, 0, 100, 50}));
+  EXPECT_EQ(box("xMinYMax slice"), (std::array<double, 4>{0, 50, 100, 50}));
+  EXPECT_EQ(box("defer xMidYMid slice"), (std::array<double, 4>{0, 25, 100, 50}));
+  // none stretches: the drawing is in viewport px, the rect 200 x 100 of them.
+  const Drawing none =
+      parseOk(root("width='200' height='100' viewBox='0 0 100 100' preserveAspectRatio='none'", "<rect width='100' "
+                                                                                                "height='100'/>"));
+  EXPECT_EQ(none.viewBox, (std::array<double, 4>{0, 0, 200, 100}));
+  ASSERT_EQ(none.shapes.size(), 1u);
+  EXPECT_NEAR(filledArea(none.shapes[0].outline), 20000, 1e-6);
+  Expected<Drawing> bad = parseSvg(root("viewBox='0 0 10 10' preserveAspectRatio='xMidYmid meet'", ""), "par.svg");
+  ASSERT_TRUE(bad) << bad.error();
+  EXPECT_EQ(bad->warnings, (std::vector<std::string>{"par.svg:1: preserveAspectRatio: unknown alignment 'xMidYmid', "
+                                                     "xMidYMid meet used"}));
+}
+
+TEST(SvgViewport, RootSizeFollowsTheViewBoxRatio) {
+  auto size = [](const std::string& attributes) {
+    const Drawing d = parseOk(root(attributes, ""));
+    return std::array<double, 2>{d.width, d.height};
+  };
+  EXPECT_EQ(size("viewBox='0 0 100 50'"), (std::array<double, 2>{100, 50}));
+  EXPECT_EQ(size("width='1in' viewBox='0 0 100 50'"), (std::array<double, 2>{96, 48}));
+  EXPECT_EQ(size("height='200' width='50%' viewBox='0 0 100 50'"), (std::array<double, 2>{400, 200}));
+  EXPECT_EQ(size("width='80' height='80' viewBox='0 0 100 50'"), (std::array<double, 2>{80, 80}));
+  EXPECT_EQ(size("width='120'"), (std::array<double, 2>{120, 150})) << "no viewBox: CSS's 150 px default height";
+  EXPECT_EQ(size(""), (std::array<double, 2>{300, 150}));
+}
+
+TEST(SvgViewport, NestedViewportsClipTheirContent) {
+  const double pi = std::numbers::pi;
+  // A circle of radius 10 at the corner of a 10 x 10 viewport: a quarter of it is left.
+  const Drawing quarter = parseOk(svg("<svg width='10' height='10'><circle r='10'/></svg>"));
+  EXPECT_NEAR(totalArea(quarter), 25 * pi, 0.05);
+  // overflow visible: the whole circle.
+  EXPECT_NEAR(totalArea(parseOk(svg("<svg width='10' height='10' overflow='visible'><circle r='10'/></svg>"))),
+              100 * pi, 0.2);
+  // An even-odd ring cut by a rotated viewport keeps its hole: area of the ring's left half.
+  const Drawing ring = parseOk(
+      svg("<g transform='rotate(90 50 50)'><svg x='0' y='0' width='100' height='50'>"
+          "<path fill-rule='evenodd' d='M50 20 A30 30 0 1 1 49.999 20 Z M50 30 A20 20 0 1 1 49.999 30 Z'/></svg></g>"));
+  EXPECT_NEAR(totalArea(ring), (900 - 400) * pi / 2, 1.0);
+  // A symbol through use: viewBox 0 0 10 10 into 20 x 20 at (5, 5), its 20 x 20 rect cut to it.
+  const Drawing sym = parseOk(
+      svg("<defs><symbol id='s' viewBox='0 0 10 10'><rect x='-5' y='-5' width='20' height='20'/></symbol></defs>"
+          "<use href='#s' x='5' y='5' width='20' height='20'/>"));
+  ASSERT_EQ(sym.shapes.size(), 1u);
+  EXPECT_NEAR(filledArea(sym.shapes[0].outline), 400, 1e-6);
+  const Box b = bounds(sym.shapes[0].outline);
+  EXPECT_NEAR(b.x0, 5, 1e-9);
+  EXPECT_NEAR(b.x1, 25, 1e-9);
+}
+
+TEST(SvgUse, ReferencesInheritAndFailWithAWarning) {
+  Expected<Drawing> d =
+      parseSvg(root("viewBox='0 0 100 100'",
+                    "<defs><rect id='r' width='10' height='10'/><g id='loop'><use href='#loop'/></g></defs>\n"
+                    "<g fill='#00f'><use xlink:href='#r' x='20' y='30'/></g>\n"
+                    "<use href='#missing'/>\n<use href='other.svg#r'/>\n<use href='#loop'/>"),
+               "use.svg");
+  ASSERT_TRUE(d) << d.error();
+  ASSERT_EQ(d->shapes.size(), 1u);
+  expectColor(d->shapes[0], 0, 0, 1, 1, "inherited from the use's parent");
+  const Box b = bounds(d->shapes[0].outline);
+  EXPECT_NEAR(b.x0, 20, 1e-9);
+  EXPECT_NEAR(b.y0, 30, 1e-9);
+  EXPECT_EQ(d->warnings,
+            (std::vector<std::string>{"use.svg:4: href: no element with id 'missing', nothing drawn",
+                                      "use.svg:5: references to other files not supported, skipped",
+                                      "use.svg:2: href: '#loop' refers to itself through <use>, not drawn again"}))
+      << allWarnings(*d);
+  EXPECT_EQ(d->warningDetails[0].attribute, "href");
+  // Uses of uses of uses...: bounded, with one warning.
+  std::string chain = "<defs><rect id='u0' width='1' height='1'/>";
+  for (int k = 1; k < 12; ++k)
+    chain += "<g id='u" + std::to_string(k) + "'><use href='#u" + std::to_string(k - 1) + "'/><use href='#u" +
+             std::to_string(k - 1) + "'/><use href='#u" + std::to_string(k - 1) + "'/></g>";
+  const Drawing many = parseOk(svg(chain + "</defs><use href='#u11'/>"));
+  EXPECT_LT(many.shapes.size(), 200000u);
+  EXPECT_EQ(many.warnings.size(), 1u) << allWarnings(many);
+}
+
+TEST(SvgImport, EditorElementsOfOtherNamespacesDrawNothing) {
+  const Drawing d = parseOk(
+      root("xmlns:sodipodi='http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd' xmlns:svg='http://www.w3.org/2000/svg' "
+           "viewBox='0 0 10 10'",
+           "<sodipodi:namedview pagecolor='#fff'><rect width='5' height='5'/></sodipodi:namedview>\n"
+           "<svg:rect width='2' height='2'/>"));
+  ASSERT_EQ(d.shapes.size(), 1u) << "the svg: rect only";
+  EXPECT_NEAR(filledArea(d.shapes[0].outline), 4, 1e-9);
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+}
+
+TEST(SvgSwitch, TheFirstChildWhoseConditionsPass) {
+  const std::string body =
+      "<switch><rect systemLanguage='fr-CA, de' width='1' height='1' fill='#f00'/>"
+      "<rect requiredExtensions='http://example.org/x' width='2' height='2'/>"
+      "<rect requiredFeatures='http://www.w3.org/TR/SVG11/feature#Shape' width='3' height='3' fill='#00f'/>"
+      "<rect width='4' height='4'/></switch>";
+  const Drawing plain = parseOk(svg(body));
+  ASSERT_EQ(plain.shapes.size(), 1u);
+  EXPECT_NEAR(filledArea(plain.shapes[0].outline), 9, 1e-9) << "no language: the third child";
+  SvgOptions fr;
+  fr.languages = {"fr"};
+  Expected<Drawing> french = parseSvg(svg(body), "switch.svg", fr);
+  ASSERT_TRUE(french && french->shapes.size() == 1u);
+  EXPECT_NEAR(filledArea(french->shapes[0].outline), 1, 1e-9) << "'fr' matches 'fr-CA'";
+  // Outside a switch a failing condition hides the element.
+  EXPECT_TRUE(parseOk(svg("<rect requiredExtensions='x' width='4' height='4'/>")).shapes.empty());
+}
+
+TEST(SvgCss, TheCascadeOfCss21) {
+  const Drawing d = parseOk(*[] {
+    std::ifstream in(kSvgDir + "css.svg");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return std::make_unique<std::string>(ss.str());
+  }());
+  // Fills in document order; the circles are fill then stroke.
+  ASSERT_EQ(d.shapes.size(), 13u);
+  auto rgb = [&](size_t k, uint32_t v) {
+    expectColor(d.shapes[k], ((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f, 1,
+                std::to_string(k));
+  };
+  rgb(0, 0x888888);  // type selector over the presentation attribute
+  rgb(1, 0xcc3333);  // class over type
+  rgb(2, 0x33aa33);  // rect.b (0,1,1) over .a (0,1,0)
+  rgb(3, 0x3333cc);  // id over classes
+  rgb(4, 0x00aaaa);  // !important in the sheet over the style attribute
+  rgb(5, 0xffcc00);  // the style attribute over the sheet
+  rgb(6, 0x003366);  // .wide from a selector list: the stroke
+  rgb(7, 0xee9900);  // g.row > circle
+  rgb(8, 0x333333);  // circle's stroke
+  rgb(9, 0x990099);  // g.outer circle.d (0,2,2) over g.row > circle (0,1,2)
+  rgb(11, 0x990099);
+  rgb(12, 0x000000);  // .f (0,1,0) over circle (0,0,1)
+  Expected<Drawing> odd = parseSvg(
+      svg("<style>@import url(x.css);\n@media print { rect { fill: red } }\nrect:first-child, rect[x] { fill: red }\n"
+          "rect { fill: #0f0 }</style><rect width='5' height='5'/>"),
+      "css.svg");
+  ASSERT_TRUE(odd) << odd.error();
+  ASSERT_EQ(odd->shapes.size(), 1u);
+  expectColor(odd->shapes[0], 0, 1, 0, 1, "the rule after the skipped ones");
+  EXPECT_EQ(odd->warnings, (std::vector<std::string>{"css.svg:2: at-rule @import not supported, skipped",
+                                                     "css.svg:3: at-rule @media not supported, skipped",
+                                                     "css.svg:4: selector 'rect:first-child' not supported, its rule "
+                                                     "skipped",
+                                                     "css.svg:4: selector 'rect[x]' not supported, its rule skipped"}))
+      << allWarnings(*odd);
+}
+
+TEST(SvgDash, DashesHaveTheExactLength) {
+  // A 100-long line, 2 wide, butt caps: the area is twice the dashed length.
+  auto area = [](const std::string& dash) {
+    return totalArea(parseOk(svg("<path d='M0 50 H100' stroke='#000' stroke-width='2' " + dash + "/>")));
+  };
+  EXPECT_NEAR(area("stroke-dasharray='10 5'"), 2 * 70, 1e-6);  // 7 dashes of 10
+  EXPECT_NEAR(area("stroke-dasharray='10 5' stroke-dashoffset='5'"), 2 * 65, 1e-6);
+  EXPECT_NEAR(area("stroke-dasharray='10 5' stroke-dashoffset='-5'"), 2 * 65, 1e-6);
+  EXPECT_NEAR(area("stroke-dasharray='10'"), 2 * 50, 1e-6) << "an odd list repeated: 10 10";
+  EXPECT_NEAR(area("stroke-dasharray='0 0'"), 2 * 100, 1e-6) << "all zero: solid";
+  // A circle of circumference 2 pi 10, dashes of half the period: half the ring.
+  const double pi = std::numbers::pi, period = 2 * pi * 10 / 8;
+  const double ring = totalArea(parseOk(svg("<circle cx='50' cy='50' r='10' fill='none' stroke='#000' "
+                                            "stroke-width='2' stroke-dasharray='" +
+                                            std::to_string(period / 2) + "'/>")));
+  EXPECT_NEAR(ring, pi * (121 - 81) / 2, 0.05);
+  // A closed square whose dash runs through the start corner: one dash, joined (mitred) there.
+  const double corner = totalArea(parseOk(svg("<rect x='10' y='10' width='40' height='40' fill='none' stroke='#000' "
+                                              "stroke-width='2' stroke-dasharray='150 10' stroke-dashoffset='-5'/>")));
+  EXPECT_NEAR(corner, 4 * 40 * 2 - 2 * 10, 1e-6) << "the gap at 35..45 of the first side, every corner mitred";
+  Expected<Drawing> bad = parseSvg(svg("<path d='M0 0 H10' stroke='#000' stroke-dasharray='4 -1'/>\n"
+                                       "<path d='M0 0 H1e6' stroke='#000' stroke-dasharray='0.001'/>"),
+                                   "dash.svg");
+  ASSERT_TRUE(bad) << bad.error();
+  EXPECT_EQ(bad->warnings, (std::vector<std::string>{"dash.svg:2: stroke-dasharray: negative value '-1', ignored",
+                                                     "dash.svg:3: stroke-dasharray: more than 100000 dashes, drawn "
+                                                     "solid"}))
+      << allWarnings(*bad);
+}
+
+TEST(SvgShapes, AutoRadiiOfSvg2) {
+  const double pi = std::numbers::pi;
+  // Within the curve tolerance (100 / 8000) times the perimeter.
+  EXPECT_NEAR(totalArea(parseOk(svg("<ellipse cx='50' cy='50' ry='10'/>"))), 100 * pi, 0.1);
+  EXPECT_NEAR(totalArea(parseOk(svg("<ellipse cx='50' cy='50' rx='auto' ry='10'/>"))), 100 * pi, 0.1);
+  EXPECT_NEAR(totalArea(parseOk(svg("<ellipse cx='50' cy='50' rx='20' ry='10'/>"))), 200 * pi, 0.2);
+  EXPECT_TRUE(parseOk(svg("<ellipse cx='50' cy='50'/>")).shapes.empty());
+  // rect: a missing radius takes the other's, each at most half its side.
+  EXPECT_NEAR(totalArea(parseOk(svg("<rect width='40' height='20' ry='10'/>"))), 800 - (4 - pi) * 100, 0.1);
+  EXPECT_NEAR(totalArea(parseOk(svg("<rect width='40' height='20' rx='100' ry='auto'/>"))), 800 - (4 - pi) * 200, 0.2);
+}
+
 // ---- strokes --------------------------------------------------------------------------------
 
 TEST(Stroke, CapsAndJoinsHaveTheExactArea) {
@@ -846,6 +1066,13 @@ TEST(Stroke, CapsAndJoinsHaveTheExactArea) {
   };
   const double bands = 2 * L * w - h * h;
   EXPECT_NEAR(cornerArea(LineJoin::Miter), bands + h * h, 1e-6);
+  // miter-clip (SVG 2): under the limit the whole miter; over it the miter cut at limit * h from
+  // the vertex, which leaves the h x h square less a corner triangle of legs sqrt2 h - limit h.
+  s.miterLimit = 1;
+  const double cut = (std::sqrt(2.0) - 1) * h;
+  EXPECT_NEAR(cornerArea(LineJoin::MiterClip), bands + h * h - cut * cut, 1e-6);
+  s.miterLimit = 4;
+  EXPECT_NEAR(cornerArea(LineJoin::MiterClip), bands + h * h, 1e-6);
   EXPECT_NEAR(cornerArea(LineJoin::Bevel), bands + h * h / 2, 1e-6);
   EXPECT_NEAR(cornerArea(LineJoin::Round), bands + pi * h * h / 4, 1e-3);
   // Miter limit: a 30-degree angle has ratio 1 / sin(15 deg) = 3.86; limit 3.8 bevels it.
@@ -913,117 +1140,7 @@ namespace {
 
 // ---- images against rsvg-convert ------------------------------------------------------------
 
-constexpr uint32_t kCanvas = 160;    // pixels; the test files are 100 x 100 user units
-constexpr double kTolerance = 0.04;  // mean absolute error per channel over edge pixels, 0..1
-
-struct Rendered {
-  ImageRGBA8 image;
-  TextStats stats;
-  CommandCounts commands;
-};
-
-// One frame of the text system with `registry`, into an R8G8B8A8_UNORM 4x MSAA target on white.
-Rendered renderFrame(Context& ctx, TextSystem& sys, Registry& registry, uint32_t width, uint32_t height,
-                     PipelineStatsQuery* query = nullptr, PipelineStats* stats = nullptr) {
-  Rendered out;
-  RenderTargetDesc desc{width, height, VK_SAMPLE_COUNT_4_BIT, VK_FORMAT_R8G8B8A8_UNORM};
-  auto target = createRenderTarget(ctx, desc);
-  EXPECT_TRUE(target) << target.error();
-  if (!target) return out;
-  auto targetGuard = atScopeExit([&] { destroyRenderTarget(ctx, *target); });
-  FrameRing ring = createFrameRing(ctx, 1);
-  auto ringGuard = atScopeExit([&] { destroyFrameRing(ctx, ring); });
-  TextView view;
-  view.width = width;
-  view.height = height;
-  view.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-  view.projection = perspectiveVulkan(0.9f, float(width) / float(height), 0.1f, 100.0f);
-  view.cameraPosition = glm::vec3(0, 0, 5);
-  Frame& f = beginFrame(ctx, ring);
-  prepareText(ctx, sys, registry, view);
-  if (query) resetPipelineStats(ctx, f.cmd, *query);
-  beginRendering(ctx, f.cmd, *target, ClearValues{});
-  if (query) beginPipelineStats(ctx, f.cmd, *query);
-  recordTextSystem(ctx, f, sys, view);
-  if (query) endPipelineStats(ctx, f.cmd, *query);
-  endRendering(ctx, f.cmd, *target);
-  recordReadback(ctx, f.cmd, *target);
-  out.commands = recordedCommands(f.cmd);
-  submitFrame(ctx, ring, f);
-  waitFrames(ctx, ring);
-  if (query && stats) *stats = readPipelineStats(ctx, *query);
-  out.image = {width, height, readPixels(ctx, *target)};
-  out.stats = textStats(sys);
-  return out;
-}
-
-struct EdgeError {
-  double mean = 0;  // 0..1 per channel
-  uint32_t edgePixels = 0;
-  double flatBad = 0;  // fraction of flat pixels off by more than 3/255
-};
-
-// Edge pixels: the 3x3 neighbourhood is not flat (a neighbour more than 2/255 away in some
-// channel) in either image. RGB only (both are opaque on white).
-EdgeError compareImages(const ImageRGBA8& a, const ImageRGBA8& b) {
-  const uint32_t w = a.width, h = a.height;
-  auto px = [&](const ImageRGBA8& im, uint32_t x, uint32_t y, int c) {
-    return int(im.pixels[(size_t(y) * w + x) * 4 + c]);
-  };
-  auto notFlat = [&](const ImageRGBA8& im, uint32_t x, uint32_t y) {
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = int(x) + dx, ny = int(y) + dy;
-        if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
-        for (int c = 0; c < 3; ++c)
-          if (std::abs(px(im, nx, ny, c) - px(im, x, y, c)) > 2) return true;
-      }
-    return false;
-  };
-  EdgeError e;
-  double sum = 0;
-  uint32_t flat = 0, flatBad = 0;
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x) {
-      int d[3], worst = 0;
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, d[c] = std::abs(px(a, x, y, c) - px(b, x, y, c)));
-      if (notFlat(a, x, y) || notFlat(b, x, y)) {
-        e.edgePixels++;
-        sum += (d[0] + d[1] + d[2]) / (3 * 255.0);
-      } else {
-        flat++;
-        flatBad += worst > 3;
-      }
-    }
-  e.mean = e.edgePixels ? sum / e.edgePixels : 0;
-  e.flatBad = flat ? double(flatBad) / flat : 0;
-  return e;
-}
-
-void writeDiff(const std::string& base, const ImageRGBA8& got, const ImageRGBA8& ref) {
-  ImageRGBA8 diff = got;
-  for (size_t i = 0; i < diff.pixels.size(); ++i)
-    diff.pixels[i] = i % 4 == 3 ? 255
-                                : uint8_t(255 - std::min(255, 4 * std::abs(int(got.pixels[i]) - int(ref.pixels[i]))));
-  (void)writePng(base + "_rendered.png", got);
-  (void)writePng(base + "_reference.png", ref);
-  (void)writePng(base + "_diff.png", diff);
-}
-
-// rsvg-convert of the whole document at `zoom` times the 160 px canvas, placed with its
-// top-left corner at canvas pixel (left, top) and cropped to the canvas.
-Expected<ImageRGBA8> rsvgReference(const std::string& file, double zoom, double left, double top) {
-  const std::string out = outputDir() + "/svg_ref_" +
-                          std::to_string(std::hash<std::string>{}(file + std::to_string(zoom))) + ".png";
-  const uint32_t size = uint32_t(std::lround(kCanvas * zoom));
-  char cmd[1024];
-  std::snprintf(
-      cmd, sizeof(cmd),
-      "rsvg-convert -b white -w %u -h %u --left=%.4fpx --top=%.4fpx --page-width=%upx --page-height=%upx '%s' -o '%s'",
-      size, size, left, top, kCanvas, kCanvas, file.c_str(), out.c_str());
-  if (std::system(cmd) != 0) return Error{std::string("rsvg-convert failed: ") + cmd};
-  return readPng(out);
-}
+constexpr uint32_t kCanvas = 160;  // pixels; the test files are 100 x 100 user units
 
 struct SvgCase {
   const char* file;
@@ -1047,22 +1164,16 @@ TEST_P(SvgGolden, MatchesRsvgConvertAt1xAnd8x) {
 void SvgGolden::matchesRsvg(AntiAliasing aa) {
   const SvgCase& c = GetParam();
   const std::string path = kSvgDir + c.file;
-  const char* mode = aa == AntiAliasing::Analytic ? "analytic" : "msaa4";
-  TextPipelineDesc pd;
-  pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // blend in sRGB-encoded values, as cairo does
-  pd.antiAliasing = aa;
-  auto sys = createTextSystem(*ctx, pd);
+  const char* mode = antiAliasingName(aa);
+  auto sys = createSvgTextSystem(*ctx, aa);
   ASSERT_TRUE(sys) << sys.error();
-  // Destroyed on every way out (a failed assertion too: the validation layer reports what
-  // a test leaves behind at device destruction).
-  const std::unique_ptr<TextSystem, std::function<void(TextSystem*)>> owner(&**sys, [&](TextSystem* s) {
-    destroyTextSystem(*ctx, *s);
-  });
   std::vector<std::string> warnings;
   auto art = addSystemSvg(**sys, path, &warnings);
   ASSERT_TRUE(art) << art.error();
   EXPECT_EQ(warnings.size(), c.warnings) << (warnings.empty() ? std::string() : warnings.front());
   const ArtSlot& slot = systemArt(**sys, *art);
+  auto drawing = loadSvg(path);
+  ASSERT_TRUE(drawing) << drawing.error();
   const ArtPlacement fit = fitViewBox(slot, kCanvas, kCanvas);
   for (double zoom : {1.0, 8.0}) {
     ArtPlacement p = fit;
@@ -1079,33 +1190,38 @@ void SvgGolden::matchesRsvg(AntiAliasing aa) {
     va.positionPx[1] = float(p.y + p.scale * slot.viewBox[1]);
     const Rendered got = renderFrame(*ctx, **sys, registry, kCanvas, kCanvas);
     EXPECT_EQ(got.commands.meshDraws, 1u);
-    auto ref = rsvgReference(path, zoom, va.positionPx[0], va.positionPx[1]);
+    // The drawing's box is the viewport: its width in px is the file's intrinsic width.
+    auto ref = rsvgReference(path, p.scale * slot.viewBox[2] / drawing->width, va.positionPx[0], va.positionPx[1],
+                             kCanvas, kCanvas);
     ASSERT_TRUE(ref) << ref.error();
     ASSERT_EQ(ref->width, kCanvas);
     const EdgeError e = compareImages(got.image, *ref);
     std::printf("svg_mae file=%s mode=%s zoom=%gx mae=%.4f edge_pixels=%u flat_off=%.4f%% shapes=%u\n", c.file, mode,
                 zoom, e.mean, e.edgePixels, 100 * e.flatBad, got.stats.shapes);
-    const bool ok = e.mean <= kTolerance && e.flatBad <= 0.005 && e.edgePixels > 0;
+    const bool ok = e.mean <= kSvgTolerance && e.flatBad <= kSvgFlatTolerance && e.edgePixels > 0;
     EXPECT_TRUE(ok) << c.file << " (" << mode << ") at " << zoom << "x: mean edge error " << e.mean << " (tolerance "
-                    << kTolerance << "), flat pixels off " << e.flatBad;
+                    << kSvgTolerance << "), flat pixels off " << e.flatBad;
     if (!ok || std::getenv("MESHTEXT_SVG_IMAGES"))
       writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + mode + "_" + std::to_string(int(zoom)) + "x",
                 got.image, *ref);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, SvgGolden,
-                         ::testing::Values(SvgCase{"shapes.svg", 60, 72}, SvgCase{"holes.svg", 50, 44},
-                                           SvgCase{"transforms.svg", 24, 24}, SvgCase{"arcs.svg", 24, 40},
-                                           SvgCase{"strokes.svg", 48, 12}, SvgCase{"layers.svg", 50, 50},
-                                           SvgCase{"colors.svg", 62, 72}, SvgCase{"units.svg", 50, 75},
-                                           SvgCase{"invalid-values.svg", 86, 36, 14}),
-                         [](const auto& info) {
-                           std::string n = info.param.file;
-                           n = n.substr(0, n.find('.'));
-                           std::replace(n.begin(), n.end(), '-', '_');  // gtest names: letters, digits, '_'
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Files, SvgGolden,
+    ::testing::Values(SvgCase{"shapes.svg", 60, 72}, SvgCase{"holes.svg", 50, 44}, SvgCase{"transforms.svg", 24, 24},
+                      SvgCase{"arcs.svg", 24, 40}, SvgCase{"strokes.svg", 48, 12}, SvgCase{"layers.svg", 50, 50},
+                      SvgCase{"colors.svg", 62, 72}, SvgCase{"units.svg", 50, 75},
+                      SvgCase{"invalid-values.svg", 86, 36, 14}, SvgCase{"viewports.svg", 84, 44},
+                      SvgCase{"root-slice.svg", 50, 52}, SvgCase{"root-none.svg", 36, 8},
+                      SvgCase{"root-size.svg", 68, 20}, SvgCase{"use-symbol.svg", 25, 45}, SvgCase{"css.svg", 50, 70},
+                      SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}),
+    [](const auto& info) {
+      std::string n = info.param.file;
+      n = n.substr(0, n.find('.'));
+      std::replace(n.begin(), n.end(), '-', '_');  // gtest names: letters, digits, '_'
+      return n;
+    });
 
 // ---- the text system ------------------------------------------------------------------------
 

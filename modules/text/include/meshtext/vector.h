@@ -40,7 +40,9 @@ struct Subpath {
 };
 using Path = std::vector<Subpath>;
 
-enum class LineJoin : uint8_t { Miter, Round, Bevel };
+// MiterClip: SVG 2 §13.5.4, a miter over the limit cut at miterlimit * width / 2 from the vertex
+// (Miter bevels it).
+enum class LineJoin : uint8_t { Miter, Round, Bevel, MiterClip };
 enum class LineCap : uint8_t { Butt, Round, Square };
 
 struct StrokeStyle {
@@ -89,8 +91,8 @@ struct SvgWarning {
 
 struct Drawing {
   std::vector<VectorShape> shapes;            // document order
-  std::array<double, 4> viewBox{0, 0, 0, 0};  // x, y, width, height (user units)
-  double width = 0, height = 0;               // intrinsic size in px (width/height, else the viewBox's)
+  std::array<double, 4> viewBox{0, 0, 0, 0};  // the root viewport: x, y, width, height (drawing units)
+  double width = 0, height = 0;               // intrinsic size in px (parseSvg says how it is found)
   double tolerance = 0;                       // user units, what curves were converted with
   std::vector<std::string> warnings;          // readable, in file order: each SvgWarning's text
   std::vector<SvgWarning> warningDetails;     // the same warnings with line and attribute as fields
@@ -100,23 +102,44 @@ struct SvgOptions {
   // Curve tolerance in root user units; 0: the largest side of the viewBox / 8000 (1/8 px when
   // the drawing is shown 1000 px across, as CurveTolerance does for fonts).
   double tolerance = 0;
+  // The user's languages for systemLanguage (SVG 1.1 §5.8.5), BCP 47 tags such as "en" or
+  // "fr-CA"; empty: no systemLanguage test passes (as librsvg in the C locale).
+  std::vector<std::string> languages;
 };
 
-// What is supported: path (every command), rect (rounded), circle, ellipse, line, polyline,
-// polygon; g, nested transforms, viewBox (preserveAspectRatio xMidYMid meet); fill, stroke,
-// color, opacity, fill-opacity, stroke-opacity, fill-rule, stroke-width, stroke-linejoin,
-// stroke-linecap, stroke-miterlimit, font-size (for em and ex), visibility, display as
-// attributes or in `style`, inherited as SVG does, `inherit` everywhere. Colours as CSS Color 3
+// What is supported: path (every command), rect (rounded), circle, ellipse (rx / ry auto as
+// SVG 2 §10.2, §10.4 have them), line, polyline, polygon; g, a, nested transforms. The root's
+// viewport (SVG 2 §8.2, CSS 2.1 §10.3.2): width and height, one missing or a percentage taken
+// from the other by the viewBox's ratio, both missing the viewBox's size (without a viewBox
+// 300 x 150); viewBox with every preserveAspectRatio (SVG 1.1 §7.8). Nested <svg> viewports
+// (§7.9) and <symbol> through <use>: x, y, width, height, viewBox, preserveAspectRatio, the
+// content clipped to the viewport unless overflow is visible or auto. <defs>; <use> (§5.6) of
+// "#id" by href or xlink:href, with x, y (and width, height for symbol and svg), inheriting
+// from the use; <switch> (§5.8) and the conditions requiredFeatures, requiredExtensions and
+// systemLanguage (SvgOptions::languages) on every element. <style> sheets (CSS 2.1: type,
+// universal, class and id selectors, descendant and child combinators, specificity,
+// !important over the style attribute over the sheets over presentation attributes). fill,
+// stroke, color, opacity, fill-opacity, stroke-opacity, fill-rule, stroke-width,
+// stroke-linejoin (miter, round, bevel, miter-clip; arcs drawn as miter-clip with a warning),
+// stroke-linecap, stroke-miterlimit, stroke-dasharray, stroke-dashoffset, font-size (for em and
+// ex), visibility, display, overflow as attributes, in `style` or in a sheet, inherited as SVG
+// does, `inherit` everywhere. Colours as CSS Color 3
 // has them: the 147 keywords (ASCII case-insensitive), transparent, #rgb, #rgba, #rrggbb,
 // #rrggbbaa, rgb()/rgba(), hsl()/hsla(); currentColor (the element's `color`); a colour's
 // alpha multiplies with fill-opacity / stroke-opacity and opacity. Lengths: px, pt, pc, mm,
 // cm, in (96 px per inch), em and ex (against font-size, initially 16 px; ex = em / 2),
-// percentages of the viewport (the root's viewBox) as SVG defines them per attribute (x,
-// width, cx, rx... of its width, y, height, cy, ry... of its height, r and stroke-width of
-// sqrt((w^2 + h^2) / 2)). Gradients, patterns, filters, text, masks, clip paths, images, use,
-// markers and nested svg are reported once in warnings and skipped. Group opacity is applied
-// per shape (overlapping children of a translucent group blend with each other, which a
-// renderer with offscreen groups would not do).
+// percentages of the nearest viewport (its viewBox, else its size) as SVG defines them per
+// attribute (x, width, cx, rx... of its width, y, height, cy, ry... of its height, r,
+// stroke-width and dashes of sqrt((w^2 + h^2) / 2)). Gradients, patterns, filters, text,
+// masks, clip paths, images, markers, references to other files and CSS at-rules or other
+// selectors are reported once in warnings and skipped. Group opacity is applied per shape
+// (overlapping children of a translucent group blend with each other, which a renderer with
+// offscreen groups would not do; a warning says so where two shapes of the group overlap).
+//
+// Coordinates: Drawing::viewBox is the root viewport in the drawing's units. Those are the
+// root's user units when the viewBox maps into the viewport by one scale (then the box is the
+// viewBox grown (meet) or cut (slice) to the viewport's ratio); with preserveAspectRatio none
+// and another ratio they are the viewport's px (the stretch applied to the outlines).
 //
 // Errors, as SVG 2 §"Error processing" and CSS ("invalid values are ignored") have them: an
 // invalid or unsupported value of an attribute or property is ignored with one warning naming

@@ -194,6 +194,19 @@ struct Stroker {
       // the segments (SVG 1.1 §11.4 stroke-miterlimit).
       Vec2 tip;
       if (intersectLines(a, d0, b, d1, tip)) w.line(tip);
+    } else if (style.join == LineJoin::MiterClip) {
+      // SVG 2 §13.5.4 miter-clip: the miter cut by the line perpendicular to the bisector at
+      // miterlimit * width / 2 from the vertex (the whole miter when it is shorter than that).
+      const Vec2 out = a + b - 2.0 * v;
+      const Vec2 m = length(out) > 1e-12 * h ? (1 / length(out)) * out : d0;  // a full reversal: straight on
+      const double limit = style.miterLimit * h, along0 = dot(d0, m), along1 = -dot(d1, m);
+      Vec2 tip;
+      if (std::abs(turn) < kPi - 1e-9 && intersectLines(a, d0, b, d1, tip) && dot(tip - v, m) <= limit) {
+        w.line(tip);
+      } else if (along0 > 1e-12 && along1 > 1e-12) {
+        w.line(a + ((limit - dot(a - v, m)) / along0) * d0);
+        w.line(b - ((limit - dot(b - v, m)) / along1) * d1);
+      }
     }
     w.line(b);
     emit(w);

@@ -1,18 +1,27 @@
 // Internal interface between the SVG importer's two files (not installed):
 //
 //   svg_values.cpp   attribute values: numbers, lengths, colours, transforms, path data
-//   svg_import.cpp   the XML tree (tinyxml2): styles, inheritance, shapes -> Drawing
+//   svg_viewport.cpp viewBox and preserveAspectRatio, clipping to a viewport
+//   svg_css.cpp      <style> sheets: selectors, specificity, the CSS 2.1 cascade
+//   dash.cpp         stroke-dasharray: a path cut into its dashes
+//   svg_import.cpp   the XML tree (tinyxml2): styles, inheritance, use/symbol/switch, shapes -> Drawing
 //
 // Value parsers return false (or an Error, or an error text) with a message saying what was
 // expected where; the importer adds the file name, the line and the attribute, and ignores the
 // value (SVG 2 §"Error processing", CSS "invalid values are ignored").
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "meshtext/vector.h"
+
+namespace tinyxml2 {
+class XMLElement;
+}
 
 namespace meshtext::svg {
 
@@ -61,6 +70,80 @@ bool parseColor(std::string_view s, float rgba[4]);
 // "Error handling in path data") and `*error` = "bad path data at character N: what" (N
 // counted from 1); else `*error` is left as it is.
 Path parsePathData(std::string_view d, double tolerance, std::string* error);
+
+// ---- svg_viewport.cpp ----------------------------------------------------------------------
+
+// preserveAspectRatio (SVG 1.1 §7.8, SVG 2 §8.7): where the viewBox goes along each axis (0 min,
+// 1 mid, 2 max), and meet (all of it visible) or slice (the viewport covered); `none` scales
+// each axis on its own. "defer" (images only) is accepted and ignored.
+struct AspectRatio {
+  bool none = false;
+  uint8_t alignX = 1, alignY = 1;
+  bool slice = false;
+};
+// Error text: what is wrong.
+bool parseAspectRatio(std::string_view s, AspectRatio& out, std::string& why);
+
+// The map from viewBox {x, y, w, h} to the viewport (x, y, width, height), SVG 2 §8.2 "The
+// equivalent transform of an SVG viewport": scale, then align, then translate.
+Affine viewBoxTransform(const std::array<double, 4>& viewBox, const AspectRatio& par, double x, double y, double width,
+                        double height);
+
+// A convex clip region (a viewport rectangle in root space: a parallelogram, corners in order).
+using ClipQuad = std::array<Vec2, 4>;
+// Cuts every contour of `contours` (lines and quadratics, closed) to the inside of `clip`
+// (Sutherland-Hodgman on curves, one half-plane per edge: a curve is split where it crosses
+// the edge's line, the parts outside are replaced by the stretch of the line between the exit
+// and the next entry). Inside the clip the winding number of every point is unchanged, so
+// either fill rule fills what it filled there; contours wholly outside disappear.
+void clipContours(std::vector<Contour>& contours, const ClipQuad& clip);
+
+// ---- svg_css.cpp ---------------------------------------------------------------------------
+
+// A style sheet of <style> elements (CSS 2.1 §4.1 syntax, §5 selectors, §6.4 cascade). The
+// selectors read: type (`rect`, case-sensitive as XML names are), universal `*`, classes
+// `.a`, ids `#a`, compounds of them (`rect.a#b`), the descendant (white space) and child (`>`)
+// combinators, and lists (`a, b`). Declarations keep `!important`.
+struct CssDeclaration {
+  std::string property;  // lower case
+  std::string value;     // trimmed, without "!important"
+  bool important = false;
+  int line = 0;  // in the file
+};
+struct CssCompound {
+  std::string type;  // empty: any element
+  std::string id;
+  std::vector<std::string> classes;
+};
+struct CssRule {
+  std::vector<CssCompound> compounds;  // left to right
+  std::vector<char> combinators;       // between compounds: ' ' (descendant) or '>' (child)
+  uint32_t specificity = 0;            // CSS 2.1 §6.4.3 b, c, d as 0xBBCCDD (each capped at 255)
+  std::vector<CssDeclaration> declarations;
+};
+struct StyleSheet {
+  std::vector<CssRule> rules;  // in document order (the order breaks specificity ties)
+};
+// Appends the rules of `text` (a <style> element's content starting on line `line`). What is
+// not read (at-rules, other selectors, a rule without its '}') goes to `problems` as
+// (line, what), the rest still read (CSS 2.1 §4.2: a malformed part is skipped).
+void parseStyleSheet(std::string_view text, int line, StyleSheet& sheet,
+                     std::vector<std::pair<int, std::string>>& problems);
+// Whether the rule's selector matches `el` (the compounds right to left, up the XML tree).
+bool selectorMatches(const CssRule& rule, const tinyxml2::XMLElement* el);
+// Splits a declaration block ("a: b; c: d !important") into declarations, all on `line`.
+std::vector<CssDeclaration> parseDeclarations(std::string_view block, int line);
+// The text without CSS comments.
+std::string stripCssComments(std::string_view text);
+
+// ---- dash.cpp -------------------------------------------------------------------------------
+
+// SVG 1.1 §11.4 stroke-dasharray / stroke-dashoffset, SVG 2 §13.5.7 "Dashing": `path` cut into
+// its dashes, each an open subpath (a zero-length dash a subpath without segments, which round
+// and square caps still draw). `dashes` are user-unit lengths, non-negative, an even count
+// (an odd list already repeated), not all zero; the pattern restarts on every subpath.
+// Curves are measured by arc length within `tolerance`.
+Path dashPath(const Path& path, const std::vector<double>& dashes, double offset, double tolerance);
 
 std::string_view trim(std::string_view s);
 // ASCII case-insensitive equality (CSS keywords).

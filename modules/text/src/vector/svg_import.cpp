@@ -25,6 +25,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "glyph/stages.h"
 #include "vector/svg.h"
@@ -53,6 +54,8 @@ struct Style {
   double fontSize = 16;   // px: CSS's initial `medium`; the em of lengths
   FillRule fillRule = FillRule::NonZero;
   StrokeStyle strokeStyle;
+  std::vector<double> dashes;  // stroke-dasharray in user units, an even count; empty: solid
+  double dashOffset = 0;       // stroke-dashoffset, user units
   bool visible = true;
   Affine ctm;
 };
@@ -67,7 +70,14 @@ struct Importer {
   std::string name;
   Drawing drawing;
   std::set<std::string> warned;             // features reported
-  double viewportW = 300, viewportH = 150;  // the root's viewBox (else its size)
+  double viewportW = 300, viewportH = 150;  // the nearest viewport's viewBox (else its size), user units
+  std::vector<std::string> languages;       // SvgOptions::languages
+  svg::StyleSheet sheet;                    // every <style> of the file
+  std::unordered_map<std::string, const tinyxml2::XMLElement*> ids;  // first element of each id
+  std::vector<const tinyxml2::XMLElement*> instancing;               // elements being drawn through <use>
+  std::vector<svg::ClipQuad> clips;  // the viewports around the element that clip (root space)
+  size_t instanced = 0;              // elements drawn through <use> so far
+  int depth = 0;                     // elements being drawn, nested
 
   void add(int line, std::string_view attribute, std::string text) {
     drawing.warnings.push_back(text);
@@ -77,6 +87,11 @@ struct Importer {
   void unsupported(int line, std::string_view attribute, const std::string& feature) {
     if (warned.insert(feature).second)
       add(line, attribute, name + ":" + std::to_string(line) + ": " + feature + " not supported, skipped");
+  }
+  // A feature drawn otherwise than SVG says: once per file, `what` says how.
+  void approximated(int line, std::string_view attribute, const std::string& feature, const std::string& what) {
+    if (warned.insert(feature).second)
+      add(line, attribute, name + ":" + std::to_string(line) + ": " + std::string(attribute) + ": " + what);
   }
   // An invalid value of `attribute`: `what` says what is wrong and what happens instead.
   void invalid(int line, std::string_view attribute, const std::string& what) {
@@ -95,60 +110,47 @@ std::string_view localName(const char* qualified) {
   return colon == std::string_view::npos ? n : n.substr(colon + 1);
 }
 
-std::string lowerCase(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = char(std::tolower((unsigned char)c));
-  return out;
-}
-
 int attributeLine(const tinyxml2::XMLElement* el, const char* name) {
   const tinyxml2::XMLAttribute* a = el->FindAttribute(name);
   return a && a->GetLineNum() > 0 ? a->GetLineNum() : el->GetLineNum();
 }
 
-// The element's declarations of a property: its presentation attribute, then the declarations
-// of its style attribute in order (CSS: later ones win, style over the attribute).
+// The element's declarations of a property in cascade order, lowest precedence first (CSS 2.1
+// §6.4.1 and SVG 1.1 §6.4: presentation attributes count as author rules of specificity 0
+// placed before the style sheets; then the sheets' normal declarations by specificity and
+// order, the style attribute's, the sheets' !important ones, the style attribute's !important
+// ones). The presentation attribute itself is read where it is looked up (`each`, `get`).
 struct Declarations {
   const tinyxml2::XMLElement* el;
-  int styleLine = 0;
-  std::vector<std::pair<std::string, std::string>> style;  // property (lower case), value
-  explicit Declarations(const tinyxml2::XMLElement* e) : el(e) {
-    const char* s = e->Attribute("style");
-    if (!s) return;
-    styleLine = attributeLine(e, "style");
-    std::string text;  // without CSS comments
-    for (std::string_view in = s; !in.empty();) {
-      const size_t c = in.find("/*");
-      text += in.substr(0, c);
-      const size_t end = c == std::string_view::npos ? c : in.find("*/", c + 2);
-      in = end == std::string_view::npos ? std::string_view{} : in.substr(end + 2);
-    }
-    std::string_view rest = text;
-    while (!rest.empty()) {
-      const size_t semi = rest.find(';');
-      const std::string_view decl = rest.substr(0, semi);
-      rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
-      const size_t colon = decl.find(':');
-      if (colon == std::string_view::npos) continue;
-      std::string_view value = svg::trim(decl.substr(colon + 1));
-      // "!important" only matters against style sheets, which we do not read.
-      if (const size_t bang = value.rfind('!');
-          bang != std::string_view::npos && svg::equalsIgnoringCase(svg::trim(value.substr(bang + 1)), "important"))
-        value = svg::trim(value.substr(0, bang));
-      style.emplace_back(lowerCase(svg::trim(decl.substr(0, colon))), std::string(value));
+  std::vector<svg::CssDeclaration> ordered;  // sheets and style attribute, in precedence order
+  Declarations(const tinyxml2::XMLElement* e, const svg::StyleSheet& sheet) : el(e) {
+    std::vector<const svg::CssRule*> rules;
+    for (const svg::CssRule& r : sheet.rules)
+      if (svg::selectorMatches(r, e)) rules.push_back(&r);
+    std::stable_sort(rules.begin(), rules.end(),
+                     [](const svg::CssRule* a, const svg::CssRule* b) { return a->specificity < b->specificity; });
+    std::vector<svg::CssDeclaration> inline_;
+    if (const char* s = e->Attribute("style"))
+      inline_ = svg::parseDeclarations(svg::stripCssComments(s), attributeLine(e, "style"));
+    for (const bool important : {false, true}) {
+      for (const svg::CssRule* r : rules)
+        for (const svg::CssDeclaration& d : r->declarations)
+          if (d.important == important) ordered.push_back(d);
+      for (const svg::CssDeclaration& d : inline_)
+        if (d.important == important) ordered.push_back(d);
     }
   }
   // Calls f(value, line) for each declaration of `property`, lowest precedence first.
   template <class F>
   void each(const char* property, F f) const {
     if (const char* v = el->Attribute(property)) f(svg::trim(v), attributeLine(el, property));
-    for (const auto& [p, v] : style)
-      if (p == property) f(std::string_view(v), styleLine);
+    for (const svg::CssDeclaration& d : ordered)
+      if (d.property == property) f(std::string_view(d.value), d.line);
   }
   // The declared value with the highest precedence, valid or not (nullptr: none).
   const char* get(const char* property) const {
-    for (auto it = style.rbegin(); it != style.rend(); ++it)
-      if (it->first == property) return it->second.c_str();
+    for (auto it = ordered.rbegin(); it != ordered.rend(); ++it)
+      if (it->property == property) return it->value.c_str();
     return el->Attribute(property);
   }
 };
@@ -264,6 +266,35 @@ bool parseLengthValue(const Importer& im, std::string_view v, double fontSize, A
   return true;
 }
 
+// stroke-dasharray and stroke-dashoffset (SVG 1.1 §11.4, SVG 2 §13.5.7): lengths and
+// percentages (of the viewport's diagonal), separated by commas or white space, none of them
+// negative; an odd list is repeated to an even one; all zero draws the stroke solid.
+void applyDashes(Importer& im, const Declarations& d, const Style& parent, Style& s) {
+  cascade(im, d, "stroke-dasharray", parent.dashes, s.dashes,
+          [&](std::string_view v, int, std::vector<double>& out, std::string& why) {
+            out.clear();
+            if (svg::equalsIgnoringCase(v, "none")) return true;
+            std::string list(v);
+            std::replace(list.begin(), list.end(), ',', ' ');
+            std::istringstream in(list);
+            double sum = 0;
+            for (std::string item; in >> item;) {
+              double x;
+              if (!parseLengthValue(im, item, s.fontSize, Axis::Diagonal, true, x, why)) return false;
+              out.push_back(x);
+              sum += x;
+            }
+            if (out.empty()) return why = "expected lengths or none", false;
+            if (out.size() % 2) out.insert(out.end(), out.begin(), out.end());
+            if (!(sum > 0) || !std::isfinite(sum)) out.clear();
+            return true;
+          });
+  cascade(im, d, "stroke-dashoffset", parent.dashOffset, s.dashOffset,
+          [&](std::string_view v, int, double& out, std::string& why) {
+            return parseLengthValue(im, v, s.fontSize, Axis::Diagonal, false, out, why);
+          });
+}
+
 // Reads the style properties of `el` over the inherited `s` (font-size already applied).
 void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style& s) {
   const int line = d.el->GetLineNum();
@@ -311,8 +342,12 @@ void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style&
           });
   int rule = int(s.fillRule), join = int(s.strokeStyle.join), cap = int(s.strokeStyle.cap), visible = !s.visible;
   keyword(im, d, "fill-rule", {"nonzero", "evenodd"}, {}, int(parent.fillRule), rule);
-  keyword(im, d, "stroke-linejoin", {"miter", "round", "bevel"}, {"miter-clip", "arcs"}, int(parent.strokeStyle.join),
+  keyword(im, d, "stroke-linejoin", {"miter", "round", "bevel", "miter-clip", "arcs"}, {}, int(parent.strokeStyle.join),
           join);
+  if (join == 4) {  // SVG 2 §13.5.4: arcs past the miter limit fall back to miter-clip; we draw that always
+    im.approximated(line, "stroke-linejoin", "arcs", "arcs drawn as miter-clip");
+    join = int(LineJoin::MiterClip);
+  }
   keyword(im, d, "stroke-linecap", {"butt", "round", "square"}, {}, int(parent.strokeStyle.cap), cap);
   keyword(im, d, "visibility", {"visible", "hidden", "collapse"}, {}, !parent.visible, visible);
   s.fillRule = FillRule(rule);
@@ -325,8 +360,7 @@ void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style&
   for (const auto& [property, feature] : unsupported)
     if (const char* v = d.get(property); v && !svg::equalsIgnoringCase(svg::trim(v), "none"))
       im.unsupported(line, property, feature);
-  if (const char* dash = d.get("stroke-dasharray"); dash && !svg::equalsIgnoringCase(svg::trim(dash), "none"))
-    im.unsupported(line, "stroke-dasharray", "dashed strokes");
+  applyDashes(im, d, parent, s);
 }
 
 // A length attribute of a shape (SVG 2: percentages of the viewport along `axis`). Absent:
@@ -360,6 +394,33 @@ void paintColor(const Paint& p, const Style& s, double opacity, float out[4]) {
   out[3] = float(rgba[3] * opacity);
 }
 
+// An outline in root space cut to the viewports around it that clip (svg.h, clipContours);
+// curves first made quadratics within the drawing's tolerance.
+void clipToViewports(const Importer& im, Outline& o) {
+  if (im.clips.empty() || o.contours.empty()) return;
+  o = cubicsToQuadratics(o, im.drawing.tolerance);
+  for (const svg::ClipQuad& q : im.clips) svg::clipContours(o.contours, q);
+}
+
+// The path cut into the element's dashes (svg.h, dashPath). A pattern that would make more
+// than kMaxDashes dashes is drawn solid, with a warning.
+constexpr double kMaxDashes = 100000;
+Path dashed(Importer& im, const Style& s, const Path& path, double tolerance, int line) {
+  if (s.dashes.empty()) return path;
+  double period = 0, hull = 0;  // the control polygons' length bounds the path's
+  for (double v : s.dashes) period += v;
+  for (const Subpath& sp : path)
+    for (const Segment& g : sp.segments) {
+      const int n = g.kind == Segment::Line ? 1 : g.kind == Segment::Quadratic ? 2 : 3;
+      for (int k = 0; k < n; ++k) hull += length(g.p[k + 1] - g.p[k]);
+    }
+  if ((hull / period + double(path.size())) * double(s.dashes.size()) > kMaxDashes) {
+    im.invalid(line, "stroke-dasharray", "more than " + std::to_string(int(kMaxDashes)) + " dashes, drawn solid");
+    return path;
+  }
+  return svg::dashPath(path, s.dashes, s.dashOffset, tolerance);
+}
+
 // The element's fill and stroke as shapes, from its geometry in its own user space.
 void addShapes(Importer& im, const Style& s, const Path& path, int line) {
   if (!s.visible) return;
@@ -372,19 +433,23 @@ void addShapes(Importer& im, const Style& s, const Path& path, int line) {
       if (end.x != sp.start.x || end.y != sp.start.y) c.segments.push_back({Segment::Line, {end, sp.start, {}, {}}});
       contours.push_back(std::move(c));
     }
-    if (!contours.empty()) {
+    Outline o = transformed(std::move(contours), s.ctm, s.fillRule);
+    clipToViewports(im, o);
+    if (!o.contours.empty()) {
       VectorShape& shape = im.drawing.shapes.emplace_back();
-      shape.outline = transformed(std::move(contours), s.ctm, s.fillRule);
+      shape.outline = std::move(o);
       paintColor(s.fill, s, s.fillOpacity * s.opacity, shape.color);
       shape.line = line;
     }
   }
   if (s.stroke.kind != Paint::None && s.strokeStyle.width > 0) {
     const double local = im.drawing.tolerance / svg::maxScale(s.ctm);
-    Outline o = strokePath(path, s.strokeStyle, local);
+    Outline o = strokePath(dashed(im, s, path, local, line), s.strokeStyle, local);
+    o = transformed(std::move(o.contours), s.ctm, FillRule::NonZero);
+    clipToViewports(im, o);
     if (!o.contours.empty()) {
       VectorShape& shape = im.drawing.shapes.emplace_back();
-      shape.outline = transformed(std::move(o.contours), s.ctm, FillRule::NonZero);
+      shape.outline = std::move(o);
       paintColor(s.stroke, s, s.strokeOpacity * s.opacity, shape.color);
       shape.stroke = true;
       shape.line = line;
@@ -469,8 +534,12 @@ void shapePath(Importer& im, const tinyxml2::XMLElement* el, std::string_view ta
       lengthAttr(im, el, "r", s, Axis::Diagonal, true, rx);
       ry = rx;
     } else {
+      // SVG 2 §10.4: rx and ry default to auto, which takes the other's value.
+      rx = ry = -1;
       lengthAttr(im, el, "rx", s, Axis::X, true, rx, true);
       lengthAttr(im, el, "ry", s, Axis::Y, true, ry, true);
+      if (rx < 0) rx = ry;
+      if (ry < 0) ry = rx;
     }
     if (rx > 0 && ry > 0) ellipse(rx, ry);
   } else if (tag == "line") {
@@ -502,49 +571,264 @@ std::string unsupportedElement(std::string_view tag) {
   return "<" + std::string(tag) + ">";
 }
 
-void walk(Importer& im, const tinyxml2::XMLElement* el, const Style& parent) {
-  for (const tinyxml2::XMLElement* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    const std::string_view tag = localName(c->Name());
-    if (tag == "title" || tag == "desc" || tag == "metadata") continue;
-    if (tag == "defs") {
-      for (const tinyxml2::XMLElement* d = c->FirstChildElement(); d; d = d->NextSiblingElement()) {
-        const std::string_view t = localName(d->Name());
-        if (t == "linearGradient" || t == "radialGradient" || t == "pattern")
-          im.unsupported(d->GetLineNum(), "", unsupportedElement(t));
-      }
-      continue;  // definitions are only drawn when referenced
+// Limits that keep a file of <use> chains from multiplying without end (each use may draw a
+// group of uses...): elements drawn through <use> in all, and elements nested while drawing.
+constexpr size_t kMaxInstanced = 100000;
+constexpr int kMaxDepth = 256;
+
+// Conditional processing (SVG 1.1 §5.8.3-§5.8.5, as librsvg evaluates it): requiredExtensions
+// passes only when empty (no extension is supported); requiredFeatures when empty or every
+// feature string is one of SVG 1.1's (http://www.w3.org/TR/SVG11/feature#...); systemLanguage
+// when one of its comma-separated tags equals one of SvgOptions::languages or starts with
+// one followed by '-' (ASCII case-insensitive).
+bool conditionsPass(const Importer& im, const tinyxml2::XMLElement* el) {
+  auto words = [](std::string_view v, char sep) {
+    std::vector<std::string_view> out;
+    for (size_t at = 0; at <= v.size();) {
+      size_t end = sep == ' ' ? v.find_first_of(" \t\r\n", at) : v.find(sep, at);
+      if (end == std::string_view::npos) end = v.size();
+      if (const std::string_view w = svg::trim(v.substr(at, end - at)); !w.empty()) out.push_back(w);
+      at = end + 1;
     }
-    const bool shape = tag == "path" || tag == "rect" || tag == "circle" || tag == "ellipse" || tag == "line" ||
-                       tag == "polyline" || tag == "polygon";
-    if (!shape && tag != "g") {
-      im.unsupported(c->GetLineNum(), "", unsupportedElement(tag));
-      continue;
-    }
-    const Declarations d(c);
-    if (const char* display = d.get("display"); display && svg::equalsIgnoringCase(svg::trim(display), "none"))
-      continue;
-    Style s = parent;
-    applyFontSize(im, d, parent, s);
-    applyStyle(im, d, parent, s);
-    if (const char* t = c->Attribute("transform")) {
-      Expected<Affine> m = svg::parseTransform(t);
-      if (m) s.ctm = parent.ctm * *m;
-      else im.invalid(attributeLine(c, "transform"), "transform", m.error() + ", the attribute ignored");
-    }
-    if (tag == "g") {
-      walk(im, c, s);
-      continue;
-    }
-    const double scale = svg::maxScale(s.ctm);
-    if (!(scale > 0) || !std::isfinite(scale)) continue;  // a singular transform draws nothing
-    Path path;
-    shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
-    addShapes(im, s, path, c->GetLineNum());
+    return out;
+  };
+  if (const char* v = el->Attribute("requiredExtensions"); v && !words(v, ' ').empty()) return false;
+  if (const char* v = el->Attribute("requiredFeatures"))
+    for (std::string_view f : words(v, ' '))
+      if (f.substr(0, 35) != "http://www.w3.org/TR/SVG11/feature#") return false;
+  if (const char* v = el->Attribute("systemLanguage")) {
+    for (std::string_view tag : words(v, ','))
+      for (const std::string& lang : im.languages)
+        if (svg::equalsIgnoringCase(tag, lang) || (tag.size() > lang.size() && tag[lang.size()] == '-' &&
+                                                   svg::equalsIgnoringCase(tag.substr(0, lang.size()), lang)))
+          return true;
+    return false;
   }
+  return true;
+}
+
+// A viewBox attribute: x y width height with positive sizes that fitViewBox can place in float
+// pixels (sizes of at least kMinViewBoxSize, corners within kMaxViewBoxOffset sizes of the
+// origin: beyond that the placement overflows a float). Else reported and ignored.
+std::optional<std::array<double, 4>> readViewBox(Importer& im, const tinyxml2::XMLElement* el) {
+  const char* vb = el->Attribute("viewBox");
+  if (!vb) return std::nullopt;
+  std::vector<double> v;
+  const std::string text(svg::trim(vb));
+  if (!svg::parseNumberList(vb, v) || v.size() != 4 || !(v[2] > 0) || !(v[3] > 0)) {
+    im.invalid(attributeLine(el, "viewBox"), "viewBox",
+               "expected x y width height with positive sizes, got '" + text + "', ignored");
+  } else if (v[2] < kMinViewBoxSize || v[3] < kMinViewBoxSize || std::abs(v[0]) > kMaxViewBoxOffset * v[2] ||
+             std::abs(v[1]) > kMaxViewBoxOffset * v[3]) {
+    im.invalid(attributeLine(el, "viewBox"), "viewBox", "'" + text + "' out of range, ignored");
+  } else {
+    return std::array<double, 4>{v[0], v[1], v[2], v[3]};
+  }
+  return std::nullopt;
+}
+
+svg::AspectRatio readAspectRatio(Importer& im, const tinyxml2::XMLElement* el) {
+  svg::AspectRatio par;
+  if (const char* v = el->Attribute("preserveAspectRatio")) {
+    std::string why;
+    if (!svg::parseAspectRatio(v, par, why))
+      im.invalid(attributeLine(el, "preserveAspectRatio"), "preserveAspectRatio", why + ", xMidYMid meet used");
+  }
+  return par;
+}
+
+void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, const tinyxml2::XMLElement* use);
+
+void children(Importer& im, const tinyxml2::XMLElement* el, const Style& s) {
+  for (const tinyxml2::XMLElement* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
+    element(im, c, s, nullptr);
+}
+
+// A new viewport: a nested <svg> (SVG 1.1 §7.9), or a <symbol> or <svg> drawn by `use` (§5.6:
+// the use's width and height, when given, replace the element's; a symbol's default to 100%).
+// x, y, width, height are lengths of the parent viewport; the viewBox maps into the rectangle
+// by preserveAspectRatio; percentages inside refer to the viewBox (else the rectangle); with
+// overflow hidden or scroll (the UA style sheet's default for both) what lies outside the
+// rectangle is clipped.
+void viewport(Importer& im, const tinyxml2::XMLElement* el, const tinyxml2::XMLElement* use, const Declarations& d,
+              Style s) {
+  const bool symbol = localName(el->Name()) == "symbol";
+  double x = 0, y = 0, w = im.viewportW, h = im.viewportH;
+  if (!symbol) {
+    lengthAttr(im, el, "x", s, Axis::X, false, x);
+    lengthAttr(im, el, "y", s, Axis::Y, false, y);
+  }
+  lengthAttr(im, el, "width", s, Axis::X, true, w);
+  lengthAttr(im, el, "height", s, Axis::Y, true, h);
+  if (use) {
+    lengthAttr(im, use, "width", s, Axis::X, true, w);
+    lengthAttr(im, use, "height", s, Axis::Y, true, h);
+  }
+  if (!(w > 0) || !(h > 0)) return;  // a zero-sized viewport disables rendering
+  const std::optional<std::array<double, 4>> vb = readViewBox(im, el);
+  const svg::AspectRatio par = readAspectRatio(im, el);
+  const Affine outer = s.ctm;
+  s.ctm = outer * (vb ? svg::viewBoxTransform(*vb, par, x, y, w, h) : Affine{1, 0, 0, 1, x, y});
+  const double saveW = im.viewportW, saveH = im.viewportH;
+  im.viewportW = vb ? (*vb)[2] : w;
+  im.viewportH = vb ? (*vb)[3] : h;
+  const char* overflow = d.get("overflow");
+  const bool clip = !overflow || !(svg::equalsIgnoringCase(svg::trim(overflow), "visible") ||
+                                   svg::equalsIgnoringCase(svg::trim(overflow), "auto"));
+  if (clip)
+    im.clips.push_back({outer.apply({x, y}), outer.apply({x + w, y}), outer.apply({x + w, y + h}),
+                        outer.apply({x, y + h})});
+  children(im, el, s);
+  if (clip) im.clips.pop_back();
+  im.viewportW = saveW;
+  im.viewportH = saveH;
+}
+
+// The element a <use> points at (SVG 2 §5.6: href, else xlink:href; only "#id" of this file).
+const tinyxml2::XMLElement* useTarget(Importer& im, const tinyxml2::XMLElement* use) {
+  const char* href = use->Attribute("href");
+  const char* attribute = "href";
+  for (const tinyxml2::XMLAttribute* a = use->FirstAttribute(); a && !href; a = a->Next())
+    if (localName(a->Name()) == "href") href = a->Value(), attribute = a->Name();
+  if (!href) return nullptr;  // nothing to draw, as SVG 2 has it
+  const std::string_view ref = svg::trim(href);
+  const int line = attributeLine(use, attribute);
+  if (ref.empty() || ref[0] != '#') {
+    im.unsupported(line, attribute, "references to other files");
+    return nullptr;
+  }
+  const auto it = im.ids.find(std::string(ref.substr(1)));
+  if (it == im.ids.end()) {
+    im.invalid(line, attribute, "no element with id '" + std::string(ref.substr(1)) + "', nothing drawn");
+    return nullptr;
+  }
+  if (std::find(im.instancing.begin(), im.instancing.end(), it->second) != im.instancing.end()) {
+    im.invalid(line, attribute, "'" + std::string(ref) + "' refers to itself through <use>, not drawn again");
+    return nullptr;
+  }
+  return it->second;
+}
+
+// <use> (SVG 1.1 §5.6): the element drawn as if it were a child of the use, inheriting from
+// it, with the use's transform followed by translate(x, y). Style sheet rules still match the
+// element where it stands in the file (they did already, the element is the same).
+void instantiate(Importer& im, const tinyxml2::XMLElement* use, const Style& s) {
+  const tinyxml2::XMLElement* target = useTarget(im, use);
+  if (!target) return;
+  if (im.instanced > kMaxInstanced) {
+    im.unsupported(use->GetLineNum(), "", "more than " + std::to_string(kMaxInstanced) + " elements through <use>");
+    return;
+  }
+  double x = 0, y = 0;
+  lengthAttr(im, use, "x", s, Axis::X, false, x);
+  lengthAttr(im, use, "y", s, Axis::Y, false, y);
+  Style inner = s;
+  inner.ctm = s.ctm * Affine{1, 0, 0, 1, x, y};
+  im.instancing.push_back(target);
+  element(im, target, inner, use);
+  im.instancing.pop_back();
+}
+
+// <switch> (SVG 1.1 §5.8.2): the first direct child whose conditions pass (conditionsPass),
+// whatever it is (one that is display: none or not drawn still counts), and nothing else.
+void switchChild(Importer& im, const tinyxml2::XMLElement* sw, const Style& s) {
+  for (const tinyxml2::XMLElement* c = sw->FirstChildElement(); c; c = c->NextSiblingElement())
+    if (conditionsPass(im, c)) {
+      element(im, c, s, nullptr);
+      return;
+    }
+}
+
+// Whether the bounding boxes (control points included) of two shapes from `first` on overlap;
+// past kMaxCompared shapes, assumed so.
+bool shapesOverlap(const std::vector<VectorShape>& shapes, size_t first) {
+  constexpr size_t kMaxCompared = 256;
+  if (shapes.size() - first > kMaxCompared) return true;
+  std::vector<std::array<double, 4>> boxes;
+  for (size_t k = first; k < shapes.size(); ++k) {
+    std::array<double, 4> b{1e300, 1e300, -1e300, -1e300};
+    for (const Contour& c : shapes[k].outline.contours)
+      for (const Segment& g : c.segments)
+        for (int i = 0; i <= (g.kind == Segment::Line ? 1 : g.kind == Segment::Quadratic ? 2 : 3); ++i)
+          b = {std::min(b[0], g.p[i].x), std::min(b[1], g.p[i].y), std::max(b[2], g.p[i].x), std::max(b[3], g.p[i].y)};
+    for (const auto& o : boxes)
+      if (b[0] < o[2] && o[0] < b[2] && b[1] < o[3] && o[1] < b[3]) return true;
+    boxes.push_back(b);
+  }
+  return false;
+}
+
+bool isShape(std::string_view tag) {
+  return tag == "path" || tag == "rect" || tag == "circle" || tag == "ellipse" || tag == "line" || tag == "polyline" ||
+         tag == "polygon";
+}
+
+bool isContainer(std::string_view tag) {
+  return tag == "g" || tag == "a" || tag == "switch" || tag == "use" || tag == "svg" || tag == "symbol";
+}
+
+// One element and what is under it, drawn with the inherited style `parent`; `use`: the <use>
+// that draws it (else it is drawn where it stands).
+void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, const tinyxml2::XMLElement* use) {
+  const std::string_view tag = localName(c->Name());
+  if (tag == "title" || tag == "desc" || tag == "metadata" || tag == "style") return;
+  // An element of another namespace (an editor's: sodipodi:namedview, inkscape:page ...) is
+  // not SVG and draws nothing (SVG 1.1 §23.1 "Foreign namespaces and private data").
+  if (const std::string_view q(c->Name()); q.size() != tag.size() && q.substr(0, q.size() - tag.size()) != "svg:")
+    return;
+  if (tag == "defs") {
+    for (const tinyxml2::XMLElement* d = c->FirstChildElement(); d; d = d->NextSiblingElement()) {
+      const std::string_view t = localName(d->Name());
+      if (t == "linearGradient" || t == "radialGradient" || t == "pattern")
+        im.unsupported(d->GetLineNum(), "", unsupportedElement(t));
+    }
+    return;  // definitions are only drawn when referenced
+  }
+  if (tag == "symbol" && !use) return;  // drawn only through <use>
+  if (!isShape(tag) && !isContainer(tag)) {
+    im.unsupported(c->GetLineNum(), "", unsupportedElement(tag));
+    return;
+  }
+  if (!conditionsPass(im, c)) return;
+  if (im.depth >= kMaxDepth) {
+    im.unsupported(c->GetLineNum(), "", "elements nested deeper than " + std::to_string(kMaxDepth));
+    return;
+  }
+  if (!im.instancing.empty()) ++im.instanced;
+  const Declarations d(c, im.sheet);
+  if (const char* display = d.get("display"); display && svg::equalsIgnoringCase(svg::trim(display), "none")) return;
+  Style s = parent;
+  applyFontSize(im, d, parent, s);
+  applyStyle(im, d, parent, s);
+  if (const char* t = c->Attribute("transform")) {
+    Expected<Affine> m = svg::parseTransform(t);
+    if (m) s.ctm = parent.ctm * *m;
+    else im.invalid(attributeLine(c, "transform"), "transform", m.error() + ", the attribute ignored");
+  }
+  if (isContainer(tag)) {
+    ++im.depth;
+    const size_t before = im.drawing.shapes.size();
+    if (tag == "use") instantiate(im, c, s);
+    else if (tag == "switch") switchChild(im, c, s);
+    else if (tag == "svg" || tag == "symbol") viewport(im, c, use, d, s);
+    else children(im, c, s);
+    --im.depth;
+    // A translucent group is not composited once (docs/DESIGN.md, vector art): said where it
+    // shows, when two of its shapes overlap.
+    if (s.ownOpacity < 1 && shapesOverlap(im.drawing.shapes, before))
+      im.approximated(c->GetLineNum(), "opacity", "group opacity",
+                      "group opacity applied to each shape (overlapping shapes of the group show through each other)");
+    return;
+  }
+  const double scale = svg::maxScale(s.ctm);
+  if (!(scale > 0) || !std::isfinite(scale)) return;  // a singular transform draws nothing
+  Path path;
+  shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
+  addShapes(im, s, path, c->GetLineNum());
 }
 
 // The root's width or height (px; 0: not given). Percentages and "auto" leave the size to the
-// viewBox: a file alone has no containing block to take a percentage of.
+// viewBox (rootViewport).
 double rootSize(Importer& im, const tinyxml2::XMLElement* root, const char* name, const Style& s) {
   const char* v = root->Attribute(name);
   if (!v) return 0;
@@ -564,22 +848,75 @@ double rootSize(Importer& im, const tinyxml2::XMLElement* root, const char* name
   return out;
 }
 
-// The viewBox attribute: x y width height, positive sizes that fitViewBox can place in float
-// pixels (sizes of at least kMinViewBoxSize, corners within kMaxViewBoxOffset sizes of the
-// origin: beyond that the placement overflows a float). Else reported and ignored.
-void readViewBox(Importer& im, const tinyxml2::XMLElement* root) {
-  const char* vb = root->Attribute("viewBox");
-  if (!vb) return;
-  std::vector<double> v;
-  const std::string text(svg::trim(vb));
-  if (!svg::parseNumberList(vb, v) || v.size() != 4 || !(v[2] > 0) || !(v[3] > 0)) {
+// The root's viewport (SVG 2 §8.2, CSS 2.1 §10.3.2 and §10.6.2 for a replaced element with an
+// intrinsic ratio, as librsvg sizes a file): width and height as given; one missing (or a
+// percentage, or auto) follows from the other by the viewBox's ratio; both missing, the
+// viewBox's size; without a viewBox, 300 x 150 for what is missing (CSS's default replaced
+// size). The drawing keeps the viewBox's user units when the viewBox maps into the viewport
+// by one scale (every preserveAspectRatio but none with another ratio): its box is then the
+// viewport in those units, larger than the viewBox for meet, smaller for slice; the root is
+// not clipped (as librsvg does not). With none and a different ratio the stretch is in the
+// root transform and the drawing's units are the viewport's px. Returns the root transform.
+Affine rootViewport(Importer& im, const tinyxml2::XMLElement* root, const Style& s) {
+  Drawing& dr = im.drawing;
+  double w = rootSize(im, root, "width", s), h = rootSize(im, root, "height", s);
+  const std::optional<std::array<double, 4>> vb = readViewBox(im, root);
+  const svg::AspectRatio par = readAspectRatio(im, root);
+  if (vb) {
+    if (w == 0 && h == 0) w = (*vb)[2], h = (*vb)[3];
+    else if (w == 0) w = h * (*vb)[2] / (*vb)[3];
+    else if (h == 0) h = w * (*vb)[3] / (*vb)[2];
+  }
+  if (!(w >= kMinViewBoxSize) || !std::isfinite(w)) w = vb ? (*vb)[2] : 300;
+  if (!(h >= kMinViewBoxSize) || !std::isfinite(h)) h = vb ? (*vb)[3] : 150;
+  dr.width = w;
+  dr.height = h;
+  if (!vb) {
+    dr.viewBox = {0, 0, w, h};
+    im.viewportW = w, im.viewportH = h;
+    return {};
+  }
+  im.viewportW = (*vb)[2];
+  im.viewportH = (*vb)[3];
+  const Affine m = svg::viewBoxTransform(*vb, par, 0, 0, w, h);
+  if (std::abs(m.a - m.d) > 1e-9 * std::max(m.a, m.d)) {
+    dr.viewBox = {0, 0, w, h};
+    return m;
+  }
+  // The viewport (0, 0, w, h) back in user units: (p - (e, f)) / scale; where that box is out
+  // of the range fitViewBox places (a size far from the viewBox's ratio), the viewBox itself.
+  const std::array<double, 4> box{-m.e / m.a, -m.f / m.d, w / m.a, h / m.d};
+  const bool placeable = box[2] >= kMinViewBoxSize && box[3] >= kMinViewBoxSize && std::isfinite(box[2]) &&
+                         std::isfinite(box[3]) && std::abs(box[0]) <= kMaxViewBoxOffset * box[2] &&
+                         std::abs(box[1]) <= kMaxViewBoxOffset * box[3];
+  if (!placeable)
     im.invalid(attributeLine(root, "viewBox"), "viewBox",
-               "expected x y width height with positive sizes, got '" + text + "', ignored");
-  } else if (v[2] < kMinViewBoxSize || v[3] < kMinViewBoxSize || std::abs(v[0]) > kMaxViewBoxOffset * v[2] ||
-             std::abs(v[1]) > kMaxViewBoxOffset * v[3]) {
-    im.invalid(attributeLine(root, "viewBox"), "viewBox", "'" + text + "' out of range, ignored");
-  } else {
-    im.drawing.viewBox = {v[0], v[1], v[2], v[3]};
+               "the viewport of " + std::to_string(w) + " x " + std::to_string(h) +
+                   " px out of range, the viewBox shown");
+  dr.viewBox = placeable ? box : *vb;
+  return {};
+}
+
+// Every id (the first element of each, as getElementById) and every <style> sheet (CSS
+// applies to the whole file wherever the sheet stands).
+void indexDocument(Importer& im, const tinyxml2::XMLElement* el) {
+  for (const tinyxml2::XMLElement* c = el; c; c = c->NextSiblingElement()) {
+    if (const char* id = c->Attribute("id")) im.ids.emplace(id, c);
+    if (localName(c->Name()) == "style") {
+      const char* type = c->Attribute("type");
+      if (type && !svg::equalsIgnoringCase(svg::trim(type), "text/css") && !svg::trim(type).empty()) {
+        im.unsupported(c->GetLineNum(), "type", std::string("style sheets of type ") + type);
+      } else {
+        std::vector<std::pair<int, std::string>> problems;
+        for (const tinyxml2::XMLNode* n = c->FirstChild(); n; n = n->NextSibling())
+          if (const tinyxml2::XMLText* t = n->ToText())
+            svg::parseStyleSheet(t->Value(), t->GetLineNum(), im.sheet, problems);
+        for (const auto& [line, what] : problems)
+          im.add(line, "style", im.name + ":" + std::to_string(line) + ": " + what);
+      }
+      continue;
+    }
+    if (c->FirstChildElement()) indexDocument(im, c->FirstChildElement());
   }
 }
 
@@ -599,25 +936,17 @@ Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const
                  ">, not <svg>"};
   Importer im;
   im.name = name;
+  im.languages = options.languages;
+  indexDocument(im, root);
   Drawing& dr = im.drawing;
-  const Declarations d(root);
+  const Declarations d(root, im.sheet);
   const Style initial;
   Style s;
   applyFontSize(im, d, initial, s);  // the em of the root's own lengths
-  const double w = rootSize(im, root, "width", s), h = rootSize(im, root, "height", s);
-  dr.viewBox = {0, 0, w > 0 ? w : 300, h > 0 ? h : 150};  // without a viewBox: the CSS default replaced size
-  readViewBox(im, root);
-  dr.width = w > 0 ? w : dr.viewBox[2];
-  dr.height = h > 0 ? h : dr.viewBox[3];
-  im.viewportW = dr.viewBox[2];
-  im.viewportH = dr.viewBox[3];
-  if (const char* par = root->Attribute("preserveAspectRatio");
-      par && svg::trim(par) != "xMidYMid meet" && svg::trim(par) != "xMidYMid")
-    im.unsupported(attributeLine(root, "preserveAspectRatio"), "preserveAspectRatio",
-                   "preserveAspectRatio other than xMidYMid meet");
+  s.ctm = rootViewport(im, root, s);
   dr.tolerance = options.tolerance > 0 ? options.tolerance : std::max(dr.viewBox[2], dr.viewBox[3]) / 8000;
   applyStyle(im, d, initial, s);
-  walk(im, root, s);
+  children(im, root, s);
   return std::move(im.drawing);
 }
 

@@ -1,0 +1,69 @@
+// SVG images against librsvg (tests/vector): one frame of the text system into a UNORM 4x MSAA
+// target on white, rsvg-convert's rendering of the same file at the same place, and the
+// comparison of the two.
+//
+// The comparison. rsvg-convert (cairo) blends in sRGB-encoded, premultiplied 8-bit values with
+// exact-area anti-aliasing; our side renders into an R8G8B8A8_UNORM target (not SRGB) with
+// sRGB-encoded premultiplied colours, so both blend in the same space. The measure is the
+// mean absolute error per channel, 0..1, over edge pixels: pixels whose 3x3 neighbourhood is
+// not flat in either image (some neighbour differs from the pixel by more than 2/255 in some
+// channel). Flat areas are checked apart: the fraction of them off by more than 3/255.
+#pragma once
+
+#include <string>
+
+#include "meshtext/reference.h"
+#include "meshtext/text.h"
+#include "support/vk_test.h"
+
+namespace meshtext::test {
+
+constexpr double kSvgTolerance = 0.04;       // mean absolute error per channel over edge pixels, 0..1
+constexpr double kSvgFlatTolerance = 0.005;  // fraction of flat pixels allowed off by more than 3/255
+
+struct Rendered {
+  ImageRGBA8 image;
+  TextStats stats;
+  CommandCounts commands;
+};
+
+// A text system for SVG comparisons: an R8G8B8A8_UNORM target (blending sRGB-encoded values,
+// as cairo does) and `aa`. Destroyed on every way out (a failed assertion too: the validation
+// layer reports what a test leaves behind at device destruction).
+struct OwnedTextSystem {
+  Context* ctx = nullptr;
+  TextSystemPtr system;
+  OwnedTextSystem(Context& c, TextSystemPtr s) : ctx(&c), system(std::move(s)) {}
+  OwnedTextSystem(OwnedTextSystem&& o) = default;
+  OwnedTextSystem& operator=(OwnedTextSystem&&) = delete;
+  ~OwnedTextSystem() {
+    if (system) destroyTextSystem(*ctx, *system);
+  }
+  TextSystem& operator*() const { return *system; }
+};
+Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa);
+// "msaa4" or "analytic", as the tests print it.
+const char* antiAliasingName(AntiAliasing aa);
+
+// One frame of the text system with `registry`, into an R8G8B8A8_UNORM 4x MSAA target on white.
+Rendered renderFrame(Context& ctx, TextSystem& sys, Registry& registry, uint32_t width, uint32_t height,
+                     PipelineStatsQuery* query = nullptr, PipelineStats* stats = nullptr);
+
+struct EdgeError {
+  double mean = 0;  // 0..1 per channel
+  uint32_t edgePixels = 0;
+  double flatBad = 0;  // fraction of flat pixels off by more than 3/255
+};
+// RGB only (both images are opaque on white).
+EdgeError compareImages(const ImageRGBA8& a, const ImageRGBA8& b);
+
+// base + "_rendered.png", "_reference.png" and "_diff.png" (4x the difference, inverted).
+void writeDiff(const std::string& base, const ImageRGBA8& got, const ImageRGBA8& ref);
+
+// rsvg-convert of the whole document at `zoom` times its intrinsic size (px per px), placed
+// with its top-left corner at pixel (left, top) of a width x height page on white, in the C
+// locale (systemLanguage matches no language, as SvgOptions::languages empty).
+Expected<ImageRGBA8> rsvgReference(const std::string& file, double zoom, double left, double top, uint32_t width,
+                                   uint32_t height);
+
+}  // namespace meshtext::test
