@@ -9,9 +9,10 @@
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
 //
-// --svg fits the drawing's viewBox to the canvas (xMidYMid meet; the canvas is the SVG's own
-// width x height unless --width/--height), white background; unsupported SVG features are
-// listed on stderr and skipped; a malformed file exits 1 with "file:line: what".
+// --svg fits the drawing's viewport box (Drawing::viewBox) to the canvas (xMidYMid meet; the
+// canvas is the SVG's own width x height unless --width/--height), white background;
+// unsupported SVG features are listed on stderr and skipped; a malformed file exits 1 with
+// "file:line: what".
 //
 // The pen starts at (16, 16 + ascender) px; '\n' breaks lines (line advance = ascender -
 // descender + line gap); black on white unless --color; the canvas fits the text plus
@@ -66,7 +67,7 @@ constexpr const char* kUsage =
     "  --size PX                   pixels per em, in (0, 4096]; required with --font\n"
     "  --text UTF8                 the string (default empty); '\\n' breaks lines; the pen starts at\n"
     "                              (16, 16 + ascender) px; invalid UTF-8 is drawn as U+FFFD and exits 3\n"
-    "  --svg FILE                  an SVG drawing fitted to the canvas by its viewBox (xMidYMid meet), drawn\n"
+    "  --svg FILE                  an SVG drawing fitted to the canvas by its viewport (xMidYMid meet), drawn\n"
     "                              under the text; --path mesh only; unsupported features are listed and skipped\n"
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
     "                              or with --svg the drawing's width x height)\n"
