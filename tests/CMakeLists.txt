@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
 add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp
-            support/font_file.cpp support/freetype_embolden.cpp)
+            support/font_file.cpp support/freetype_embolden.cpp support/svg_compare.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshtext_test_support PUBLIC meshtext::text meshtext::reference meshtext::scene meshtext_bench_paths
                       GTest::gtest PRIVATE Freetype::Freetype)
@@ -116,6 +116,7 @@ meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
 meshtext_test(test_darkening SOURCES glyph/test_darkening.cpp LABELS gpu)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
 # and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
 # (exit 0: the sh wrapper prints exit=0 only then).
