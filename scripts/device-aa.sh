@@ -3,7 +3,8 @@
 # machine, through scripts/device-run.sh from the unpacked pack's folder: meshtext-bench's path
 # (a) in every mode (4x and 8x MSAA with the device's default mode, analytic at 1x and at 4x)
 # and the atlas (d) at 1x, on the page scene at 1920x1080 and 3840x2160, the labels scene and
-# the wrap scene; then the analytic tests and the renderer suites. Logs go to
+# the wrap scene; then the analytic tests (but the FreeType comparisons), the renderer suites,
+# the HUD tests and the external-Vulkan and depth-convention tests. Logs go to
 # $MESHTEXT_TEST_OUTPUT; results.tgz holds them all.
 set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
@@ -25,11 +26,15 @@ for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --h
   bench "${tag}_analytic4" --paths a --scene $scene --aa analytic --msaa 4
   bench "${tag}_atlas1" --paths d --scene $scene --msaa 1
 done
-for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout; do
+for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout \
+         test_hud test_external_vulkan test_depth_views; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""
   [ $t = test_text_system ] && filter="--gtest_filter=TextSystemTest.*"
+  # The FreeType comparisons check the same GPU images as the rest, against a CPU reference
+  # that takes minutes: lavapipe runs them.
+  [ $t = test_analytic ] && filter="--gtest_filter=-*FreeType*"
   bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
   grep -E '^\[analytic|FAILED|PASSED' "$out/$t.log" | head -80
 done
