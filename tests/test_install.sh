@@ -22,7 +22,10 @@ if [ "$(cached MESHTEXT_SHARED)" = ON ]; then
   for lib in engine text scene; do
     ls "$tmp"/prefix/lib*/libmeshtext_$lib.so > /dev/null || { echo "no libmeshtext_$lib.so installed"; exit 1; }
   done
-  ldd "$tmp/build/consumer" | grep -q "libmeshtext_text.so => $tmp/prefix" ||
+  # ldd's whole output first: grep -q stops reading at the match, and under pipefail the
+  # SIGPIPE that ldd may then get fails the pipeline even though the library was found.
+  libs=$(ldd "$tmp/build/consumer")
+  grep -q "libmeshtext_text.so => $tmp/prefix" <<<"$libs" ||
     { echo "the consumer does not load the installed libmeshtext_text.so:"; ldd "$tmp/build/consumer"; exit 1; }
   echo "shared: the consumer loads $(ldd "$tmp/build/consumer" | grep -c "libmeshtext_.*=> $tmp/prefix") libraries of the prefix"
 fi

@@ -119,6 +119,7 @@ struct Canvas {
     d.colorFormat = target.desc.colorFormat;
     d.depthFormat = target.desc.depthFormat;
     d.samples = target.desc.samples;
+    d.antiAliasing = AntiAliasing::SampleShading;  // the triangle path's counts, at 1 sample too
     return d;
   }
   CapturedFrame draw(const GpuGlyphTables& gpu, std::span<const gpu::GpuCharacter> chars,
@@ -266,6 +267,7 @@ TEST_F(Limits, HundredThousandLabels) {
   auto targetGuard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
   TextPipelineDesc pd;
   pd.samples = VK_SAMPLE_COUNT_1_BIT;
+  pd.antiAliasing = AntiAliasing::SampleShading;  // the triangle path's counts
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
   auto sysGuard = atScopeExit([&] { destroyTextSystem(*ctx, **sys); });

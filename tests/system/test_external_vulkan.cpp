@@ -571,7 +571,8 @@ TEST_F(ExternalVulkanTest, EngineDeviceAndCommandBuffersDrawWhatTheConvenientPat
   auto sysGuard = atScopeExit([&] { destroyTextSystem(**ctx, **sys); });
   EXPECT_FALSE((*ctx)->features.sampleRateShading);
   // What the engine did not enable is named, not crashed on.
-  Expected<TextSystemPtr> shading = createTextSystem(**ctx, TextPipelineDesc{.samples = VK_SAMPLE_COUNT_1_BIT});
+  Expected<TextSystemPtr> shading = createTextSystem(
+      **ctx, TextPipelineDesc{.samples = VK_SAMPLE_COUNT_1_BIT, .antiAliasing = AntiAliasing::SampleShading});
   ASSERT_FALSE(shading);
   EXPECT_NE(shading.error().find("sampleRateShading"), std::string::npos) << shading.error();
 

@@ -72,10 +72,11 @@ enum class AntiAliasing : uint8_t {
 };
 // The per-sample mode of MSAA targets: SampleMask on GPUs (the faster on the NVIDIA GPU),
 // SampleShading on CPU devices (on lavapipe neither wins clearly from 10^4 characters; the
-// earlier default is kept, docs/DESIGN.md §1).
+// earlier default is kept, docs/DESIGN.md §1), SampleMask where sampleRateShading is not on.
 inline AntiAliasing defaultMsaaAntiAliasing(const Context& ctx) {
-  return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? AntiAliasing::SampleShading
-                                                                  : AntiAliasing::SampleMask;
+  return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && ctx.features.sampleRateShading
+             ? AntiAliasing::SampleShading
+             : AntiAliasing::SampleMask;
 }
 
 // How text and vector art combine with what lies under them (docs/DESIGN.md §1 "Compositing").
