@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 
 # Test support: the validated context, the command counter, the output folder.
 add_library(meshtext_test_support STATIC support/vk_test.cpp support/coverage.cpp support/text_scene.cpp
-            support/font_file.cpp support/freetype_embolden.cpp)
+            support/font_file.cpp support/freetype_embolden.cpp support/svg_compare.cpp)
 target_include_directories(meshtext_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshtext_test_support PUBLIC meshtext::text meshtext::reference meshtext::scene meshtext_bench_paths
                       GTest::gtest PRIVATE Freetype::Freetype)
@@ -65,10 +65,21 @@ meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sa
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
+# The engine's own instance, device and command buffers, made with libvulkan's prototypes (a
+# second instance in the process: not in sanitize-ci until it has run under ASan and LSan).
+meshtext_test(test_external_vulkan SOURCES system/test_external_vulkan.cpp LABELS gpu)
+target_link_libraries(test_external_vulkan PRIVATE Vulkan::Vulkan)
+meshtext_test(test_depth_views SOURCES system/test_depth_views.cpp LABELS gpu sanitize-ci)
 # README.md's integration example: the README's lines are the sample's, and the sample runs.
 add_test(NAME readme_matches_hello_text COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
          ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/samples/hello_text/main.cpp)
 set_tests_properties(readme_matches_hello_text PROPERTIES LABELS cpu)
+# README.md's "Existing Vulkan" example: lines of test_external_vulkan, which runs them.
+foreach(part external_setup external_frame)
+  add_test(NAME readme_matches_${part} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.sh
+           ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/system/test_external_vulkan.cpp ${part})
+  set_tests_properties(readme_matches_${part} PROPERTIES LABELS cpu)
+endforeach()
 if(TARGET meshtext-hello-text)
   meshtext_test(test_hello_text SOURCES system/test_hello_text.cpp LABELS gpu)
   target_compile_definitions(test_hello_text PRIVATE MESHTEXT_HELLO_TEXT_EXE="$<TARGET_FILE:meshtext-hello-text>")
@@ -107,6 +118,7 @@ meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
 meshtext_test(test_darkening SOURCES glyph/test_darkening.cpp LABELS gpu)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
 # and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
 # (exit 0: the sh wrapper prints exit=0 only then).

@@ -19,11 +19,15 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/vector/arc.cpp
   src/vector/stroke.cpp
   src/vector/svg_values.cpp
+  src/vector/svg_viewport.cpp
+  src/vector/svg_css.cpp
+  src/vector/dash.cpp
   src/vector/svg_import.cpp
   src/vector/drawing.cpp
   # gpu/: glyph tables (CPU and GPU), the mesh-shader pipeline, the indirect vertex path
   src/gpu/glyph_tables.cpp
   src/gpu/glyph_cache.cpp
+  src/gpu/joins.cpp
   src/gpu/gpu_tables.cpp
   src/gpu/mesh_renderer.cpp
   src/gpu/indirect_renderer.cpp
@@ -32,6 +36,9 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/glyph_budget.cpp
   src/system/item_state.cpp
   src/system/registry_items.cpp
+  src/system/views.cpp
+  src/system/depth.cpp
+  src/system/recording.cpp
   src/system/validate.cpp
   src/system/darkening.cpp)
 add_library(meshtext::text ALIAS meshtext_text)

@@ -9,9 +9,10 @@
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
 //
-// --svg fits the drawing's viewBox to the canvas (xMidYMid meet; the canvas is the SVG's own
-// width x height unless --width/--height), white background; unsupported SVG features are
-// listed on stderr and skipped; a malformed file exits 1 with "file:line: what".
+// --svg fits the drawing's viewport box (Drawing::viewBox) to the canvas (xMidYMid meet; the
+// canvas is the SVG's own width x height unless --width/--height), white background;
+// unsupported SVG features are listed on stderr and skipped; a malformed file exits 1 with
+// "file:line: what".
 //
 // The pen starts at (16, 16 + ascender) px; '\n' breaks lines (line advance = ascender -
 // descender + line gap); black on white unless --color; the canvas fits the text plus
@@ -66,7 +67,7 @@ constexpr const char* kUsage =
     "  --size PX                   pixels per em, in (0, 4096]; required with --font\n"
     "  --text UTF8                 the string (default empty); '\\n' breaks lines; the pen starts at\n"
     "                              (16, 16 + ascender) px; invalid UTF-8 is drawn as U+FFFD and exits 3\n"
-    "  --svg FILE                  an SVG drawing fitted to the canvas by its viewBox (xMidYMid meet), drawn\n"
+    "  --svg FILE                  an SVG drawing fitted to the canvas by its viewport (xMidYMid meet), drawn\n"
     "                              under the text; --path mesh only; unsupported features are listed and skipped\n"
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
     "                              or with --svg the drawing's width x height)\n"
@@ -77,7 +78,8 @@ constexpr const char* kUsage =
     "  --aa auto|shading|mask|analytic\n"
     "                              shading: per-sample invocations; mask: one per pixel writing gl_SampleMask;\n"
     "                              analytic: one quad per glyph, the exact area of each pixel (any --msaa, 1\n"
-    "                              included); auto: mask on GPUs, shading on CPU devices (default auto)\n"
+    "                              included); auto: analytic at --msaa 1, else mask on GPUs and shading on CPU\n"
+    "                              devices (defaultAntiAliasing; --path vertex: mask or shading) (default auto)\n"
     "  --compositing srgb|linear   srgb: blend in sRGB-encoded values (UNORM target), as FreeType-based toolkits,\n"
     "                              browsers and librsvg do; linear: in linear light (sRGB target) (default srgb)\n"
     "  --darken on|off             stem darkening: glyphs emboldened by FreeType's CFF darkening amount for the\n"
@@ -267,7 +269,7 @@ int main(int argc, char** argv) {
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.compositing = args.compositing;
-  pd.antiAliasing = args.aa == "auto"       ? defaultAntiAliasing(c)
+  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
                     : args.aa == "mask"     ? AntiAliasing::SampleMask
                     : args.aa == "analytic" ? AntiAliasing::Analytic
                                             : AntiAliasing::SampleShading;
@@ -294,7 +296,12 @@ int main(int argc, char** argv) {
     appendHudArt(art, fitViewBox(art, width, height), 1.0f, linearColors, width, height, 0.9f,
                  0.3f / float(art.colors.size() + 1), chars, runs);
   }
+  const size_t textStart = chars.size();
   chars.insert(chars.end(), textChars.begin(), textChars.end());
+  // Analytic: glyphs that overlap (joins) drawn as their join variants, so they sum to the union.
+  JoinVariants joins;
+  if (defaultAntiAliasing(c, pd) == AntiAliasing::Analytic)
+    applyJoinVariants(tables, joins, std::span(chars).subspan(textStart));
 
   GpuGlyphTables gpuTables;
   TextPipeline pipeline;

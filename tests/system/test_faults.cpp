@@ -261,7 +261,7 @@ TEST_F(Faults, OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded) {
   arm("vkAllocateMemory", 1, VK_ERROR_OUT_OF_DEVICE_MEMORY);
   Frame& f = beginFrame(*ctx, ring);
   EXPECT_VULKAN_ERROR(prepareText(*ctx, *sys, bigger, view), VK_ERROR_OUT_OF_DEVICE_MEMORY,
-                      "vkAllocateMemory failed: VK_ERROR_OUT_OF_DEVICE_MEMORY while allocating 9.8 KiB for the "
+                      "vkAllocateMemory failed: VK_ERROR_OUT_OF_DEVICE_MEMORY while allocating 10.6 KiB for the "
                       "glyphlet table");
   EXPECT_EQ(gpuGlyphTables(*sys).glyphlets.buffer, tablesBefore.glyphlets.buffer) << "the old table is kept";
   EXPECT_EQ(gpuGlyphTables(*sys).uploaded.glyphlets, tablesBefore.uploaded.glyphlets);
@@ -272,6 +272,45 @@ TEST_F(Faults, OutOfMemoryGrowingTheGlyphTablesKeepsWhatWasUploaded) {
   EXPECT_EQ(render(hello), before) << "the smaller input renders as before";
   const std::vector<uint8_t> after = render(bigger);  // the pending glyphs went up with that frame
   EXPECT_NE(after, before);
+  shutDown();
+}
+
+// GlyphUploads::InCommandBuffer: out of memory while recording the uploads is met before
+// anything is recorded or changed; the frame draws nothing, and the next one uploads it all
+// and draws what the one-shot path draws.
+TEST_F(Faults, OutOfMemoryRecordingGlyphUploadsChangesNothing) {
+  Registry bigger;
+  addText(bigger, "Hello, limits", sans);
+  addText(bigger, ideographs(100), cjk);
+  const std::vector<uint8_t> expected = render(bigger);  // the fixture's one-shot system
+  TextPipelineDesc pd;
+  pd.samples = VK_SAMPLE_COUNT_1_BIT;
+  auto made = createTextSystem(*ctx, pd, TextSystemOptions{.glyphUploads = GlyphUploads::InCommandBuffer});
+  ASSERT_TRUE(made) << made.error();
+  TextSystem& recorded = **made;
+  ASSERT_TRUE(addSystemFont(recorded, fonts::kDejaVuSans) && addSystemFont(recorded, fonts::kNotoSansCjk));
+  // Two frames: out of memory at the first allocation, then the same frame again.
+  std::vector<uint8_t> image;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    Frame& f = beginFrame(*ctx, ring);
+    prepareText(*ctx, recorded, bigger, view);  // no queue, nothing to fail
+    if (attempt == 0) {
+      arm("vkAllocateMemory", 1, VK_ERROR_OUT_OF_DEVICE_MEMORY);
+      EXPECT_VULKAN_ERROR(recordTextUploads(*ctx, f.cmd, FrameUpload{&f.upload}, recorded),
+                          VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkAllocateMemory failed");
+      EXPECT_EQ(gpuGlyphTables(recorded).uploaded.glyphlets, 0u) << "nothing counts as uploaded";
+      EXPECT_EQ(gpuGlyphTables(recorded).glyphlets.buffer, VK_NULL_HANDLE) << "no table was made";
+    } else {
+      recordTextUploads(*ctx, f.cmd, FrameUpload{&f.upload}, recorded);
+    }
+    beginRendering(*ctx, f.cmd, target, ClearValues{});
+    recordTextDraw(*ctx, f.cmd, recorded);
+    EXPECT_EQ(textStats(recorded).draws, attempt == 0 ? 0u : 1u);
+    image = finish(f);
+  }
+  EXPECT_EQ(image, expected);
+  destroyTextSystem(*ctx, recorded);
+  made->reset();
   shutDown();
 }
 

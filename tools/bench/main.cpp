@@ -11,7 +11,7 @@
 //   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
-//                  [--barycentrics auto|on|off] [--pack on|off] [--validation] [--json PATH]
+//                  [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
@@ -26,6 +26,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,13 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultAntiAliasing); analytic: (a)
+  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultMsaaAntiAliasing); analytic: (a)
   std::string scene = "wrap";  // wrap | page | labels
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
+  bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
+  uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
 };
 
@@ -70,7 +73,7 @@ constexpr const char* kUsage =
     "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
-    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--validation]\n"
+    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
     "       [--json PATH] [--chart PATH]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
@@ -107,6 +110,11 @@ constexpr const char* kUsage =
     "                            (default auto)\n"
     "  --pack on|off             (a): several one-glyphlet characters per mesh workgroup, or one glyphlet each\n"
     "                            (default on)\n"
+    "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
+    "                            amount for their size, as the text system's setStemDarkening does (world\n"
+    "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
+    "  --views V                 (a): V views side by side (split screen, each W/V x H), the characters uploaded\n"
+    "                            once, a run table and one draw per view; prints the cost per view (default 1)\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -206,12 +214,18 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
-    } else if (f == "--validation") a.validation = true;
+    } else if (f == "--darken") {
+      const std::string v = value();
+      if (v != "on" && v != "off") usage("--darken is on or off, got '" + v + "'");
+      a.darken = v == "on";
+    } else if (f == "--views") a.views = parseUint(f, value(), 1, 64);
+    else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
     else if (f == "--chart") a.chart = value();
     else usage("unknown argument '" + f + "'");
   }
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
+  if (a.darken && a.paths != "a") usage("--darken on applies to path (a) only: add --paths a");
   return a;
 }
 
@@ -230,6 +244,7 @@ struct Scene {
   std::vector<gpu::GpuCharacter> characters;
   std::vector<gpu::GpuRun> runs;
   std::vector<uint32_t> runSlots;  // size index of each run (path (d))
+  std::vector<float> runSizes;     // px per em of each HUD run, 0 for world labels (--darken)
   uint64_t emptyCharacters = 0;    // spaces: characters without outline
 };
 
@@ -262,6 +277,7 @@ Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& siz
     const float color[4] = {grey, grey, grey, 1};
     s.runs.push_back(hudRun(float(margin), float(baseline), size, width, height, color, 0.5f));
     s.runSlots.push_back(slot);
+    s.runSizes.push_back(size);
     const double limit = (width - 2 * margin) / size;
     double x = 0;
     while (s.characters.size() < n) {
@@ -303,6 +319,7 @@ Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, con
     }
     s.runs.push_back(run);
     s.runSlots.push_back(0);
+    s.runSizes.push_back(0);
   }
   // The HUD on top of everything: depth slice 0 (strict LESS against the labels' depths).
   Scene hud = buildScene(corpus, UINT64_MAX, {16.0f}, width, height, emptyGlyph, false, 20);
@@ -314,8 +331,34 @@ Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, con
   }
   s.runs.insert(s.runs.end(), hud.runs.begin(), hud.runs.end());
   s.runSlots.insert(s.runSlots.end(), hud.runSlots.begin(), hud.runSlots.end());
+  s.runSizes.insert(s.runSizes.end(), hud.runSizes.begin(), hud.runSizes.end());
   s.emptyCharacters += hud.emptyCharacters;
   return s;
+}
+
+// --darken: every HUD run's characters moved to the darkened slot of its size (built on first
+// use, as the text system does per font and whole pixel size; sizes the curve leaves plain and
+// world labels keep the plain glyphs). `bases` holds the darkened slots made so far, as (ppem,
+// the slot's global glyph base).
+void darkenScene(Scene& s, GlyphTables& tables, const FontSlot& plain, const std::vector<uint32_t>& glyphIds,
+                 std::vector<std::pair<uint32_t, uint32_t>>& bases) {
+  const double stem = fontStemWidth(plain.font).units;
+  std::vector<uint32_t> runShift(s.runs.size(), 0);
+  for (size_t r = 0; r < s.runs.size(); ++r) {
+    const uint32_t ppem = s.runSizes[r] > 0 ? darkeningPpem(s.runSizes[r], stem, plain.font.unitsPerEm) : 0;
+    if (ppem == 0) continue;
+    auto it = std::find_if(bases.begin(), bases.end(), [&](const auto& b) { return b.first == ppem; });
+    if (it == bases.end()) {
+      FontSlot dark = addDarkenedFont(tables, plain, stem, ppem);
+      std::vector<GlyphBuildError> errors;
+      buildGlyphs(tables, dark, glyphIds, &errors);
+      for (const GlyphBuildError& e : errors)
+        std::fprintf(stderr, "meshtext-bench: %s (darkened, drawn as .notdef)\n", e.message.c_str());
+      it = bases.insert(bases.end(), {ppem, dark.base});
+    }
+    runShift[r] = it->second - plain.base;
+  }
+  for (gpu::GpuCharacter& c : s.characters) c.glyph += runShift[c.run];
 }
 
 struct Stats {
@@ -358,6 +401,34 @@ const char* pathName(char p) {
 
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Path (a) into `views` views side by side (split screen): the characters go up once, each
+// view gets a run table of its own (here the same runs: the text system places them per view
+// on the CPU, text_system.h "Several views") and one draw in its tile of the target. Returns
+// the draws recorded.
+uint32_t recordMeshViews(const Context& ctx, Frame& frame, const TextPipeline& mesh, const GpuGlyphTables& tables,
+                         std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                         uint32_t views, uint32_t width, uint32_t height) {
+  if (views == 1) return recordText(ctx, frame, mesh, tables, characters, runs, width, height).characters ? 1 : 0;
+  if (characters.empty()) return 0;
+  const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
+  std::memcpy(chars.data, characters.data(), characters.size_bytes());
+  const uint32_t tile = width / views;
+  uint32_t draws = 0;
+  for (uint32_t v = 0; v < views; ++v) {
+    const UploadSlice r = allocateUpload(ctx, frame.upload, std::max<size_t>(runs.size_bytes(), 16), 16);
+    std::memcpy(r.data, runs.data(), runs.size_bytes());
+    const VkViewport viewport{float(v * tile), 0, float(tile), float(height), 0, 1};
+    ctx.vk.CmdSetViewport(frame.cmd, 0, 1, &viewport);
+    draws += recordTextMeshDraw(ctx, frame.cmd, mesh, tables, chars.address, uint32_t(characters.size()), r.address,
+                                runs.size(), tile, height)
+                     .characters
+                 ? 1
+                 : 0;
+  }
+  setViewportScissor(ctx, frame.cmd, width, height);
+  return draws;
 }
 
 }  // namespace
@@ -439,7 +510,7 @@ int main(int argc, char** argv) {
   // (a), (b) and (c) run the same per-sample test in the same anti-aliasing mode, the faster
   // one on this device unless --aa says otherwise (docs/DESIGN.md §1 asks to measure both; a
   // baseline in the slower mode would be a weakened baseline). (d) shades once per pixel.
-  pd.antiAliasing = args.aa == "auto"   ? defaultAntiAliasing(ctx)
+  pd.antiAliasing = args.aa == "auto"   ? defaultMsaaAntiAliasing(ctx)
                     : args.aa == "mask" ? AntiAliasing::SampleMask
                                         : AntiAliasing::SampleShading;
   const bool sampleMask = pd.antiAliasing == AntiAliasing::SampleMask;
@@ -495,12 +566,12 @@ int main(int argc, char** argv) {
   const VkDeviceSize targetBytes = target->color.bytes + target->resolve.bytes + target->depth.bytes;
   std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux (target %.1f MiB), scene %s, >= %u frames and >= %.0f ms "
               "(at most %u frames) after %u warm-up, 2 in flight, (a) AA %s, (b)-(c) AA %s, (a) (u,v) from %s, "
-              "glyphlets %s\n",
+              "glyphlets %s%s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa,
               double(targetBytes) / (1 << 20), args.scene.c_str(), args.frames, args.minMs, kMaxFrames, args.warmup,
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
-              args.pack ? "packed" : "one per mesh workgroup");
+              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -514,9 +585,15 @@ int main(int argc, char** argv) {
     fixedScene = buildScene(corpus, UINT64_MAX, {args.sizes[0]}, args.width, args.height, emptyGlyph, false);
   if (args.scene == "labels") fixedScene = buildLabelScene(corpus, args.width, args.height, emptyGlyph);
   if (args.scene != "wrap") ns = {fixedScene.characters.size()};
+  std::vector<std::pair<uint32_t, uint32_t>> darkBases;  // --darken: (ppem, slot base)
   for (uint64_t n : ns) {
-    const Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
-                                             : fixedScene;
+    Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
+                                       : fixedScene;
+    if (args.darken) {
+      darkenScene(scene, tables, slot, distinct, darkBases);
+      syncGlyphTables(ctx, gpuTables, tables);
+      std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
+    }
     if (args.paths.find('a') != std::string::npos) {
       // What (a) launches (nothing is culled: the scene lies in the canvas).
       const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
@@ -576,10 +653,8 @@ int main(int argc, char** argv) {
           case 'a':
             // Building = copying characters and runs into the arena; the same call records
             // its three commands (bind, push, draw), well under a microsecond.
-            draws = recordText(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.width, args.height)
-                            .characters
-                        ? 1
-                        : 0;
+            draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
+                                    args.height);
             b = msSince(tb);
             break;
           case 'b':
@@ -638,6 +713,11 @@ int main(int argc, char** argv) {
       results.push_back(r);
       std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
                    r.gpu.median, r.cpu.median, r.frames);
+      if (p == 'a' && args.views > 1)
+        std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
+                    "draws %u\n",
+                    (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
+                    r.build.median / args.views, r.draws);
     }
   }
 
@@ -680,6 +760,7 @@ int main(int argc, char** argv) {
     j["build_ns_per_char"] = nsPerChar;
     j["frame_ms"] = r.frameMs;
     j["draws_per_frame"] = r.draws;
+    if (r.path == 'a') j["views"] = args.views;
     j["frames_measured"] = r.frames;
     j["measured_ms"] = r.measuredMs;
     j["glyph_bytes"] = r.glyphBytes;
@@ -703,6 +784,7 @@ int main(int argc, char** argv) {
                      {"width", args.width},
                      {"height", args.height},
                      {"msaa", args.msaa},
+                     {"darken", args.darken},
                      {"frames", args.frames},
                      {"min_measured_ms", args.minMs},
                      {"warmup", args.warmup},

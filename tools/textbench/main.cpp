@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,7 @@ namespace {
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
-    "usage: meshtext-textbench [--labels N] [--frames F] [--font FILE]\n"
+    "usage: meshtext-textbench [--labels N] [--frames F] [--views V] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
     "       meshtext-textbench --budget B [--labels N] [--font FILE]\n"
@@ -48,6 +49,8 @@ constexpr const char* kUsage =
     "\n"
     "  --labels N    world labels; with --items, components (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
+    "  --views V     views per prepareText, cameras 6.4 cm apart (two eyes, split screen); the labels' time is\n"
+    "                then for all V, and the line after it the cost per view past the first (default 1)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --items       the Registry feeder against item spans\n"
     "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget)\n"
@@ -107,9 +110,10 @@ int paragraphBench(const Context& ctx, TextSystem& sys, FontId font, size_t maxC
 }
 
 // The camera of frame f: circling the labels' grid.
-void moveCamera(TextView& view, uint32_t f) {
+// The camera of frame f, `eye` metres to the right of the path (several views: two eyes).
+void moveCamera(TextView& view, uint32_t f, float eye = 0) {
   const float a = 0.01f * float(f);
-  view.cameraPosition = glm::vec3(60 * std::sin(a), 20, 60 * std::cos(a) - 50);
+  view.cameraPosition = glm::vec3(60 * std::sin(a) + eye, 20, 60 * std::cos(a) - 50);
   view.view = glm::lookAt(view.cameraPosition, glm::vec3(0, 0, -50), glm::vec3(0, 1, 0));
 }
 
@@ -234,7 +238,7 @@ int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, ui
 }  // namespace
 
 int main(int argc, char** argv) {
-  uint32_t labels = 10000, frames = 60, maxChars = 1000000;
+  uint32_t labels = 10000, frames = 60, maxChars = 1000000, views = 1;
   bool paragraph = false, items = false;
   uint32_t budget = UINT32_MAX;  // --budget: UINT32_MAX when not given
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -250,7 +254,7 @@ int main(int argc, char** argv) {
       (a == "--items" ? items : paragraph) = true;
       continue;
     }
-    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget")
+    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget" && a != "--views")
       return usage("unknown argument '" + a + "'");
     if (i + 1 >= argc) return usage(a + " needs a value");
     const char* v = argv[++i];
@@ -264,7 +268,11 @@ int main(int argc, char** argv) {
     const unsigned long least = a == "--frames" ? 2 : a == "--budget" ? 0 : 1;
     if (!*v || *end || n < least || n > 10000000)
       return usage(a + " wants a whole number from " + std::to_string(least) + ", got '" + v + "'");
-    (a == "--labels" ? labels : a == "--frames" ? frames : a == "--budget" ? budget : maxChars) = uint32_t(n);
+    (a == "--labels"   ? labels
+     : a == "--frames" ? frames
+     : a == "--budget" ? budget
+     : a == "--views"  ? views
+                       : maxChars) = uint32_t(n);
   }
   auto ctx = createContext({});
   if (!ctx) {
@@ -319,28 +327,39 @@ int main(int argc, char** argv) {
   view.width = 1920;
   view.height = 1080;
   view.projection = perspectiveVulkan(0.9f, 1920.0f / 1080.0f, 0.1f, 1000.0f);
-  auto measure = [&](bool changeStrings) {
+  std::vector<TextView> eyes;
+  auto measure = [&](bool changeStrings, uint32_t viewCount) {
     std::vector<double> ms;
     for (uint32_t f = 0; f < frames; ++f) {
-      moveCamera(view, f);
+      eyes.assign(viewCount, view);
+      for (uint32_t v = 0; v < viewCount; ++v) moveCamera(eyes[v], f, 0.064f * float(v));
       if (changeStrings)
         for (uint32_t i = 0; i < labels; ++i)
           get<Label3D>(registry, entities[i]).utf8 = "Bldg " + std::to_string((i + f * 7919) % 100000);
       const CpuTimer t;
-      prepareText(**ctx, **sys, registry, view);
+      prepareText(**ctx, **sys, registry, std::span<const TextView>(eyes));
       ms.push_back(t.elapsedMs());
     }
     std::sort(ms.begin() + 1, ms.end());  // frame 0 warms caches
     return ms[1 + (ms.size() - 1) / 2];
   };
-  measure(false);  // warm-up: every string laid out and every glyph built once
-  const double unchanged = measure(false);
-  const double changed = measure(true);
+  measure(false, 1);  // warm-up: every string laid out and every glyph built once
+  // With several views, one view and all views alternate three times (the best of each), so
+  // that the machine's noise does not land on one of them.
+  double unchanged = measure(false, views), single = unchanged;
+  for (int pass = 0; views > 1 && pass < 3; ++pass) {
+    single = std::min(pass ? single : 1e30, measure(false, 1));
+    unchanged = std::min(pass ? unchanged : 1e30, measure(false, views));
+  }
+  const double changed = measure(true, views);
   const TextStats& s = textStats(**sys);
   std::printf("device: %s\nlabels=%u characters=%u runs=%u\n", (*ctx)->properties.deviceName, labels, s.characters,
               s.runs);
   std::printf("prepareText median: unchanged strings %.3f ms, all strings changed %.3f ms (%.1f ns/char unchanged)\n",
               unchanged, changed, unchanged * 1e6 / std::max(1u, s.characters));
+  if (views > 1)
+    std::printf("views=%u: unchanged strings %.3f ms for one view, %.3f ms per further view (%.1f ns per run)\n", views,
+                single, (unchanged - single) / (views - 1), (unchanged - single) / (views - 1) * 1e6 / s.runs);
   destroyTextSystem(**ctx, **sys);
   destroyContext(**ctx);
   return 0;

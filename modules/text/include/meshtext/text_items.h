@@ -75,6 +75,8 @@ struct TextFrameItems {
 // ("Text of key 42: ...") and their `entity` is kNullEntity. An item whose key repeats one of
 // an earlier item of the same kind in the frame is skipped and reported (field "key").
 void prepareText(const Context& ctx, TextSystem& system, const TextFrameItems& items, const TextView& view);
+// The same for several views (prepareText of a Registry with views, meshtext/text_system.h).
+void prepareText(const Context& ctx, TextSystem& system, const TextFrameItems& items, std::span<const TextView> views);
 
 // textBounds of the TextItem with this key (the Registry overload: key = Entity::bits).
 std::optional<TextBoundsPx> textBounds(const TextSystem& system, uint64_t key);

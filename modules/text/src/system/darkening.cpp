@@ -57,13 +57,15 @@ bool stemDarkening(const TextSystem& sys) { return sys.darkening.on; }
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float sizePx, uint32_t run) {
   const auto& glyphs = cl.layout.glyphs;
   if (!sys.darkening.on || !(sizePx > 0) || glyphs.empty()) {
+    const std::vector<uint32_t>& ids = cl.joinedGlyphs.empty() ? cl.globalGlyphs : cl.joinedGlyphs;
     uint64_t glyphlets = 0;  // a layout with glyphs that waited: what its glyphs launch now
     for (size_t i = 0; i < glyphs.size(); ++i) {
-      sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
-      if (!cl.complete) glyphlets += sys.tables.entries[cl.globalGlyphs[i]].glyphletCount;
+      sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, ids[i], run});
+      if (!cl.complete) glyphlets += sys.tables.entries[ids[i]].glyphletCount;
     }
     return cl.complete ? cl.glyphlets : glyphlets;
   }
+  const size_t first = sys.characters.size();
   Darkening& d = sys.darkening;
   runFonts(sys, cl, sizePx);
   // Build what is new, one batch per darkened slot (buildGlyphs shows .notdef for failures).
@@ -85,8 +87,11 @@ uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float size
     if (k < d.runFonts.size() && d.runSlots[k])
       global = d.runSlots[k]->base + (global - sys.fonts[d.runFonts[k]]->slot.base);
     sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, global, run});
-    glyphlets += sys.tables.entries[global].glyphletCount;
   }
+  // The darkened glyphs overlap as the plain ones do: their variants, found per frame (cached).
+  joinRunCharacters(sys, first);
+  for (size_t i = first; i < sys.characters.size(); ++i)
+    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   return glyphlets;
 }
 
