@@ -34,6 +34,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   # system/: components -> per-frame characters and runs -> one draw
   src/system/text_system.cpp
   src/system/glyph_budget.cpp
+  src/system/glyph_eviction.cpp
   src/system/item_state.cpp
   src/system/registry_items.cpp
   src/system/views.cpp

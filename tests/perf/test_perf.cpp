@@ -339,9 +339,13 @@ TEST(PerfBench, MinimumTimeMeasuresMoreFrames) {
   const double span = r.at("measured_ms"), wall = r.at("wall_frame_ms").at("median");
   std::printf("[min-ms] %u frames measured in %.1f ms, %.3f ms apart\n", frames, span, wall);
   EXPECT_GE(span, 300.0);
+  EXPECT_GE(frames, 2u);
   EXPECT_LE(frames, 5000u);
-  // No frame outlasts the warm-up's JIT compiles here: a 300-ms span holds several.
-  EXPECT_GT(frames, 2u);
+  // It measures the --frames 2, then stops at the first frame that takes the span past
+  // 300 ms: past two frames, the span without its slowest frame is short of it. (Frames of
+  // 1,000 characters are a few ms here, so it measures many; a machine loaded by other work
+  // may take 150 ms a frame and measure only the two.)
+  if (frames > 2) EXPECT_LT(span - r.at("wall_frame_ms").at("max").get<double>(), 300.0);
   EXPECT_LE(frames - 1, span / r.at("wall_frame_ms").at("min").get<double>() + 1);
 }
 

@@ -8,8 +8,7 @@
 #include <string>
 
 #include "meshtext/text.h"
-#include "support/text_scene.h"
-#include "support/vk_test.h"
+#include "support/systems_test.h"
 
 namespace meshtext::test {
 namespace {
@@ -17,18 +16,8 @@ namespace {
 constexpr uint32_t kW = 200, kH = 48;
 constexpr const char* kLetters = "AgWqeS";  // one Text each, 30 px apart: no two glyphs share a pixel
 
-class GlyphBudgetTest : public VulkanTest {
+class GlyphBudgetTest : public TextSystemsTest {
  protected:
-  void TearDown() override {
-    for (TextSystemPtr& s : systems)
-      if (s) destroyTextSystem(*ctx, *s);
-    systems.clear();
-    VulkanTest::TearDown();
-  }
-  TextSystem* makeSystem() {
-    systems.push_back(createTestTextSystem(*ctx, font));
-    return systems.back().get();
-  }
   // The six letters as HUD text items, white on black.
   std::vector<uint8_t> render(TextSystem& sys) {
     std::vector<TextItem> texts(6);
@@ -48,8 +37,6 @@ class GlyphBudgetTest : public VulkanTest {
     prepareText(*ctx, sys, TextFrameItems{texts, {}, {}, {}}, view);
     return drawTextSystem(*ctx, sys, view, *target);
   }
-  std::vector<TextSystemPtr> systems;
-  FontId font;
 };
 
 struct Compare {

@@ -33,6 +33,7 @@ constexpr const char* kUsage =
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
     "       meshtext-textbench --budget B [--labels N] [--font FILE]\n"
+    "       meshtext-textbench --table-budget MIB [--labels N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
     "changed every frame, after a warm-up pass; prints the median of each (a benchmark, not a test).\n"
@@ -46,6 +47,9 @@ constexpr const char* kUsage =
     "With --budget B: one HUD text of N distinct CJK ideographs (from U+4E00; --font a CJK font) shown at once,\n"
     "frames until every glyph is built, with a glyph budget of B a frame (0: none); prints the frames, the\n"
     "slowest and the total prepareText CPU ms and the glyph tables' bytes.\n"
+    "With --table-budget MIB: 8 HUD texts of N distinct CJK ideographs each (--font a CJK font), one a frame, four\n"
+    "rounds, without a glyph-table budget and with one of MIB MiB; prints the tables' peak and final size, glyphs\n"
+    "built and dropped, compactions, and the median and slowest prepareText CPU ms.\n"
     "\n"
     "  --labels N    world labels; with --items, components (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
@@ -54,6 +58,7 @@ constexpr const char* kUsage =
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --items       the Registry feeder against item spans\n"
     "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget)\n"
+    "  --table-budget MIB  the glyph-table budget benchmark, MIB MiB (at least 1)\n"
     "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
     "  -h, --help    print this help and exit\n"
@@ -235,12 +240,63 @@ int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, ui
   return 0;
 }
 
+// The glyph-table budget benchmark (--table-budget): 8 strings of n distinct CJK ideographs
+// each (no two share one), one a frame, four rounds; unbounded and with the budget.
+int tableBudgetBench(const Context& ctx, const std::string& fontPath, uint32_t n, uint32_t budgetMiB) {
+  std::vector<std::string> strings(8);
+  for (uint32_t k = 0; k < strings.size(); ++k)
+    for (uint32_t c = 0x4E00 + k * n; c < 0x4E00 + (k + 1) * n; ++c) {
+      strings[k] += char(0xE0 | (c >> 12));
+      strings[k] += char(0x80 | ((c >> 6) & 0x3F));
+      strings[k] += char(0x80 | (c & 0x3F));
+    }
+  std::printf("device: %s\n%u strings of %u ideographs, one a frame, 4 rounds\n", ctx.properties.deviceName,
+              uint32_t(strings.size()), n);
+  for (const size_t budget : {SIZE_MAX, size_t(budgetMiB) << 20}) {
+    auto sys = createTextSystem(ctx, TextPipelineDesc{});
+    Expected<FontId> font = sys ? addSystemFont(**sys, fontPath) : Expected<FontId>(Error{sys.error()});
+    if (!font) {
+      std::fprintf(stderr, "meshtext-textbench: %s\n", font.error().c_str());
+      if (sys) destroyTextSystem(ctx, **sys);
+      return 1;
+    }
+    setGlyphTableBudget(**sys, budget);
+    TextItem item;
+    item.font = *font;
+    item.wrapWidthPx = 1800;
+    TextView view;
+    view.width = 1920, view.height = 1080;
+    std::vector<double> ms;
+    size_t peak = 0;
+    uint32_t evicted = 0, compactions = 0, built = 0;
+    for (uint32_t f = 0; f < 4 * strings.size(); ++f) {
+      item.utf8 = strings[f % strings.size()];
+      const double start = cpuSeconds();
+      prepareText(ctx, **sys, TextFrameItems{std::span(&item, 1), {}, {}, {}}, view);
+      ms.push_back((cpuSeconds() - start) * 1e3);
+      const TextStats& s = textStats(**sys);
+      peak = std::max(peak, s.glyphTableBytes);
+      evicted += s.glyphsEvicted, compactions += s.glyphsEvicted > 0, built += s.glyphsBuiltThisFrame;
+    }
+    const double first = ms[0];
+    std::sort(ms.begin(), ms.end());
+    std::printf("%s: tables peak %.2f MiB, end %.2f MiB; %u glyphs built, %u dropped in %u compactions; prepareText "
+                "median %.1f ms, slowest %.1f ms (first frame %.1f ms)\n",
+                budget == SIZE_MAX ? "no budget" : ("budget " + std::to_string(budgetMiB) + " MiB").c_str(),
+                double(peak) / (1 << 20), double(textStats(**sys).glyphTableBytes) / (1 << 20), built, evicted,
+                compactions, ms[ms.size() / 2], ms.back(), first);
+    destroyTextSystem(ctx, **sys);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   uint32_t labels = 10000, frames = 60, maxChars = 1000000, views = 1;
   bool paragraph = false, items = false;
   uint32_t budget = UINT32_MAX;  // --budget: UINT32_MAX when not given
+  uint32_t tableBudget = 0;      // --table-budget: 0 when not given
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   // One argument at a time (not pairs), so that a lone --help or a trailing flag is seen
   // rather than skipped into a benchmark run.
@@ -254,7 +310,8 @@ int main(int argc, char** argv) {
       (a == "--items" ? items : paragraph) = true;
       continue;
     }
-    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget" && a != "--views")
+    if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget" && a != "--views" &&
+        a != "--table-budget")
       return usage("unknown argument '" + a + "'");
     if (i + 1 >= argc) return usage(a + " needs a value");
     const char* v = argv[++i];
@@ -268,11 +325,12 @@ int main(int argc, char** argv) {
     const unsigned long least = a == "--frames" ? 2 : a == "--budget" ? 0 : 1;
     if (!*v || *end || n < least || n > 10000000)
       return usage(a + " wants a whole number from " + std::to_string(least) + ", got '" + v + "'");
-    (a == "--labels"   ? labels
-     : a == "--frames" ? frames
-     : a == "--budget" ? budget
-     : a == "--views"  ? views
-                       : maxChars) = uint32_t(n);
+    (a == "--labels"         ? labels
+     : a == "--frames"       ? frames
+     : a == "--budget"       ? budget
+     : a == "--views"        ? views
+     : a == "--table-budget" ? tableBudget
+                             : maxChars) = uint32_t(n);
   }
   auto ctx = createContext({});
   if (!ctx) {
@@ -288,6 +346,12 @@ int main(int argc, char** argv) {
   if (!fontId) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", fontId.error().c_str());
     return 1;
+  }
+  if (tableBudget) {
+    const int rc = tableBudgetBench(**ctx, font, labels, tableBudget);
+    destroyTextSystem(**ctx, **sys);
+    destroyContext(**ctx);
+    return rc;
   }
   if (budget != UINT32_MAX) {
     const int rc = budgetBench(**ctx, **sys, *fontId, labels, budget);

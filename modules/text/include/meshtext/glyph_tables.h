@@ -26,8 +26,10 @@ struct GlyphTables {
   std::vector<gpu::GpuBand> bands;          // analytic anti-aliasing: per glyph, its bands
   std::vector<gpu::GpuCurve> curves;        // the bands' boundary curves, glyph-local font units
   // Entries rewritten in place since the last GPU sync, [dirtyBegin, dirtyEnd) in entries;
-  // the other tables only ever grow.
+  // the other tables only ever grow, but for compactGlyphTables.
   size_t dirtyBegin = SIZE_MAX, dirtyEnd = 0;
+  // Bumped by compactGlyphTables: the GPU copy is then uploaded whole, into new buffers.
+  uint64_t generation = 0;
 };
 
 // Sizes in bytes of the tables at some moment (what the GPU already has).
@@ -44,6 +46,15 @@ struct GlyphTablesUpload {
   ByteRange entries, glyphlets, vertices, triangles, bands, curves;
 };
 GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& since);
+
+// The bytes of glyph data entry `globalIndex` points at (glyphlets, vertices, triangles,
+// bands, curves; not the entry itself).
+size_t glyphDataBytes(const GlyphTables& tables, uint32_t globalIndex);
+// Drops the glyph data of the entries with evict[i] set (evict.size() == entries.size()): their
+// entries become empty (glyphletCount and bandCount 0, invUnitsPerEm kept) and everything the
+// others point at is copied, in entry order, into tables holding nothing else; entries keep
+// their global indices. Bumps `generation` and marks every entry dirty. Returns the bytes freed.
+size_t compactGlyphTables(GlyphTables& tables, std::span<const uint8_t> evict);
 
 // Appends one glyph's glyphlets, vertices and triangles, and its boundary in bands (not its
 // entry), and returns the entry that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).
@@ -108,7 +119,10 @@ struct JoinVariants {
   std::unordered_map<std::string, uint32_t> byKey;
   uint32_t built = 0;   // variants made
   uint32_t failed = 0;  // differences that could not be resolved (the plain glyph is kept)
-  std::string key;      // scratch
+  // Entries of variants evicted from the tables (the text system's glyph-table budget), given
+  // to the next variants made before the entry table grows.
+  std::vector<uint32_t> freeEntries;
+  std::string key;  // scratch
 };
 
 // The glyph's resolved boundary as the tables hold it (each curve once, glyph-local font units).

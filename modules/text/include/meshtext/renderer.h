@@ -31,6 +31,7 @@ inline BarycentricPath defaultBarycentricPath(const Context& ctx) {
 struct GpuGlyphTables {
   Buffer entries, glyphlets, vertices, triangles, bands, curves;
   GlyphTablesSize uploaded;  // bytes already on the GPU, per table
+  uint64_t generation = 0;   // GlyphTables::generation of what the GPU holds
   VkDeviceSize bytes() const {
     return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size;
   }
@@ -40,6 +41,9 @@ struct GpuGlyphTables {
 // twice as large, filled by a GPU copy of the old one (after waiting for the queue to idle,
 // since frames in flight may still read the old buffer).
 // Entries rewritten in place (tables.dirtyBegin/End) are uploaded too, and the range cleared.
+// Tables compacted since (compactGlyphTables: another generation) go up whole into new buffers
+// of their size; the old ones are destroyed once the queue is idle (here) or retired to the
+// frame (recordGlyphTableUploads), so a frame in flight keeps reading what it was recorded with.
 // Out of memory or device loss (VulkanError): every table grows before any data moves and
 // the entries go up last, so the GPU tables stay as they were or consistent with part of the
 // new data; nothing uploaded before is lost, and the rest is retried by the next call.

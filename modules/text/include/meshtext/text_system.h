@@ -107,6 +107,11 @@ struct TextStats {
   // Glyphs the frame's text needs that wait for a later frame's glyph budget (drawn as nothing
   // until built; setGlyphBuildBudget).
   uint32_t glyphsWaiting = 0;
+  // The glyph tables (setGlyphTableBudget): their bytes after this frame, glyphs dropped this
+  // frame to stay under the budget, and whether the frame's own glyphs alone exceed it.
+  size_t glyphTableBytes = 0;
+  uint32_t glyphsEvicted = 0;
+  bool glyphTableOverBudget = false;
   uint32_t shapes = 0;  // vector-art shapes drawn (one run each)
   // Bad input (textDiagnostics below): components skipped or drawn with U+FFFD this frame
   // (every frame while the input stays bad), and diagnostics first reported this frame.
@@ -229,6 +234,22 @@ void setGlyphBuildBudget(TextSystem& system, uint32_t glyphsPerFrame);  // UINT3
 Expected<uint32_t> prewarmText(TextSystem& system, FontId font, std::string_view utf8);
 // Builds every glyph of the font not built yet; returns how many were built.
 Expected<uint32_t> prewarmFont(TextSystem& system, FontId font);
+
+// ---- Glyph-table budget (system/glyph_eviction.cpp) ----------------------------------------
+//
+// The glyph tables grow as glyphs are built; with a budget (bytes of the six tables, entries
+// included; SIZE_MAX, the default, for none) a prepareText that ends above it drops the glyphs
+// drawn least recently — never one of its own frame's, nor vector art — until the tables hold
+// at most 3/4 of the budget, and they are built again when next drawn (a dropped glyph's first
+// frame back costs its build, as a new glyph does). Dropping compacts the tables on the CPU
+// (a copy of what stays) and uploads them whole into new GPU buffers of their size; the old
+// buffers stay alive until the frames in flight that read them are done (retired to the
+// frame, or destroyed after the queue is idle with GlyphUploads::OneShot), so GPU memory
+// briefly holds both. Entries (48 bytes per glyph of every font added) are never dropped: a
+// budget below them cannot be met. TextStats::glyphTableBytes, glyphsEvicted and
+// glyphTableOverBudget report it every frame (the frame's own glyphs may exceed the budget:
+// they are drawn, and the flag is set).
+void setGlyphTableBudget(TextSystem& system, size_t bytes);
 
 struct TextView {
   glm::mat4 view{1.0f}, projection{1.0f};  // world -> camera, camera -> clip (Vulkan)

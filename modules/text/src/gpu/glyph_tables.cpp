@@ -91,6 +91,92 @@ void setGlyphEntry(GlyphTables& tables, uint32_t globalIndex, const gpu::GpuGlyp
   tables.dirtyEnd = std::max(tables.dirtyEnd, size_t(globalIndex) + 1);
 }
 
+namespace {
+
+// Where one entry's data lies: [vertex0, vertex1) and so on (empty spans for none).
+struct GlyphSpans {
+  uint32_t vertex0 = UINT32_MAX, vertex1 = 0, triangle0 = UINT32_MAX, triangle1 = 0, curve0 = UINT32_MAX, curve1 = 0;
+};
+
+GlyphSpans glyphSpans(const GlyphTables& t, const gpu::GpuGlyphEntry& e) {
+  GlyphSpans s;
+  for (uint32_t i = e.firstGlyphlet; i < e.firstGlyphlet + e.glyphletCount; ++i) {
+    const gpu::GpuGlyphlet& g = t.glyphlets[i];
+    s.vertex0 = std::min(s.vertex0, g.vertexBase), s.vertex1 = std::max(s.vertex1, g.vertexBase + g.vertexCount);
+    s.triangle0 = std::min(s.triangle0, g.triangleBase);
+    s.triangle1 = std::max(s.triangle1, g.triangleBase + g.triangleCount);
+  }
+  for (uint32_t b = e.firstBand; b < e.firstBand + e.bandCount; ++b) {
+    const gpu::GpuBand& band = t.bands[b];  // each band holds its curves twice (appendBands)
+    s.curve0 = std::min(s.curve0, band.firstCurve),
+    s.curve1 = std::max(s.curve1, band.firstCurve + 2 * band.curveCount);
+  }
+  if (s.vertex0 > s.vertex1) s.vertex0 = s.vertex1 = 0;
+  if (s.triangle0 > s.triangle1) s.triangle0 = s.triangle1 = 0;
+  if (s.curve0 > s.curve1) s.curve0 = s.curve1 = 0;
+  return s;
+}
+
+}  // namespace
+
+size_t glyphDataBytes(const GlyphTables& t, uint32_t globalIndex) {
+  const gpu::GpuGlyphEntry& e = t.entries[globalIndex];
+  const GlyphSpans s = glyphSpans(t, e);
+  return e.glyphletCount * sizeof(gpu::GpuGlyphlet) + (s.vertex1 - s.vertex0) * sizeof(gpu::vec2) +
+         (s.triangle1 - s.triangle0) * sizeof(uint32_t) + e.bandCount * sizeof(gpu::GpuBand) +
+         (s.curve1 - s.curve0) * sizeof(gpu::GpuCurve);
+}
+
+size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
+  assert(evict.size() == t.entries.size());
+  const size_t before = glyphTablesSize(t).glyphlets + glyphTablesSize(t).vertices + glyphTablesSize(t).triangles +
+                        glyphTablesSize(t).bands + glyphTablesSize(t).curves;
+  GlyphTables n;
+  n.entries = std::move(t.entries);
+  // Entries that share data (a failed glyph showing its font's .notdef) keep sharing it.
+  std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> moved;  // (firstGlyphlet, firstBand) -> new
+  for (size_t i = 0; i < n.entries.size(); ++i) {
+    gpu::GpuGlyphEntry& e = n.entries[i];
+    if (evict[i]) {
+      e.glyphletCount = e.firstGlyphlet = e.firstGlyphletSize = 0;
+      e.bandCount = e.firstBand = 0;
+      continue;
+    }
+    if (e.glyphletCount == 0 && e.bandCount == 0) continue;
+    const uint64_t key = uint64_t(e.firstGlyphlet) << 32 | e.firstBand;
+    if (auto it = moved.find(key); it != moved.end()) {
+      e.firstGlyphlet = it->second.first, e.firstBand = it->second.second;
+      continue;
+    }
+    const GlyphSpans s = glyphSpans(t, e);
+    const uint32_t vertexShift = uint32_t(n.vertices.size()) - s.vertex0;
+    const uint32_t triangleShift = uint32_t(n.triangles.size()) - s.triangle0;
+    const uint32_t curveShift = uint32_t(n.curves.size()) - s.curve0;
+    n.vertices.insert(n.vertices.end(), t.vertices.begin() + s.vertex0, t.vertices.begin() + s.vertex1);
+    n.triangles.insert(n.triangles.end(), t.triangles.begin() + s.triangle0, t.triangles.begin() + s.triangle1);
+    n.curves.insert(n.curves.end(), t.curves.begin() + s.curve0, t.curves.begin() + s.curve1);
+    const uint32_t firstGlyphlet = uint32_t(n.glyphlets.size()), firstBand = uint32_t(n.bands.size());
+    for (uint32_t g = e.firstGlyphlet; g < e.firstGlyphlet + e.glyphletCount; ++g) {
+      gpu::GpuGlyphlet gl = t.glyphlets[g];
+      gl.vertexBase += vertexShift, gl.triangleBase += triangleShift;  // unsigned: wraps back into range
+      n.glyphlets.push_back(gl);
+    }
+    for (uint32_t b = e.firstBand; b < e.firstBand + e.bandCount; ++b) {
+      gpu::GpuBand band = t.bands[b];
+      band.firstCurve += curveShift;
+      n.bands.push_back(band);
+    }
+    moved.emplace(key, std::pair{firstGlyphlet, firstBand});
+    e.firstGlyphlet = firstGlyphlet, e.firstBand = firstBand;
+  }
+  n.generation = t.generation + 1;
+  n.dirtyBegin = 0;
+  n.dirtyEnd = n.entries.size();
+  t = std::move(n);
+  const GlyphTablesSize after = glyphTablesSize(t);
+  return before - (after.glyphlets + after.vertices + after.triangles + after.bands + after.curves);
+}
+
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount, double unitsPerEm) {
   assert(glyphs.size() <= glyphCount && unitsPerEm > 0);
   const uint32_t base = uint32_t(tables.entries.size());

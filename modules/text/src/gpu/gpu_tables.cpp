@@ -112,10 +112,49 @@ bool recordGrowth(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& up
   return any;
 }
 
+// Compacted tables (another generation): all of them into new buffers of their size, the old
+// ones retired to the frame (frames in flight read them). Nothing changes until every buffer
+// and the staging memory exist.
+void recordFreshGlyphTables(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& g,
+                            GlyphTables& t) {
+  const std::array<TableRef, 6> refs = tableRefs(g, t);
+  VkDeviceSize staging = 0;
+  for (const TableRef& r : refs) staging += align16(r.need);
+  const UploadSlice slice = allocateUpload(ctx, upload, std::max<VkDeviceSize>(staging, 16), 16);
+  std::array<Buffer, 6> fresh{};
+  try {
+    for (size_t i = 0; i < refs.size(); ++i)
+      fresh[i] = createBuffer(ctx, std::max<VkDeviceSize>(refs[i].need, 4096), kTableUsage, MemoryUse::DeviceLocal,
+                              refs[i].name);
+  } catch (...) {
+    for (Buffer& b : fresh) destroyBuffer(ctx, b);
+    throw;
+  }
+  VkDeviceSize offset = 0;
+  for (size_t i = 0; i < refs.size(); ++i) {
+    const TableRef& r = refs[i];
+    if (r.buffer->buffer) retireBuffer(upload, *r.buffer);
+    *r.buffer = fresh[i];
+    if (r.need) {
+      std::memcpy(static_cast<uint8_t*>(slice.data) + offset, r.data, r.need);
+      const VkBufferCopy copy{slice.offset + offset, 0, r.need};
+      ctx.vk.CmdCopyBuffer(cmd, slice.buffer, r.buffer->buffer, 1, &copy);
+    }
+    offset += align16(r.need);
+    *r.uploaded = r.need;
+  }
+  t.dirtyBegin = SIZE_MAX;
+  t.dirtyEnd = 0;
+  g.generation = t.generation;
+  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTextReadStages,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
 }  // namespace
 
 void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& g,
                              GlyphTables& t) {
+  if (g.generation != t.generation) return recordFreshGlyphTables(ctx, cmd, upload, g, t);
   const std::array<TableRef, 6> refs = tableRefs(g, t);
   constexpr size_t kEntry = sizeof(gpu::GpuGlyphEntry);
   // Entries rewritten in place within what the GPU already has (the tail covers the rest).
@@ -165,6 +204,12 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   // Out of memory or device loss part way leaves the GPU tables consistent: all grow
   // first, then the glyph data goes up, and the entries last, since only an entry makes new
   // data reachable. What was not uploaded stays pending for the next call.
+  if (g.generation != t.generation) {  // compacted: everything again, into buffers of its size
+    VK_CHECK_CTX(ctx, ctx.vk.QueueWaitIdle(ctx.queue), "replacing compacted glyph tables");
+    for (Buffer* b : {&g.entries, &g.glyphlets, &g.vertices, &g.triangles, &g.bands, &g.curves}) destroyBuffer(ctx, *b);
+    g.uploaded = {};
+    g.generation = t.generation;
+  }
   const GlyphTablesSize need = glyphTablesSize(t);
   growTable(ctx, g.entries, g.uploaded.entries, need.entries, "the glyph entry table");
   growTable(ctx, g.glyphlets, g.uploaded.glyphlets, need.glyphlets, "the glyphlet table");

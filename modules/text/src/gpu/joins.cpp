@@ -134,8 +134,14 @@ uint32_t applyJoinVariants(GlyphTables& tables, JoinVariants& variants, std::spa
         variants.failed++;  // the plain glyph: the overlap counted twice, as without variants
       } else if (overlapped) {
         const gpu::GpuGlyphEntry e = appendGlyphData(tables, *g, 1.0 / double(a.invUnitsPerEm));
-        index = uint32_t(tables.entries.size());
-        tables.entries.push_back(e);
+        if (!variants.freeEntries.empty()) {  // an evicted variant's entry
+          index = variants.freeEntries.back();
+          variants.freeEntries.pop_back();
+          setGlyphEntry(tables, index, e);
+        } else {
+          index = uint32_t(tables.entries.size());
+          tables.entries.push_back(e);
+        }
         variants.built++;
       }
       it = variants.byKey.emplace(key, index).first;

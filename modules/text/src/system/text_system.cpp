@@ -652,6 +652,8 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   sys.firstHudRun = sys.runs.size();
   emitHud(sys, items, view);
   placeLaterViews(sys, items);
+  noteGlyphsDrawn(sys);
+  enforceGlyphTableBudget(sys);
   if (sys.glyphUploads == GlyphUploads::OneShot) uploadGlyphs(ctx, sys);
   evictLayouts(sys);
   evictItemState(sys, items);

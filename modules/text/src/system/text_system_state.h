@@ -233,6 +233,10 @@ struct TextSystem {
   TextStats stats;
   Darkening darkening;
   GlyphBudget glyphBudget;
+  // The glyph-table budget (glyph_eviction.cpp): bytes (SIZE_MAX: none), and per entry the
+  // frame that last drew it (kept only with a budget).
+  size_t glyphTableBudget = SIZE_MAX;
+  std::vector<uint32_t> lastDrawn;
   JoinVariants joins;                          // analytic pipelines: glyphs that overlap in a run
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
@@ -249,6 +253,14 @@ struct TextSystem {
   size_t firstHudRun = 0;
   FrameAddresses uploaded;
 };
+
+// ---- Glyph-table budget (glyph_eviction.cpp) ---------------------------------------------------
+// With a budget, records that this frame's characters draw their glyphs (for least recently
+// drawn first).
+void noteGlyphsDrawn(TextSystem& sys);
+// Past the budget, drops the glyphs drawn least recently (none of this frame's) down to 3/4 of
+// it; sets TextStats::glyphTableBytes, glyphsEvicted and glyphTableOverBudget.
+void enforceGlyphTableBudget(TextSystem& sys);
 
 // ---- Glyph budget (glyph_budget.cpp) -----------------------------------------------------------
 // Builds the glyphs of `ids` in `slot` not built yet while this frame's budget lasts; the rest
