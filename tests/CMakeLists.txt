@@ -117,6 +117,8 @@ meshtext_test(test_darkening SOURCES glyph/test_darkening.cpp LABELS gpu)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.
 meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
+# Clip paths and group opacity: exact areas and point tests against the specifications.
+meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize-ci)
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
 # and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
 # (exit 0: the sh wrapper prints exit=0 only then).

@@ -22,6 +22,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/vector/svg_viewport.cpp
   src/vector/svg_css.cpp
   src/vector/dash.cpp
+  src/vector/regions.cpp
   src/vector/svg_import.cpp
   src/vector/drawing.cpp
   # gpu/: glyph tables (CPU and GPU), the mesh-shader pipeline, the indirect vertex path

@@ -111,14 +111,15 @@ TEST(SvgPath, ArcsWithOverflowingRadiiBecomeTheirChord) {
 }
 
 TEST(SvgStyle, ColoursOpacityAndInheritance) {
-  const Drawing d =
-      parseOk(svg("<g fill='red' opacity='0.5'>\n"
-                  "  <rect width='1' height='1'/>\n"
-                  "  <rect width='1' height='1' fill='#0f8'/>\n"
-                  "  <rect width='1' height='1' fill='#102030' style='fill:rgb(255, 0, 51); fill-opacity: 0.5'/>\n"
-                  "  <rect width='1' height='1' fill='rgb(100%, 50%, 0%)' fill-opacity='0.4'/>\n"
-                  "  <rect width='1' height='1' fill='CornflowerBlue' stroke='navy' stroke-opacity='0.2'/>\n"
-                  "</g>"));
+  const Drawing d = parseOk(
+      svg("<g fill='red' opacity='0.5'>\n"  // shapes apart: no overlap to composite
+          "  <rect width='1' height='1'/>\n"
+          "  <rect x='2' width='1' height='1' fill='#0f8'/>\n"
+          "  <rect x='4' width='1' height='1' fill='#102030' style='fill:rgb(255, 0, 51); fill-opacity: 0.5'/>\n"
+          "  <rect x='6' width='1' height='1' fill='rgb(100%, 50%, 0%)' fill-opacity='0.4'/>\n"
+          "  <rect x='8' width='1' height='1' fill='CornflowerBlue'/>\n"
+          "  <rect x='12' width='1' height='1' fill='none' stroke='navy' stroke-opacity='0.2'/>\n"
+          "</g>"));
   ASSERT_EQ(d.shapes.size(), 6u);
   auto expectColor = [](const VectorShape& s, float r, float g, float b, float a) {
     EXPECT_NEAR(s.color[0], r, 1e-6);
@@ -484,12 +485,13 @@ TEST(SvgColour, CurrentColorTakesTheElementsColor) {
 }
 
 TEST(SvgColour, AlphaMultipliesWithTheOpacities) {
-  const Drawing d = parseOk(svg("<g opacity='0.5'>\n"
-                                "<rect width='1' height='1' fill='rgba(255, 0, 0, 0.5)' fill-opacity='0.5'/>\n"
-                                "<rect width='1' height='1' fill='none' stroke='#0000ff80' stroke-opacity='50%'/>\n"
-                                "<rect width='1' height='1' fill='hsla(0, 100%, 50%, 0.4)' opacity='0.5'/>\n"
-                                "<rect width='1' height='1' fill='transparent' stroke='none'/>\n"
-                                "</g>"));
+  const Drawing d =
+      parseOk(svg("<g opacity='0.5'>\n"  // shapes apart: no overlap to composite
+                  "<rect width='1' height='1' fill='rgba(255, 0, 0, 0.5)' fill-opacity='0.5'/>\n"
+                  "<rect x='2' width='1' height='1' fill='none' stroke='#0000ff80' stroke-opacity='50%'/>\n"
+                  "<rect x='4' width='1' height='1' fill='hsla(0, 100%, 50%, 0.4)' opacity='0.5'/>\n"
+                  "<rect x='6' width='1' height='1' fill='transparent' stroke='none'/>\n"
+                  "</g>"));
   ASSERT_EQ(d.shapes.size(), 4u);
   expectColor(d.shapes[0], 1, 0, 0, 0.125f, "0.5 x 0.5 x 0.5");
   expectColor(d.shapes[1], 0, 0, 1, 0x80 / 255.0f * 0.25f, "stroke: 0x80 x 50% x 0.5");
@@ -565,9 +567,7 @@ TEST(SvgErrors, InvalidPropertiesKeepTheInheritedValue) {
       "test.svg:3: visibility: unknown value 'maybe', ignored",
       "test.svg:4: font-size: negative size '-3', ignored",
       "test.svg:4: stroke-width: expected a length, got 'thick', ignored",
-      "test.svg:4: stroke-linecap: unknown value 'miter', ignored",
-      "test.svg:2: opacity: group opacity applied to each shape (overlapping shapes of the group show through each "
-      "other)"};
+      "test.svg:4: stroke-linecap: unknown value 'miter', ignored"};
   EXPECT_EQ(bad.warnings, expected) << allWarnings(bad);
 }
 
@@ -1215,7 +1215,11 @@ INSTANTIATE_TEST_SUITE_P(
                       SvgCase{"invalid-values.svg", 86, 36, 14}, SvgCase{"viewports.svg", 84, 44},
                       SvgCase{"root-slice.svg", 50, 52}, SvgCase{"root-none.svg", 36, 8},
                       SvgCase{"root-size.svg", 68, 20}, SvgCase{"use-symbol.svg", 25, 45}, SvgCase{"css.svg", 50, 70},
-                      SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}),
+                      SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}, SvgCase{"clip-paths.svg", 62, 26},
+                      // The drawing's corner on a whole pixel at 8x: librsvg composites a group's
+                      // layer shifted by the fractional part of its page offset with bilinear
+                      // filtering, which would soften every edge of the group over two pixels.
+                      SvgCase{"group-opacity.svg", 31.25, 18.75}),
     [](const auto& info) {
       std::string n = info.param.file;
       n = n.substr(0, n.find('.'));

@@ -108,7 +108,13 @@ int windingNumber(const Outline& outline, Vec2 p) {
 
 bool insideOutline(const Outline& outline, Vec2 p) {
   const int w = windingNumber(outline, p);
-  return outline.fill == FillRule::NonZero ? w != 0 : (w & 1) != 0;
+  switch (outline.fill) {
+    case FillRule::NonZero: return w != 0;
+    case FillRule::EvenOdd: return (w & 1) != 0;
+    case FillRule::Positive: return w > 0;
+    case FillRule::AtLeastTwo: return w >= 2;
+  }
+  return false;
 }
 
 }  // namespace meshtext

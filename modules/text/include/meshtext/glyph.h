@@ -52,8 +52,9 @@ struct Contour {
 };
 
 // NonZero and EvenOdd as TrueType, CFF and SVG define them; Positive fills where the winding
-// number is above 0 (an outline minus reversed contours: a difference of two resolved regions).
-enum class FillRule : uint8_t { NonZero, EvenOdd, Positive };
+// number is above 0 (an outline minus reversed contours: a difference of two resolved regions);
+// AtLeastTwo where it is 2 or more (two resolved regions overlaid: their intersection).
+enum class FillRule : uint8_t { NonZero, EvenOdd, Positive, AtLeastTwo };
 
 struct Outline {
   std::vector<Contour> contours;

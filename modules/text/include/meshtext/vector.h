@@ -73,9 +73,11 @@ Outline strokePath(const Path& path, const StrokeStyle& style, double tolerance)
 // ---- Drawings (vector/svg_import.cpp) -------------------------------------------------------
 
 struct VectorShape {
-  Outline outline;                // root user units, y down; fill rule from the SVG (strokes: nonzero)
+  // Root user units, y down; fill rule from the SVG (strokes, clipped shapes and the cells of
+  // a composited group: nonzero).
+  Outline outline;
   float color[4] = {0, 0, 0, 1};  // sRGB, straight alpha; the element's opacities multiplied in
-  bool stroke = false;            // a stroke outline (else a fill)
+  bool stroke = false;            // a stroke outline (else a fill, or a cell of a composited group)
   int line = 0;                   // line of the element in the file
 };
 
@@ -130,11 +132,16 @@ struct SvgOptions {
 // cm, in (96 px per inch), em and ex (against font-size, initially 16 px; ex = em / 2),
 // percentages of the nearest viewport (its viewBox, else its size) as SVG defines them per
 // attribute (x, width, cx, rx... of its width, y, height, cy, ry... of its height, r,
-// stroke-width and dashes of sqrt((w^2 + h^2) / 2)). Gradients, patterns, filters, text,
-// masks, clip paths, images, markers, references to other files and CSS at-rules or other
-// selectors are reported once in warnings and skipped. Group opacity is applied per shape
-// (overlapping children of a translucent group blend with each other, which a renderer with
-// offscreen groups would not do; a warning says so where two shapes of the group overlap).
+// stroke-width and dashes of sqrt((w^2 + h^2) / 2)). clip-path="url(#id)" (CSS Masking 1 §6)
+// on any drawn element, groups and strokes included: the union of the clipPath's shapes and
+// <use>s of shapes, each with its clip-rule, in clipPathUnits userSpaceOnUse or
+// objectBoundingBox, after the clipPath's transform, cut by clip-path on the clipPath and on
+// its children; the clip is applied to the outlines on the CPU (shapes stay triangles).
+// Group opacity (opacity on a group, a <use>, a viewport or a shape with fill and stroke) is
+// composited once: where the element's shapes overlap they are replaced by disjoint cells with
+// the layer's colour (docs/DESIGN.md, "Group opacity"). Gradients, patterns, filters, text,
+// masks, images, markers, references to other files and CSS at-rules or other selectors are
+// reported once in warnings and skipped.
 //
 // Coordinates: Drawing::viewBox is the root viewport in the drawing's units. Those are the
 // root's user units when the viewBox maps into the viewport by one scale (then the box is the

@@ -278,7 +278,13 @@ int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
 }
 
 bool filled(int w, FillRule rule) {
-  return rule == FillRule::NonZero ? w != 0 : rule == FillRule::EvenOdd ? (w & 1) != 0 : w > 0;
+  switch (rule) {
+    case FillRule::NonZero: return w != 0;
+    case FillRule::EvenOdd: return (w & 1) != 0;
+    case FillRule::Positive: return w > 0;
+    case FillRule::AtLeastTwo: return w >= 2;
+  }
+  return false;
 }
 
 // Step 1: every pair of pieces whose boxes (widened by eps) overlap is intersected; the points
@@ -316,16 +322,19 @@ Expected<std::vector<Split>> findSplits(const std::vector<Piece>& input, double 
     // An end point shared with the other piece's end needs no split; one outside the other's
     // box (widened by eps) cannot lie on it.
     const uint32_t ea[2] = {startId[i], endId[i]}, eb[2] = {startId[j], endId[j]};
+    double onA[4];  // parameters on A of the end points (of either piece) that lie on the other
+    int ends = 0;
     for (int e = 0; e < 2; ++e) {
       const Vec2 pa = e ? A.b : A.a;
-      if (ea[e] != eb[0] && ea[e] != eb[1] && inBox(box[j], pa)) {
+      if (ea[e] == eb[0] || ea[e] == eb[1]) onA[ends++] = double(e);
+      else if (inBox(box[j], pa)) {
         const double u = closestParam(B, pa);
-        if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa});
+        if (length(at(B, u) - pa) <= eps) record(i, j, {double(e), u, pa}), onA[ends++] = double(e);
       }
       const Vec2 pb = e ? B.b : B.a;
       if (eb[e] != ea[0] && eb[e] != ea[1] && inBox(box[i], pb)) {
         const double t = closestParam(A, pb);
-        if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb});
+        if (length(at(A, t) - pb) <= eps) record(i, j, {t, double(e), pb}), onA[ends++] = t;
       }
     }
     // Hulls that only touch: the pieces can meet only at those end points.
@@ -342,10 +351,16 @@ Expected<std::vector<Split>> findSplits(const std::vector<Piece>& input, double 
       // Coincident curves (same parabola stretch): the end point checks found their overlap
       // ends; subdividing them would never stop.
       const double tm = 0.5, um = closestParam(B, at(A, tm));
-      const bool coincident = length(at(B, um) - at(A, tm)) <= eps &&
-                              length(at(A, closestParam(A, at(B, 0.5))) - at(B, 0.5)) <= eps &&
-                              length(at(B, closestParam(B, at(A, 0.25))) - at(A, 0.25)) <= eps &&
-                              length(at(B, closestParam(B, at(A, 0.75))) - at(A, 0.75)) <= eps;
+      auto onB = [&](double t) { return length(at(B, closestParam(B, at(A, t))) - at(A, t)) <= eps; };
+      bool coincident = length(at(B, um) - at(A, tm)) <= eps &&
+                        length(at(A, closestParam(A, at(B, 0.5))) - at(B, 0.5)) <= eps && onB(0.25) && onB(0.75);
+      // Pieces of one curve cut at different points (two regions resolved from the same
+      // outline) share a stretch between end points that lie on the other piece: the same
+      // parabola there, and so nowhere else do they meet.
+      if (!coincident && ends >= 2) {
+        const double t0 = *std::min_element(onA, onA + ends), t1 = *std::max_element(onA, onA + ends);
+        coincident = t1 - t0 > 1e-6 && onB(t0 + 0.25 * (t1 - t0)) && onB(0.5 * (t0 + t1)) && onB(t0 + 0.75 * (t1 - t0));
+      }
       if (!coincident) {
         QQ qq{&A, &B, eps, 4096, &hits};
         qq.run(0, 1, 0, 1);

@@ -4,6 +4,7 @@
 //   svg_viewport.cpp viewBox and preserveAspectRatio, clipping to a viewport
 //   svg_css.cpp      <style> sheets: selectors, specificity, the CSS 2.1 cascade
 //   dash.cpp         stroke-dasharray: a path cut into its dashes
+//   regions.cpp      union, intersection and difference of fill regions (clip paths, group opacity)
 //   svg_import.cpp   the XML tree (tinyxml2): styles, inheritance, use/symbol/switch, shapes -> Drawing
 //
 // Value parsers return false (or an Error, or an error text) with a message saying what was
@@ -17,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "glyph/geometry.h"
 #include "meshtext/vector.h"
 
 namespace tinyxml2 {
@@ -144,6 +146,19 @@ std::string stripCssComments(std::string_view text);
 // (an odd list already repeated), not all zero; the pattern restarts on every subpath.
 // Curves are measured by arc length within `tolerance`.
 Path dashPath(const Path& path, const std::vector<double>& dashes, double offset, double tolerance);
+
+// ---- regions.cpp ----------------------------------------------------------------------------
+
+// A region is an outline of closed contours of lines and quadratics whose winding number is 0
+// or 1 everywhere (fill rule nonzero): what fill-region resolution keeps (docs/DESIGN.md §1).
+// `outline` (any fill rule, cubics allowed: converted within `tolerance`) as a region; an
+// Error where the resolution fails.
+Expected<Outline> resolveRegion(const Outline& outline, double tolerance);
+enum class RegionOp : uint8_t { Union, Intersection, Difference };
+// a op b of two regions (regions.cpp says how each is resolved).
+Expected<Outline> combineRegions(const Outline& a, const Outline& b, RegionOp op);
+// The tight bounding box of an outline (curve extremes, not control points); x0 > x1 when empty.
+detail::Box outlineBounds(const Outline& o);
 
 std::string_view trim(std::string_view s);
 // ASCII case-insensitive equality (CSS keywords).

@@ -53,6 +53,7 @@ struct Style {
   double ownOpacity = 1;  // the element's own (not inherited; `inherit` takes the parent's)
   double fontSize = 16;   // px: CSS's initial `medium`; the em of lengths
   FillRule fillRule = FillRule::NonZero;
+  FillRule clipRule = FillRule::NonZero;  // clip-rule, for the shapes of a clipPath
   StrokeStyle strokeStyle;
   std::vector<double> dashes;  // stroke-dasharray in user units, an even count; empty: solid
   double dashOffset = 0;       // stroke-dashoffset, user units
@@ -78,8 +79,18 @@ struct Importer {
   std::vector<svg::ClipQuad> clips;  // the viewports around the element that clip (root space)
   size_t instanced = 0;              // elements drawn through <use> so far
   int depth = 0;                     // elements being drawn, nested
+  // Clip paths: those being evaluated (cycles), those evaluated once (their warnings were
+  // given then: `muted` while one is evaluated again).
+  std::vector<const tinyxml2::XMLElement*> clipping;
+  std::set<const tinyxml2::XMLElement*> clipsEvaluated;
+  bool muted = false;
+  // While some element wants its bounding box (objectBoundingBox clips): the fill geometry of
+  // every shape drawn, root space (`boxesWanted` elements want it).
+  int boxesWanted = 0;
+  std::vector<Outline> geometry;
 
   void add(int line, std::string_view attribute, std::string text) {
+    if (muted) return;
     drawing.warnings.push_back(text);
     drawing.warningDetails.push_back({line, std::string(attribute), std::move(text)});
   }
@@ -340,8 +351,10 @@ void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style&
             why = "expected a number of at least 1, got '" + std::string(v) + "'";
             return false;
           });
-  int rule = int(s.fillRule), join = int(s.strokeStyle.join), cap = int(s.strokeStyle.cap), visible = !s.visible;
+  int rule = int(s.fillRule), clipRule = int(s.clipRule), join = int(s.strokeStyle.join), cap = int(s.strokeStyle.cap),
+      visible = !s.visible;
   keyword(im, d, "fill-rule", {"nonzero", "evenodd"}, {}, int(parent.fillRule), rule);
+  keyword(im, d, "clip-rule", {"nonzero", "evenodd"}, {}, int(parent.clipRule), clipRule);
   keyword(im, d, "stroke-linejoin", {"miter", "round", "bevel", "miter-clip", "arcs"}, {}, int(parent.strokeStyle.join),
           join);
   if (join == 4) {  // SVG 2 §13.5.4: arcs past the miter limit fall back to miter-clip; we draw that always
@@ -351,12 +364,15 @@ void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style&
   keyword(im, d, "stroke-linecap", {"butt", "round", "square"}, {}, int(parent.strokeStyle.cap), cap);
   keyword(im, d, "visibility", {"visible", "hidden", "collapse"}, {}, !parent.visible, visible);
   s.fillRule = FillRule(rule);
+  s.clipRule = FillRule(clipRule);
   s.strokeStyle.join = LineJoin(join);
   s.strokeStyle.cap = LineCap(cap);
   s.visible = visible == 0;
-  const std::pair<const char*, const char*> unsupported[] = {{"filter", "filters"},       {"mask", "masks"},
-                                                             {"clip-path", "clip paths"}, {"marker-start", "markers"},
-                                                             {"marker-mid", "markers"},   {"marker-end", "markers"}};
+  const std::pair<const char*, const char*> unsupported[] = {{"filter", "filters"},
+                                                             {"mask", "masks"},
+                                                             {"marker-start", "markers"},
+                                                             {"marker-mid", "markers"},
+                                                             {"marker-end", "markers"}};
   for (const auto& [property, feature] : unsupported)
     if (const char* v = d.get(property); v && !svg::equalsIgnoringCase(svg::trim(v), "none"))
       im.unsupported(line, property, feature);
@@ -421,19 +437,25 @@ Path dashed(Importer& im, const Style& s, const Path& path, double tolerance, in
   return svg::dashPath(path, s.dashes, s.dashOffset, tolerance);
 }
 
+// The fill of a path: every subpath with segments closed by a line back to its start.
+std::vector<Contour> fillContours(const Path& path) {
+  std::vector<Contour> contours;
+  for (const Subpath& sp : path) {
+    if (sp.segments.empty()) continue;
+    Contour c{sp.segments};
+    const Vec2 end = c.segments.back().end();
+    if (end.x != sp.start.x || end.y != sp.start.y) c.segments.push_back({Segment::Line, {end, sp.start, {}, {}}});
+    contours.push_back(std::move(c));
+  }
+  return contours;
+}
+
 // The element's fill and stroke as shapes, from its geometry in its own user space.
 void addShapes(Importer& im, const Style& s, const Path& path, int line) {
+  if (im.boxesWanted > 0) im.geometry.push_back(transformed(fillContours(path), s.ctm, s.fillRule));
   if (!s.visible) return;
   if (s.fill.kind != Paint::None) {
-    std::vector<Contour> contours;
-    for (const Subpath& sp : path) {
-      if (sp.segments.empty()) continue;
-      Contour c{sp.segments};
-      const Vec2 end = c.segments.back().end();
-      if (end.x != sp.start.x || end.y != sp.start.y) c.segments.push_back({Segment::Line, {end, sp.start, {}, {}}});
-      contours.push_back(std::move(c));
-    }
-    Outline o = transformed(std::move(contours), s.ctm, s.fillRule);
+    Outline o = transformed(fillContours(path), s.ctm, s.fillRule);
     clipToViewports(im, o);
     if (!o.contours.empty()) {
       VectorShape& shape = im.drawing.shapes.emplace_back();
@@ -567,7 +589,6 @@ std::string unsupportedElement(std::string_view tag) {
   if (tag == "filter") return "filters";
   if (tag == "text") return "text";
   if (tag == "mask") return "masks";
-  if (tag == "clipPath") return "clip paths";
   return "<" + std::string(tag) + ">";
 }
 
@@ -709,6 +730,16 @@ const tinyxml2::XMLElement* useTarget(Importer& im, const tinyxml2::XMLElement* 
   return it->second;
 }
 
+// What the target of a <use> inherits: the use's style, with translate(x, y) after its transform.
+Style useStyle(Importer& im, const tinyxml2::XMLElement* use, const Style& s) {
+  double x = 0, y = 0;
+  lengthAttr(im, use, "x", s, Axis::X, false, x);
+  lengthAttr(im, use, "y", s, Axis::Y, false, y);
+  Style inner = s;
+  inner.ctm = s.ctm * Affine{1, 0, 0, 1, x, y};
+  return inner;
+}
+
 // <use> (SVG 1.1 §5.6): the element drawn as if it were a child of the use, inheriting from
 // it, with the use's transform followed by translate(x, y). Style sheet rules still match the
 // element where it stands in the file (they did already, the element is the same).
@@ -719,13 +750,8 @@ void instantiate(Importer& im, const tinyxml2::XMLElement* use, const Style& s) 
     im.unsupported(use->GetLineNum(), "", "more than " + std::to_string(kMaxInstanced) + " elements through <use>");
     return;
   }
-  double x = 0, y = 0;
-  lengthAttr(im, use, "x", s, Axis::X, false, x);
-  lengthAttr(im, use, "y", s, Axis::Y, false, y);
-  Style inner = s;
-  inner.ctm = s.ctm * Affine{1, 0, 0, 1, x, y};
   im.instancing.push_back(target);
-  element(im, target, inner, use);
+  element(im, target, useStyle(im, use, s), use);
   im.instancing.pop_back();
 }
 
@@ -767,6 +793,294 @@ bool isContainer(std::string_view tag) {
   return tag == "g" || tag == "a" || tag == "switch" || tag == "use" || tag == "svg" || tag == "symbol";
 }
 
+bool displayNone(const Declarations& d) {
+  const char* display = d.get("display");
+  return display && svg::equalsIgnoringCase(svg::trim(display), "none");
+}
+
+// An element's style over the inherited `parent`: font-size first (the em of its lengths), the
+// other properties, then its transform after the parent's.
+Style elementStyle(Importer& im, const Declarations& d, const Style& parent) {
+  Style s = parent;
+  applyFontSize(im, d, parent, s);
+  applyStyle(im, d, parent, s);
+  if (const char* t = d.el->Attribute("transform")) {
+    Expected<Affine> m = svg::parseTransform(t);
+    if (m) s.ctm = parent.ctm * *m;
+    else im.invalid(attributeLine(d.el, "transform"), "transform", m.error() + ", the attribute ignored");
+  }
+  return s;
+}
+
+// ---- clip paths (CSS Masking 1 §6, SVG 1.1 §14.3) and group opacity (SVG 1.1 §14.5) ----------
+
+// clip-path="url(#id)" of a <clipPath> of this file.
+struct ClipRef {
+  const tinyxml2::XMLElement* el = nullptr;
+  bool boundingBox = false;  // clipPathUnits="objectBoundingBox"
+  int line = 0;              // of the clip-path declaration
+};
+
+// The element's clip-path: none, or a reference to a <clipPath>. Anything else is reported and
+// the element drawn unclipped (CSS Masking 1 §6.1: a reference that is not valid, to nothing
+// or to an element that is not a clipPath, is as if clip-path had not been given).
+std::optional<ClipRef> clipReference(Importer& im, const Declarations& d) {
+  std::string value;
+  int line = d.el->GetLineNum();
+  d.each("clip-path", [&](std::string_view v, int at) { value = v, line = at; });
+  if (value.empty() || svg::equalsIgnoringCase(value, "none")) return std::nullopt;
+  std::string_view ref = value;
+  if (!svg::equalsIgnoringCase(ref.substr(0, 4), "url(") || ref.back() != ')') {
+    im.unsupported(line, "clip-path", "clip-path shapes (only url(#id) is read)");
+    return std::nullopt;
+  }
+  ref = svg::trim(ref.substr(4, ref.size() - 5));
+  if (ref.size() >= 2 && (ref[0] == '"' || ref[0] == '\'') && ref.back() == ref[0])
+    ref = svg::trim(ref.substr(1, ref.size() - 2));
+  if (ref.empty() || ref[0] != '#') {
+    im.unsupported(line, "clip-path", "references to other files");
+    return std::nullopt;
+  }
+  const auto it = im.ids.find(std::string(ref.substr(1)));
+  if (it == im.ids.end() || localName(it->second->Name()) != "clipPath") {
+    im.invalid(line, "clip-path",
+               "'" + std::string(ref) + "' " + (it == im.ids.end() ? "names no element" : "is not a <clipPath>") +
+                   ", not clipped");
+    return std::nullopt;
+  }
+  ClipRef out{it->second, false, line};
+  if (const char* units = it->second->Attribute("clipPathUnits")) {
+    const std::string_view u = svg::trim(units);
+    out.boundingBox = u == "objectBoundingBox";
+    if (!out.boundingBox && u != "userSpaceOnUse" && !im.clipsEvaluated.count(it->second))
+      im.invalid(attributeLine(it->second, "clipPathUnits"), "clipPathUnits",
+                 "unknown value '" + std::string(u) + "', userSpaceOnUse used");
+  }
+  return out;
+}
+
+Affine inverse(const Affine& m) {
+  const double det = m.a * m.d - m.b * m.c;
+  return {m.d / det, -m.b / det, -m.c / det, m.a / det, (m.c * m.f - m.d * m.e) / det, (m.b * m.e - m.a * m.f) / det};
+}
+
+// The bounding box of root-space outlines in the user space of `ctm` (SVG 2 §8.10 "object
+// bounding box": the fill geometry, strokes and clips left out); x0 > x1 when there is none.
+detail::Box localBox(const std::vector<Outline>& outlines, size_t first, const Affine& ctm) {
+  detail::Box b{1e300, 1e300, -1e300, -1e300};
+  const Affine inv = inverse(ctm);
+  for (size_t k = first; k < outlines.size(); ++k) {
+    const detail::Box g = svg::outlineBounds(transformed(outlines[k].contours, inv, FillRule::NonZero));
+    b = {std::min(b.x0, g.x0), std::min(b.y0, g.y0), std::max(b.x1, g.x1), std::max(b.y1, g.y1)};
+  }
+  return b;
+}
+
+Expected<Outline> clipRegion(Importer& im, const ClipRef& ref, const Affine& ctm, const detail::Box& box);
+
+// The region (root space) of one child of a clipPath: a shape's fill geometry with its
+// clip-rule, or a <use> of one (SVG 1.1 §14.3.5: shapes, text and use of them; fill, stroke and
+// opacity do not matter), cut to the child's own clip-path.
+Expected<Outline> clipChildRegion(Importer& im, const tinyxml2::XMLElement* c, const Style& parent,
+                                  const tinyxml2::XMLElement* use) {
+  const std::string_view tag = localName(c->Name());
+  if (tag == "title" || tag == "desc" || tag == "metadata" || !conditionsPass(im, c)) return Outline{};
+  if (tag == "text") {
+    im.unsupported(c->GetLineNum(), "", "text");
+    return Outline{};
+  }
+  if (!isShape(tag) && !(tag == "use" && !use)) {
+    im.add(c->GetLineNum(), "",
+           im.name + ":" + std::to_string(c->GetLineNum()) + ": <" + std::string(tag) +
+               "> cannot be part of a clipPath, ignored");
+    return Outline{};
+  }
+  const Declarations d(c, im.sheet);
+  if (displayNone(d)) return Outline{};
+  const Style s = elementStyle(im, d, parent);
+  Expected<Outline> region = Outline{};
+  if (tag == "use") {
+    const tinyxml2::XMLElement* target = useTarget(im, c);
+    if (!target) return Outline{};
+    im.instancing.push_back(target);
+    region = clipChildRegion(im, target, useStyle(im, c, s), c);
+    im.instancing.pop_back();
+  } else if (const double scale = svg::maxScale(s.ctm); scale > 0 && std::isfinite(scale)) {
+    Path path;
+    shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
+    region = svg::resolveRegion(transformed(fillContours(path), s.ctm, s.clipRule), im.drawing.tolerance);
+  }
+  if (!s.visible) return Outline{};
+  if (!region) return region;
+  if (const std::optional<ClipRef> own = clipReference(im, d)) {
+    Expected<Outline> clip = clipRegion(im, *own, s.ctm, localBox({*region}, 0, s.ctm));
+    if (!clip) return clip;
+    region = svg::combineRegions(*region, *clip, svg::RegionOp::Intersection);
+  }
+  return region;
+}
+
+// The region (root space) a clipPath leaves visible on an element whose user space is `ctm`
+// and whose bounding box there is `box`: the union of its children's regions (CSS Masking 1
+// §6.2), in the element's user space (or the box's, objectBoundingBox), after the clipPath's
+// transform, cut to the clipPath's own clip-path. An Error: a clip path that refers to itself,
+// or a region the resolution cannot make.
+Expected<Outline> clipRegion(Importer& im, const ClipRef& ref, const Affine& ctm, const detail::Box& box) {
+  if (std::find(im.clipping.begin(), im.clipping.end(), ref.el) != im.clipping.end())
+    return Error{"the clip path refers to itself"};
+  if (ref.boundingBox && !(box.x1 > box.x0 && box.y1 > box.y0)) return Outline{};  // no box: nothing shows
+  const bool wasMuted = im.muted;
+  im.muted |= !im.clipsEvaluated.insert(ref.el).second;  // its warnings were given the first time
+  im.clipping.push_back(ref.el);
+  const Declarations d(ref.el, im.sheet);
+  Style base;  // a clipPath inherits nothing from where it is used
+  base.ctm = ctm;
+  Style cs = elementStyle(im, d, base);
+  if (ref.boundingBox) cs.ctm = cs.ctm * Affine{box.x1 - box.x0, 0, 0, box.y1 - box.y0, box.x0, box.y0};
+  Expected<Outline> region = Outline{};
+  for (const tinyxml2::XMLElement* c = ref.el->FirstChildElement(); c && region; c = c->NextSiblingElement()) {
+    Expected<Outline> r = clipChildRegion(im, c, cs, nullptr);
+    region = r ? svg::combineRegions(*region, *r, svg::RegionOp::Union) : r;
+  }
+  if (region)
+    if (const std::optional<ClipRef> own = clipReference(im, d)) {
+      Expected<Outline> clip = clipRegion(im, *own, ctm, box);
+      region = clip ? svg::combineRegions(*region, *clip, svg::RegionOp::Intersection) : clip;
+    }
+  im.clipping.pop_back();
+  im.muted = wasMuted;
+  return region;
+}
+
+// The element's shapes [first, end) cut to its clip-path: each made a region with its own
+// fill rule and intersected with the clip's; shapes left empty are dropped. The clip stays
+// geometry, so clipped art is triangles like any other.
+void applyClip(Importer& im, const ClipRef& ref, const Style& s, size_t geometryFirst, size_t first) {
+  detail::Box box{0, 0, 0, 0};
+  if (ref.boundingBox) {
+    box = localBox(im.geometry, geometryFirst, s.ctm);
+    if (--im.boxesWanted == 0) im.geometry.clear();
+  }
+  std::vector<VectorShape>& shapes = im.drawing.shapes;
+  if (shapes.size() == first) return;
+  Expected<Outline> clip = clipRegion(im, ref, s.ctm, box);
+  if (!clip) {
+    im.invalid(ref.line, "clip-path", clip.error() + ", not clipped");
+    return;
+  }
+  size_t out = first;
+  for (size_t k = first; k < shapes.size(); ++k) {
+    Expected<Outline> r = svg::resolveRegion(shapes[k].outline, im.drawing.tolerance);
+    if (r) r = svg::combineRegions(*r, *clip, svg::RegionOp::Intersection);
+    if (r) shapes[k].outline = std::move(*r);
+    else im.invalid(ref.line, "clip-path", "the clipped shape cannot be resolved (" + r.error() + "), drawn unclipped");
+    if (shapes[k].outline.contours.empty()) continue;
+    if (out != k) shapes[out] = std::move(shapes[k]);
+    ++out;
+  }
+  shapes.resize(out);
+}
+
+// One cell of a translucent group's layer: a region and the layer's colour there
+// (premultiplied sRGB-encoded values, alpha within the layer).
+struct Cell {
+  Outline region;
+  std::array<double, 4> premul;
+  int line;
+  detail::Box box;
+};
+
+// The layer of shapes [first, end) as disjoint cells, painted in document order: a shape
+// splits every cell it overlaps into the part it covers (its colour over the cell's, source
+// over in premultiplied sRGB-encoded values as librsvg composites; an opaque shape just
+// covers) and the rest, and adds the part that covers no cell. `layerOpacity` is what the
+// shapes' alphas were multiplied by on top of the layer's. An Error where a region cannot be
+// resolved or the cells pass kMaxCells.
+Expected<std::vector<Cell>> layerCells(const Importer& im, size_t first, double layerOpacity) {
+  constexpr size_t kMaxCells = 1024;
+  using svg::RegionOp;
+  std::vector<Cell> cells, next;
+  Outline covered;
+  for (size_t k = first; k < im.drawing.shapes.size(); ++k) {
+    const VectorShape& sh = im.drawing.shapes[k];
+    // The alpha inside the layer; within float rounding of 1 it is opaque (alphas are floats).
+    double a = double(sh.color[3]) / layerOpacity;
+    if (a > 1 - 1e-6) a = 1;
+    if (!(a > 0)) continue;
+    const std::array<double, 4> p{sh.color[0] * a, sh.color[1] * a, sh.color[2] * a, a};
+    Expected<Outline> r = svg::resolveRegion(sh.outline, im.drawing.tolerance);
+    if (!r) return Error{r.error()};
+    const detail::Box rb = svg::outlineBounds(*r);
+    next.clear();
+    auto keep = [&](Expected<Outline> o, const std::array<double, 4>& colour, int line) -> bool {
+      if (o && !o->contours.empty()) {
+        const detail::Box box = svg::outlineBounds(*o);  // before the outline is moved
+        next.push_back({std::move(*o), colour, line, box});
+      }
+      return bool(o);
+    };
+    for (Cell& c : cells) {
+      if (!detail::boxesOverlap(c.box, rb)) {
+        next.push_back(std::move(c));
+        continue;
+      }
+      std::array<double, 4> over;
+      for (int i = 0; i < 4; ++i) over[i] = p[i] + c.premul[i] * (1 - a);
+      if (a < 1 && !keep(svg::combineRegions(c.region, *r, RegionOp::Intersection), over, sh.line))
+        return Error{"an overlap cannot be resolved"};
+      if (!keep(svg::combineRegions(c.region, *r, RegionOp::Difference), c.premul, c.line))
+        return Error{"an overlap cannot be resolved"};
+    }
+    // An opaque shape covers the cells under it whole; a translucent one adds what it does
+    // not share with them (the shared parts were blended above).
+    if (!keep(a < 1 ? svg::combineRegions(*r, covered, RegionOp::Difference) : Expected<Outline>(*r), p, sh.line))
+      return Error{"an overlap cannot be resolved"};
+    Expected<Outline> u = svg::combineRegions(covered, *r, RegionOp::Union);
+    if (!u) return Error{u.error()};
+    covered = std::move(*u);
+    cells.swap(next);
+    if (cells.size() > kMaxCells) return Error{"more than " + std::to_string(kMaxCells) + " overlaps"};
+  }
+  return cells;
+}
+
+// Group opacity (SVG 1.1 §14.5: the element and its children drawn into a layer, the layer
+// blended with `opacity`): where the element's shapes overlap, they are replaced by the
+// layer's cells (layerCells), each with the layer's colour faded by the opacity, so no pixel
+// blends twice. Past kMaxComposited shapes or kMaxSegments segments (the cost grows with
+// both), or where the cells cannot be made, each shape is faded on its own with a warning.
+void groupOpacity(Importer& im, size_t first, const Style& s, int line) {
+  constexpr size_t kMaxComposited = 256, kMaxSegments = 20000;
+  std::vector<VectorShape>& shapes = im.drawing.shapes;
+  if (!(s.ownOpacity < 1) || shapes.size() - first < 2 || !shapesOverlap(shapes, first)) return;
+  if (!(s.opacity > 0)) {  // an invisible layer
+    shapes.resize(first);
+    return;
+  }
+  size_t segments = 0;
+  for (size_t k = first; k < shapes.size(); ++k)
+    for (const Contour& c : shapes[k].outline.contours) segments += c.segments.size();
+  Expected<std::vector<Cell>> cells = shapes.size() - first > kMaxComposited
+                                          ? Error{"more than " + std::to_string(kMaxComposited) + " shapes"}
+                                      : segments > kMaxSegments
+                                          ? Error{"more than " + std::to_string(kMaxSegments) + " segments"}
+                                          : layerCells(im, first, s.opacity);
+  if (!cells) {
+    im.approximated(line, "opacity", "group opacity",
+                    "group opacity applied to each shape (" + cells.error() +
+                        ": overlapping shapes of the group show through each other)");
+    return;
+  }
+  shapes.resize(first);
+  for (Cell& c : *cells) {
+    VectorShape& sh = shapes.emplace_back();
+    sh.outline = std::move(c.region);
+    for (int i = 0; i < 3; ++i) sh.color[i] = float(c.premul[i] / c.premul[3]);
+    sh.color[3] = float(c.premul[3] * s.opacity);
+    sh.line = c.line;
+  }
+}
+
 // One element and what is under it, drawn with the inherited style `parent`; `use`: the <use>
 // that draws it (else it is drawn where it stands).
 void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, const tinyxml2::XMLElement* use) {
@@ -784,7 +1098,7 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
     }
     return;  // definitions are only drawn when referenced
   }
-  if (tag == "symbol" && !use) return;  // drawn only through <use>
+  if ((tag == "symbol" && !use) || tag == "clipPath") return;  // drawn only through <use>, clip-path
   if (!isShape(tag) && !isContainer(tag)) {
     im.unsupported(c->GetLineNum(), "", unsupportedElement(tag));
     return;
@@ -796,35 +1110,25 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
   }
   if (!im.instancing.empty()) ++im.instanced;
   const Declarations d(c, im.sheet);
-  if (const char* display = d.get("display"); display && svg::equalsIgnoringCase(svg::trim(display), "none")) return;
-  Style s = parent;
-  applyFontSize(im, d, parent, s);
-  applyStyle(im, d, parent, s);
-  if (const char* t = c->Attribute("transform")) {
-    Expected<Affine> m = svg::parseTransform(t);
-    if (m) s.ctm = parent.ctm * *m;
-    else im.invalid(attributeLine(c, "transform"), "transform", m.error() + ", the attribute ignored");
-  }
+  if (displayNone(d)) return;
+  const Style s = elementStyle(im, d, parent);
+  const std::optional<ClipRef> clip = clipReference(im, d);
+  const size_t geometryFirst = im.geometry.size(), before = im.drawing.shapes.size();
+  if (clip && clip->boundingBox) ++im.boxesWanted;
   if (isContainer(tag)) {
     ++im.depth;
-    const size_t before = im.drawing.shapes.size();
     if (tag == "use") instantiate(im, c, s);
     else if (tag == "switch") switchChild(im, c, s);
     else if (tag == "svg" || tag == "symbol") viewport(im, c, use, d, s);
     else children(im, c, s);
     --im.depth;
-    // A translucent group is not composited once (docs/DESIGN.md, vector art): said where it
-    // shows, when two of its shapes overlap.
-    if (s.ownOpacity < 1 && shapesOverlap(im.drawing.shapes, before))
-      im.approximated(c->GetLineNum(), "opacity", "group opacity",
-                      "group opacity applied to each shape (overlapping shapes of the group show through each other)");
-    return;
+  } else if (const double scale = svg::maxScale(s.ctm); scale > 0 && std::isfinite(scale)) {
+    Path path;  // (a singular transform draws nothing)
+    shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
+    addShapes(im, s, path, c->GetLineNum());
   }
-  const double scale = svg::maxScale(s.ctm);
-  if (!(scale > 0) || !std::isfinite(scale)) return;  // a singular transform draws nothing
-  Path path;
-  shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
-  addShapes(im, s, path, c->GetLineNum());
+  if (clip) applyClip(im, *clip, s, geometryFirst, before);
+  groupOpacity(im, before, s, c->GetLineNum());
 }
 
 // The root's width or height (px; 0: not given). Percentages and "auto" leave the size to the
@@ -946,7 +1250,12 @@ Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const
   s.ctm = rootViewport(im, root, s);
   dr.tolerance = options.tolerance > 0 ? options.tolerance : std::max(dr.viewBox[2], dr.viewBox[3]) / 8000;
   applyStyle(im, d, initial, s);
+  // The root is a group too: its clip-path and opacity apply to everything.
+  const std::optional<ClipRef> clip = clipReference(im, d);
+  if (clip && clip->boundingBox) ++im.boxesWanted;
   children(im, root, s);
+  if (clip) applyClip(im, *clip, s, 0, 0);
+  groupOpacity(im, 0, s, root->GetLineNum());
   return std::move(im.drawing);
 }
 
