@@ -353,6 +353,18 @@ TEST(SvgGroupOpacity, NestedGroupsFillAndStrokeAndUse) {
       parseOk("<g opacity='0'><rect width='10' height='10'/><rect x='5' width='10' height='10'/></g>").shapes.empty());
 }
 
+TEST(SvgGroupOpacity, PastTheLimitEachShapeIsFadedWithAWarning) {
+  // 257 overlapping squares in one translucent group: past the 256 shapes a layer is made of,
+  // each shape is faded on its own, said once.
+  std::string body = "<g opacity='0.5'>";
+  for (int k = 0; k < 257; ++k) body += "<rect x='" + std::to_string(k % 50) + "' width='10' height='10'/>";
+  const Drawing d = parseOk(body + "</g>");
+  EXPECT_EQ(d.shapes.size(), 257u);
+  EXPECT_EQ(allWarnings(d), "clip.svg:2: opacity: group opacity applied to each shape (more than 256 shapes: "
+                            "overlapping shapes of the group show through each other)\n");
+  for (const VectorShape& s : d.shapes) EXPECT_FLOAT_EQ(s.color[3], 0.5f);
+}
+
 TEST(SvgGroupOpacity, TheRootIsAGroup) {
   // opacity and clip-path on the root <svg> apply to everything in it.
   Expected<Drawing> d = parseSvg("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100' opacity='0.5' "
