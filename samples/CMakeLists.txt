@@ -7,7 +7,7 @@ endfunction()
 meshtext_sample(meshtext-demo demo/main.cpp)
 # README.md's integration example (its core is the README's snippet); installed with the package.
 meshtext_sample(meshtext-hello-text hello_text/main.cpp)
-meshtext_sample(meshtext-render render/main.cpp)
+meshtext_sample(meshtext-render render/main.cpp render/markup.cpp)
 target_link_libraries(meshtext-render PRIVATE meshtext::reference)  # --compare-freetype
 
 # The town square: lit glTF scene, orbit camera, window or headless capture.

@@ -46,6 +46,9 @@ add_dependencies(test_shader_layout meshtext_text)
 meshtext_test(test_text_renderer SOURCES gpu/test_text_renderer.cpp LABELS gpu)
 meshtext_test(test_shaping SOURCES layout/test_shaping.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_paragraph SOURCES layout/test_paragraph.cpp LABELS cpu sanitize-ci)
+meshtext_test(test_rich_layout SOURCES layout/test_rich_layout.cpp LABELS cpu sanitize-ci)
+target_link_libraries(test_rich_layout PRIVATE Freetype::Freetype)
+meshtext_test(test_markup SOURCES layout/test_markup.cpp LABELS cpu sanitize-ci)
 meshtext_test(test_text_quality SOURCES gpu/test_text_quality.cpp LABELS gpu)
 meshtext_test(test_analytic SOURCES gpu/test_analytic.cpp LABELS gpu)
 
@@ -63,6 +66,8 @@ meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sa
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
+target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 # The engine's own instance, device and command buffers, made with libvulkan's prototypes (a
@@ -142,6 +147,22 @@ add_test(NAME render_svg_invalid_values
                  $<TARGET_FILE:meshtext-render> ${CMAKE_CURRENT_SOURCE_DIR}/svg/invalid-values.svg
                  ${CMAKE_BINARY_DIR}/test-output/render_svg_invalid.png)
 set_tests_properties(render_svg_invalid_values PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "warnings=14 exit=0")
+
+# meshtext-render --markup: spans from tags in one draw (runs: the colour change, the underline);
+# bad markup is listed with its byte offset, drawn as text, and exits 3.
+add_test(NAME render_markup
+         COMMAND meshtext-render --font /usr/share/fonts/truetype/inter-vf/Inter.var.ttf --size 32 --markup --stats
+                 --text "Score <color=#c00000><b>42</b></color> <u>gold</u>" --validation
+                 -o ${CMAKE_BINARY_DIR}/test-output/render_markup.png)
+set_tests_properties(render_markup PROPERTIES LABELS gpu
+                     PASS_REGULAR_EXPRESSION "^draws=1 characters=14 runs=4 spans=2 markup_errors=0\n$"
+                     FAIL_REGULAR_EXPRESSION "meshtext-render:|VUID")
+add_test(NAME render_markup_errors
+         COMMAND sh -c "\"$0\" --font \"$1\" --size 24 --markup --text 'a <blink>b</blink> <b>c' -o \"$2\"; echo exit=$?"
+                 $<TARGET_FILE:meshtext-render> /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+                 ${CMAKE_BINARY_DIR}/test-output/render_markup_errors.png)
+set_tests_properties(render_markup_errors PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION
+  "byte 2: unknown tag '<blink>'; drawn as text\n.*byte 19: '<b>' is never closed; drawn as text\n.*exit=3")
 
 # meshtext-render --compare-freetype: the one line of figures (printed in the test output for
 # DejaVu Sans at 12, 16 and 24 px) and an ink ratio within 0.5..1.5. The tool's sRGB target
@@ -226,7 +247,7 @@ set_tests_properties(help_meshtext_bench_no_arguments PROPERTIES LABELS cpu TIME
 # meshtext-render's help explains every flag its parser takes, each on a line of its own, in
 # kUsage's order: a flag dropped from the help fails here (add new flags to both).
 if(TARGET meshtext-render)
-  string(CONCAT every_option "\n  --font .*\n  --face .*\n  --size .*\n  --text .*\n  --svg .*"
+  string(CONCAT every_option "\n  --font .*\n  --face .*\n  --size .*\n  --text .*\n  --markup .*\n  --svg .*"
          "\n  --width W --height H .*\n  --msaa .*\n  --color .*\n  --path .*\n  --aa .*\n  --compositing .*\n  --darken .*\n  --barycentrics .*"
          "\n  --frames .*\n  --stats .*\n  --compare-freetype .*\n  --validation .*\n  -o .*\n  -h, --help ")
   add_test(NAME help_meshtext_render_lists_every_option COMMAND meshtext-render --help)

@@ -15,6 +15,9 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/layout/shaping.cpp
   src/layout/measure.cpp
   src/layout/paragraph.cpp
+  src/layout/spans.cpp
+  src/layout/markup.cpp
+  src/layout/decorations.cpp
   # vector/: SVG import (tinyxml2), arcs, strokes, drawings in the glyph tables
   src/vector/arc.cpp
   src/vector/stroke.cpp
@@ -40,7 +43,8 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/depth.cpp
   src/system/recording.cpp
   src/system/validate.cpp
-  src/system/darkening.cpp)
+  src/system/darkening.cpp
+  src/system/span_runs.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(meshtext_text PUBLIC

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "markup.h"
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
 #include "meshtext/vector.h"
@@ -52,6 +53,7 @@ struct Args {
   uint32_t frames = 1;                // > 1: render that many frames, --stats reports the median GPU time
   std::string barycentrics = "auto";  // auto | on | off
   bool compareFreetype = false;       // also FreeType's exact-area image, and the edge error
+  bool markup = false;                // --text is markup (render/markup.cpp)
 };
 
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
@@ -67,6 +69,11 @@ constexpr const char* kUsage =
     "  --size PX                   pixels per em, in (0, 4096]; required with --font\n"
     "  --text UTF8                 the string (default empty); '\\n' breaks lines; the pen starts at\n"
     "                              (16, 16 + ascender) px; invalid UTF-8 is drawn as U+FFFD and exits 3\n"
+    "  --markup                    --text is markup (<color=#rrggbb[aa]>, <b>, <i>, <size=N|N%>, <u>, <s>,\n"
+    "                              &lt; &gt; &amp;: meshtext/rich_text.h), drawn through the text system with --font\n"
+    "                              as a family (a variable font's wght axis for <b>, ital or slnt for <i>); bad\n"
+    "                              markup is listed with its byte offset, drawn as text, and exits 3; with\n"
+    "                              --font, --size, --width/--height, --msaa, --color, --aa, --compositing, --stats\n"
     "  --svg FILE                  an SVG drawing fitted to the canvas by its viewport (xMidYMid meet), drawn\n"
     "                              under the text; --path mesh only; unsupported features are listed and skipped\n"
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
@@ -136,6 +143,7 @@ Args parse(int argc, char** argv) {
       if (*end || !(a.size > 0 && a.size <= 4096))
         usage("--size wants pixels per em in (0, 4096], got '" + std::string(v) + "'");
     } else if (f == "--text") a.text = value();
+    else if (f == "--markup") a.markup = true;
     else if (f == "--width") a.width = parseUint(f, value());
     else if (f == "--height") a.height = parseUint(f, value());
     else if (f == "--msaa") a.msaa = parseUint(f, value());
@@ -180,6 +188,8 @@ Args parse(int argc, char** argv) {
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
   if (a.compareFreetype && (a.font.empty() || !a.svg.empty())) usage("--compare-freetype wants --font and no --svg");
+  if (a.markup && (a.font.empty() || !a.svg.empty() || a.vertexPath || a.darken || a.compareFreetype || a.frames != 1))
+    usage("--markup wants --font and none of --svg, --path vertex, --darken, --compare-freetype, --frames");
   return a;
 }
 
@@ -187,6 +197,18 @@ Args parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
+  if (args.markup) {
+    MarkupRender m{args.font, args.text, args.output, args.size, args.width, args.height, args.msaa};
+    std::copy(args.color, args.color + 4, m.color);
+    m.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
+                     : args.aa == "mask"     ? AntiAliasing::SampleMask
+                     : args.aa == "analytic" ? AntiAliasing::Analytic
+                                             : AntiAliasing::SampleShading;
+    m.compositing = args.compositing;
+    m.stats = args.stats;
+    m.validation = args.validation;
+    return renderMarkup(m);
+  }
   const size_t bad = firstInvalidUtf8(args.text);
   if (bad != std::string::npos)
     std::fprintf(stderr, "meshtext-render: --text has invalid UTF-8 at byte %zu; it is drawn as U+FFFD\n", bad);

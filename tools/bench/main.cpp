@@ -57,8 +57,9 @@ struct Args {
   uint64_t bMaxN = UINT64_MAX;  // path (b) skipped above this N (3 draws per character)
   uint32_t width = 1920, height = 1080, msaa = 4;
   bool hinting = false, validation = false;
-  std::string aa = "auto";     // (a), (b), (c): the anti-aliasing mode (defaultMsaaAntiAliasing); analytic: (a)
-  std::string scene = "wrap";  // wrap | page | labels
+  std::string aa = "auto";      // (a), (b), (c): the anti-aliasing mode (defaultMsaaAntiAliasing); analytic: (a)
+  std::string scene = "wrap";   // wrap | page | labels
+  std::string colors = "line";  // line | character | both
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
@@ -103,6 +104,9 @@ constexpr const char* kUsage =
     "                            the canvas filled once with lines of the first size, no overdraw (N is what\n"
     "                            fits; --n ignored); labels: 10,000 world labels in perspective under 20 HUD\n"
     "                            lines (--n ignored) (default wrap)\n"
+    "  --colors line|character|both  line: one colour (run) per line; character: every character a run and a\n"
+    "                            colour of its own, as a Text whose every character is a colour span; both: each\n"
+    "                            N twice and the ratio character / line printed (default line)\n"
     "  --compositing srgb|linear  srgb: a UNORM target, blending in sRGB-encoded values; linear: an sRGB target,\n"
     "                            blending in linear light (default srgb)\n"
     "  --barycentrics auto|on|off  (a)'s (u,v): on: VK_KHR_fragment_shader_barycentric (exit 1 where missing),\n"
@@ -206,6 +210,10 @@ Args parse(int argc, char** argv) {
       a.scene = value();
       if (a.scene != "wrap" && a.scene != "page" && a.scene != "labels")
         usage("--scene is wrap, page or labels, got '" + a.scene + "'");
+    } else if (f == "--colors") {
+      a.colors = value();
+      if (a.colors != "line" && a.colors != "character" && a.colors != "both")
+        usage("--colors is line, character or both, got '" + a.colors + "'");
     } else if (f == "--barycentrics") {
       a.barycentrics = value();
       if (a.barycentrics != "auto" && a.barycentrics != "on" && a.barycentrics != "off")
@@ -336,6 +344,28 @@ Scene buildLabelScene(const Corpus& corpus, uint32_t width, uint32_t height, con
   return s;
 }
 
+// --colors character: every character in a run of its own, its line's run with a colour of its
+// own (what the text system makes of a Text whose every character is a colour span).
+void colorEveryCharacter(Scene& s) {
+  std::vector<gpu::GpuRun> runs;
+  std::vector<uint32_t> slots;
+  std::vector<float> sizes;
+  runs.reserve(s.characters.size());
+  for (size_t i = 0; i < s.characters.size(); ++i) {
+    gpu::GpuCharacter& c = s.characters[i];
+    gpu::GpuRun r = s.runs[c.run];
+    const float k = float(i % 7) / 7.0f;
+    r.color = {k, 1.0f - k, 0.5f * k, 1.0f};
+    slots.push_back(s.runSlots[c.run]);
+    sizes.push_back(s.runSizes[c.run]);
+    c.run = uint32_t(runs.size());
+    runs.push_back(r);
+  }
+  s.runs = std::move(runs);
+  s.runSlots = std::move(slots);
+  s.runSizes = std::move(sizes);
+}
+
 // --darken: every HUD run's characters moved to the darkened slot of its size (built on first
 // use, as the text system does per font and whole pixel size; sizes the curve leaves plain and
 // world labels keep the plain glyphs). `bases` holds the darkened slots made so far, as (ppem,
@@ -386,6 +416,7 @@ struct Result {
   double frameMs = 0;                                 // max(median CPU, median GPU): the pipelined frame time
   uint32_t draws = 0;                                 // draw calls recorded per frame
   uint32_t frames = 0;                                // frames measured (after warm-up)
+  bool perCharacterColor = false;                     // --colors: every character a run of its own
   double measuredMs = 0;                              // the time they took, from the end of the warm-up
   VkDeviceSize glyphBytes = 0;
 };
@@ -586,147 +617,153 @@ int main(int argc, char** argv) {
   if (args.scene == "labels") fixedScene = buildLabelScene(corpus, args.width, args.height, emptyGlyph);
   if (args.scene != "wrap") ns = {fixedScene.characters.size()};
   std::vector<std::pair<uint32_t, uint32_t>> darkBases;  // --darken: (ppem, slot base)
-  for (uint64_t n : ns) {
-    Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
-                                       : fixedScene;
-    if (args.darken) {
-      darkenScene(scene, tables, slot, distinct, darkBases);
-      syncGlyphTables(ctx, gpuTables, tables);
-      std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
-    }
-    if (args.paths.find('a') != std::string::npos) {
-      // What (a) launches (nothing is culled: the scene lies in the canvas).
-      const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
-      std::fprintf(stderr, "[a %llu] glyphlets %llu, mesh workgroups %llu, triangles %llu\n", (unsigned long long)n,
-                   (unsigned long long)expectedGlyphlets(tables, scene.characters),
-                   (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
-                   (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
-    }
-    for (char p : args.paths) {
-      Result r;
-      r.path = p;
-      r.n = n;
-      if (p == 'b' && n > args.bMaxN) {
-        r.skipped = true;
-        r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (up to " + std::to_string(3 * n) +
-                 " draws)";
+  std::vector<bool> variants;                            // --colors: per-character colour or not
+  if (args.colors != "character") variants.push_back(false);
+  if (args.colors != "line") variants.push_back(true);
+  for (bool perCharacter : variants)
+    for (uint64_t n : ns) {
+      Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
+                                         : fixedScene;
+      if (perCharacter) colorEveryCharacter(scene);
+      if (args.darken) {
+        darkenScene(scene, tables, slot, distinct, darkBases);
+        syncGlyphTables(ctx, gpuTables, tables);
+        std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
+      }
+      if (args.paths.find('a') != std::string::npos) {
+        // What (a) launches (nothing is culled: the scene lies in the canvas).
+        const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
+        std::fprintf(stderr, "[a %llu] glyphlets %llu, mesh workgroups %llu, triangles %llu\n", (unsigned long long)n,
+                     (unsigned long long)expectedGlyphlets(tables, scene.characters),
+                     (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
+                     (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
+      }
+      for (char p : args.paths) {
+        Result r;
+        r.path = p;
+        r.n = n;
+        r.perCharacterColor = perCharacter;
+        if (p == 'b' && n > args.bMaxN) {
+          r.skipped = true;
+          r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (up to " + std::to_string(3 * n) +
+                   " draws)";
+          results.push_back(r);
+          std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
+          continue;
+        }
+        FrameRing ring = createFrameRing(ctx, ringSize);
+        std::vector<double> gpu, pass, cpu, build, record, submit, wall;
+        std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
+        auto last = std::chrono::steady_clock::now(), measuring = last;
+        for (uint32_t f = 0;; ++f) {
+          if (f == args.warmup) measuring = std::chrono::steady_clock::now();
+          if (f >= args.warmup + args.frames) {
+            const double spent = msSince(measuring);
+            if (spent >= args.minMs || f >= args.warmup + kMaxFrames) {
+              r.measuredMs = spent;
+              break;
+            }
+          }
+          gpu.push_back(-1);
+          pass.push_back(-1);
+          const uint32_t slotIndex = ring.current;
+          Frame& frame = beginFrame(ctx, ring);
+          // Frame interval in the steady state: beginFrame waits for the slot's previous
+          // submission, so this is max(CPU, GPU) when pipelined.
+          const auto now = std::chrono::steady_clock::now();
+          if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+          last = now;
+          if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
+            pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
+            gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
+          }
+          slotFrame[slotIndex] = f;
+          const auto t0 = std::chrono::steady_clock::now();
+          // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
+          const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
+          beginRendering(ctx, frame.cmd, *target, ClearValues{});
+          const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
+          double b = 0;
+          uint32_t draws = 0;
+          const auto tb = std::chrono::steady_clock::now();
+          switch (p) {
+            case 'a':
+              // Building = copying characters and runs into the arena; the same call records
+              // its three commands (bind, push, draw), well under a microsecond.
+              draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
+                                      args.height);
+              b = msSince(tb);
+              break;
+            case 'b':
+              // Nothing to build: every character is push constants + draws, all recording.
+              draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
+              break;
+            case 'c': {
+              const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
+              b = msSince(tb);
+              draws = recordIndirect(ctx, frame.cmd, indirect, fr);
+              break;
+            }
+            default: {
+              const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
+              b = msSince(tb);
+              draws = recordAtlas(ctx, frame.cmd, atlas, fr);
+            }
+          }
+          endGpuRegion(ctx, frame, region);
+          endRendering(ctx, frame.cmd, *target);
+          endGpuRegion(ctx, frame, passRegion);
+          const double beforeSubmit = msSince(t0);
+          submitFrame(ctx, ring, frame);
+          build.push_back(b);
+          record.push_back(beforeSubmit - b);  // the path's commands + begin/end rendering + timestamps
+          submit.push_back(frame.cpuSubmitMs);
+          cpu.push_back(beforeSubmit + frame.cpuSubmitMs);
+          r.draws = draws;
+        }
+        waitFrames(ctx, ring);
+        for (uint32_t s = 0; s < ringSize; ++s)
+          if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
+            pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
+            gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
+          }
+        destroyFrameRing(ctx, ring);
+        auto measured = [&](const std::vector<double>& v) {
+          std::vector<double> out;
+          for (size_t f = args.warmup; f < v.size(); ++f)
+            if (v[f] >= 0) out.push_back(v[f]);
+          return out;
+        };
+        r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
+        r.gpu = stats(measured(gpu));
+        r.pass = stats(measured(pass));
+        r.cpu = stats(measured(cpu));
+        r.build = stats(measured(build));
+        r.record = stats(measured(record));
+        r.submit = stats(measured(submit));
+        r.wall = stats(wall);
+        r.frameMs = std::max(r.cpu.median, r.gpu.median);
+        r.glyphBytes = p == 'a'   ? gpuTables.bytes()
+                       : p == 'b' ? baseline.vertices.size + baseline.indices.size
+                       : p == 'c' ? indirect.bytes()
+                                  : atlas.bytes();
         results.push_back(r);
-        std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
-        continue;
+        std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
+                     r.gpu.median, r.cpu.median, r.frames);
+        if (p == 'a' && args.views > 1)
+          std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
+                      "draws %u\n",
+                      (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
+                      r.build.median / args.views, r.draws);
       }
-      FrameRing ring = createFrameRing(ctx, ringSize);
-      std::vector<double> gpu, pass, cpu, build, record, submit, wall;
-      std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
-      auto last = std::chrono::steady_clock::now(), measuring = last;
-      for (uint32_t f = 0;; ++f) {
-        if (f == args.warmup) measuring = std::chrono::steady_clock::now();
-        if (f >= args.warmup + args.frames) {
-          const double spent = msSince(measuring);
-          if (spent >= args.minMs || f >= args.warmup + kMaxFrames) {
-            r.measuredMs = spent;
-            break;
-          }
-        }
-        gpu.push_back(-1);
-        pass.push_back(-1);
-        const uint32_t slotIndex = ring.current;
-        Frame& frame = beginFrame(ctx, ring);
-        // Frame interval in the steady state: beginFrame waits for the slot's previous
-        // submission, so this is max(CPU, GPU) when pipelined.
-        const auto now = std::chrono::steady_clock::now();
-        if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
-        last = now;
-        if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
-          pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
-          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
-        }
-        slotFrame[slotIndex] = f;
-        const auto t0 = std::chrono::steady_clock::now();
-        // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
-        const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
-        beginRendering(ctx, frame.cmd, *target, ClearValues{});
-        const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
-        double b = 0;
-        uint32_t draws = 0;
-        const auto tb = std::chrono::steady_clock::now();
-        switch (p) {
-          case 'a':
-            // Building = copying characters and runs into the arena; the same call records
-            // its three commands (bind, push, draw), well under a microsecond.
-            draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
-                                    args.height);
-            b = msSince(tb);
-            break;
-          case 'b':
-            // Nothing to build: every character is push constants + draws, all recording.
-            draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
-            break;
-          case 'c': {
-            const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
-            b = msSince(tb);
-            draws = recordIndirect(ctx, frame.cmd, indirect, fr);
-            break;
-          }
-          default: {
-            const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
-            b = msSince(tb);
-            draws = recordAtlas(ctx, frame.cmd, atlas, fr);
-          }
-        }
-        endGpuRegion(ctx, frame, region);
-        endRendering(ctx, frame.cmd, *target);
-        endGpuRegion(ctx, frame, passRegion);
-        const double beforeSubmit = msSince(t0);
-        submitFrame(ctx, ring, frame);
-        build.push_back(b);
-        record.push_back(beforeSubmit - b);  // the path's commands + begin/end rendering + timestamps
-        submit.push_back(frame.cpuSubmitMs);
-        cpu.push_back(beforeSubmit + frame.cpuSubmitMs);
-        r.draws = draws;
-      }
-      waitFrames(ctx, ring);
-      for (uint32_t s = 0; s < ringSize; ++s)
-        if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
-          pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
-          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
-        }
-      destroyFrameRing(ctx, ring);
-      auto measured = [&](const std::vector<double>& v) {
-        std::vector<double> out;
-        for (size_t f = args.warmup; f < v.size(); ++f)
-          if (v[f] >= 0) out.push_back(v[f]);
-        return out;
-      };
-      r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
-      r.gpu = stats(measured(gpu));
-      r.pass = stats(measured(pass));
-      r.cpu = stats(measured(cpu));
-      r.build = stats(measured(build));
-      r.record = stats(measured(record));
-      r.submit = stats(measured(submit));
-      r.wall = stats(wall);
-      r.frameMs = std::max(r.cpu.median, r.gpu.median);
-      r.glyphBytes = p == 'a'   ? gpuTables.bytes()
-                     : p == 'b' ? baseline.vertices.size + baseline.indices.size
-                     : p == 'c' ? indirect.bytes()
-                                : atlas.bytes();
-      results.push_back(r);
-      std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
-                   r.gpu.median, r.cpu.median, r.frames);
-      if (p == 'a' && args.views > 1)
-        std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
-                    "draws %u\n",
-                    (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
-                    r.build.median / args.views, r.draws);
     }
-  }
 
   const bool validationFailed = ctx.validation && ctx.validation->count > 0;
 
   // Table and JSON.
-  auto find = [&](char p, uint64_t n) -> const Result* {
+  auto find = [&](char p, uint64_t n, bool perCharacter) -> const Result* {
     for (const Result& r : results)
-      if (r.path == p && r.n == n && !r.skipped) return &r;
+      if (r.path == p && r.n == n && !r.skipped && r.perCharacterColor == perCharacter) return &r;
     return nullptr;
   };
   std::printf("\n%-12s %9s %10s %19s %10s %10s %9s %9s %10s %6s %10s %8s %8s\n", "path", "N", "gpu ms", "gpu p10..p90",
@@ -740,16 +777,17 @@ int main(int argc, char** argv) {
       std::printf("(%c) %-8s %9llu   %s\n", r.path, pathName(r.path), (unsigned long long)r.n, r.note.c_str());
       continue;
     }
-    const Result* a = find('a', r.n);
+    const Result* a = find('a', r.n, r.perCharacterColor);
     // Speed-up of (a) over this path: this path's time / (a)'s (> 1: the mesh path is faster).
     const double gpuRatio = a && a->gpu.median > 0 ? r.gpu.median / a->gpu.median : 0;
     const double frameRatio = a && a->frameMs > 0 ? r.frameMs / a->frameMs : 0;
     const double nsPerChar = r.build.median * 1e6 / double(r.n);
     char range[64];
     std::snprintf(range, sizeof(range), "%.3f..%.3f", r.gpu.p10, r.gpu.p90);
+    const std::string name = std::string(pathName(r.path)) + (r.perCharacterColor ? "*" : "");
     std::printf("(%c) %-8s %9llu %10.3f %19s %10.3f %10.3f %9.3f %9.2f %10.3f %6u %10.1f %8.2f %8.2f\n", r.path,
-                pathName(r.path), (unsigned long long)r.n, r.gpu.median, range, r.pass.median, r.cpu.median,
-                r.build.median, nsPerChar, r.frameMs, r.draws, r.glyphBytes / 1024.0, gpuRatio, frameRatio);
+                name.c_str(), (unsigned long long)r.n, r.gpu.median, range, r.pass.median, r.cpu.median, r.build.median,
+                nsPerChar, r.frameMs, r.draws, r.glyphBytes / 1024.0, gpuRatio, frameRatio);
     j["gpu_ms"] = toJson(r.gpu);
     j["pass_gpu_ms"] = toJson(r.pass);
     j["cpu_ms"] = toJson(r.cpu);
@@ -766,11 +804,22 @@ int main(int argc, char** argv) {
     j["glyph_bytes"] = r.glyphBytes;
     j["gpu_ratio_to_a"] = gpuRatio;
     j["frame_ratio_to_a"] = frameRatio;
+    j["per_character_color"] = r.perCharacterColor;
     jr.push_back(j);
+  }
+  // --colors both: what a colour of its own per character costs over one colour per line.
+  for (const Result& r : results) {
+    const Result* line = r.perCharacterColor ? find(r.path, r.n, false) : nullptr;
+    if (!line || r.skipped || line->gpu.median <= 0) continue;
+    std::printf("[colors] (%c) N=%llu: per-character colour / one colour per line: "
+                "gpu %.3f / %.3f ms = %.2fx, frame %.3f / %.3f ms = %.2fx\n",
+                r.path, (unsigned long long)r.n, r.gpu.median, line->gpu.median, r.gpu.median / line->gpu.median,
+                r.frameMs, line->frameMs, r.frameMs / line->frameMs);
   }
   std::printf("gpu a/x, frame a/x: this path's time over (a)'s (> 1: the mesh path is faster). frame ms = "
               "max(median cpu, median gpu); pass ms: GPU time of the whole pass (clear, draw, MSAA resolve); N counts "
-              "spaces too (no geometry on any path).\n");
+              "spaces too (no geometry on any path).%s\n",
+              args.colors == "line" ? "" : " *: every character a run and a colour of its own (--colors).");
 
   if (!args.json.empty()) {
     const std::time_t now = std::time(nullptr);
@@ -819,7 +868,7 @@ int main(int argc, char** argv) {
       bench::Series frame{std::string("(") + p + ") " + pathName(p) + " frame", colors[p - 'a'], false, {}, {}};
       bench::Series cpu{std::string("(") + p + ") " + pathName(p) + " cpu", colors[p - 'a'], true, {}, {}};
       for (uint64_t n : ns)
-        if (const Result* r = find(p, n)) {
+        if (const Result* r = find(p, n, args.colors == "character")) {
           frame.x.push_back(double(n)), frame.y.push_back(r->frameMs);
           cpu.x.push_back(double(n)), cpu.y.push_back(r->cpu.median);
         }

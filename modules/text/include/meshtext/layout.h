@@ -27,7 +27,15 @@ struct ShapingFont {
   hb_font_t* font = nullptr;
   uint32_t unitsPerEm = 0;
   int32_t ascender = 0, descender = 0, lineGap = 0;  // font units (hhea / OS/2 via HarfBuzz)
+  // Decorations, font units, y up, positions of the stroke's top edge as the OpenType spec
+  // defines them (HarfBuzz's fallbacks where the tables lack them): post underlinePosition /
+  // underlineThickness, OS/2 yStrikeoutPosition / yStrikeoutSize.
+  int32_t underlinePosition = 0, underlineThickness = 0, strikeoutPosition = 0, strikeoutSize = 0;
 };
+// Sets a variable font's instance for shaping (advances, GPOS, GSUB): the syntax of
+// FontOptions::instance (meshtext/glyph.h): a named instance's subfamily name, or axis values
+// "wght=700,slnt=-10". An Error names the font and the instance it does not have.
+Status setShapingInstance(ShapingFont& font, const std::string& instance, const std::string& name);
 // Error when HarfBuzz finds no face at `faceIndex` in the bytes.
 Expected<ShapingFont> createShapingFont(std::span<const uint8_t> bytes, uint32_t faceIndex, const std::string& name);
 void destroyShapingFont(ShapingFont& font);
@@ -63,6 +71,15 @@ enum class TextAlign : uint8_t { Left, Center, Right };
 struct LayoutOptions {
   double wrapWidthEm = 0;  // 0: lines break only at '\n'
   TextAlign align = TextAlign::Left;
+  // Paragraph style (the same for every paragraph of the text):
+  double letterSpacingEm = 0;  // added after every cluster, em of that cluster's own size
+  double lineHeight = 1;       // baseline-to-baseline distance as a multiple of the natural one
+  uint32_t maxLines = 0;       // 0: no limit; else lines past it are dropped (TextLayout::truncated)
+  // With maxLines: the last line kept ends with U+2026 "…" (or "..." when no font of its
+  // chain has it), in the paragraph's direction (the right end of a left-to-right paragraph,
+  // the left end of a right-to-left one); with wrapping, clusters are taken off its end until
+  // it fits the wrap width with the ellipsis.
+  bool ellipsis = false;
 };
 
 struct GlyphPlacement {
@@ -72,6 +89,13 @@ struct GlyphPlacement {
   double advance = 0;    // em
   uint32_t byte = 0;     // byte offset of its cluster in the UTF-8 input
   bool rtl = false;
+  // Rich text (layoutRichParagraphs): the chain the font index is in, the size of the glyph
+  // relative to the layout's em, and the span its cluster lies in (UINT32_MAX: none).
+  uint32_t chain = 0;
+  double scale = 1;
+  uint32_t span = UINT32_MAX;
+  bool ellipsis = false;  // part of the ellipsis LayoutOptions::ellipsis added
+  bool icon = false;      // an inline object of its span (LayoutSpan::iconAdvance); glyphId 0
 };
 
 struct LayoutLine {
@@ -80,6 +104,9 @@ struct LayoutLine {
   double width = 0;                         // em, trailing spaces excluded
   double baselineY = 0;                     // em
   uint32_t byteBegin = 0, byteEnd = 0;
+  // Its own extent above and below the baseline, em (descender < 0): the largest of the
+  // layout's first font and of every glyph's chain at that glyph's scale.
+  double ascender = 0, descender = 0;
 };
 
 struct TextLayout {
@@ -87,10 +114,36 @@ struct TextLayout {
   std::vector<LayoutLine> lines;
   double width = 0, height = 0;                         // em: widest line; ascender - descender + (lines - 1) advances
   double ascender = 0, descender = 0, lineAdvance = 0;  // em, of the chain's first font
+  bool truncated = false;                               // LayoutOptions::maxLines dropped lines
 };
 
 void layoutParagraphs(std::span<const LayoutFont> chain, std::string_view utf8, const LayoutOptions& options,
                       TextLayout& out);
+
+// ---- Rich text: spans of other fonts and sizes in one paragraph (layout/paragraph.cpp) -------
+//
+// A span gives bytes [begin, end) of the input a font chain of their own and a size relative
+// to the layout's em. The text is still ONE paragraph per '\n': bidi levels, line breaking
+// and wrapping run over the whole of it; shaping runs (items) split where the chain or the
+// scale changes, and only there, so spans that differ only in things that do not change
+// glyphs (colour, decoration: meshtext/rich_text.h) shape as if there were none. Codepoints
+// outside every span use chains[0] at scale 1. Lines: every line's ascender and descender are
+// the largest of chains[0] and of its glyphs' chains at their scales (one baseline per line);
+// the distance between baselines is lineHeight x (descender of the line above + line gap of
+// chains[0] + ascender of the line below). Spans must be sorted, not overlap, lie on UTF-8
+// boundaries and name chains that exist (normalizeSpans, meshtext/rich_text.h, makes them so);
+// a codepoint in no valid span is laid out as outside every span.
+// An inline object (iconAdvance >= 0): each U+FFFC of the span is not shaped but placed as a
+// box iconAdvance wide and iconAscent above the baseline (em of the layout), a neutral
+// character for bidi and line breaking; its GlyphPlacement has `icon` set.
+struct LayoutSpan {
+  uint32_t begin = 0, end = 0;  // bytes of the UTF-8 input
+  uint32_t chain = 0;           // index into the chains
+  double scale = 1;             // this span's em / the layout's em
+  double iconAdvance = -1, iconAscent = 0;
+};
+void layoutRichParagraphs(std::span<const std::span<const LayoutFont>> chains, std::span<const LayoutSpan> spans,
+                          std::string_view utf8, const LayoutOptions& options, TextLayout& out);
 
 // Measuring API for UI code (em, layout space).
 struct CaretPosition {

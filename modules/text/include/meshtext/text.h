@@ -6,6 +6,7 @@
 //   meshtext/renderer.h      glyph tables on the GPU; the one-draw text pipelines
 //   meshtext/text_system.h   Text / Label3D components and the text system
 //   meshtext/text_items.h    the text system fed by any ECS: a frame's items as spans
+//   meshtext/rich_text.h     spans of colour, font, size, decoration and icons; markup
 //   meshtext/vector.h        vector art: SVG import, strokes, VectorArt components
 //   meshtext/gpu_types.h     limits and GPU structs shared by C++ and GLSL
 //
@@ -17,6 +18,7 @@
 #include "meshtext/gpu_types.h"
 #include "meshtext/layout.h"
 #include "meshtext/renderer.h"
+#include "meshtext/rich_text.h"
 #include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"

@@ -35,14 +35,16 @@ namespace meshtext {
 
 // HUD text, framebuffer pixels (y down): the fields of Text, its string as a view.
 struct TextItem : TextFields {
-  uint64_t key = 0;       // the engine's, unique among the frame's TextItems
-  std::string_view utf8;  // not copied; valid until prepareText returns
+  uint64_t key = 0;                 // the engine's, unique among the frame's TextItems
+  std::string_view utf8;            // not copied; valid until prepareText returns
+  std::span<const TextSpan> spans;  // Text::spans (meshtext/rich_text.h); likewise not copied
 };
 
 // A label in the world: the fields of Label3D and the world matrix that places it.
 struct LabelItem : Label3DFields {
   uint64_t key = 0;  // unique among the frame's LabelItems
   std::string_view utf8;
+  std::span<const TextSpan> spans;  // Label3D::spans, not copied
   // World from local, column-major (Transform::world); the label sits at its translation plus
   // offsetWorld. Null: the label is skipped and reported (field "Transform").
   const glm::mat4* world = nullptr;

@@ -18,6 +18,7 @@
 #include "meshtext/glyph.h"
 #include "meshtext/layout.h"
 #include "meshtext/renderer.h"
+#include "meshtext/rich_text.h"
 #include "meshtext/transforms.h"
 
 namespace meshtext {
@@ -30,12 +31,8 @@ namespace meshtext {
 // as HUD text. Shaping and layout are cached per (string, font, wrap width, alignment): an
 // unchanged component costs no shaping. The system remembers, per entity, which cached layout
 // a component used last (checked against its string, font, wrap and alignment), so nothing
-// of the system lives in the components.
-
-struct FontId {
-  uint32_t index = UINT32_MAX;  // the system's fonts, in the order they were added
-  bool valid() const { return index != UINT32_MAX; }
-};
+// of the system lives in the components. Rich text (spans of other colours, fonts and sizes,
+// the paragraph style): meshtext/rich_text.h; FontId is declared there.
 
 enum class TextAnchor : uint8_t { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
 
@@ -74,9 +71,11 @@ struct TextFields {
   bool visible = true;
   int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)
   std::optional<ClipRectPx> clipPx;  // none: not clipped
+  ParagraphStyle paragraph;          // letter spacing, line height, maximum lines (rich_text.h)
 };
 struct Text : TextFields {
   std::string utf8;
+  std::vector<TextSpan> spans;  // byte ranges of utf8 in a style of their own (rich_text.h)
 };
 
 // A label in the world, at its entity's world position (Transform::world) plus an offset: its
@@ -93,9 +92,11 @@ struct Label3DFields {
   bool hideFromBehind = false;             // world-oriented labels seen from behind: hide, else turn
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
+  ParagraphStyle paragraph;  // rich_text.h
 };
 struct Label3D : Label3DFields {
   std::string utf8;
+  std::vector<TextSpan> spans;  // rich_text.h; sizes in the label's size units
 };
 
 struct TextStats {
@@ -128,6 +129,10 @@ struct TextStats {
 //     color finite                                                 else skipped
 //   tint (VectorArt): finite                                        else skipped
 //   clipPx (Text, VectorArt): finite, x1 >= x0 and y1 >= y0         else skipped
+//   paragraph (Text, Label3D): letterSpacingEm finite, lineHeight
+//     finite and above 0                                           else skipped
+//   spans (Text, Label3D): meshtext/rich_text.h, "Checking spans"  drawn, each bad span repaired
+//     or left out (field "spans", byteOffset the byte concerned)
 //   Label3D, VectorArt3D: a Transform on the entity                 else skipped
 //   utf8: valid UTF-8 (RFC 3629)       else drawn, each invalid sequence as U+FFFD
 // Text and VectorArt are checked when visible (and Text when its string is not empty), Label3D
@@ -185,9 +190,17 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
                                          const TextSystemOptions& options = {});
 // Waits for the device first (waitIdleForTeardown: never throws, also after a device loss).
 void destroyTextSystem(const Context& ctx, TextSystem& system);
-// Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file.
+// Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file. A variable
+// font's FontOptions::instance is applied to its outlines and to its shaping (advances).
 Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, const FontOptions& options = {},
                                std::vector<FontId> fallbacks = {});
+// A family for markup's <b> and <i> (rich_text.h, MarkupFonts) from one font file: regular is
+// the default instance; a variable font with a `wght` axis gives bold at wght=700 (clamped to
+// the axis); with an `ital` axis italic at ital=1, else with a `slnt` axis at its most slanted
+// end; bold-italic both. Faces the font cannot give stay unset (markup then sets fauxBold /
+// fauxItalic). Families of separate files: addSystemFont each and fill MarkupFonts directly.
+Expected<MarkupFonts> addSystemFontFamily(TextSystem& system, const std::string& path,
+                                          std::vector<FontId> fallbacks = {});
 
 // ---- Stem darkening (system/darkening.cpp, docs/DESIGN.md §2 "Stem darkening") ------------
 //
@@ -283,6 +296,12 @@ void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, cons
 // A font the system does not have gives an empty layout (no glyphs, no lines).
 const TextLayout& measureText(TextSystem& system, FontId font, std::string_view utf8, float sizePx,
                               float wrapWidthPx = 0, TextAlign align = TextAlign::Left);
+// The same for rich text: the layout a Text with these fields, string and spans is drawn with
+// (em of `text.sizePx`; glyphs of other sizes carry GlyphPlacement::scale). Spans are checked
+// as prepareText checks them (rich_text.h), without diagnostics; bad fields of `text` (font,
+// sizes) give an empty layout.
+const TextLayout& measureRichText(TextSystem& system, const TextFields& text, std::string_view utf8,
+                                  std::span<const TextSpan> spans);
 
 // measureText in pixels (meshtext/layout.h, "Pixels": block space, y down). An Error names
 // the font or size when the system has no such font or sizePx / wrapWidthPx are out of range

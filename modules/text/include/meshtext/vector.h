@@ -200,11 +200,7 @@ inline void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, floa
 }
 
 // ---- Components (system/text_system.cpp) ----------------------------------------------------
-
-struct ArtId {
-  uint32_t index = UINT32_MAX;  // the system's drawings, in the order they were added
-  bool valid() const { return index != UINT32_MAX; }
-};
+// ArtId, the handle of a drawing, is declared in meshtext/rich_text.h (spans name icons by it).
 
 // HUD vector art, framebuffer pixels (y down). Drawn with HUD text by layer, art before text
 // within a layer, then in creation order (text_system.h, "HUD draw order").

@@ -20,15 +20,20 @@ void measureLayoutPx(const TextLayout& l, float sizePx, TextMetricsPx& out) {
   out.descender = float(l.descender * s);
   out.lineAdvance = float(l.lineAdvance * s);
   out.lines.clear();
+  // Each line's box from its own extent (rich text: a larger span makes its line taller).
   for (const LayoutLine& L : l.lines)
-    out.lines.push_back({float(L.x * s), float(-L.baselineY * s), float(L.width * s),
-                         float((l.ascender - l.descender) * s), L.byteBegin, L.byteEnd});
+    out.lines.push_back({float(L.x * s), float((l.ascender - L.ascender - L.baselineY) * s), float(L.width * s),
+                         float((L.ascender - L.descender) * s), L.byteBegin, L.byteEnd});
 }
 
 CaretPx caretAtPx(const TextLayout& l, uint32_t byteOffset, float sizePx) {
   const CaretPosition c = caretAt(l, byteOffset);
   const double s = sizePx;
-  return {c.line, float(c.x * s), float(-c.baselineY * s), float((l.ascender - l.descender - c.baselineY) * s)};
+  if (c.line >= l.lines.size())
+    return {c.line, float(c.x * s), float(-c.baselineY * s), float((l.ascender - l.descender - c.baselineY) * s)};
+  const LayoutLine& L = l.lines[c.line];
+  return {c.line, float(c.x * s), float((l.ascender - L.ascender - c.baselineY) * s),
+          float((l.ascender - L.descender - c.baselineY) * s)};
 }
 
 uint32_t hitTestPx(const TextLayout& l, float xPx, float yPx, float sizePx) {

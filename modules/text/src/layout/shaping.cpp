@@ -2,11 +2,37 @@
 #include <hb-ot.h>
 #include <hb.h>
 
+#include <strings.h>
+
 #include <algorithm>
+#include <vector>
 
 #include "meshtext/layout.h"
 
 namespace meshtext {
+
+namespace {
+
+// Extents (hhea / OS/2), and the post and OS/2 decoration metrics (the top edge of each
+// stroke), font units, of the font's current instance.
+void readMetrics(ShapingFont& f) {
+  hb_font_extents_t ext{};
+  hb_font_get_h_extents(f.font, &ext);
+  f.ascender = ext.ascender;
+  f.descender = ext.descender;
+  f.lineGap = ext.line_gap;
+  hb_position_t v = 0;
+  hb_ot_metrics_get_position_with_fallback(f.font, HB_OT_METRICS_TAG_UNDERLINE_OFFSET, &v);
+  f.underlinePosition = v;
+  hb_ot_metrics_get_position_with_fallback(f.font, HB_OT_METRICS_TAG_UNDERLINE_SIZE, &v);
+  f.underlineThickness = v;
+  hb_ot_metrics_get_position_with_fallback(f.font, HB_OT_METRICS_TAG_STRIKEOUT_OFFSET, &v);
+  f.strikeoutPosition = v;
+  hb_ot_metrics_get_position_with_fallback(f.font, HB_OT_METRICS_TAG_STRIKEOUT_SIZE, &v);
+  f.strikeoutSize = v;
+}
+
+}  // namespace
 
 Expected<ShapingFont> createShapingFont(std::span<const uint8_t> bytes, uint32_t faceIndex, const std::string& name) {
   ShapingFont f;
@@ -23,12 +49,39 @@ Expected<ShapingFont> createShapingFont(std::span<const uint8_t> bytes, uint32_t
   f.font = hb_font_create(f.face);
   // Positions in font units: scale = units per em (HarfBuzz then reports unscaled values).
   hb_font_set_scale(f.font, int(f.unitsPerEm), int(f.unitsPerEm));
-  hb_font_extents_t ext{};
-  hb_font_get_h_extents(f.font, &ext);
-  f.ascender = ext.ascender;
-  f.descender = ext.descender;
-  f.lineGap = ext.line_gap;
+  readMetrics(f);
   return f;
+}
+
+Status setShapingInstance(ShapingFont& f, const std::string& instance, const std::string& name) {
+  if (instance.find('=') != std::string::npos) {
+    std::vector<hb_variation_t> variations;
+    size_t pos = 0;
+    while (pos < instance.size()) {
+      size_t end = instance.find(',', pos);
+      if (end == std::string::npos) end = instance.size();
+      hb_variation_t v;
+      if (!hb_variation_from_string(instance.data() + pos, int(end - pos), &v))
+        return Error{name + ": bad axis value '" + instance.substr(pos, end - pos) + "' (want tag=value)"};
+      variations.push_back(v);
+      pos = end + 1;
+    }
+    hb_font_set_variations(f.font, variations.data(), unsigned(variations.size()));
+  } else {
+    const unsigned count = hb_ot_var_get_named_instance_count(f.face);
+    unsigned k = 0;
+    for (; k < count; ++k) {
+      char buf[128];
+      unsigned size = sizeof buf;
+      const hb_ot_name_id_t id = hb_ot_var_named_instance_get_subfamily_name_id(f.face, k);
+      hb_ot_name_get_utf8(f.face, id, HB_LANGUAGE_INVALID, &size, buf);
+      if (strcasecmp(buf, instance.c_str()) == 0) break;
+    }
+    if (k == count) return Error{name + ": no named instance '" + instance + "' for shaping"};
+    hb_font_set_var_named_instance(f.font, k);
+  }
+  readMetrics(f);
+  return Ok{};
 }
 
 void destroyShapingFont(ShapingFont& f) {

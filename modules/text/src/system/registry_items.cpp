@@ -45,12 +45,14 @@ void gatherRegistryItems(Registry& registry, TextItemVectors& out) {
   gatherPool<Text>(registry, false, out.texts, [](Entity e, const Text& t) {
     TextItem i = itemOf<TextItem, TextFields>(e, t);
     i.utf8 = t.utf8;
+    i.spans = t.spans;
     return i;
   });
   gatherPool<VectorArt>(registry, false, out.arts, itemOf<ArtItem, VectorArt>);
   gatherPool<Label3D>(registry, true, out.labels, [&](Entity e, const Label3D& l) {
     LabelItem i = itemOf<LabelItem, Label3DFields>(e, l);
     i.utf8 = l.utf8;
+    i.spans = l.spans;
     i.world = worldOf(e);
     return i;
   });

@@ -49,13 +49,37 @@ void joinLayoutGlyphs(TextSystem& sys, CachedLayout& entry) {
   for (const gpu::GpuCharacter& c : chars) entry.joinedGlyphs.push_back(c.glyph);
 }
 
+// Builds the glyphs a new layout needs that no earlier layout needed, and maps its glyphs to
+// global glyph indices (chainIds: the system fonts of each of its chains).
+void layoutGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::vector<uint32_t>>& chainIds) {
+  for (uint32_t k = 0; k < chainIds.size(); ++k)
+    for (uint32_t c = 0; c < chainIds[k].size(); ++c) {
+      SystemFont& f = *sys.fonts[chainIds[k][c]];
+      sys.pendingGlyphs.clear();
+      for (const GlyphPlacement& g : entry.layout.glyphs)
+        if (g.chain == k && g.font == c && !g.icon && g.glyphId < f.slot.state.size() &&
+            (f.slot.state[g.glyphId] == kGlyphNotBuilt || f.slot.state[g.glyphId] == kGlyphWaiting))
+          sys.pendingGlyphs.push_back(g.glyphId);
+      if (!sys.pendingGlyphs.empty()) entry.complete &= requestGlyphs(sys, f.slot, sys.pendingGlyphs);
+    }
+  // Glyph ids past the font's entries would read another font's glyphs or past the tables
+  // (here and in the task shader): HarfBuzz's glyph count (maxp) can exceed FreeType's (a
+  // CFF font's charstrings), so those show the .notdef too. Icons name no glyph (0, unused).
+  for (const GlyphPlacement& g : entry.layout.glyphs) {
+    const FontSlot& slot = sys.fonts[chainIds[g.chain][g.font]]->slot;
+    entry.globalGlyphs.push_back(g.icon ? 0 : slot.base + (g.glyphId < slot.state.size() ? g.glyphId : 0));
+  }
+}
+
 // The cached layout of a string; lays it out (and builds its glyphs) on a miss.
-CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, double wrapEm, TextAlign align) {
+CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, double wrapEm, TextAlign align,
+                        const RichInput& rich = {}) {
   std::string& key = sys.key;
   key.clear();
   key.append(reinterpret_cast<const char*>(&font.index), sizeof(font.index));
   key.append(reinterpret_cast<const char*>(&wrapEm), sizeof(wrapEm));
   key.push_back(char(align));
+  if (!rich.plain()) appendRichKey(key, rich);
   key.append(utf8);
   if (!fontExists(sys, font)) return sys.emptyLayout;  // components are checked before (validate.cpp)
   auto it = sys.cache.find(key);
@@ -65,12 +89,18 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   }
   thread_local std::vector<LayoutFont> chain;
   thread_local std::vector<uint32_t> ids;
-  fontChain(sys, font, chain, ids);
+  thread_local std::vector<std::vector<uint32_t>> chainIds;
   CachedLayout entry;
   LayoutOptions options;
   options.wrapWidthEm = wrapEm;
   options.align = align;
-  layoutParagraphs(chain, utf8, options, entry.layout);
+  if (rich.plain()) {
+    fontChain(sys, font, chain, ids);
+    layoutParagraphs(chain, utf8, options, entry.layout);
+    chainIds.assign(1, ids);
+  } else {
+    layoutRich(sys, entry, font, utf8, options, rich, chainIds);
+  }
   entry.lastUsedFrame = sys.frame;
   entry.utf8 = std::string(utf8);
   const size_t invalid = firstInvalidUtf8(utf8);
@@ -79,24 +109,8 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   entry.wrapEm = wrapEm;
   entry.align = align;
   entry.globalGlyphs.reserve(entry.layout.glyphs.size());
-  // Build the glyphs this layout needs that no earlier layout needed.
-  for (uint32_t c = 0; c < ids.size(); ++c) {
-    SystemFont& f = *sys.fonts[ids[c]];
-    sys.pendingGlyphs.clear();
-    for (const GlyphPlacement& g : entry.layout.glyphs)
-      if (g.font == c && g.glyphId < f.slot.state.size() &&
-          (f.slot.state[g.glyphId] == kGlyphNotBuilt || f.slot.state[g.glyphId] == kGlyphWaiting))
-        sys.pendingGlyphs.push_back(g.glyphId);
-    if (!sys.pendingGlyphs.empty()) entry.complete &= requestGlyphs(sys, f.slot, sys.pendingGlyphs);
-  }
-  // Glyph ids past the font's entries would read another font's glyphs or past the tables
-  // (here and in the task shader): HarfBuzz's glyph count (maxp) can exceed FreeType's (a
-  // CFF font's charstrings), so those show the .notdef too.
-  for (const GlyphPlacement& g : entry.layout.glyphs) {
-    const FontSlot& slot = sys.fonts[ids[g.font]]->slot;
-    entry.globalGlyphs.push_back(slot.base + (g.glyphId < slot.state.size() ? g.glyphId : 0));
-  }
-  joinLayoutGlyphs(sys, entry);
+  layoutGlyphs(sys, entry, chainIds);
+  if (!entry.rich) joinLayoutGlyphs(sys, entry);  // rich runs join per run (appendRichRuns)
   for (uint32_t g : entry.joinedGlyphs.empty() ? entry.globalGlyphs : entry.joinedGlyphs)
     entry.glyphlets += sys.tables.entries[g].glyphletCount;
   sys.stats.shapedThisFrame++;
@@ -105,14 +119,15 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
 
 // An item's layout: its memo when it still matches, else the cache (and a new memo).
 template <class C>
-const CachedLayout& itemLayout(TextSystem& sys, LayoutMemo& memo, const C& c, double wrapEm, TextAlign align) {
+const CachedLayout& itemLayout(TextSystem& sys, LayoutMemo& memo, const C& c, double wrapEm, TextAlign align,
+                               const RichInput& rich) {
   CachedLayout* m = memo.layout;
   if (m && memo.generation == sys.cacheGeneration && m->font.index == c.font.index && m->wrapEm == wrapEm &&
-      m->align == align && m->utf8 == c.utf8) {
+      m->align == align && m->utf8 == c.utf8 && m->rich == !rich.plain() && (!m->rich || sameRichInput(*m, rich))) {
     m->lastUsedFrame = sys.frame;
     return *m;
   }
-  CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align);
+  CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align, rich);
   memo = {&l, sys.cacheGeneration};
   return l;
 }
@@ -214,6 +229,11 @@ Expected<FontId> addSystemFont(TextSystem& sys, const std::string& path, const F
   Expected<ShapingFont> shaping = createShapingFont(fontBytes(*font), options.faceIndex, path);
   if (!shaping) return Error{shaping.error()};
   f->shaping = *shaping;
+  if (!options.instance.empty())
+    if (Status s = setShapingInstance(f->shaping, options.instance, path); !s) {
+      destroyShapingFont(f->shaping);
+      return Error{s.error()};
+    }
   f->slot = addFont(sys.tables, *font);
   f->fallbacks = std::move(fallbacks);
   sys.fonts.push_back(std::move(f));
@@ -236,6 +256,16 @@ Expected<ArtId> addSystemSvg(TextSystem& sys, const std::string& path, std::vect
 const TextLayout& measureText(TextSystem& sys, FontId font, std::string_view utf8, float sizePx, float wrapWidthPx,
                               TextAlign align) {
   return layoutFor(sys, font, utf8, wrapWidthPx > 0 ? wrapWidthPx / sizePx : 0.0, align).layout;
+}
+
+const TextLayout& measureRichText(TextSystem& sys, const TextFields& text, std::string_view utf8,
+                                  std::span<const TextSpan> spans) {
+  TextItem t;
+  static_cast<TextFields&>(t) = text;
+  std::vector<InputProblem> problems;
+  if (!checkText(sys, t, problems)) return sys.emptyLayout.layout;
+  const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
+  return layoutFor(sys, text.font, utf8, wrapEm, text.align, RichInput{spans, text.paragraph, text.sizePx}).layout;
 }
 
 Expected<uint32_t> prewarmText(TextSystem& sys, FontId font, std::string_view utf8) {
@@ -407,6 +437,24 @@ void gatherWorld(TextSystem& sys, const TextFrameItems& items, const TextView& v
   radixSortDescending(arts, sys.worldScratch);
 }
 
+// A rich label: its runs (a span's colour and size, an icon's shapes, decorations), each the
+// label's run turned by its RichRun; pose null: culled in this view.
+void emitRichLabel(TextSystem& sys, const LabelItem& label, uint32_t index, const CachedLayout& cl,
+                   const LabelPose* pose, const ViewBasis& vb, double ax, double ay) {
+  sys.stats.glyphlets += appendRichRuns(sys, cl, sys.richRuns);
+  const gpu::GpuRun base = pose ? labelRun(sys, label, *pose, vb, ax, ay) : culledRun();
+  const float step = richLayerStep(sys.richRuns, sys.depth.nearer(sys.depth.bias));
+  for (const RichRun& r : sys.richRuns) {
+    if (sys.views.size() > 1) {
+      sys.labelSources.push_back({uint32_t(sys.runs.size()), index, ax, ay, uint32_t(sys.labelRich.size()), step});
+      sys.labelRich.push_back(r);
+    }
+    gpu::GpuRun run = base;
+    if (pose) applyRichRun(run, r, label.color, pose->fade, sys.linearColor, step);
+    sys.runs.push_back(run);
+  }
+}
+
 // One world label as a run: placed in the camera's plane (billboard) or its entity's, faded by
 // distance, sized in pixels or metres per em. Skipped when behind the camera or faded out in
 // every view; a view where it is not drawn gets a culled run.
@@ -417,12 +465,15 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   const bool here = labelPose(label, view, vb, pose);
   if (!here && (sys.views.size() == 1 || !labelInLaterView(sys, label))) return;
   const uint32_t slot = sys.items[int(TextComponent::Label3D)].frameSlots[index];
+  const RichInput rich{label.spans, label.paragraph, label.size};
   const CachedLayout& cl =
-      itemLayout(sys, sys.items[int(TextComponent::Label3D)].slots[slot].layout, label, 0.0, TextAlign::Center);
+      itemLayout(sys, sys.items[int(TextComponent::Label3D)].slots[slot].layout, label, 0.0, TextAlign::Center, rich);
   checkUtf8(cl, sys.problems);
+  checkSpanProblems(cl, sys.problems);
   reportProblems(sys, TextComponent::Label3D, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
+  if (cl.rich) return emitRichLabel(sys, label, index, cl, here ? &pose : nullptr, vb, ax, ay);
   if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(sys.runs.size()), index, ax, ay});
   // Darkened glyphs only at a known pixel size (constant screen size).
   sys.stats.glyphlets +=
@@ -532,14 +583,31 @@ void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> charac
   }
 }
 
+// A rich HUD text: one run per RichRun, each `base` turned by it (all at the text's depth, so
+// a translucent text blends once where its runs overlap).
+// snapBaseline rounds the origin only: the first baseline lies on a whole row.
+void emitRichHudText(TextSystem& sys, const TextItem& text, const CachedLayout& cl, const gpu::GpuRun& base,
+                     float sliceStep) {
+  sys.stats.glyphlets += appendRichRuns(sys, cl, sys.richRuns);
+  const float step = richLayerStep(sys.richRuns, sliceStep);
+  for (const RichRun& r : sys.richRuns) {
+    gpu::GpuRun run = base;
+    applyRichRun(run, r, text.color, 1.0f, sys.linearColor, step);
+    sys.runs.push_back(run);
+  }
+}
+
 // One HUD text as a run at `depth` (its slice).
-void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const TextItem& text, float depth) {
+void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const TextItem& text, float depth,
+                 float sliceStep) {
   if (!text.visible || text.utf8.empty()) return;
   if (!checkText(sys, text, sys.problems)) return reportProblems(sys, TextComponent::Text, slot, sys.problems);
   const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
   ItemState& state = sys.items[int(TextComponent::Text)].slots[slot];
-  const CachedLayout& cl = itemLayout(sys, state.layout, text, wrapEm, text.align);
+  const CachedLayout& cl =
+      itemLayout(sys, state.layout, text, wrapEm, text.align, RichInput{text.spans, text.paragraph, text.sizePx});
   checkUtf8(cl, sys.problems);
+  checkSpanProblems(cl, sys.problems);
   reportProblems(sys, TextComponent::Text, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, wrapEm > 0 ? wrapEm : cl.layout.width, text.anchor, ax, ay);
@@ -550,6 +618,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
   run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
   clipRun(run, text.clipPx);
+  if (cl.rich) return emitRichHudText(sys, text, cl, run, sliceStep);
   const size_t firstCharacter = sys.characters.size();
   sys.stats.glyphlets += appendRunCharacters(sys, cl, text.sizePx, uint32_t(sys.runs.size()));
   if (text.snapBaseline)
@@ -572,7 +641,7 @@ void emitHud(TextSystem& sys, const TextFrameItems& items, const TextView& view)
   for (const HudItem& item : sys.hudOrder) {
     sys.stats.components++;
     if (item.kind == kHudText) {
-      emitHudText(sys, view, textSlots[item.index], items.texts[item.index], slices.depth(slice++));
+      emitHudText(sys, view, textSlots[item.index], items.texts[item.index], slices.depth(slice++), slices.step());
       continue;
     }
     const ArtItem& a = items.arts[item.index];

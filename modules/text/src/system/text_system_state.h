@@ -20,6 +20,30 @@ struct SystemFont {
   std::vector<FontId> fallbacks;  // tried in order for characters this font lacks
 };
 
+// A decoration of a rich layout (underline, strikethrough; a piece between two ink gaps): a
+// rectangle in layout em, y up, drawn in the colour of span `span` (CachedLayout::spans).
+struct DecorationRect {
+  double x0, y0, x1, y1;
+  uint32_t span;
+};
+
+// One run of a rich layout: run space -> layout em (a span's scale; an icon's user units; a
+// decoration's unit square), and the colour when it is not the item's (sRGB, straight).
+struct RichRun {
+  glm::mat4 local{1.0f};
+  float color[4] = {1, 1, 1, 1};
+  bool hasColor = false;
+  uint32_t layer = 0;  // its place among the item's runs: drawn that many layer steps nearer
+};
+
+// What an item gives besides its string and font: spans and paragraph style (span_runs.cpp).
+struct RichInput {
+  std::span<const TextSpan> spans;
+  ParagraphStyle paragraph;
+  float baseSize = 0;  // the item's size: span sizes are relative to it
+  bool plain() const;  // no spans and the default paragraph style: laid out as before spans
+};
+
 struct CachedLayout {
   TextLayout layout;
   std::vector<uint32_t> globalGlyphs;  // per layout glyph: the global glyph index
@@ -35,6 +59,18 @@ struct CachedLayout {
   TextAlign align = TextAlign::Left;
   uint32_t invalidByte = UINT32_MAX;  // byte offset of the first invalid UTF-8 sequence of utf8
   bool complete = true;               // no glyph was left waiting (glyphlets counts every glyph)
+  // Rich text (span_runs.cpp): what it was laid out with (compared field by field: colours and
+  // decorations are part of the key, so a layout holds everything its runs need), the spans as
+  // checked (GlyphPlacement::span indexes them), what was wrong with them, each chain's system
+  // font, and the decorations.
+  bool rich = false;
+  std::vector<TextSpan> givenSpans;
+  ParagraphStyle paragraph;
+  float baseSize = 0;
+  std::vector<CheckedSpan> spans;
+  std::vector<SpanProblem> spanProblems;
+  std::vector<uint32_t> chainFonts;
+  std::vector<DecorationRect> decorations;
 };
 
 // What an item was last laid out with: checked against the item before use.
@@ -50,6 +86,7 @@ struct InputProblem {
   std::string rule;            // what the value must be
   bool skip = true;            // the component is not drawn (else: drawn with U+FFFD)
   uint32_t byte = UINT32_MAX;  // utf8: first invalid byte
+  const char* done = nullptr;  // drawn anyway (skip false): what was done instead of U+FFFD
 };
 
 // Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels.
@@ -167,6 +204,9 @@ struct LabelSource {
   uint32_t run;
   uint32_t item;  // its position in TextFrameItems::labels
   double ax, ay;  // the layout's anchor point, em
+  // Rich text: one source per run, its RichRun in TextSystem::labelRich (UINT32_MAX: plain).
+  uint32_t rich = UINT32_MAX;
+  float layerStep = 0;
 };
 struct ArtSource {
   uint32_t firstRun, runCount;
@@ -233,7 +273,11 @@ struct TextSystem {
   TextStats stats;
   Darkening darkening;
   GlyphBudget glyphBudget;
-  JoinVariants joins;                          // analytic pipelines: glyphs that overlap in a run
+  JoinVariants joins;              // analytic pipelines: glyphs that overlap in a run
+  std::vector<RichRun> richRuns;   // one rich item's runs, reused
+  std::vector<RichRun> labelRich;  // rich labels' runs of this frame (later views)
+  ArtSlot decorationSquare;        // the unit square decorations are drawn with
+  bool hasDecorationSquare = false;
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
   // Depth conventions and how glyphs reach the GPU (createTextSystem).
@@ -273,6 +317,25 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items);
 void placeWorldArt(const DepthSlices& depth, const glm::mat4& clipFromRun, std::span<gpu::GpuRun> runs);
 // The run that draws nothing in a view (all of it behind the eye: the task shader culls it).
 gpu::GpuRun culledRun();
+
+// ---- Rich text (span_runs.cpp) -----------------------------------------------------------------
+// Lays out `utf8` in `font` with the item's spans and paragraph style into `entry` (layout,
+// spans checked, decorations); chainIds gets the system fonts of every chain.
+void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_view utf8, const LayoutOptions& options,
+                const RichInput& input, std::vector<std::vector<uint32_t>>& chainIds);
+void appendRichKey(std::string& key, const RichInput& input);
+bool sameRichInput(const CachedLayout& layout, const RichInput& input);
+// Appends a rich layout's characters, runs numbered from sys.runs.size() in the order of
+// `out` (replaced); the caller pushes one GpuRun per RichRun. Returns the glyphlets launched.
+uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, std::vector<RichRun>& out);
+// A run of the item (its placement) turned into one of its rich runs: its local transform, its
+// colour (else the item's), times alphaScale (a label's fade), its layer's depth.
+void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4], float alphaScale, bool linear,
+                  float layerStep);
+// The depth step between layers of `runs` within `step` (the item's depth slice or bias).
+float richLayerStep(const std::vector<RichRun>& runs, float step);
+// The spans' problems as the item's (field "spans").
+void checkSpanProblems(const CachedLayout& layout, std::vector<InputProblem>& out);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their

@@ -58,6 +58,13 @@ void art(const TextSystem& sys, ArtId id, std::vector<InputProblem>& out) {
 }
 
 // A clip rectangle: finite corners, x1 >= x0 and y1 >= y0 (equal: nothing is kept).
+// The paragraph style (rich_text.h): finite letter spacing, a finite line height above 0.
+void paragraph(const ParagraphStyle& p, std::vector<InputProblem>& out) {
+  if (!std::isfinite(p.letterSpacingEm))
+    out.push_back({"paragraph.letterSpacingEm", floatText(p.letterSpacingEm), "must be finite"});
+  positive("paragraph.lineHeight", p.lineHeight, out);
+}
+
 void clip(const std::optional<ClipRectPx>& rect, std::vector<InputProblem>& out) {
   if (!rect) return;
   const float v[4] = {rect->x0, rect->y0, rect->x1, rect->y1};
@@ -119,7 +126,9 @@ TextDiagnostic diagnostic(const TextSystem& sys, uint64_t key, TextComponent com
   d.byteOffset = p.byte;
   d.skipped = p.skip;
   d.message = itemName(sys, component, key) + ": " + p.field + " = " + p.value + ": " + p.rule +
-              (p.skip ? "; the component is not drawn" : "; drawn with U+FFFD in its place");
+              (p.skip   ? "; the component is not drawn"
+               : p.done ? std::string("; ") + p.done
+                        : "; drawn with U+FFFD in its place");
   return d;
 }
 
@@ -146,6 +155,7 @@ bool checkText(const TextSystem& sys, const TextItem& text, std::vector<InputPro
   if (!(std::isfinite(text.wrapWidthPx) && text.wrapWidthPx >= 0))
     out.push_back({"wrapWidthPx", floatText(text.wrapWidthPx), "must be finite and not negative (0: no wrapping)"});
   clip(text.clipPx, out);
+  paragraph(text.paragraph, out);
   return drawable(out, first);
 }
 
@@ -158,6 +168,7 @@ bool checkLabel(const TextSystem& sys, const LabelItem& label, std::vector<Input
   finite(kColor, label.color, out);
   notNan("fadeStartMeters", label.fadeStartMeters, out);
   notNan("fadeEndMeters", label.fadeEndMeters, out);
+  paragraph(label.paragraph, out);
   return drawable(out, first);
 }
 

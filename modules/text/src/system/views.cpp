@@ -52,6 +52,7 @@ void beginViews(TextSystem& sys, std::span<const TextView> views) {
   for (const TextView& v : views) sys.viewBases.push_back(viewBasis(v));
   sys.viewRuns.resize(views.size() - 1);
   sys.labelSources.clear();
+  sys.labelRich.clear();
   sys.artSources.clear();
 }
 
@@ -76,8 +77,14 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
     for (const LabelSource& source : sys.labelSources) {
       const LabelItem& label = items.labels[source.item];
       LabelPose pose;
-      runs[source.run] = labelPose(label, sys.views[v], vb, pose) ? labelRun(sys, label, pose, vb, source.ax, source.ay)
-                                                                  : culledRun();
+      if (!labelPose(label, sys.views[v], vb, pose)) {
+        runs[source.run] = culledRun();
+        continue;
+      }
+      runs[source.run] = labelRun(sys, label, pose, vb, source.ax, source.ay);
+      if (source.rich != UINT32_MAX)
+        applyRichRun(runs[source.run], sys.labelRich[source.rich], label.color, pose.fade, sys.linearColor,
+                     source.layerStep);
     }
     for (const ArtSource& source : sys.artSources)
       placeWorldArt(sys.depth, vb.viewProj * source.model, std::span(runs).subspan(source.firstRun, source.runCount));

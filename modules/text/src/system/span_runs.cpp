@@ -1,0 +1,371 @@
+// Rich text in the text system (meshtext/rich_text.h, docs/DESIGN.md §2 "Rich text"): an item's
+// spans and paragraph style -> one layoutRichParagraphs per (string, font, wrap, alignment,
+// spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour or
+// size along the layout (glyphs of a run in run space em of their own size: pen / scale), one per
+// shape of an inline icon, one per decoration rectangle (a unit square glyph scaled by the run).
+// Every run of an item shares its placement (HUD pixels or the label's world plane) and its depth
+// slice, each run a step nearer than the one before within it (RichRun::layer): an icon's shapes
+// blend in document order, decorations over the glyphs, and where glyphs of two runs share a
+// pixel (a colour change between touching glyphs) the later one is blended over the earlier
+// instead of failing the depth test there (analytic anti-aliasing: one fragment per pixel).
+//
+//   layout em, y up                       run space of a span of scale s: layout / s
+//   ┌──────────────────────────┐          icon of height h em: user units, y up, viewBox
+//   │ Score <b>42</b> ▣ ____   │          bottom on the baseline: layout = u (pen + local),
+//   └──────────────────────────┘          u = h / viewBox height; decoration: unit square
+//                                         scaled to its rectangle
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <hb-ot.h>
+#include <hb.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "text_system_state.h"
+
+namespace meshtext {
+
+namespace {
+
+template <class T>
+void appendBytes(std::string& key, const T& v) {
+  key.append(reinterpret_cast<const char*>(&v), sizeof(v));
+}
+
+bool sameSpan(const TextSpan& a, const TextSpan& b) {
+  return a.begin == b.begin && a.end == b.end && a.font.index == b.font.index && a.size == b.size &&
+         a.sizeScale == b.sizeScale && a.hasColor == b.hasColor && std::equal(a.color, a.color + 4, b.color) &&
+         a.decorations == b.decorations && a.skipInk == b.skipInk && a.icon.index == b.icon.index &&
+         a.iconEm == b.iconEm && a.fauxBold == b.fauxBold && a.fauxItalic == b.fauxItalic;
+}
+
+bool sameParagraph(const ParagraphStyle& a, const ParagraphStyle& b) {
+  return a.letterSpacingEm == b.letterSpacingEm && a.lineHeight == b.lineHeight && a.maxLines == b.maxLines &&
+         a.ellipsis == b.ellipsis;
+}
+
+// Whether any span's size is relative to the item's size (then the base size is part of the key).
+bool sizedSpans(std::span<const TextSpan> spans) {
+  return std::any_of(spans.begin(), spans.end(), [](const TextSpan& s) { return s.size > 0; });
+}
+
+// The chain of a span's font (the item's font when not set), made on first use.
+uint32_t chainOf(const TextSystem& sys, CachedLayout& entry, FontId font,
+                 std::vector<std::vector<uint32_t>>& chainIds) {
+  const uint32_t index = font.valid() ? font.index : entry.font.index;
+  for (uint32_t k = 0; k < entry.chainFonts.size(); ++k)
+    if (entry.chainFonts[k] == index) return k;
+  entry.chainFonts.push_back(index);
+  std::vector<uint32_t>& ids = chainIds.emplace_back(1, index);
+  for (FontId fb : sys.fonts[index]->fallbacks)
+    if (fb.valid() && fb.index < sys.fonts.size()) ids.push_back(fb.index);
+  return uint32_t(entry.chainFonts.size() - 1);
+}
+
+// The layout spans of the checked spans: chains, scales, icon boxes (em of the layout).
+void layoutSpans(const TextSystem& sys, CachedLayout& entry, float baseSize,
+                 std::vector<std::vector<uint32_t>>& chainIds, std::vector<LayoutSpan>& out) {
+  for (const CheckedSpan& c : entry.spans) {
+    const TextSpan& s = c.span;
+    LayoutSpan l;
+    l.begin = s.begin;
+    l.end = s.end;
+    l.chain = chainOf(sys, entry, s.font, chainIds);
+    l.scale = double(s.size > 0 ? s.size / baseSize : 1.0f) * s.sizeScale;
+    if (s.icon.valid()) {
+      const std::array<double, 4>& vb = sys.arts[s.icon.index].viewBox;
+      l.iconAscent = s.iconEm * l.scale;
+      l.iconAdvance = vb[3] > 0 ? l.iconAscent * vb[2] / vb[3] : 0;
+    }
+    out.push_back(l);
+  }
+}
+
+// ---- Decorations ---------------------------------------------------------------------------
+
+struct OpenDecoration {
+  bool open = false;
+  DecorationRect rect{};
+  const TextSpan* span = nullptr;
+  double scale = 1;
+  uint32_t chain = 0;
+};
+
+// Two glyphs' decorations join when they would be drawn alike: colour, size and font.
+bool joins(const OpenDecoration& d, const TextSpan& s, const GlyphPlacement& g) {
+  return d.open && d.scale == g.scale && d.chain == g.chain && d.span->hasColor == s.hasColor &&
+         (!s.hasColor || std::equal(s.color, s.color + 4, d.span->color)) && d.span->skipInk == s.skipInk;
+}
+
+// The underline minus the ink of its glyphs (skipInk): where a glyph's ink crosses the
+// underline's band, a gap one thickness wider than the ink on each side.
+void skipInk(const TextSystem& sys, const CachedLayout& cl, const std::vector<std::vector<uint32_t>>& chainIds,
+             const LayoutLine& L, DecorationRect r, std::vector<DecorationRect>& out) {
+  const double t = r.y1 - r.y0;
+  std::vector<std::pair<double, double>> gaps, ink;
+  for (uint32_t i = L.firstGlyph; i < L.firstGlyph + L.glyphCount; ++i) {
+    const GlyphPlacement& g = cl.layout.glyphs[i];
+    if (g.icon || g.x + g.advance < r.x0 || g.x > r.x1) continue;
+    const Font& font = sys.fonts[chainIds[g.chain][g.font]]->slot.font;
+    Expected<GlyphOutline> outline = loadGlyphOutline(font, g.glyphId);
+    if (!outline) continue;
+    const double units = font.unitsPerEm / g.scale;  // font units per layout em
+    const Outline quads = cubicsToQuadratics(outline->outline, curveToleranceUnits(font.unitsPerEm));
+    inkIntervals(quads, (r.y0 - g.y) * units, (r.y1 - g.y) * units, ink);
+    for (auto [a, b] : ink) gaps.push_back({g.x + a / units - t, g.x + b / units + t});
+  }
+  std::sort(gaps.begin(), gaps.end());
+  double x = r.x0;
+  for (auto [a, b] : gaps) {
+    if (a > x) out.push_back({x, r.y0, std::min(a, r.x1), r.y1, r.span});
+    x = std::max(x, b);
+    if (x >= r.x1) return;
+  }
+  if (x < r.x1) out.push_back({x, r.y0, r.x1, r.y1, r.span});
+}
+
+void closeDecoration(const TextSystem& sys, CachedLayout& cl, const std::vector<std::vector<uint32_t>>& chainIds,
+                     const LayoutLine& L, OpenDecoration& d, bool underline) {
+  if (!d.open) return;
+  d.open = false;
+  if (underline && d.span->skipInk) return skipInk(sys, cl, chainIds, L, d.rect, cl.decorations);
+  cl.decorations.push_back(d.rect);
+}
+
+// One decoration kind along a line: runs of glyphs whose spans ask for it, at the position and
+// thickness of their chain's first font at their scale.
+void decorateLine(const TextSystem& sys, CachedLayout& cl, const std::vector<std::vector<uint32_t>>& chainIds,
+                  const LayoutLine& L, uint8_t bit) {
+  OpenDecoration d;
+  for (uint32_t i = L.firstGlyph; i < L.firstGlyph + L.glyphCount; ++i) {
+    const GlyphPlacement& g = cl.layout.glyphs[i];
+    const TextSpan* s = g.span < cl.spans.size() ? &cl.spans[g.span].span : nullptr;
+    if (!s || !(s->decorations & bit)) {
+      closeDecoration(sys, cl, chainIds, L, d, bit == kUnderline);
+      continue;
+    }
+    if (joins(d, *s, g)) {
+      d.rect.x1 = std::max(d.rect.x1, g.x + g.advance);
+      continue;
+    }
+    closeDecoration(sys, cl, chainIds, L, d, bit == kUnderline);
+    const ShapingFont& f = sys.fonts[cl.chainFonts[g.chain]]->shaping;
+    const double em = g.scale / f.unitsPerEm;
+    const double top = bit == kUnderline ? f.underlinePosition : f.strikeoutPosition;
+    const double thick = std::max(1, bit == kUnderline ? f.underlineThickness : f.strikeoutSize);
+    d = {true,
+         {g.x, L.baselineY + (top - thick) * em, g.x + g.advance, L.baselineY + top * em, g.span},
+         s,
+         g.scale,
+         g.chain};
+  }
+  closeDecoration(sys, cl, chainIds, L, d, bit == kUnderline);
+}
+
+// ---- Runs ------------------------------------------------------------------------------------
+
+// The unit square [0, 1]² (y up) decorations are drawn with, added on first use.
+uint32_t decorationGlyph(TextSystem& sys) {
+  if (!sys.hasDecorationSquare) {
+    Drawing square;
+    square.viewBox = {0, -1, 1, 1};
+    VectorShape& shape = square.shapes.emplace_back();
+    Contour& c = shape.outline.contours.emplace_back();
+    const Vec2 p[4] = {{0, 0}, {0, -1}, {1, -1}, {1, 0}};  // SVG's y down: y up after addDrawing
+    for (int k = 0; k < 4; ++k) c.segments.push_back({Segment::Line, {p[k], p[(k + 1) % 4]}});
+    sys.decorationSquare = addDrawing(sys.tables, square, "decoration square", nullptr);
+    sys.hasDecorationSquare = true;
+  }
+  return sys.decorationSquare.base;
+}
+
+// The shapes of an icon glyph, a run each, layered in document order above the text.
+void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, uint32_t firstRun,
+                std::vector<RichRun>& out) {
+  const ArtSlot& art = sys.arts[s.icon.index];
+  const std::array<double, 4>& vb = art.viewBox;
+  if (!(vb[3] > 0)) return;
+  const double u = s.iconEm * g.scale / vb[3];  // layout em per user unit
+  const gpu::vec2 pen{float(g.x / u - vb[0]), float(g.y / u + vb[1] + vb[3])};
+  for (uint32_t k = 0; k < art.colors.size(); ++k) {
+    if (art.glyphlets[k] == 0) continue;
+    RichRun& r = out.emplace_back();
+    r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(u), float(u), 1.0f));
+    r.hasColor = true;
+    for (int c = 0; c < 4; ++c) r.color[c] = art.colors[k][c] * (s.hasColor ? s.color[c] : 1.0f);
+    sys.characters.push_back({pen, art.base + k, firstRun + uint32_t(out.size() - 1)});
+  }
+}
+
+}  // namespace
+
+bool RichInput::plain() const { return spans.empty() && sameParagraph(paragraph, ParagraphStyle{}); }
+
+void appendRichKey(std::string& key, const RichInput& in) {
+  key.push_back('R');  // a rich key never equals a plain one
+  appendBytes(key, in.paragraph.letterSpacingEm);
+  appendBytes(key, in.paragraph.lineHeight);
+  appendBytes(key, in.paragraph.maxLines);
+  key.push_back(char(in.paragraph.ellipsis));
+  const float base = sizedSpans(in.spans) ? in.baseSize : 0.0f;
+  appendBytes(key, base);
+  appendBytes(key, uint32_t(in.spans.size()));
+  for (const TextSpan& s : in.spans) {
+    appendBytes(key, s.begin), appendBytes(key, s.end), appendBytes(key, s.font.index);
+    appendBytes(key, s.size), appendBytes(key, s.sizeScale), appendBytes(key, s.color);
+    appendBytes(key, s.icon.index), appendBytes(key, s.iconEm);
+    key.push_back(char(s.hasColor | s.skipInk << 1 | s.fauxBold << 2 | s.fauxItalic << 3));
+    key.push_back(char(s.decorations));
+  }
+}
+
+bool sameRichInput(const CachedLayout& cl, const RichInput& in) {
+  if (!sameParagraph(cl.paragraph, in.paragraph) || cl.givenSpans.size() != in.spans.size()) return false;
+  if (sizedSpans(in.spans) && cl.baseSize != in.baseSize) return false;
+  for (size_t i = 0; i < in.spans.size(); ++i)
+    if (!sameSpan(cl.givenSpans[i], in.spans[i])) return false;
+  return true;
+}
+
+void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_view utf8, const LayoutOptions& base,
+                const RichInput& in, std::vector<std::vector<uint32_t>>& chainIds) {
+  entry.rich = true;
+  entry.font = font;
+  entry.givenSpans.assign(in.spans.begin(), in.spans.end());
+  entry.paragraph = in.paragraph;
+  entry.baseSize = in.baseSize;
+  checkSpans(utf8, in.spans, uint32_t(sys.fonts.size()), uint32_t(sys.arts.size()), entry.spans, entry.spanProblems);
+  chainIds.clear();
+  entry.chainFonts.clear();
+  chainOf(sys, entry, font, chainIds);  // chain 0: the item's font
+  std::vector<LayoutSpan> spans;
+  layoutSpans(sys, entry, in.baseSize, chainIds, spans);
+  std::vector<std::vector<LayoutFont>> chains(chainIds.size());
+  std::vector<std::span<const LayoutFont>> views;
+  for (size_t k = 0; k < chainIds.size(); ++k) {
+    for (uint32_t id : chainIds[k]) chains[k].push_back({&sys.fonts[id]->shaping});
+    views.push_back(chains[k]);
+  }
+  LayoutOptions options = base;
+  options.letterSpacingEm = in.paragraph.letterSpacingEm;
+  options.lineHeight = in.paragraph.lineHeight;
+  options.maxLines = in.paragraph.maxLines;
+  options.ellipsis = in.paragraph.ellipsis;
+  layoutRichParagraphs(views, spans, utf8, options, entry.layout);
+  for (const LayoutLine& L : entry.layout.lines) {
+    decorateLine(sys, entry, chainIds, L, kUnderline);
+    decorateLine(sys, entry, chainIds, L, kStrikethrough);
+  }
+}
+
+uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, std::vector<RichRun>& out) {
+  out.clear();
+  const uint32_t firstRun = uint32_t(sys.runs.size());
+  const size_t firstCharacter = sys.characters.size();
+  size_t runStart = firstCharacter;
+  bool glyphRun = false;  // the last run holds glyphs (not an icon's shape)
+  double scale = 0;
+  const float* color = nullptr;
+  const auto& glyphs = cl.layout.glyphs;
+  for (size_t i = 0; i < glyphs.size(); ++i) {
+    const GlyphPlacement& g = glyphs[i];
+    const TextSpan* s = g.span < cl.spans.size() ? &cl.spans[g.span].span : nullptr;
+    const float* c = s && s->hasColor ? s->color : nullptr;
+    if (g.icon) {
+      if (s && s->icon.valid()) appendIcon(sys, g, *s, firstRun, out);
+      glyphRun = false;
+      continue;
+    }
+    if (!glyphRun || g.scale != scale || (c != color && (!c || !color || !std::equal(c, c + 4, color)))) {
+      joinRunCharacters(sys, runStart);
+      runStart = sys.characters.size();
+      RichRun& r = out.emplace_back();
+      r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(g.scale), float(g.scale), 1.0f));
+      r.hasColor = c != nullptr;
+      if (c) std::copy(c, c + 4, r.color);
+      glyphRun = true, scale = g.scale, color = c;
+    }
+    sys.characters.push_back(
+        {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size() - 1)});
+  }
+  joinRunCharacters(sys, runStart);
+  for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
+  for (const DecorationRect& d : cl.decorations) {
+    const uint32_t square = decorationGlyph(sys);
+    RichRun& r = out.emplace_back();
+    r.local = glm::translate(glm::mat4(1.0f), glm::vec3(float(d.x0), float(d.y0), 0.0f));
+    r.local = glm::scale(r.local, glm::vec3(float(d.x1 - d.x0), float(d.y1 - d.y0), 1.0f));
+    const TextSpan& s = cl.spans[d.span].span;
+    r.hasColor = s.hasColor;
+    std::copy(s.color, s.color + 4, r.color);
+    r.layer = uint32_t(out.size() - 1);
+    sys.characters.push_back({{0, 0}, square, firstRun + uint32_t(out.size() - 1)});
+  }
+  uint64_t glyphlets = 0;
+  for (size_t i = firstCharacter; i < sys.characters.size(); ++i)
+    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
+  return glyphlets;
+}
+
+void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4], float alphaScale, bool linear,
+                  float layerStep) {
+  glm::mat4 m;
+  std::memcpy(&m[0][0], run.transform.m, sizeof(run.transform.m));
+  m = m * rich.local;
+  std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
+  run.color = premultipliedColor(rich.hasColor ? rich.color : itemColor, alphaScale, linear);
+  run.depth -= layerStep * float(rich.layer);  // steps are towards the near plane as stored (DepthSlices)
+}
+
+float richLayerStep(const std::vector<RichRun>& runs, float step) {
+  uint32_t layers = 0;
+  for (const RichRun& r : runs) layers = std::max(layers, r.layer);
+  return step / float(layers + 1);
+}
+
+void checkSpanProblems(const CachedLayout& cl, std::vector<InputProblem>& out) {
+  for (const SpanProblem& p : cl.spanProblems)
+    out.push_back({"spans", "spans[" + std::to_string(p.span) + "] at byte " + std::to_string(p.byte), p.what, false,
+                   p.byte, "drawn with the span repaired"});
+}
+
+namespace {
+
+// A variable font's instances for bold and italic (addSystemFontFamily): empty where it has no
+// such axis.
+void familyInstances(hb_face_t* face, std::string& bold, std::string& italic) {
+  hb_ot_var_axis_info_t axis;
+  if (hb_ot_var_find_axis_info(face, HB_TAG('w', 'g', 'h', 't'), &axis))
+    bold = "wght=" + std::to_string(std::clamp(700.0f, axis.min_value, axis.max_value));
+  if (hb_ot_var_find_axis_info(face, HB_TAG('i', 't', 'a', 'l'), &axis))
+    italic = "ital=" + std::to_string(std::clamp(1.0f, axis.min_value, axis.max_value));
+  else if (hb_ot_var_find_axis_info(face, HB_TAG('s', 'l', 'n', 't'), &axis))  // negative: clockwise, italic
+    italic = "slnt=" +
+             std::to_string(std::abs(axis.min_value) >= std::abs(axis.max_value) ? axis.min_value : axis.max_value);
+}
+
+}  // namespace
+
+Expected<MarkupFonts> addSystemFontFamily(TextSystem& sys, const std::string& path, std::vector<FontId> fallbacks) {
+  MarkupFonts family;
+  auto add = [&](const std::string& instance, FontId& out) -> Status {
+    Expected<FontId> id = addSystemFont(sys, path, FontOptions{0, instance}, fallbacks);
+    if (!id) return Error{id.error()};
+    out = *id;
+    return Ok{};
+  };
+  if (Status s = add("", family.regular); !s) return Error{s.error()};
+  std::string bold, italic;
+  familyInstances(sys.fonts[family.regular.index]->shaping.face, bold, italic);
+  if (!bold.empty())
+    if (Status s = add(bold, family.bold); !s) return Error{s.error()};
+  if (!italic.empty())
+    if (Status s = add(italic, family.italic); !s) return Error{s.error()};
+  if (!bold.empty() && !italic.empty())
+    if (Status s = add(bold + "," + italic, family.boldItalic); !s) return Error{s.error()};
+  return family;
+}
+
+}  // namespace meshtext
