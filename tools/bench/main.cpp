@@ -617,146 +617,146 @@ int main(int argc, char** argv) {
   if (args.scene == "labels") fixedScene = buildLabelScene(corpus, args.width, args.height, emptyGlyph);
   if (args.scene != "wrap") ns = {fixedScene.characters.size()};
   std::vector<std::pair<uint32_t, uint32_t>> darkBases;  // --darken: (ppem, slot base)
-  std::vector<bool> variants;                            // --colors: per-character colour or not
-  if (args.colors != "character") variants.push_back(false);
-  if (args.colors != "line") variants.push_back(true);
-  for (bool perCharacter : variants)
-    for (uint64_t n : ns) {
-      Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
-                                         : fixedScene;
-      if (perCharacter) colorEveryCharacter(scene);
-      if (args.darken) {
-        darkenScene(scene, tables, slot, distinct, darkBases);
-        syncGlyphTables(ctx, gpuTables, tables);
-        std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
-      }
-      if (args.paths.find('a') != std::string::npos) {
-        // What (a) launches (nothing is culled: the scene lies in the canvas).
-        const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
-        std::fprintf(stderr, "[a %llu] glyphlets %llu, mesh workgroups %llu, triangles %llu\n", (unsigned long long)n,
-                     (unsigned long long)expectedGlyphlets(tables, scene.characters),
-                     (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
-                     (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
-      }
-      for (char p : args.paths) {
-        Result r;
-        r.path = p;
-        r.n = n;
-        r.perCharacterColor = perCharacter;
-        if (p == 'b' && n > args.bMaxN) {
-          r.skipped = true;
-          r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (up to " + std::to_string(3 * n) +
-                   " draws)";
-          results.push_back(r);
-          std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
-          continue;
-        }
-        FrameRing ring = createFrameRing(ctx, ringSize);
-        std::vector<double> gpu, pass, cpu, build, record, submit, wall;
-        std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
-        auto last = std::chrono::steady_clock::now(), measuring = last;
-        for (uint32_t f = 0;; ++f) {
-          if (f == args.warmup) measuring = std::chrono::steady_clock::now();
-          if (f >= args.warmup + args.frames) {
-            const double spent = msSince(measuring);
-            if (spent >= args.minMs || f >= args.warmup + kMaxFrames) {
-              r.measuredMs = spent;
-              break;
-            }
-          }
-          gpu.push_back(-1);
-          pass.push_back(-1);
-          const uint32_t slotIndex = ring.current;
-          Frame& frame = beginFrame(ctx, ring);
-          // Frame interval in the steady state: beginFrame waits for the slot's previous
-          // submission, so this is max(CPU, GPU) when pipelined.
-          const auto now = std::chrono::steady_clock::now();
-          if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
-          last = now;
-          if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
-            pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
-            gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
-          }
-          slotFrame[slotIndex] = f;
-          const auto t0 = std::chrono::steady_clock::now();
-          // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
-          const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
-          beginRendering(ctx, frame.cmd, *target, ClearValues{});
-          const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
-          double b = 0;
-          uint32_t draws = 0;
-          const auto tb = std::chrono::steady_clock::now();
-          switch (p) {
-            case 'a':
-              // Building = copying characters and runs into the arena; the same call records
-              // its three commands (bind, push, draw), well under a microsecond.
-              draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
-                                      args.height);
-              b = msSince(tb);
-              break;
-            case 'b':
-              // Nothing to build: every character is push constants + draws, all recording.
-              draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
-              break;
-            case 'c': {
-              const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
-              b = msSince(tb);
-              draws = recordIndirect(ctx, frame.cmd, indirect, fr);
-              break;
-            }
-            default: {
-              const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
-              b = msSince(tb);
-              draws = recordAtlas(ctx, frame.cmd, atlas, fr);
-            }
-          }
-          endGpuRegion(ctx, frame, region);
-          endRendering(ctx, frame.cmd, *target);
-          endGpuRegion(ctx, frame, passRegion);
-          const double beforeSubmit = msSince(t0);
-          submitFrame(ctx, ring, frame);
-          build.push_back(b);
-          record.push_back(beforeSubmit - b);  // the path's commands + begin/end rendering + timestamps
-          submit.push_back(frame.cpuSubmitMs);
-          cpu.push_back(beforeSubmit + frame.cpuSubmitMs);
-          r.draws = draws;
-        }
-        waitFrames(ctx, ring);
-        for (uint32_t s = 0; s < ringSize; ++s)
-          if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
-            pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
-            gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
-          }
-        destroyFrameRing(ctx, ring);
-        auto measured = [&](const std::vector<double>& v) {
-          std::vector<double> out;
-          for (size_t f = args.warmup; f < v.size(); ++f)
-            if (v[f] >= 0) out.push_back(v[f]);
-          return out;
-        };
-        r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
-        r.gpu = stats(measured(gpu));
-        r.pass = stats(measured(pass));
-        r.cpu = stats(measured(cpu));
-        r.build = stats(measured(build));
-        r.record = stats(measured(record));
-        r.submit = stats(measured(submit));
-        r.wall = stats(wall);
-        r.frameMs = std::max(r.cpu.median, r.gpu.median);
-        r.glyphBytes = p == 'a'   ? gpuTables.bytes()
-                       : p == 'b' ? baseline.vertices.size + baseline.indices.size
-                       : p == 'c' ? indirect.bytes()
-                                  : atlas.bytes();
-        results.push_back(r);
-        std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
-                     r.gpu.median, r.cpu.median, r.frames);
-        if (p == 'a' && args.views > 1)
-          std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
-                      "draws %u\n",
-                      (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
-                      r.build.median / args.views, r.draws);
-      }
+  std::vector<std::pair<bool, uint64_t>> measure;        // (--colors: a colour per character, N)
+  for (bool perCharacter : {false, true})
+    if (args.colors == "both" || perCharacter == (args.colors == "character"))
+      for (uint64_t n : ns) measure.push_back({perCharacter, n});
+  for (auto [perCharacter, n] : measure) {
+    Scene scene = args.scene == "wrap" ? buildScene(corpus, n, args.sizes, args.width, args.height, emptyGlyph)
+                                       : fixedScene;
+    if (perCharacter) colorEveryCharacter(scene);
+    if (args.darken) {
+      darkenScene(scene, tables, slot, distinct, darkBases);
+      syncGlyphTables(ctx, gpuTables, tables);
+      std::fprintf(stderr, "[a %llu] stem darkening: %zu darkened sizes\n", (unsigned long long)n, darkBases.size());
     }
+    if (args.paths.find('a') != std::string::npos) {
+      // What (a) launches (nothing is culled: the scene lies in the canvas).
+      const std::vector<uint8_t> drawn = expectedDrawn(tables, scene.characters, scene.runs, args.width, args.height);
+      std::fprintf(stderr, "[a %llu] glyphlets %llu, mesh workgroups %llu, triangles %llu\n", (unsigned long long)n,
+                   (unsigned long long)expectedGlyphlets(tables, scene.characters),
+                   (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
+                   (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
+    }
+    for (char p : args.paths) {
+      Result r;
+      r.path = p;
+      r.n = n;
+      r.perCharacterColor = perCharacter;
+      if (p == 'b' && n > args.bMaxN) {
+        r.skipped = true;
+        r.note = "skipped: N > --b-max-n " + std::to_string(args.bMaxN) + " (up to " + std::to_string(3 * n) +
+                 " draws)";
+        results.push_back(r);
+        std::fprintf(stderr, "[%c %llu] %s\n", p, (unsigned long long)n, r.note.c_str());
+        continue;
+      }
+      FrameRing ring = createFrameRing(ctx, ringSize);
+      std::vector<double> gpu, pass, cpu, build, record, submit, wall;
+      std::vector<uint32_t> slotFrame(ringSize, UINT32_MAX);
+      auto last = std::chrono::steady_clock::now(), measuring = last;
+      for (uint32_t f = 0;; ++f) {
+        if (f == args.warmup) measuring = std::chrono::steady_clock::now();
+        if (f >= args.warmup + args.frames) {
+          const double spent = msSince(measuring);
+          if (spent >= args.minMs || f >= args.warmup + kMaxFrames) {
+            r.measuredMs = spent;
+            break;
+          }
+        }
+        gpu.push_back(-1);
+        pass.push_back(-1);
+        const uint32_t slotIndex = ring.current;
+        Frame& frame = beginFrame(ctx, ring);
+        // Frame interval in the steady state: beginFrame waits for the slot's previous
+        // submission, so this is max(CPU, GPU) when pipelined.
+        const auto now = std::chrono::steady_clock::now();
+        if (f > args.warmup) wall.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+        if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
+          pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
+          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
+        }
+        slotFrame[slotIndex] = f;
+        const auto t0 = std::chrono::steady_clock::now();
+        // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
+        const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
+        beginRendering(ctx, frame.cmd, *target, ClearValues{});
+        const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
+        double b = 0;
+        uint32_t draws = 0;
+        const auto tb = std::chrono::steady_clock::now();
+        switch (p) {
+          case 'a':
+            // Building = copying characters and runs into the arena; the same call records
+            // its three commands (bind, push, draw), well under a microsecond.
+            draws = recordMeshViews(ctx, frame, mesh, gpuTables, scene.characters, scene.runs, args.views, args.width,
+                                    args.height);
+            b = msSince(tb);
+            break;
+          case 'b':
+            // Nothing to build: every character is push constants + draws, all recording.
+            draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
+            break;
+          case 'c': {
+            const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
+            b = msSince(tb);
+            draws = recordIndirect(ctx, frame.cmd, indirect, fr);
+            break;
+          }
+          default: {
+            const AtlasFrame fr = buildAtlasFrame(ctx, frame, atlas, scene.characters, scene.runs, scene.runSlots);
+            b = msSince(tb);
+            draws = recordAtlas(ctx, frame.cmd, atlas, fr);
+          }
+        }
+        endGpuRegion(ctx, frame, region);
+        endRendering(ctx, frame.cmd, *target);
+        endGpuRegion(ctx, frame, passRegion);
+        const double beforeSubmit = msSince(t0);
+        submitFrame(ctx, ring, frame);
+        build.push_back(b);
+        record.push_back(beforeSubmit - b);  // the path's commands + begin/end rendering + timestamps
+        submit.push_back(frame.cpuSubmitMs);
+        cpu.push_back(beforeSubmit + frame.cpuSubmitMs);
+        r.draws = draws;
+      }
+      waitFrames(ctx, ring);
+      for (uint32_t s = 0; s < ringSize; ++s)
+        if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
+          pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
+          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
+        }
+      destroyFrameRing(ctx, ring);
+      auto measured = [&](const std::vector<double>& v) {
+        std::vector<double> out;
+        for (size_t f = args.warmup; f < v.size(); ++f)
+          if (v[f] >= 0) out.push_back(v[f]);
+        return out;
+      };
+      r.frames = uint32_t(cpu.size() - std::min<size_t>(cpu.size(), args.warmup));
+      r.gpu = stats(measured(gpu));
+      r.pass = stats(measured(pass));
+      r.cpu = stats(measured(cpu));
+      r.build = stats(measured(build));
+      r.record = stats(measured(record));
+      r.submit = stats(measured(submit));
+      r.wall = stats(wall);
+      r.frameMs = std::max(r.cpu.median, r.gpu.median);
+      r.glyphBytes = p == 'a'   ? gpuTables.bytes()
+                     : p == 'b' ? baseline.vertices.size + baseline.indices.size
+                     : p == 'c' ? indirect.bytes()
+                                : atlas.bytes();
+      results.push_back(r);
+      std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
+                   r.gpu.median, r.cpu.median, r.frames);
+      if (p == 'a' && args.views > 1)
+        std::printf("[views] (a) N=%llu views=%u: gpu %.3f ms (%.3f per view), build %.3f ms (%.3f per view), "
+                    "draws %u\n",
+                    (unsigned long long)n, args.views, r.gpu.median, r.gpu.median / args.views, r.build.median,
+                    r.build.median / args.views, r.draws);
+    }
+  }
 
   const bool validationFailed = ctx.validation && ctx.validation->count > 0;
 
