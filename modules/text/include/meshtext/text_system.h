@@ -28,11 +28,11 @@ namespace meshtext {
 // Every frame the text system gathers every Text (HUD) and Label3D (world) component into
 // the per-frame character and run buffers and records the single text draw: world labels
 // reach the GPU through the run transform (view-projection x label placement), the same path
-// as HUD text. Shaping and layout are cached per (string, font, wrap width, alignment): an
-// unchanged component costs no shaping. The system remembers, per entity, which cached layout
-// a component used last (checked against its string, font, wrap and alignment), so nothing
-// of the system lives in the components. Rich text (spans of other colours, fonts and sizes,
-// the paragraph style): meshtext/rich_text.h; FontId is declared there.
+// as HUD text. Shaping and layout are cached per (string, font, wrap width, alignment, spans,
+// paragraph style): an unchanged component costs no shaping. The system remembers, per
+// entity, which cached layout a component used last (checked against all of these), so
+// nothing of the system lives in the components. Rich text (spans of other colours, fonts
+// and sizes, the paragraph style): meshtext/rich_text.h; FontId is declared there.
 
 enum class TextAnchor : uint8_t { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
 
