@@ -50,6 +50,7 @@ find_package(glm REQUIRED)        # libglm-dev: glm::glm
 find_package(glfw3 3.3 REQUIRED)  # libglfw3-dev: glfw
 find_package(TinyGLTF REQUIRED)   # libtinygltf-dev: TinyGLTF::TinyGLTF (the library holds the implementation)
 find_package(tinyxml2 REQUIRED)   # libtinyxml2-dev: tinyxml2::tinyxml2 (SVG import)
+find_package(Threads REQUIRED)   # the glyph worker (std::thread)
 add_subdirectory(third_party)
 add_subdirectory(engine)          # meshtext::engine
 add_subdirectory(scene)           # meshtext::scene (glTF, scene renderer, window, textures)

@@ -66,6 +66,7 @@ meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_eviction SOURCES system/test_glyph_eviction.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_glyph_worker SOURCES system/test_glyph_worker.cpp LABELS gpu sanitize-ci)
 # The engine's own instance, device and command buffers, made with libvulkan's prototypes (a
 # second instance in the process: not in sanitize-ci until it has run under ASan and LSan).
 meshtext_test(test_external_vulkan SOURCES system/test_external_vulkan.cpp LABELS gpu)

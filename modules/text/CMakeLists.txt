@@ -35,6 +35,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/text_system.cpp
   src/system/glyph_budget.cpp
   src/system/glyph_eviction.cpp
+  src/system/glyph_worker.cpp
   src/system/item_state.cpp
   src/system/registry_items.cpp
   src/system/views.cpp
@@ -50,7 +51,7 @@ target_include_directories(meshtext_text PUBLIC
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
 target_link_libraries(meshtext_text PUBLIC meshtext::engine meshtext::harfbuzz
-  PRIVATE Freetype::Freetype CGAL::CGAL PkgConfig::FRIBIDI PkgConfig::UNIBREAK tinyxml2::tinyxml2)
+  PRIVATE Freetype::Freetype CGAL::CGAL PkgConfig::FRIBIDI PkgConfig::UNIBREAK tinyxml2::tinyxml2 Threads::Threads)
 target_compile_definitions(meshtext_text PRIVATE VK_NO_PROTOTYPES)  # Vulkan through ctx.vk only
 
 # The text pipeline: task + mesh + fragment, in both barycentric paths and both AA modes;

@@ -13,10 +13,12 @@
 //   meshtext-textbench --budget B [--labels N] [--font FILE]
 //   meshtext-textbench --help    (kUsage: every option, its value and default)
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../cpu_time.h"
@@ -32,7 +34,7 @@ constexpr const char* kUsage =
     "usage: meshtext-textbench [--labels N] [--frames F] [--views V] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
-    "       meshtext-textbench --budget B [--labels N] [--font FILE]\n"
+    "       meshtext-textbench --budget B [--worker] [--labels N] [--font FILE]\n"
     "       meshtext-textbench --table-budget MIB [--labels N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
     "for N world labels of about 10 characters with the camera moving, (1) strings unchanged and (2) every string\n"
@@ -46,7 +48,8 @@ constexpr const char* kUsage =
     "building each path's spans alone.\n"
     "With --budget B: one HUD text of N distinct CJK ideographs (from U+4E00; --font a CJK font) shown at once,\n"
     "frames until every glyph is built, with a glyph budget of B a frame (0: none); prints the frames, the\n"
-    "slowest and the total prepareText CPU ms and the glyph tables' bytes.\n"
+    "slowest and the total prepareText CPU ms and the glyph tables' bytes; with --worker the glyph worker builds\n"
+    "them while frames come at 60 Hz, and the wall time until the text is whole is printed too.\n"
     "With --table-budget MIB: 8 HUD texts of N distinct CJK ideographs each (--font a CJK font), one a frame, four\n"
     "rounds, without a glyph-table budget and with one of MIB MiB; prints the tables' peak and final size, glyphs\n"
     "built and dropped, compactions, and the median and slowest prepareText CPU ms.\n"
@@ -57,7 +60,9 @@ constexpr const char* kUsage =
     "                then for all V, and the line after it the cost per view past the first (default 1)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --items       the Registry feeder against item spans\n"
-    "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget)\n"
+    "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget, or with --worker none on the\n"
+    "                frame's thread)\n"
+    "  --worker      --budget: the glyph worker builds what the frames leave, frames at 60 Hz\n"
     "  --table-budget MIB  the glyph-table budget benchmark, MIB MiB (at least 1)\n"
     "  --max N       --paragraph: the longest paragraph, characters (default 1000000)\n"
     "  --font FILE   the labels' font (default /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)\n"
@@ -208,8 +213,8 @@ int itemsBench(const Context& ctx, TextSystem& registrySys, TextSystem& itemSys,
 }
 
 // The glyph budget benchmark (--budget): frames until a text of n new glyphs is whole.
-int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, uint32_t budget) {
-  if (budget) setGlyphBuildBudget(sys, budget);
+int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, uint32_t budget, bool worker) {
+  if (budget || !worker) setGlyphBuildBudget(sys, budget ? budget : UINT32_MAX);
   std::string text;
   for (uint32_t c = 0x4E00; c < 0x4E00 + n; ++c) {  // UTF-8 of a 3-byte code point
     text += char(0xE0 | (c >> 12));
@@ -225,18 +230,24 @@ int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, ui
   view.height = 1080;
   double slowest = 0, total = 0;
   uint32_t frames = 0;
+  const auto wallStart = std::chrono::steady_clock::now();
   do {
+    // With the worker, frames come at 60 Hz (the worker's time is what they wait for).
+    if (worker && frames > 0) std::this_thread::sleep_for(std::chrono::microseconds(16667));
     const double start = cpuSeconds();
     prepareText(ctx, sys, TextFrameItems{std::span(&item, 1), {}, {}, {}}, view);
     const double ms = (cpuSeconds() - start) * 1e3;
     slowest = std::max(slowest, ms), total += ms, frames++;
   } while (textStats(sys).glyphsWaiting > 0 && frames < 100000);
+  const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
   const GlyphTables& t = glyphTables(sys);
   const size_t bytes = t.entries.size() * sizeof(t.entries[0]) + t.glyphlets.size() * sizeof(t.glyphlets[0]) +
                        t.vertices.size() * sizeof(t.vertices[0]) + t.triangles.size() * sizeof(t.triangles[0]) +
                        t.bands.size() * sizeof(t.bands[0]) + t.curves.size() * sizeof(t.curves[0]);
-  std::printf("device: %s\nglyphs=%u budget=%u frames=%u slowest=%.1f ms total=%.1f ms tables=%.2f MiB\n",
-              ctx.properties.deviceName, n, budget, frames, slowest, total, double(bytes) / (1 << 20));
+  std::printf("device: %s\nglyphs=%u budget=%u worker=%s frames=%u slowest=%.1f ms total=%.1f ms (this thread's "
+              "CPU) wall=%.1f ms tables=%.2f MiB\n",
+              ctx.properties.deviceName, n, budget, worker ? "on" : "off", frames, slowest, total, wallMs,
+              double(bytes) / (1 << 20));
   return 0;
 }
 
@@ -294,7 +305,7 @@ int tableBudgetBench(const Context& ctx, const std::string& fontPath, uint32_t n
 
 int main(int argc, char** argv) {
   uint32_t labels = 10000, frames = 60, maxChars = 1000000, views = 1;
-  bool paragraph = false, items = false;
+  bool paragraph = false, items = false, worker = false;
   uint32_t budget = UINT32_MAX;  // --budget: UINT32_MAX when not given
   uint32_t tableBudget = 0;      // --table-budget: 0 when not given
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -305,6 +316,10 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
+    }
+    if (a == "--worker") {
+      worker = true;
+      continue;
     }
     if (a == "--paragraph" || a == "--items") {
       (a == "--items" ? items : paragraph) = true;
@@ -337,7 +352,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", ctx.error().c_str());
     return 1;
   }
-  auto sys = createTextSystem(**ctx, TextPipelineDesc{});
+  auto sys = createTextSystem(**ctx, TextPipelineDesc{}, TextSystemOptions{.glyphWorker = worker});
   if (!sys) {
     std::fprintf(stderr, "meshtext-textbench: %s\n", sys.error().c_str());
     return 1;
@@ -354,7 +369,7 @@ int main(int argc, char** argv) {
     return rc;
   }
   if (budget != UINT32_MAX) {
-    const int rc = budgetBench(**ctx, **sys, *fontId, labels, budget);
+    const int rc = budgetBench(**ctx, **sys, *fontId, labels, budget, worker);
     destroyTextSystem(**ctx, **sys);
     destroyContext(**ctx);
     return rc;

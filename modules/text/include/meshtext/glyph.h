@@ -136,6 +136,11 @@ uint32_t glyphForCodepoint(const Font& font, char32_t codepoint);
 // The font file's bytes (kept by the Font for its whole life), e.g. for HarfBuzz.
 std::span<const uint8_t> fontBytes(const Font& font);
 
+// The same font (face, instance) with a FreeType face of its own over the same bytes (not
+// copied; the first Font's bytes live as long as either): one per thread that builds glyphs.
+// Opened on the calling thread; errors are loadFont's.
+Expected<Font> reopenFont(const Font& font);
+
 // Unhinted metrics in font units (y up): advance, bearings from the glyph origin, exact bounds
 // of the outline (curve extrema, FT_Outline_Get_BBox). Empty glyphs have zero bounds.
 struct GlyphMetrics {

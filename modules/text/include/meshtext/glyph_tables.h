@@ -97,6 +97,14 @@ struct GlyphBuildError {
   uint32_t glyphId;
   std::string message;  // names the font and the glyph
 };
+// One glyph of a slot built (loaded, darkened, resolved, split) without touching the tables:
+// pure, so any thread may call it with a Font of its own (reopenFont). Errors name the glyph.
+Expected<GlyphletMesh> buildSlotGlyph(const Font& font, const MeshOptions& options, double darken, uint32_t id);
+// Puts a glyph built by buildSlotGlyph into the tables (its entry rewritten, state 1), or, for
+// an error, the font's .notdef in its place (state 2, reported in `errors`, may be null).
+// Nothing happens to a glyph built or failed meanwhile. True when the glyph went in.
+bool installGlyph(GlyphTables& tables, FontSlot& slot, uint32_t id, const Expected<GlyphletMesh>& glyph,
+                  std::vector<GlyphBuildError>* errors);
 // Builds the listed glyphs not built yet (state 0 or 3). A glyph that cannot be loaded or resolved shows
 // the font's .notdef (glyph 0) instead, and is reported once in `errors` (may be null).
 // Returns how many glyphs were built by this call.

@@ -107,6 +107,7 @@ struct TextStats {
   // Glyphs the frame's text needs that wait for a later frame's glyph budget (drawn as nothing
   // until built; setGlyphBuildBudget).
   uint32_t glyphsWaiting = 0;
+  uint32_t glyphsFromWorker = 0;  // built by the glyph worker, installed by this frame
   // The glyph tables (setGlyphTableBudget): their bytes after this frame, glyphs dropped this
   // frame to stay under the budget, and whether the frame's own glyphs alone exceed it.
   size_t glyphTableBytes = 0;
@@ -182,6 +183,9 @@ enum class GlyphUploads : uint8_t {
 };
 struct TextSystemOptions {
   GlyphUploads glyphUploads = GlyphUploads::OneShot;
+  // A thread of the system's own builds the glyphs that frames leave over ("Glyph building"):
+  // the glyph budget starts at 0, so frames build nothing themselves.
+  bool glyphWorker = false;
 };
 
 // `pipeline` fixes the target the text is drawn into: colour and depth formats, sample count,
@@ -212,9 +216,12 @@ bool stemDarkening(const TextSystem& system);
 // A TextSystem is used by one thread at a time: no two calls that take the same system
 // (prepareText, recordTextSystem, measureText, prewarm*, addSystem*, the inspection calls) may
 // overlap. Two systems share nothing but the Context, whose queue Vulkan requires to be used by
-// one thread at a time (vkQueueSubmit, vkQueueWaitIdle: the glyph-table upload submits). The
-// text system starts no thread of its own: glyphs are built on the thread that calls
-// prepareText, measureText or prewarm* (docs/DESIGN.md §7).
+// one thread at a time (vkQueueSubmit, vkQueueWaitIdle: the glyph-table upload submits).
+// Glyphs are built on the thread that calls prepareText, measureText or prewarm*, and, with
+// TextSystemOptions::glyphWorker, on the system's own worker thread, which reads only the
+// fonts' bytes (through FreeType faces of its own, reopenFont) and never the tables, the GPU
+// or the queue: it runs while the engine's thread prepares and records frames, and
+// destroyTextSystem stops it (docs/DESIGN.md §7).
 
 // ---- Glyph building (system/glyph_budget.cpp) ---------------------------------------------
 //
@@ -227,6 +234,10 @@ bool stemDarkening(const TextSystem& system);
 // TextStats::glyphsWaiting counts the glyphs) and draws itself from the frame that builds it;
 // it never shows another glyph. prewarmText / prewarmFont build ahead of time (a loading
 // screen), whatever the budget; the next prepareText uploads what they built.
+// With the glyph worker (TextSystemOptions::glyphWorker; the budget then starts at 0) the
+// glyphs past the frame's budget go to the worker instead of waiting for later frames: each
+// prepareText installs those it has finished (TextStats::glyphsFromWorker) and draws them from
+// that frame on; glyphsWaiting counts those still on it.
 void setGlyphBuildBudget(TextSystem& system, uint32_t glyphsPerFrame);  // UINT32_MAX: no budget
 // Builds every glyph `utf8` needs in `font` as the text system lays it out (fallback fonts
 // included; wrapping and alignment change no glyph); returns how many were built. An Error

@@ -33,7 +33,10 @@ struct FontFace {
   FT_Library library = nullptr;
   FT_Face face = nullptr;
   std::vector<uint8_t> bytes;  // memory fonts: FreeType reads from here for the face's life
-  double scale = 1;            // FreeType coordinates -> font units
+  // reopenFont: the face whose bytes FreeType reads (kept alive by this one); bytes is empty.
+  std::shared_ptr<const FontFace> bytesOwner;
+  FontOptions options;  // what it was opened with
+  double scale = 1;     // FreeType coordinates -> font units
   FT_Int32 loadFlags = 0;
   ~FontFace() {
     if (face) FT_Done_Face(face);
@@ -159,13 +162,16 @@ Status applyInstance(FontFace& f, const std::string& instance, const std::string
   return Error{name + ": no named instance '" + instance + "' (the font has: " + known + ")"};
 }
 
+const std::vector<uint8_t>& faceBytes(const FontFace& f) { return f.bytesOwner ? f.bytesOwner->bytes : f.bytes; }
+
 Expected<Font> openFace(std::shared_ptr<FontFace> f, const std::string& path, const FontOptions& options,
                         const std::string& name) {
+  f->options = options;
   if (FT_Error e = FT_Init_FreeType(&f->library))
     return Error{name + ": FreeType initialisation failed: " + ftError(e)};
   FT_Error e = f->bytes.empty() && !path.empty()
                    ? FT_New_Face(f->library, path.c_str(), FT_Long(options.faceIndex), &f->face)
-                   : FT_New_Memory_Face(f->library, f->bytes.data(), FT_Long(f->bytes.size()),
+                   : FT_New_Memory_Face(f->library, faceBytes(*f).data(), FT_Long(faceBytes(*f).size()),
                                         FT_Long(options.faceIndex), &f->face);
   if (e) {
     f->face = nullptr;
@@ -229,7 +235,14 @@ Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
   return openFace(std::move(f), "", options, path);
 }
 
-std::span<const uint8_t> fontBytes(const Font& font) { return font.face->bytes; }
+std::span<const uint8_t> fontBytes(const Font& font) { return faceBytes(*font.face); }
+
+Expected<Font> reopenFont(const Font& font) {
+  assert(font.face && "reopenFont of a Font that was not loaded");
+  auto f = std::make_shared<FontFace>();
+  f->bytesOwner = font.face->bytesOwner ? font.face->bytesOwner : font.face;
+  return openFace(std::move(f), "", font.face->options, font.name);
+}
 
 Expected<Font> loadFontFromMemory(std::vector<uint8_t> bytes, const FontOptions& options, const std::string& name) {
   if (bytes.empty()) return Error{name + ": no font data (0 bytes)"};

@@ -32,43 +32,43 @@ FontSlot addDarkenedFont(GlyphTables& tables, const FontSlot& font, double stemW
   return slot;
 }
 
-namespace {
-Expected<GlyphletMesh> build(const FontSlot& slot, uint32_t id) {
-  Expected<GlyphOutline> outline = loadGlyphOutline(slot.font, id);
+Expected<GlyphletMesh> buildSlotGlyph(const Font& font, const MeshOptions& options, double darken, uint32_t id) {
+  Expected<GlyphOutline> outline = loadGlyphOutline(font, id);
   if (!outline) return Error{outline.error()};
-  if (slot.darken != 0) outline->outline = emboldenOutline(outline->outline, slot.darken, slot.darken);
-  Expected<GlyphMesh> mesh = buildGlyphMesh(outline->outline, slot.options);
+  if (darken != 0) outline->outline = emboldenOutline(outline->outline, darken, darken);
+  Expected<GlyphMesh> mesh = buildGlyphMesh(outline->outline, options);
   if (!mesh) {
-    const std::string darkened = slot.darken != 0 ? " darkened by " + std::to_string(slot.darken) + " units" : "";
-    return Error{slot.font.name + ": glyph " + std::to_string(id) + darkened + ": " + mesh.error()};
+    const std::string darkened = darken != 0 ? " darkened by " + std::to_string(darken) + " units" : "";
+    return Error{font.name + ": glyph " + std::to_string(id) + darkened + ": " + mesh.error()};
   }
   return buildGlyphlets(*mesh);
 }
-}  // namespace
+
+bool installGlyph(GlyphTables& tables, FontSlot& slot, uint32_t id, const Expected<GlyphletMesh>& glyph,
+                  std::vector<GlyphBuildError>* errors) {
+  if (id >= slot.state.size() || slot.state[id] == 1 || slot.state[id] == 2) return false;
+  if (glyph) {
+    setGlyphEntry(tables, slot.base + id, appendGlyphData(tables, glyph.value(), slot.font.unitsPerEm));
+    slot.state[id] = 1;
+    return true;
+  }
+  slot.state[id] = 2;
+  if (errors) errors->push_back({id, glyph.error()});
+  if (id != 0) {
+    // The visible fallback: the font's .notdef (glyph 0) in this glyph's place.
+    if (slot.state[0] != 1 && slot.state[0] != 2)
+      installGlyph(tables, slot, 0, buildSlotGlyph(slot.font, slot.options, slot.darken, 0), errors);
+    setGlyphEntry(tables, slot.base + id, tables.entries[slot.base]);
+  }
+  return false;
+}
 
 uint32_t buildGlyphs(GlyphTables& tables, FontSlot& slot, std::span<const uint32_t> glyphIds,
                      std::vector<GlyphBuildError>* errors) {
   uint32_t built = 0;
-  auto ensure = [&](uint32_t id) {
-    if (id >= slot.state.size() || slot.state[id] == 1 || slot.state[id] == 2) return;  // built or failed
-    Expected<GlyphletMesh> g = build(slot, id);
-    if (g) {
-      setGlyphEntry(tables, slot.base + id, appendGlyphData(tables, *g, slot.font.unitsPerEm));
-      slot.state[id] = 1;
-      built++;
-    } else {
-      slot.state[id] = 2;
-      if (errors) errors->push_back({id, g.error()});
-    }
-  };
   for (uint32_t id : glyphIds) {
-    ensure(id);
-    if (id < slot.state.size() && slot.state[id] == 2 && id != 0) {
-      // The visible fallback: the font's .notdef (glyph 0) in this glyph's place.
-      ensure(0);
-      const gpu::GpuGlyphEntry notdef = tables.entries[slot.base];
-      setGlyphEntry(tables, slot.base + id, notdef);
-    }
+    if (id >= slot.state.size() || slot.state[id] == 1 || slot.state[id] == 2) continue;  // built or failed
+    built += installGlyph(tables, slot, id, buildSlotGlyph(slot.font, slot.options, slot.darken, id), errors);
   }
   return built;
 }

@@ -23,7 +23,10 @@ bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> id
       continue;
     }
     all = false;
-    if (state == kGlyphNotBuilt) {
+    if (state != kGlyphNotBuilt) continue;  // waiting already
+    if (sys.worker) {
+      queueGlyph(sys, slot, id);
+    } else {
       slot.state[id] = kGlyphWaiting;
       b.waiting.push_back({&slot, id});
     }
@@ -37,6 +40,7 @@ void setGlyphBuildBudget(TextSystem& sys, uint32_t glyphsPerFrame) {
 }
 
 void startGlyphBudget(TextSystem& sys) {
+  collectWorkerGlyphs(sys);
   GlyphBudget& b = sys.glyphBudget;
   b.left = b.perFrame;
   // The glyphs waiting longest first; those built meanwhile (prewarm) are passed over.
@@ -56,7 +60,7 @@ void finishGlyphBudget(TextSystem& sys) {
   uint32_t waiting = 0;
   for (size_t i = b.next; i < b.waiting.size(); ++i)
     waiting += b.waiting[i].slot->state[b.waiting[i].id] == kGlyphWaiting;
-  sys.stats.glyphsWaiting = waiting;
+  sys.stats.glyphsWaiting = waiting + (sys.worker ? sys.worker->queued : 0);
 }
 
 }  // namespace meshtext

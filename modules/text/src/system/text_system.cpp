@@ -49,6 +49,27 @@ void joinLayoutGlyphs(TextSystem& sys, CachedLayout& entry) {
   for (const gpu::GpuCharacter& c : chars) entry.joinedGlyphs.push_back(c.glyph);
 }
 
+// A layout made while some of its glyphs waited (glyph budget, glyph worker): once they are all
+// built, its join variants and glyphlet count are made as for one that never waited.
+void completeLayout(TextSystem& sys, CachedLayout& cl) {
+  if (cl.complete) return;
+  thread_local std::vector<LayoutFont> chain;
+  thread_local std::vector<uint32_t> ids;
+  fontChain(sys, cl.font, chain, ids);
+  for (const GlyphPlacement& g : cl.layout.glyphs) {
+    const FontSlot& slot = sys.fonts[ids[g.font]]->slot;
+    if (g.glyphId < slot.state.size() &&
+        (slot.state[g.glyphId] == kGlyphNotBuilt || slot.state[g.glyphId] == kGlyphWaiting))
+      return;
+  }
+  cl.complete = true;
+  cl.joinedGlyphs.clear();
+  joinLayoutGlyphs(sys, cl);
+  cl.glyphlets = 0;
+  for (uint32_t g : cl.joinedGlyphs.empty() ? cl.globalGlyphs : cl.joinedGlyphs)
+    cl.glyphlets += sys.tables.entries[g].glyphletCount;
+}
+
 // The cached layout of a string; lays it out (and builds its glyphs) on a miss.
 CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, double wrapEm, TextAlign align) {
   std::string& key = sys.key;
@@ -61,6 +82,7 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   auto it = sys.cache.find(key);
   if (it != sys.cache.end()) {
     it->second.lastUsedFrame = sys.frame;
+    completeLayout(sys, it->second);
     return it->second;
   }
   thread_local std::vector<LayoutFont> chain;
@@ -110,6 +132,7 @@ const CachedLayout& itemLayout(TextSystem& sys, LayoutMemo& memo, const C& c, do
   if (m && memo.generation == sys.cacheGeneration && m->font.index == c.font.index && m->wrapEm == wrapEm &&
       m->align == align && m->utf8 == c.utf8) {
     m->lastUsedFrame = sys.frame;
+    completeLayout(sys, *m);
     return *m;
   }
   CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align);
@@ -194,10 +217,15 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   sys->depth = depthSlices(desc);
   sys->glyphUploads = options.glyphUploads;
+  if (options.glyphWorker) {
+    sys->glyphBudget.perFrame = sys->glyphBudget.left = 0;  // the frames build nothing themselves
+    startGlyphWorker(*sys);
+  }
   return sys;
 }
 
 void destroyTextSystem(const Context& ctx, TextSystem& sys) {
+  sys.worker.reset();        // stops and joins the glyph worker
   waitIdleForTeardown(ctx);  // frames in flight may still read the tables (also after a VulkanError)
   destroyTextPipeline(ctx, sys.pipeline);
   destroyGpuGlyphTables(ctx, sys.gpu);

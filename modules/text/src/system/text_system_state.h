@@ -1,9 +1,13 @@
 // Internal (not installed): the state behind the opaque TextSystem of meshtext/text_system.h.
 #pragma once
 
+#include <condition_variable>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -148,6 +152,32 @@ struct GlyphBudget {
   size_t next = 0;
 };
 
+// The glyph worker (glyph_worker.cpp): jobs and results under `mutex`; `faces` (the worker's
+// own FreeType faces, by the slot font's face) only on the worker's thread.
+struct GlyphJob {
+  FontSlot* slot;        // read by the worker: font (bytes, options), never changed
+  const FontFace* face;  // the key of the worker's own face
+  MeshOptions options;
+  double darken;
+  uint32_t id;
+};
+struct GlyphResult {
+  FontSlot* slot;
+  uint32_t id;
+  Expected<GlyphletMesh> glyph;
+};
+struct GlyphWorker {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<GlyphJob> jobs;
+  std::vector<GlyphResult> done, installing;
+  bool stop = false;
+  uint32_t queued = 0;  // jobs not yet installed (the system's thread only)
+  std::unordered_map<const FontFace*, Font> faces;
+  std::thread thread;
+  ~GlyphWorker();  // stops the thread (after the glyph it is building) and joins it
+};
+
 // The depth values of the text system's slices in the pipeline's convention (renderer.h,
 // "Depth conventions"; docs/DESIGN.md §2 "Depth slices"). Values are written as standard-Z
 // distances from the near plane (0 = near) and stored() maps them: 1 - d for reversed Z.
@@ -237,6 +267,7 @@ struct TextSystem {
   // frame that last drew it (kept only with a budget).
   size_t glyphTableBudget = SIZE_MAX;
   std::vector<uint32_t> lastDrawn;
+  std::unique_ptr<GlyphWorker> worker;         // TextSystemOptions::glyphWorker
   JoinVariants joins;                          // analytic pipelines: glyphs that overlap in a run
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
@@ -253,6 +284,13 @@ struct TextSystem {
   size_t firstHudRun = 0;
   FrameAddresses uploaded;
 };
+
+// ---- Glyph worker (glyph_worker.cpp) -----------------------------------------------------------
+void startGlyphWorker(TextSystem& sys);
+// Hands glyph `id` of `slot` (not built) to the worker: it waits (kGlyphWaiting) meanwhile.
+void queueGlyph(TextSystem& sys, FontSlot& slot, uint32_t id);
+// Installs what the worker has finished (TextStats::glyphsFromWorker).
+void collectWorkerGlyphs(TextSystem& sys);
 
 // ---- Glyph-table budget (glyph_eviction.cpp) ---------------------------------------------------
 // With a budget, records that this frame's characters draw their glyphs (for least recently
