@@ -71,6 +71,28 @@ void layoutGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::v
   }
 }
 
+// A layout made while some of its glyphs waited (glyph budget, glyph worker): once they are all
+// built, its join variants and glyphlet count are made as for one that never waited.
+void completeLayout(TextSystem& sys, CachedLayout& cl) {
+  if (cl.complete) return;
+  for (size_t i = 0; i < cl.layout.glyphs.size(); ++i) {
+    if (cl.layout.glyphs[i].icon) continue;
+    const uint32_t g = cl.globalGlyphs[i];
+    for (const auto& f : sys.fonts)
+      if (g >= f->slot.base && g - f->slot.base < f->slot.state.size()) {
+        const uint8_t state = f->slot.state[g - f->slot.base];
+        if (state == kGlyphNotBuilt || state == kGlyphWaiting) return;
+        break;
+      }
+  }
+  cl.complete = true;
+  cl.joinedGlyphs.clear();
+  if (!cl.rich) joinLayoutGlyphs(sys, cl);  // rich runs join per run (appendRichRuns)
+  cl.glyphlets = 0;
+  for (uint32_t g : cl.joinedGlyphs.empty() ? cl.globalGlyphs : cl.joinedGlyphs)
+    cl.glyphlets += sys.tables.entries[g].glyphletCount;
+}
+
 // The cached layout of a string; lays it out (and builds its glyphs) on a miss.
 CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, double wrapEm, TextAlign align,
                         const RichInput& rich = {}) {
@@ -85,6 +107,7 @@ CachedLayout& layoutFor(TextSystem& sys, FontId font, std::string_view utf8, dou
   auto it = sys.cache.find(key);
   if (it != sys.cache.end()) {
     it->second.lastUsedFrame = sys.frame;
+    completeLayout(sys, it->second);
     return it->second;
   }
   thread_local std::vector<LayoutFont> chain;
@@ -125,6 +148,7 @@ const CachedLayout& itemLayout(TextSystem& sys, LayoutMemo& memo, const C& c, do
   if (m && memo.generation == sys.cacheGeneration && m->font.index == c.font.index && m->wrapEm == wrapEm &&
       m->align == align && m->utf8 == c.utf8 && m->rich == !rich.plain() && (!m->rich || sameRichInput(*m, rich))) {
     m->lastUsedFrame = sys.frame;
+    completeLayout(sys, *m);
     return *m;
   }
   CachedLayout& l = layoutFor(sys, c.font, c.utf8, wrapEm, align, rich);
@@ -209,10 +233,15 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   sys->depth = depthSlices(desc);
   sys->glyphUploads = options.glyphUploads;
+  if (options.glyphWorker) {
+    sys->glyphBudget.perFrame = sys->glyphBudget.left = 0;  // the frames build nothing themselves
+    startGlyphWorker(*sys);
+  }
   return sys;
 }
 
 void destroyTextSystem(const Context& ctx, TextSystem& sys) {
+  sys.worker.reset();        // stops and joins the glyph worker
   waitIdleForTeardown(ctx);  // frames in flight may still read the tables (also after a VulkanError)
   destroyTextPipeline(ctx, sys.pipeline);
   destroyGpuGlyphTables(ctx, sys.gpu);
