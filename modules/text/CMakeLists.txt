@@ -40,7 +40,8 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/depth.cpp
   src/system/recording.cpp
   src/system/validate.cpp
-  src/system/darkening.cpp)
+  src/system/darkening.cpp
+  src/system/effects.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(meshtext_text PUBLIC

@@ -74,11 +74,31 @@ FreetypeFont::~FreetypeFont() {
 uint32_t FreetypeFont::unitsPerEm() const { return face ? face->units_per_EM : 0; }
 uint32_t FreetypeFont::glyphCount() const { return face ? uint32_t(face->num_glyphs) : 0; }
 
-bool freetypePair(FreetypeFont& f, uint32_t glyph, double strength, Pair& pair) {
-  if (!f.face || FT_Load_Glyph(f.face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) return false;
+namespace {
+// The glyph's outline, its points scaled by kSub; null as freetypePair's false.
+FT_Outline* loadScaled(FreetypeFont& f, uint32_t glyph) {
+  if (!f.face || FT_Load_Glyph(f.face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP))
+    return nullptr;
   FT_Outline& o = f.face->glyph->outline;
-  if (f.face->glyph->format != FT_GLYPH_FORMAT_OUTLINE || o.n_contours == 0) return false;
+  if (f.face->glyph->format != FT_GLYPH_FORMAT_OUTLINE || o.n_contours == 0) return nullptr;
   for (int i = 0; i < o.n_points; ++i) o.points[i].x *= FT_Pos(kSub), o.points[i].y *= FT_Pos(kSub);
+  return &o;
+}
+}  // namespace
+
+bool freetypeSheared(FreetypeFont& f, uint32_t glyph, double slant, Outline& out) {
+  FT_Outline* o = loadScaled(f, glyph);
+  if (!o) return false;
+  FT_Matrix shear{0x10000, FT_Fixed(std::lround(slant * 0x10000)), 0, 0x10000};  // xx, xy, yx, yy (16.16)
+  FT_Outline_Transform(o, &shear);
+  out = decompose(*o);
+  return true;
+}
+
+bool freetypePair(FreetypeFont& f, uint32_t glyph, double strength, Pair& pair) {
+  FT_Outline* p = loadScaled(f, glyph);
+  if (!p) return false;
+  FT_Outline& o = *p;
   pair.before = decompose(o);
   const FT_Pos s = FT_Pos(std::lround(strength * kSub));
   EXPECT_EQ(FT_Outline_EmboldenXY(&o, s, s), 0);

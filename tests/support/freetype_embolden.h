@@ -33,4 +33,8 @@ struct Pair {
 };
 bool freetypePair(FreetypeFont& font, uint32_t glyph, double strength, Pair& pair);
 
+// Glyph `glyph` unscaled and sheared by FT_Outline_Transform (x' = x + slant y), font units.
+// False as freetypePair.
+bool freetypeSheared(FreetypeFont& font, uint32_t glyph, double slant, Outline& out);
+
 }  // namespace meshtext::test

@@ -114,6 +114,19 @@ struct JoinVariants {
 // The glyph's resolved boundary as the tables hold it (each curve once, glyph-local font units).
 void glyphBoundary(const GlyphTables& tables, uint32_t globalIndex, std::vector<BoundaryCurve>& out);
 
+// A glyph placed in another glyph's local units: point = offset + scale * local.
+struct GlyphOperand {
+  uint32_t glyph = 0;  // global glyph index (built)
+  gpu::vec2 offset{0, 0};
+  float scale = 1;
+};
+// `glyph` minus the operands at their placements: the resolved boundary of the glyph plus each
+// operand's reversed, filled where the winding number is above 0 (FillRule::Positive), built
+// like any glyph. `overlapped` false where the operands' ink does not reach the glyph's (its
+// resolved area did not change). Join variants and outline rings (text effects) are made so.
+Expected<GlyphletMesh> glyphDifference(const GlyphTables& tables, uint32_t glyph, std::span<const GlyphOperand> minus,
+                                       bool& overlapped);
+
 // For `characters`, all of one run and in the run's order (pens in em of the run's space), the
 // glyph of each character that overlaps a glyph of the next MT_ANALYTIC_NEIGHBOURS characters is
 // replaced by its join variant (built on first use; the glyphs must be built). Returns the

@@ -18,6 +18,7 @@
 #include "meshtext/glyph.h"
 #include "meshtext/layout.h"
 #include "meshtext/renderer.h"
+#include "meshtext/text_effects.h"
 #include "meshtext/transforms.h"
 
 namespace meshtext {
@@ -74,6 +75,7 @@ struct TextFields {
   bool visible = true;
   int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)
   std::optional<ClipRectPx> clipPx;  // none: not clipped
+  TextEffects effects;               // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Text : TextFields {
   std::string utf8;
@@ -93,6 +95,7 @@ struct Label3DFields {
   bool hideFromBehind = false;             // world-oriented labels seen from behind: hide, else turn
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
+  TextEffects effects;  // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Label3D : Label3DFields {
   std::string utf8;

@@ -21,12 +21,7 @@ namespace meshtext {
 
 namespace {
 
-// A neighbour's glyph in the character's glyph-local units: point = offset + scale * local.
-struct Neighbour {
-  uint32_t glyph = 0;
-  gpu::vec2 offset{0, 0};
-  float scale = 1;
-};
+using Neighbour = GlyphOperand;
 
 bool hasInk(const gpu::GpuGlyphEntry& e) { return e.bandCount != 0 && e.bounds.z > e.bounds.x; }
 
@@ -58,10 +53,10 @@ Outline piecesOutline(const std::vector<BoundaryCurve>& curves) {
   return o;
 }
 
-// The difference glyph; `overlapped` false where the neighbours' ink does not reach the glyph's
-// (its resolved area did not change).
-Expected<GlyphletMesh> difference(const GlyphTables& tables, uint32_t glyph, std::span<const Neighbour> minus,
-                                  bool& overlapped) {
+}  // namespace
+
+Expected<GlyphletMesh> glyphDifference(const GlyphTables& tables, uint32_t glyph, std::span<const GlyphOperand> minus,
+                                       bool& overlapped) {
   thread_local std::vector<BoundaryCurve> curves;
   glyphBoundary(tables, glyph, curves);
   Outline o = piecesOutline(curves);
@@ -81,8 +76,6 @@ Expected<GlyphletMesh> difference(const GlyphTables& tables, uint32_t glyph, std
   overlapped = before - after > 1e-5 * before;
   return buildGlyphlets(*mesh);
 }
-
-}  // namespace
 
 void glyphBoundary(const GlyphTables& tables, uint32_t globalIndex, std::vector<BoundaryCurve>& out) {
   out.clear();
@@ -128,7 +121,7 @@ uint32_t applyJoinVariants(GlyphTables& tables, JoinVariants& variants, std::spa
     auto it = variants.byKey.find(key);
     if (it == variants.byKey.end()) {
       bool overlapped = false;
-      Expected<GlyphletMesh> g = difference(tables, ci.glyph, {minus, count}, overlapped);
+      Expected<GlyphletMesh> g = glyphDifference(tables, ci.glyph, {minus, count}, overlapped);
       uint32_t index = ci.glyph;
       if (!g) {
         variants.failed++;  // the plain glyph: the overlap counted twice, as without variants

@@ -423,11 +423,18 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   reportProblems(sys, TextComponent::Label3D, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
-  if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(sys.runs.size()), index, ax, ay});
-  // Darkened glyphs only at a known pixel size (constant screen size).
-  sys.stats.glyphlets +=
-      appendRunCharacters(sys, cl, label.constantScreenSize ? label.size : 0.0f, uint32_t(sys.runs.size()));
-  sys.runs.push_back(here ? labelRun(sys, label, pose, vb, ax, ay) : culledRun());
+  const size_t firstRun = sys.runs.size();
+  // Darkened glyphs only at a known pixel size (constant screen size). Effects: runs before
+  // the fill (effects.cpp), each a quarter of the depth bias farther.
+  const gpu::GpuRun fill = here ? labelRun(sys, label, pose, vb, ax, ay) : culledRun();
+  sys.stats.glyphlets += appendComponentRuns(sys, cl, label.effects, fill, pose.fade,
+                                             label.constantScreenSize ? label.size : 0.0f,
+                                             sys.depth.nearer(sys.depth.bias / 4));
+  for (size_t r = firstRun; r < sys.runs.size(); ++r) {
+    if (!here) sys.runs[r] = culledRun();
+    const EffectPass pass = passOfRun(label.effects, uint32_t(r - firstRun));
+    if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(r), index, ax, ay, pass});
+  }
 }
 
 // World art in its entity's XY plane; depth from the transform, each shape nudged nearer
@@ -533,7 +540,8 @@ void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> charac
 }
 
 // One HUD text as a run at `depth` (its slice).
-void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const TextItem& text, float depth) {
+void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const TextItem& text, const HudSlices& slices,
+                 size_t slice) {
   if (!text.visible || text.utf8.empty()) return;
   if (!checkText(sys, text, sys.problems)) return reportProblems(sys, TextComponent::Text, slot, sys.problems);
   const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
@@ -547,14 +555,16 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   float originY = float(text.positionPx[1] + ay * text.sizePx);
   if (text.snapBaseline) originY = std::round(originY);
   state.placement = {sys.frame, &cl, text.sizePx, originX, originY};
-  gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color, depth);
+  // The fill takes the last of the component's slices; effect runs the ones before it.
+  gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color,
+                           slices.depth(slice + effectRuns(text.effects)));
   run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
   clipRun(run, text.clipPx);
   const size_t firstCharacter = sys.characters.size();
-  sys.stats.glyphlets += appendRunCharacters(sys, cl, text.sizePx, uint32_t(sys.runs.size()));
-  if (text.snapBaseline)
-    snapBaselines(cl.layout, std::span(sys.characters).subspan(firstCharacter), originY, text.sizePx);
-  sys.runs.push_back(run);
+  sys.stats.glyphlets += appendComponentRuns(sys, cl, text.effects, run, 1.0f, text.sizePx, slices.step());
+  const size_t n = cl.layout.glyphs.size();  // each run of the component: n characters
+  for (size_t c = firstCharacter; text.snapBaseline && c < sys.characters.size(); c += n)
+    snapBaselines(cl.layout, std::span(sys.characters).subspan(c, n), originY, text.sizePx);
 }
 
 // HUD art and text in draw order, every run a depth slice of its own, each later one nearer.
@@ -564,7 +574,9 @@ void emitHud(TextSystem& sys, const TextFrameItems& items, const TextView& view)
   HudSlices slices{sys.depth};
   for (const HudItem& item : sys.hudOrder) {
     const ArtSlot* art = item.kind == kHudArt ? artFor(sys, items.arts[item.index].art) : nullptr;
-    slices.count += item.kind == kHudText ? 1 : art ? art->colors.size() : 0;
+    slices.count += item.kind == kHudText ? 1 + effectRuns(items.texts[item.index].effects)
+                    : art                 ? art->colors.size()
+                                          : 0;
   }
   const std::vector<uint32_t>& textSlots = sys.items[int(TextComponent::Text)].frameSlots;
   const std::vector<uint32_t>& artSlots = sys.items[int(TextComponent::VectorArt)].frameSlots;
@@ -572,7 +584,9 @@ void emitHud(TextSystem& sys, const TextFrameItems& items, const TextView& view)
   for (const HudItem& item : sys.hudOrder) {
     sys.stats.components++;
     if (item.kind == kHudText) {
-      emitHudText(sys, view, textSlots[item.index], items.texts[item.index], slices.depth(slice++));
+      const TextItem& text = items.texts[item.index];
+      emitHudText(sys, view, textSlots[item.index], text, slices, slice);
+      slice += 1 + effectRuns(text.effects);
       continue;
     }
     const ArtItem& a = items.arts[item.index];

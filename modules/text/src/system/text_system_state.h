@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "effects.h"
 #include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"
@@ -165,8 +166,9 @@ DepthSlices depthSlices(const TextPipelineDesc& desc);
 // What the views after the first need to place a run of their own (views.cpp).
 struct LabelSource {
   uint32_t run;
-  uint32_t item;  // its position in TextFrameItems::labels
-  double ax, ay;  // the layout's anchor point, em
+  uint32_t item;                       // its position in TextFrameItems::labels
+  double ax, ay;                       // the layout's anchor point, em
+  EffectPass pass = EffectPass::Fill;  // which of the label's runs (effects.h)
 };
 struct ArtSource {
   uint32_t firstRun, runCount;
@@ -192,6 +194,10 @@ bool labelPose(const LabelItem& label, const TextView& view, const ViewBasis& vb
 // The label's run in that view, its layout anchored at (ax, ay) em.
 gpu::GpuRun labelRun(const TextSystem& sys, const LabelItem& label, const LabelPose& pose, const ViewBasis& vb,
                      double ax, double ay);
+
+// The label's run of `pass` (effects.cpp), from its fill run in that view.
+gpu::GpuRun labelPassRun(const TextSystem& sys, const LabelItem& label, EffectPass pass, float fade,
+                         const gpu::GpuRun& fill);
 
 // Per-frame GPU addresses recordTextUploads left for recordTextDraw.
 struct FrameAddresses {
@@ -234,6 +240,7 @@ struct TextSystem {
   Darkening darkening;
   GlyphBudget glyphBudget;
   JoinVariants joins;                          // analytic pipelines: glyphs that overlap in a run
+  EffectState effects;                         // grown glyphs and outline rings (effects.cpp)
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
   // Depth conventions and how glyphs reach the GPU (createTextSystem).

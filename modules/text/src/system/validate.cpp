@@ -27,6 +27,11 @@ constexpr const char* kOffsetWorld[] = {"offsetWorld[0]", "offsetWorld[1]", "off
 constexpr const char* kWorldTranslation[] = {"Transform::world[3][0]", "Transform::world[3][1]",
                                              "Transform::world[3][2]"};
 constexpr const char* kTint[] = {"tint[0]", "tint[1]", "tint[2]", "tint[3]"};
+constexpr const char* kOutlineColor[] = {"effects.outlineColor[0]", "effects.outlineColor[1]",
+                                         "effects.outlineColor[2]", "effects.outlineColor[3]"};
+constexpr const char* kShadowColor[] = {"effects.shadowColor[0]", "effects.shadowColor[1]", "effects.shadowColor[2]",
+                                        "effects.shadowColor[3]"};
+constexpr const char* kShadowOffset[] = {"effects.shadowOffsetEm[0]", "effects.shadowOffsetEm[1]"};
 constexpr const char* kClipPx[] = {"clipPx.x0", "clipPx.y0", "clipPx.x1", "clipPx.y1"};
 
 template <size_t N>
@@ -68,6 +73,24 @@ void clip(const std::optional<ClipRectPx>& rect, std::vector<InputProblem>& out)
     out.push_back({"clipPx.x1", floatText(rect->x1), "must not be below clipPx.x0 = " + floatText(rect->x0)});
   if (rect->y1 < rect->y0)
     out.push_back({"clipPx.y1", floatText(rect->y1), "must not be below clipPx.y0 = " + floatText(rect->y0)});
+}
+
+// Text effects (meshtext/text_effects.h): finite colours and offsets, growths in
+// [0, kEffectMaxGrowthEm] together, a slant within [-1, 1] (45 degrees).
+void effects(const TextEffects& fx, std::vector<InputProblem>& out) {
+  finite(kOutlineColor, fx.outlineColor, out);
+  finite(kShadowColor, fx.shadowColor, out);
+  finite(kShadowOffset, fx.shadowOffsetEm, out);
+  const std::string most = " (at most " + floatText(float(kEffectMaxGrowthEm)) + " em with the other)";
+  if (!(std::isfinite(fx.outlineEm) && fx.outlineEm >= 0))
+    out.push_back({"effects.outlineEm", floatText(fx.outlineEm), "must be finite and not negative" + most});
+  if (!(std::isfinite(fx.boldEm) && fx.boldEm >= 0))
+    out.push_back({"effects.boldEm", floatText(fx.boldEm), "must be finite and not negative" + most});
+  else if (std::isfinite(fx.outlineEm) && double(fx.outlineEm) + fx.boldEm > kEffectMaxGrowthEm * (1 + 1e-6))
+    out.push_back({"effects.outlineEm", floatText(fx.outlineEm),
+                   "plus effects.boldEm = " + floatText(fx.boldEm) + " must be at most " +
+                       floatText(float(kEffectMaxGrowthEm)) + " em"});
+  if (!(std::abs(fx.slant) <= 1)) out.push_back({"effects.slant", floatText(fx.slant), "must be within [-1, 1]"});
 }
 
 // A world component's entity must have a Transform (an item its world matrix): it places the
@@ -146,6 +169,7 @@ bool checkText(const TextSystem& sys, const TextItem& text, std::vector<InputPro
   if (!(std::isfinite(text.wrapWidthPx) && text.wrapWidthPx >= 0))
     out.push_back({"wrapWidthPx", floatText(text.wrapWidthPx), "must be finite and not negative (0: no wrapping)"});
   clip(text.clipPx, out);
+  effects(text.effects, out);
   return drawable(out, first);
 }
 
@@ -158,6 +182,7 @@ bool checkLabel(const TextSystem& sys, const LabelItem& label, std::vector<Input
   finite(kColor, label.color, out);
   notNan("fadeStartMeters", label.fadeStartMeters, out);
   notNan("fadeEndMeters", label.fadeEndMeters, out);
+  effects(label.effects, out);
   return drawable(out, first);
 }
 

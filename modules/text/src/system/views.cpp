@@ -76,8 +76,10 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
     for (const LabelSource& source : sys.labelSources) {
       const LabelItem& label = items.labels[source.item];
       LabelPose pose;
-      runs[source.run] = labelPose(label, sys.views[v], vb, pose) ? labelRun(sys, label, pose, vb, source.ax, source.ay)
-                                                                  : culledRun();
+      runs[source.run] =
+          labelPose(label, sys.views[v], vb, pose)
+              ? labelPassRun(sys, label, source.pass, pose.fade, labelRun(sys, label, pose, vb, source.ax, source.ay))
+              : culledRun();
     }
     for (const ArtSource& source : sys.artSources)
       placeWorldArt(sys.depth, vb.viewProj * source.model, std::span(runs).subspan(source.firstRun, source.runCount));

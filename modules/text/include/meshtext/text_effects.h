@@ -1,0 +1,53 @@
+// meshtext text effects — outline, hard shadow, faux bold and slant of a Text or Label3D
+// (system/effects.cpp, docs/DESIGN.md §2 "Text effects"). Every effect is drawn from the glyph
+// outlines themselves, in the frame's one draw: an effect is a run of its own (its colour, its
+// transform, its depth slice), drawn before the text's own run, so it lies under the fill.
+//
+//   runs of one component, in draw order:   shadow   outline   fill
+//                                            (farthest slice ... nearest slice)
+//
+// Lengths are in em of the component's size (pixels per em for Text and constant-size labels,
+// metres per em otherwise), so an effect scales with the text and works under perspective.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace meshtext {
+
+// Grown glyphs (outline, faux bold) are built per (font, growth) with growths quantised to
+// steps of 1/256 em: at 64 px per em a step is 1/4 px. A growth is the distance every edge
+// of the glyph moves out (the outline's width, the bold strength per side).
+constexpr double kEffectStepEm = 1.0 / 256;
+// The largest growth (outline + bold), em: past half an em the grown glyphs of neighbouring
+// characters reach beyond the next four characters that overlaps are resolved against.
+constexpr double kEffectMaxGrowthEm = 0.25;
+// The steps of a growth (em), rounded to the nearest; 0 for none (or a growth below half a step).
+inline uint32_t effectSteps(double growthEm) {
+  return growthEm > 0 ? uint32_t(std::lround(std::fmin(growthEm, kEffectMaxGrowthEm) / kEffectStepEm)) : 0;
+}
+
+struct TextEffects {
+  // Outline: the glyphs grown by this width (every edge moved out by it), drawn under the
+  // fill in `outlineColor`. 0: none. At most kEffectMaxGrowthEm together with boldEm.
+  float outlineEm = 0;
+  float outlineColor[4] = {0, 0, 0, 1};  // sRGB, straight alpha
+  // Hard shadow: a copy of the text (outline included) moved by this offset, x right and y
+  // down as seen by the viewer (CSS text-shadow), in `shadowColor`, under everything else.
+  // shadowColor[3] = 0: none.
+  float shadowOffsetEm[2] = {0.05f, 0.05f};
+  float shadowColor[4] = {0, 0, 0, 0};  // sRGB, straight alpha
+  // Faux bold: the glyphs grown by this strength on every side (the fill of a family without
+  // a bold face), advances unchanged. 0: none.
+  float boldEm = 0;
+  // Faux slant: run-space shear x += slant * y (y up from the baseline), 0.2 ~ 11.3 degrees;
+  // advances unchanged, the ink leans right for slant > 0. 0: none.
+  float slant = 0;
+};
+
+inline bool hasOutline(const TextEffects& fx) { return effectSteps(fx.outlineEm) > 0; }
+inline bool hasShadow(const TextEffects& fx) { return fx.shadowColor[3] > 0; }
+// Runs a component with these effects draws besides its own: 0, 1 or 2.
+inline uint32_t effectRuns(const TextEffects& fx) { return uint32_t(hasOutline(fx)) + uint32_t(hasShadow(fx)); }
+
+}  // namespace meshtext

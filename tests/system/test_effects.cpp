@@ -1,0 +1,329 @@
+// Text effects (meshtext/text_effects.h) drawn by the text system, against FreeType:
+//  - outline and faux bold: each glyph grown by FT_Outline_EmboldenXY (FreeType's own
+//    emboldening, moved back by half its strength: FreeType grows up and right), rasterised by
+//    FreeType's exact-area coverage (areaCoverage, 16x: the union of overlapping glyphs);
+//  - slant: each glyph sheared by FT_Outline_Transform, rasterised the same way;
+//  - an opaque outline in another colour than the fill: the fill's channel is FreeType's
+//    coverage of the plain glyphs, the outline's that of the grown ones (no seam at the edge);
+//  - a translucent outlined text is never brighter than the grown union blended once;
+//  - a hard shadow: FreeType's coverage of the glyphs at the offset, under the fill;
+//  - the runs, their order and depths, one draw, and bad effect values reported.
+// Images go to build/test-output/effects_*.png.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "meshtext/reference.h"
+#include "meshtext/text.h"
+#include "support/coverage.h"
+#include "support/fonts.h"
+#include "support/freetype_embolden.h"
+#include "support/text_scene.h"
+#include "support/vk_test.h"
+
+namespace meshtext::test {
+namespace {
+
+constexpr uint32_t kW = 420, kH = 90;
+constexpr float kSize = 40;  // px per em
+const char* kString = "Hamburgefonstiv";
+
+// A glyph's outline for the reference, font units (false: the glyph has no contours).
+using GlyphOutlineFn = std::function<bool(uint32_t glyphId, Outline& out)>;
+
+Outline moved(const Outline& o, double dx, double dy) {
+  Outline r = o;
+  for (Contour& c : r.contours)
+    for (Segment& s : c.segments)
+      for (Vec2& p : s.p) p.x += dx, p.y += dy;
+  return r;
+}
+
+class EffectsTest : public VulkanTest {
+ protected:
+  void TearDown() override {
+    if (sys) destroyTextSystem(*ctx, *sys);
+    sys.reset();
+    VulkanTest::TearDown();
+  }
+  void make(AntiAliasing aa, VkSampleCountFlagBits samples) {
+    if (sys) destroyTextSystem(*ctx, *sys);
+    desc = TextPipelineDesc{};
+    desc.antiAliasing = aa;
+    desc.samples = samples;
+    sys = createTestTextSystem(*ctx, font, desc);
+    ASSERT_TRUE(sys);
+  }
+  TextItem item(const float color[4]) const {
+    TextItem t;
+    t.key = 1;
+    t.font = font;
+    t.sizePx = kSize;
+    t.positionPx[0] = 16, t.positionPx[1] = 14;
+    std::copy(color, color + 4, t.color);
+    t.utf8 = kString;
+    return t;
+  }
+  // One frame of `t` on opaque black, RGBA8.
+  std::vector<uint8_t> draw(const TextItem& t) {
+    TextView view;
+    view.width = kW, view.height = kH;
+    prepareText(*ctx, *sys, TextFrameItems{.texts = std::span(&t, 1)}, view);
+    RenderTargetDesc rd{kW, kH, desc.samples, VK_FORMAT_R8G8B8A8_UNORM};
+    auto target = createRenderTarget(*ctx, rd);
+    EXPECT_TRUE(target) << target.error();
+    if (!target) return {};
+    auto guard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
+    return drawTextSystem(*ctx, *sys, view, *target);
+  }
+  // FreeType's coverage of the text's layout (the fill run's origin), each glyph by `outlineOf`.
+  CoverageImage reference(const GlyphOutlineFn& outlineOf, double dxEm = 0, double dyEm = 0) {
+    const TextLayout& layout = measureText(*sys, font, kString, kSize);
+    const gpu::GpuRun& fill = frameRuns(*sys).back();
+    const double ox = (fill.transform.m[12] + 1) * kW / 2, oy = (fill.transform.m[13] + 1) * kH / 2;
+    const double upem = fontSlot(*sys, font).font.unitsPerEm;
+    std::vector<Outline> outlines(layout.glyphs.size());
+    std::vector<OutlinePlacement> placed;
+    for (size_t i = 0; i < layout.glyphs.size(); ++i) {
+      const GlyphPlacement& g = layout.glyphs[i];
+      if (!outlineOf(g.glyphId, outlines[i])) continue;
+      placed.push_back({&outlines[i],
+                        glyphPlacement(kSize / upem, ox + kSize * (g.x + dxEm), oy - kSize * (g.y - dyEm))});
+    }
+    Expected<CoverageImage> cov = areaCoverage(placed, kW, kH);
+    EXPECT_TRUE(cov) << cov.error();
+    return cov ? *cov : CoverageImage{};
+  }
+  // FT_Outline_EmboldenXY of every glyph by `growthEm` on each side.
+  CoverageImage grownReference(double growthEm) {
+    const double strength = 2 * growthEm * fontSlot(*sys, font).font.unitsPerEm;
+    return reference([&](uint32_t id, Outline& out) {
+      Pair pair;
+      if (!freetypePair(ft, id, strength, pair)) return false;
+      out = moved(pair.after, -strength / 2, -strength / 2);
+      return true;
+    });
+  }
+  CoverageImage plainReference(double dxEm = 0, double dyEm = 0) {
+    return reference(
+        [&](uint32_t id, Outline& out) {
+          Pair pair;
+          if (!freetypePair(ft, id, 0, pair)) return false;
+          out = pair.before;
+          return true;
+        },
+        dxEm, dyEm);
+  }
+  TextSystemPtr sys;
+  FontId font;
+  TextPipelineDesc desc;
+  FreetypeFont ft{fonts::kDejaVuSans};
+};
+
+const float kWhite[4] = {1, 1, 1, 1};
+
+// One channel of an RGBA8 image.
+std::vector<uint8_t> channel(const std::vector<uint8_t>& rgba, int c) {
+  std::vector<uint8_t> out(rgba.size() / 4);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = rgba[4 * i + c];
+  return out;
+}
+
+// Edge error of one channel (white on black) against a coverage image; writes both PNGs.
+EdgeError compare(const std::vector<uint8_t>& ours, const CoverageImage& cov, const std::string& name) {
+  const TextColors colors{{255, 255, 255, 255}, {0, 0, 0, 255}};
+  const std::vector<uint8_t> ref = compositeCoverage(cov, colors, 1);
+  writeGray(outputDir() + "/effects_" + name + "_ours.png", ours, kW, kH);
+  writeGray(outputDir() + "/effects_" + name + "_freetype.png", ref, kW, kH);
+  Expected<EdgeError> e = edgeError({ours, kW, kH, 1}, {ref, kW, kH, 1}, colors);
+  EXPECT_TRUE(e) << e.error();
+  if (!e) return {};
+  std::printf("[effects %s] vs FreeType: %s\n", name.c_str(), formatEdgeError(*e).c_str());
+  return *e;
+}
+
+// Limits per mode: analytic is FreeType's box-filter area itself; 4x MSAA is ~7% from it at edge
+// pixels for plain text (docs/DESIGN.md §1 "Reference for correctness"), so its limits are those
+// of plain text.
+struct Mode {
+  const char* name;
+  AntiAliasing aa;
+  VkSampleCountFlagBits samples;
+  double maxMae, maxP99;
+};
+const Mode kModes[] = {{"analytic", AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT, 0.01, 0.05},
+                       {"msaa4", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0.09, 0.25}};
+
+void expectWithin(const EdgeError& e, const Mode& m, const std::string& name) {
+  EXPECT_LE(e.maeEdge, m.maxMae) << name;
+  EXPECT_LE(e.p99, m.maxP99) << name;
+  EXPECT_NEAR(e.inkRatio, 1.0, 0.01) << name;
+}
+
+// The outlined text in one colour is the grown glyphs' union: FreeType's emboldening.
+TEST_F(EffectsTest, OutlineMatchesFreetypeEmbolden) {
+  for (const Mode& m : kModes)
+    for (float width : {1.0f / 32, 1.0f / 12}) {
+      make(m.aa, m.samples);
+      TextItem t = item(kWhite);
+      t.effects.outlineEm = width;
+      std::copy(kWhite, kWhite + 4, t.effects.outlineColor);
+      const auto img = draw(t);
+      ASSERT_EQ(frameRuns(*sys).size(), 2u);
+      const double w = effectSteps(width) * kEffectStepEm;
+      const std::string name = std::string("outline_") + m.name + "_" + std::to_string(int(std::lround(w * 256)));
+      const EdgeError e = compare(channel(img, 0), grownReference(w), name);
+      expectWithin(e, m, name);
+    }
+}
+
+// Faux bold grows the fill itself, by FreeType's emboldening of the same strength; slant is a
+// shear of the run: FreeType's FT_Outline_Transform of each glyph (the text has one line, whose
+// baseline is the shear's axis). One run each.
+TEST_F(EffectsTest, FauxBoldAndSlantMatchFreetype) {
+  for (const Mode& m : kModes)
+    for (const char* what : {"bold", "slant"}) {
+      make(m.aa, m.samples);
+      TextItem t = item(kWhite);
+      const bool bold = what[0] == 'b';
+      (bold ? t.effects.boldEm : t.effects.slant) = bold ? 1.0f / 32 : 0.25f;
+      const auto img = draw(t);
+      ASSERT_EQ(frameRuns(*sys).size(), 1u);
+      const std::string name = std::string(what) + "_" + m.name;
+      const CoverageImage ref = bold ? grownReference(1.0 / 32) : reference([&](uint32_t id, Outline& out) {
+        return freetypeSheared(ft, id, 0.25, out);
+      });
+      expectWithin(compare(channel(img, 0), ref, name), m, name);
+    }
+}
+
+// A red outline under a white fill: green is the fill alone (FreeType's plain coverage), red
+// the grown union (FreeType's emboldening): no seam darkens red at the fill's edge.
+TEST_F(EffectsTest, OpaqueOutlineLeavesNoSeam) {
+  for (const Mode& m : kModes) {
+    make(m.aa, m.samples);
+    TextItem t = item(kWhite);
+    t.effects.outlineEm = 1.0f / 16;
+    const float red[4] = {1, 0, 0, 1};
+    std::copy(red, red + 4, t.effects.outlineColor);
+    const auto img = draw(t);
+    const std::string name = std::string("seam_") + m.name;
+    const EdgeError fill = compare(channel(img, 1), plainReference(), name + "_fill");
+    const EdgeError grown = compare(channel(img, 0), grownReference(1.0 / 16), name + "_grown");
+    expectWithin(fill, m, name + " fill");
+    expectWithin(grown, m, name + " grown");
+  }
+}
+
+// Fill and outline in one colour at 50%: no pixel may get more than half of what the opaque
+// outlined text gets there (the union, blended once; the opaque image is checked against
+// FreeType above); a grown glyph under the fill would give 75% inside. The ring's seam (fill
+// over ring at the fill's edge) makes edge pixels lighter, never brighter: measured against
+// FreeType's union at 50% and printed.
+TEST_F(EffectsTest, TranslucentOutlineBlendsOnce) {
+  for (const Mode& m : kModes) {
+    make(m.aa, m.samples);
+    TextItem t = item(kWhite);
+    t.effects.outlineEm = 1.0f / 16;
+    std::copy(kWhite, kWhite + 4, t.effects.outlineColor);
+    const auto opaque = channel(draw(t), 0);
+    t.color[3] = t.effects.outlineColor[3] = 0.5f;
+    const auto img = channel(draw(t), 0);
+    const CoverageImage grown = grownReference(1.0 / 16), plain = plainReference();
+    int over = 0, seam = 0, inside = 0, insideOff = 0;
+    double seamSum = 0;
+    uint32_t edge = 0;
+    for (size_t i = 0; i < img.size(); ++i) {
+      over = std::max(over, int(img[i]) - int(std::ceil(opaque[i] / 2.0)));
+      const double ref = 127.5 * grown.coverage[i];
+      if (plain.coverage[i] > 0 && plain.coverage[i] < 1)
+        seam = std::max(seam, int(std::lround(ref - img[i]))), seamSum += (ref - img[i]) / 127.5, edge++;
+      if (plain.coverage[i] >= 1 && grown.coverage[i] >= 1) inside++, insideOff += std::abs(int(img[i]) - 128) > 2;
+    }
+    std::printf("[effects translucent %s] most above half the opaque image %d/255; at the fill's edge pixels (%u) "
+                "below FreeType's union at 50%%: mean %.2f%%, most %d/255; %d of %d inside pixels off\n",
+                m.name, over, edge, 100 * seamSum / std::max(edge, 1u), seam, insideOff, inside);
+    writeGray(outputDir() + "/effects_translucent_" + m.name + ".png", img, kW, kH);
+    EXPECT_LE(over, 1) << m.name << ": a pixel blended twice";
+    EXPECT_GT(inside, 1000);
+    EXPECT_EQ(insideOff, 0) << m.name;
+  }
+}
+
+// A red hard shadow under a white fill: green is the fill, red the fill over the shadow
+// (FreeType's coverages of the glyphs and of the glyphs at the offset).
+TEST_F(EffectsTest, HardShadowIsTheTextAtItsOffset) {
+  for (const Mode& m : kModes) {
+    make(m.aa, m.samples);
+    TextItem t = item(kWhite);
+    const float red[4] = {1, 0, 0, 1};
+    std::copy(red, red + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.075f;
+    const auto img = draw(t);
+    ASSERT_EQ(frameRuns(*sys).size(), 2u);
+    const CoverageImage fill = plainReference(), shadow = plainReference(0.1, 0.075);
+    CoverageImage over = fill;
+    for (size_t i = 0; i < over.coverage.size(); ++i)
+      over.coverage[i] = fill.coverage[i] + (1 - fill.coverage[i]) * shadow.coverage[i];
+    const std::string name = std::string("shadow_") + m.name;
+    const EdgeError f = compare(channel(img, 1), fill, name + "_fill");
+    const EdgeError s = compare(channel(img, 0), over, name + "_over");
+    expectWithin(f, m, name + " fill");
+    expectWithin(s, m, name + " over");
+  }
+}
+
+// Shadow, outline and fill: three runs in that order, each nearer, in one draw.
+TEST_F(EffectsTest, RunsInOrderInOneDraw) {
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  TextItem t = item(kWhite);
+  t.effects.outlineEm = 1.0f / 20;
+  t.effects.shadowColor[3] = 1;
+  t.effects.slant = 0.2f;
+  draw(t);
+  const auto runs = frameRuns(*sys);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(textStats(*sys).draws, 1u);
+  for (size_t r = 1; r < runs.size(); ++r) EXPECT_LT(runs[r].depth, runs[r - 1].depth) << r;
+  const auto chars = frameCharacters(*sys);
+  const size_t n = chars.size() / 3;
+  for (size_t i = 0; i < chars.size(); ++i) EXPECT_EQ(chars[i].run, i / n) << i;
+  EXPECT_EQ(runs[0].color.w, 1.0f);                                        // the shadow's colour
+  EXPECT_NE(runs[0].transform.m[12], runs[2].transform.m[12]);             // moved by its offset
+  EXPECT_FLOAT_EQ(runs[2].transform.m[4], runs[2].transform.m[0] * 0.2f);  // slant: x += 0.2 y
+}
+
+// Bad effect values are reported with their field and the component skipped.
+TEST_F(EffectsTest, BadValuesAreReported) {
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  struct Case {
+    const char* field;
+    std::function<void(TextEffects&)> set;
+  };
+  const Case cases[] = {
+      {"effects.outlineEm", [](TextEffects& fx) { fx.outlineEm = -0.1f; }},
+      {"effects.outlineEm", [](TextEffects& fx) { fx.outlineEm = 0.2f, fx.boldEm = 0.1f; }},
+      {"effects.boldEm", [](TextEffects& fx) { fx.boldEm = NAN; }},
+      {"effects.slant", [](TextEffects& fx) { fx.slant = 3; }},
+      {"effects.shadowColor[3]", [](TextEffects& fx) { fx.shadowColor[3] = INFINITY; }},
+      {"effects.shadowOffsetEm[1]", [](TextEffects& fx) { fx.shadowOffsetEm[1] = NAN; }},
+  };
+  uint64_t key = 10;
+  for (const Case& c : cases) {
+    TextItem t = item(kWhite);
+    t.key = key++;
+    c.set(t.effects);
+    draw(t);
+    const auto d = textDiagnostics(*sys);
+    ASSERT_EQ(d.size(), 1u) << c.field;
+    EXPECT_EQ(d[0].field, c.field);
+    EXPECT_TRUE(d[0].skipped);
+    EXPECT_NE(d[0].message.find(c.field), std::string::npos) << d[0].message;
+    EXPECT_EQ(frameRuns(*sys).size(), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace meshtext::test
