@@ -5,7 +5,8 @@
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask|analytic]
 //                   [--compositing srgb|linear] [--darken on|off] [--barycentrics auto|on|off] [--frames N] [--stats]
-//                   [--compare-freetype] [--validation] -o out.png
+//                   [--compare-freetype] [--outline WIDTH_PX[:RRGGBBAA]] [--shadow DX,DY[:RRGGBBAA]]
+//                   [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
 //
@@ -52,6 +53,10 @@ struct Args {
   uint32_t frames = 1;                // > 1: render that many frames, --stats reports the median GPU time
   std::string barycentrics = "auto";  // auto | on | off
   bool compareFreetype = false;       // also FreeType's exact-area image, and the edge error
+  // Text effects (meshtext/text_effects.h), drawn through the text system: pixels here, em there.
+  float outlinePx = 0, outlineColor[4] = {1, 1, 1, 1};
+  bool shadow = false;
+  float shadowPx[2] = {0, 0}, shadowColor[4] = {0, 0, 0, 0.5f};
 };
 
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
@@ -96,6 +101,13 @@ constexpr const char* kUsage =
     "                              ink_ratio=R edge_pixels=N: this image against it on the edge pixels; the\n"
     "                              reference is composited in sRGB-encoded values (conventional compositing);\n"
     "                              --font only, not with --svg\n"
+    "  --outline WIDTH_PX[:RRGGBBAA]\n"
+    "                              an outline WIDTH_PX wide (every edge of the glyphs moved out by it, in steps\n"
+    "                              of 1/256 em, at most 1/4 em) under the text, in the colour (default ffffffff)\n"
+    "  --shadow DX,DY[:RRGGBBAA]   a hard shadow of the text (and its outline) moved by DX, DY px (y down),\n"
+    "                              under it, in the colour (default 00000080)\n"
+    "                              --outline and --shadow draw through the text system (one draw); --font\n"
+    "                              only, --path mesh, not with --svg, --darken or --compare-freetype\n"
     "  --validation                the Vulkan validation layer on\n"
     "  -o OUT.png                  the PNG to write (required)\n"
     "  -h, --help                  print this help and exit\n"
@@ -106,6 +118,44 @@ constexpr const char* kUsage =
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr, "meshtext-render: %s\n%s", problem.c_str(), kUsage);
   std::exit(2);
+}
+
+// RRGGBBAA in hex into an sRGB colour, or a usage error naming the flag.
+void parseColor(const std::string& flag, const std::string& v, float out[4]) {
+  if (v.size() != 8 || v.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    usage(flag + " wants RRGGBBAA in hex, got '" + v + "'");
+  for (int k = 0; k < 4; ++k) out[k] = float(std::stoul(v.substr(2 * k, 2), nullptr, 16)) / 255.0f;
+}
+
+// A finite number (the whole of `v`), or a usage error naming the flag.
+float parseFloat(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end || !std::isfinite(x)) usage(flag + " wants a number, got '" + v + "'");
+  return float(x);
+}
+
+// VALUE[:RRGGBBAA]: the part before the colon, the colour after it (when given) into `color`.
+std::string splitColor(const std::string& flag, const std::string& v, float color[4]) {
+  const size_t colon = v.find(':');
+  if (colon != std::string::npos) parseColor(flag, v.substr(colon + 1), color);
+  return v.substr(0, colon);
+}
+
+void parseOutline(Args& a, const std::string& v) {
+  a.outlinePx = parseFloat("--outline", splitColor("--outline", v, a.outlineColor));
+  if (!(a.outlinePx > 0)) usage("--outline wants a width above 0 px, got '" + v + "'");
+}
+
+void parseShadow(Args& a, const std::string& v) {
+  const std::string offset = splitColor("--shadow", v, a.shadowColor);
+  const size_t comma = offset.find(',');
+  if (comma == std::string::npos) usage("--shadow wants DX,DY[:RRGGBBAA], got '" + v + "'");
+  if (offset.find(',', comma + 1) != std::string::npos)
+    usage("--shadow wants DX,DY[:RRGGBBAA] (no blur radius: soft shadows are not drawn), got '" + v + "'");
+  a.shadowPx[0] = parseFloat("--shadow", offset.substr(0, comma));
+  a.shadowPx[1] = parseFloat("--shadow", offset.substr(comma + 1));
+  a.shadow = true;
 }
 
 uint32_t parseUint(const std::string& flag, const char* v) {
@@ -139,12 +189,10 @@ Args parse(int argc, char** argv) {
     else if (f == "--width") a.width = parseUint(f, value());
     else if (f == "--height") a.height = parseUint(f, value());
     else if (f == "--msaa") a.msaa = parseUint(f, value());
-    else if (f == "--color") {
-      const std::string v = value();
-      if (v.size() != 8 || v.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-        usage("--color wants RRGGBBAA in hex, got '" + v + "'");
-      for (int k = 0; k < 4; ++k) a.color[k] = float(std::stoul(v.substr(2 * k, 2), nullptr, 16)) / 255.0f;
-    } else if (f == "--path") {
+    else if (f == "--color") parseColor(f, value(), a.color);
+    else if (f == "--outline") parseOutline(a, value());
+    else if (f == "--shadow") parseShadow(a, value());
+    else if (f == "--path") {
       const std::string v = value();
       if (v != "mesh" && v != "vertex") usage("--path is mesh or vertex, got '" + v + "'");
       a.vertexPath = v == "vertex";
@@ -180,13 +228,121 @@ Args parse(int argc, char** argv) {
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if ((a.width == 0) != (a.height == 0)) usage("--width and --height go together");
   if (a.compareFreetype && (a.font.empty() || !a.svg.empty())) usage("--compare-freetype wants --font and no --svg");
+  if ((a.outlinePx > 0 || a.shadow) &&
+      (a.font.empty() || !a.svg.empty() || a.vertexPath || a.darken || a.compareFreetype))
+    usage("--outline and --shadow want --font, --path mesh, and no --svg, --darken or --compare-freetype");
+  if (a.outlinePx > 0 && a.outlinePx / a.size > kEffectMaxGrowthEm)
+    usage("--outline is at most 1/4 em (" + std::to_string(a.size * kEffectMaxGrowthEm) + " px at --size)");
   return a;
+}
+
+TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTargetDesc& rd);
+
+// The device context (the validation layer with --validation); an error is printed.
+auto openContext(const Args& args) {
+  ContextOptions co;
+  co.validation = args.validation;
+  auto ctx = createContext(co);
+  if (!ctx) std::fprintf(stderr, "meshtext-render: %s\n", ctx.error().c_str());
+  return ctx;
+}
+
+// --outline / --shadow: the text as a TextItem with its effects, drawn by a text system in one
+// draw on white; the canvas fits the text, the outline and the shadow plus 16 px margins.
+int renderWithEffects(const Args& args) {
+  auto ctx = openContext(args);
+  if (!ctx) return 1;
+  Context& c = **ctx;
+  auto guard = [&](int code) {
+    destroyContext(c);
+    return code;
+  };
+  const float margin = 16 + args.outlinePx;
+  TextItem t;
+  t.sizePx = float(args.size);
+  std::copy(args.color, args.color + 4, t.color);
+  t.utf8 = args.text;
+  t.positionPx[0] = margin + std::max(0.0f, -args.shadowPx[0]);
+  t.positionPx[1] = margin + std::max(0.0f, -args.shadowPx[1]);
+  t.effects.outlineEm = float(args.outlinePx / args.size);
+  std::copy(args.outlineColor, args.outlineColor + 4, t.effects.outlineColor);
+  if (args.shadow) {
+    t.effects.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
+    t.effects.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
+    std::copy(args.shadowColor, args.shadowColor + 4, t.effects.shadowColor);
+  }
+  RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa),
+                      args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
+  Expected<TextSystemPtr> sys = createTextSystem(c, pipelineDesc(args, c, rd));
+  if (!sys) {
+    std::fprintf(stderr, "meshtext-render: %s\n", sys.error().c_str());
+    return guard(1);
+  }
+  FontOptions fo;
+  fo.faceIndex = args.face;
+  Expected<FontId> font = addSystemFont(**sys, args.font, fo);
+  int code = font ? 0 : 1;
+  if (!font) std::fprintf(stderr, "meshtext-render: %s\n", font.error().c_str());
+  if (font) {
+    t.font = *font;
+    const TextLayout& l = measureText(**sys, *font, args.text, t.sizePx);
+    if (!rd.width) {
+      rd.width = uint32_t(std::ceil(2 * margin + std::abs(args.shadowPx[0]) + l.width * args.size));
+      rd.height = uint32_t(std::ceil(2 * margin + std::abs(args.shadowPx[1]) + l.height * args.size));
+    }
+    auto target = createRenderTarget(c, rd);
+    if (!target) {
+      std::fprintf(stderr, "meshtext-render: %s\n", target.error().c_str());
+      code = 1;
+    } else {
+      TextView view;
+      view.width = rd.width, view.height = rd.height;
+      prepareText(c, **sys, TextFrameItems{.texts = std::span(&t, 1)}, view);
+      for (const TextDiagnostic& d : textDiagnostics(**sys))
+        std::fprintf(stderr, "meshtext-render: %s\n", d.message.c_str());
+      FrameRing ring = createFrameRing(c, 1);
+      Frame& frame = beginFrame(c, ring);
+      beginRendering(c, frame.cmd, *target, ClearValues{});
+      recordTextSystem(c, frame, **sys, view);
+      endRendering(c, frame.cmd, *target);
+      recordReadback(c, frame.cmd, *target);
+      submitFrame(c, ring, frame);
+      waitFrames(c, ring);
+      const TextStats& st = textStats(**sys);
+      if (args.stats)
+        std::printf("draws=%u runs=%u characters=%u glyphlets=%llu\n", st.draws, st.runs, st.characters,
+                    (unsigned long long)st.glyphlets);
+      const Status written = writePng(args.output, ImageRGBA8{rd.width, rd.height, readPixels(c, *target)});
+      if (!written) std::fprintf(stderr, "meshtext-render: %s\n", written.error().c_str());
+      code = written ? 0 : 1;
+      destroyFrameRing(c, ring);
+      destroyRenderTarget(c, *target);
+    }
+  }
+  destroyTextSystem(c, **sys);
+  return guard(code);
+}
+
+TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTargetDesc& rd) {
+  TextPipelineDesc pd;
+  pd.colorFormat = rd.colorFormat;
+  pd.depthFormat = rd.depthFormat;
+  pd.samples = rd.samples;
+  pd.compositing = args.compositing;
+  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
+                    : args.aa == "mask"     ? AntiAliasing::SampleMask
+                    : args.aa == "analytic" ? AntiAliasing::Analytic
+                                            : AntiAliasing::SampleShading;
+  pd.path = c.features.barycentrics && args.barycentrics != "off" ? BarycentricPath::Extension
+                                                                  : BarycentricPath::Emulated;
+  return pd;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
+  if (args.outlinePx > 0 || args.shadow) return renderWithEffects(args);
   const size_t bad = firstInvalidUtf8(args.text);
   if (bad != std::string::npos)
     std::fprintf(stderr, "meshtext-render: --text has invalid UTF-8 at byte %zu; it is drawn as U+FFFD\n", bad);
@@ -249,13 +405,8 @@ int main(int argc, char** argv) {
                           : textOnly  ? uint32_t(std::ceil(32 + text.height * args.size))
                                       : uint32_t(std::ceil(drawing.height));
 
-  ContextOptions co;
-  co.validation = args.validation;
-  auto ctx = createContext(co);
-  if (!ctx) {
-    std::fprintf(stderr, "meshtext-render: %s\n", ctx.error().c_str());
-    return 1;
-  }
+  auto ctx = openContext(args);
+  if (!ctx) return 1;
   Context& c = **ctx;
   const VkFormat format = args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
   RenderTargetDesc rd{width, height, VkSampleCountFlagBits(args.msaa), format};
@@ -264,21 +415,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-render: %s\n", target.error().c_str());
     return 1;
   }
-  TextPipelineDesc pd;
-  pd.colorFormat = rd.colorFormat;
-  pd.depthFormat = rd.depthFormat;
-  pd.samples = rd.samples;
-  pd.compositing = args.compositing;
-  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
-                    : args.aa == "mask"     ? AntiAliasing::SampleMask
-                    : args.aa == "analytic" ? AntiAliasing::Analytic
-                                            : AntiAliasing::SampleShading;
   if (args.barycentrics == "on" && !c.features.barycentrics) {
     std::fprintf(stderr, "meshtext-render: %s has no VK_KHR_fragment_shader_barycentric\n", c.properties.deviceName);
     return 1;
   }
-  pd.path = c.features.barycentrics && args.barycentrics != "off" ? BarycentricPath::Extension
-                                                                  : BarycentricPath::Emulated;
+  const TextPipelineDesc pd = pipelineDesc(args, c, rd);
 
   // Premultiplied, linear or sRGB-encoded as the target blends.
   const bool linearColors = linearRunColors(pd.compositing, pd.colorFormat);

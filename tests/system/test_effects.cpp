@@ -15,6 +15,8 @@
 #include <cstdio>
 #include <functional>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
 #include "support/coverage.h"
@@ -293,6 +295,110 @@ TEST_F(EffectsTest, RunsInOrderInOneDraw) {
   EXPECT_EQ(runs[0].color.w, 1.0f);                                        // the shadow's colour
   EXPECT_NE(runs[0].transform.m[12], runs[2].transform.m[12]);             // moved by its offset
   EXPECT_FLOAT_EQ(runs[2].transform.m[4], runs[2].transform.m[0] * 0.2f);  // slant: x += 0.2 y
+}
+
+// An outlined Label3D in its entity's plane, seen at an angle under perspective: against the
+// exact winding test of FreeType's emboldened glyphs through the inverse of the label's run
+// transform (16 standard sample positions a pixel; 4x MSAA at its own 4 positions).
+TEST_F(EffectsTest, OutlinedLabelUnderPerspective) {
+  constexpr uint32_t w = 320, h = 200;
+  const char* text = "Outlined";
+  const float outline = 1.0f / 16;
+  for (const Mode& m : kModes) {
+    make(m.aa, m.samples);
+    const glm::mat4 world(1.0f);  // the label in the world's XY plane at the origin
+    LabelItem label;
+    label.key = 1;
+    label.font = font;
+    label.billboard = false;
+    label.constantScreenSize = false;
+    label.size = 0.5f;  // metres per em
+    label.anchor = TextAnchor::Center;
+    label.utf8 = text;
+    label.world = &world;
+    label.effects.outlineEm = outline;
+    std::copy(kWhite, kWhite + 4, label.effects.outlineColor);
+    TextView view;
+    view.width = w, view.height = h;
+    view.cameraPosition = {0.4f, -2.0f, 1.6f};
+    view.view = glm::lookAt(view.cameraPosition, glm::vec3(0), glm::vec3(0, 0, 1));
+    view.projection = glm::perspective(glm::radians(45.0f), float(w) / h, 0.1f, 50.0f);
+    view.projection[1][1] *= -1;
+    prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, view);
+    ASSERT_EQ(frameRuns(*sys).size(), 2u);
+    RenderTargetDesc rd{w, h, m.samples, VK_FORMAT_R8G8B8A8_UNORM};
+    auto target = createRenderTarget(*ctx, rd);
+    ASSERT_TRUE(target) << target.error();
+    auto guard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
+    const auto img = channel(drawTextSystem(*ctx, *sys, view, *target), 0);
+    // The reference scene: the same glyphs and pens, FreeType's grown outlines, the fill run.
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, text));
+    auto sceneGuard = atScopeExit([&] { destroyTextScene(s); });
+    const double strength = 2 * effectSteps(outline) * kEffectStepEm * s.font.unitsPerEm;
+    for (uint32_t id : s.text.glyphIds) {
+      Pair pair;
+      if (!freetypePair(ft, id, strength, pair)) continue;
+      s.outlines[id].outline = moved(pair.after, -strength / 2, -strength / 2);
+      GlyphMetrics& gm = s.outlines[id].metrics;
+      gm.xMin -= strength, gm.yMin -= strength, gm.xMax += strength, gm.yMax += strength;
+    }
+    const auto chars = frameCharacters(*sys);
+    ASSERT_EQ(chars.size(), 2 * s.text.characters.size());
+    for (size_t i = 0; i < s.text.characters.size(); ++i) s.text.characters[i].pen = chars[i].pen;
+    s.runs = {frameRuns(*sys).back()};
+    s.width = w, s.height = h;
+    const auto exact = exactSceneCoverage(s, m.aa == AntiAliasing::Analytic ? VK_SAMPLE_COUNT_16_BIT : m.samples);
+    // exactSceneCoverage: 255 = background, the image white on black: compare ink.
+    std::vector<uint8_t> ref(exact.size());
+    for (size_t i = 0; i < ref.size(); ++i) ref[i] = uint8_t(255 - exact[i]);
+    const auto [err, edges] = meanEdgeError(img, ref);
+    std::printf("[effects label %s] outlined label under perspective vs exact winding of FreeType's emboldening: "
+                "mean edge error %.2f%% over %u px\n",
+                m.name, 100 * err, edges);
+    writeGray(outputDir() + "/effects_label_" + m.name + "_ours.png", img, w, h);
+    writeGray(outputDir() + "/effects_label_" + m.name + "_exact.png", ref, w, h);
+    EXPECT_GT(edges, 500u);
+    // 16 samples quantise the reference's area to 1/16 (~3% at an edge pixel on their own); the
+    // MSAA image has the reference's own sample positions.
+    EXPECT_LE(err, m.aa == AntiAliasing::Analytic ? 0.05 : 0.02) << m.name;
+  }
+}
+
+// A label with shadow and outline in two views: each later view places every run of the label
+// again (views.cpp), with its pass's colour, offset and depth; the same camera gives the same runs.
+TEST_F(EffectsTest, LabelEffectRunsInLaterViews) {
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
+  LabelItem label;
+  label.key = 1;
+  label.font = font;
+  label.utf8 = "Both";
+  label.world = &world;
+  label.effects.outlineEm = 1.0f / 20;
+  label.effects.shadowColor[0] = label.effects.shadowColor[3] = 1;
+  label.effects.slant = 0.1f;
+  TextView views[2];
+  for (TextView& v : views) {
+    v.width = 320, v.height = 200;
+    v.cameraPosition = {0.0f, -3.0f, 1.0f};
+    v.view = glm::lookAt(v.cameraPosition, glm::vec3(0, 0, 0.5f), glm::vec3(0, 0, 1));
+    v.projection = glm::perspective(glm::radians(45.0f), 1.6f, 0.1f, 50.0f);
+  }
+  prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, std::span<const TextView>(views));
+  const auto first = frameRuns(*sys, 0), second = frameRuns(*sys, 1);
+  ASSERT_EQ(first.size(), 3u);
+  ASSERT_EQ(second.size(), 3u);
+  for (size_t r = 0; r < 3; ++r) {
+    for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
+    EXPECT_EQ(second[r].depth, first[r].depth) << r;
+    EXPECT_EQ(second[r].color.x, first[r].color.x) << r;
+    EXPECT_EQ(second[r].color.w, first[r].color.w) << r;
+  }
+  EXPECT_LT(first[1].depth, first[0].depth);  // shadow, outline, fill: each nearer
+  EXPECT_LT(first[2].depth, first[1].depth);
+  EXPECT_EQ(first[0].color.x, 1.0f);  // the shadow's red
+  EXPECT_EQ(first[1].color.x, 0.0f);  // the outline's black
 }
 
 // Bad effect values are reported with their field and the component skipped.

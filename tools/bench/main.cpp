@@ -35,6 +35,7 @@
 
 #include "baselines.h"
 #include "chart.h"
+#include "effects_bench.h"
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
 
@@ -65,6 +66,7 @@ struct Args {
   bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
+  std::vector<std::string> effects;  // --effects: the text-effects benchmark instead (effects_bench.cpp)
 };
 
 // The whole help, once: --help (or no arguments) prints it on stdout (exit 0), a bad argument on
@@ -74,7 +76,7 @@ constexpr const char* kUsage =
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
     "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
-    "       [--json PATH] [--chart PATH]\n"
+    "       [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas. Per path and N: GPU time, CPU time, the pipelined frame time\n"
@@ -115,6 +117,12 @@ constexpr const char* kUsage =
     "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
     "  --views V                 (a): V views side by side (split screen, each W/V x H), the characters uploaded\n"
     "                            once, a run table and one draw per view; prints the cost per view (default 1)\n"
+    "  --effects E,E,...         instead of the paths: text effects drawn by the text system against plain text,\n"
+    "                            N characters as HUD Text of 64 characters a line at the first of --sizes\n"
+    "                            (--n, --frames, --warmup, --msaa, --aa, --font, --width/--height apply); E of\n"
+    "                            none (plain), outline (1/16 em, opaque fill), ring (the same, fill at alpha 0.8),\n"
+    "                            shadow (hard, (1/16, 1/16) em), both (shadow and outline); GPU ms of the draw,\n"
+    "                            CPU ms of prepareText and the ratio to none\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -222,7 +230,18 @@ Args parse(int argc, char** argv) {
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
     else if (f == "--chart") a.chart = value();
-    else usage("unknown argument '" + f + "'");
+    else if (f == "--effects") {
+      const std::string v = value();
+      a.effects.clear();
+      for (size_t start = 0; start <= v.size();) {
+        const size_t comma = std::min(v.find(',', start), v.size());
+        const std::string e = v.substr(start, comma - start);
+        if (e != "none" && e != "outline" && e != "ring" && e != "shadow" && e != "both")
+          usage("--effects wants none, outline, ring, shadow or both, got '" + e + "'");
+        a.effects.push_back(e);
+        start = comma + 1;
+      }
+    } else usage("unknown argument '" + f + "'");
   }
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if (a.darken && a.paths != "a") usage("--darken on applies to path (a) only: add --paths a");
@@ -458,6 +477,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-bench: %s has no timestamp queries on its graphics queue\n",
                  ctx.properties.deviceName);
     return 1;
+  }
+  if (!args.effects.empty()) {
+    const EffectsBenchOptions eo{args.effects, args.n,
+                                 args.font,    args.sizes.at(0),
+                                 args.width,   args.height,
+                                 args.msaa,    args.frames,
+                                 args.warmup,  args.aa == "analytic" ? AntiAliasing::Analytic : AntiAliasing::Auto};
+    const int code = effectsBench(ctx, eo);
+    const bool messages = ctx.validation && ctx.validation->count > 0;
+    destroyShapingFont(*shaping);
+    destroyContext(ctx);
+    return code ? code : messages ? 1 : 0;
   }
 
   // Glyphs: the corpus's, built once for every path (setup, not timed).

@@ -81,11 +81,11 @@ void effects(const TextEffects& fx, std::vector<InputProblem>& out) {
   finite(kOutlineColor, fx.outlineColor, out);
   finite(kShadowColor, fx.shadowColor, out);
   finite(kShadowOffset, fx.shadowOffsetEm, out);
-  const std::string most = " (at most " + floatText(float(kEffectMaxGrowthEm)) + " em with the other)";
+  // (A warm frame allocates nothing: messages are made only for a problem.)
   if (!(std::isfinite(fx.outlineEm) && fx.outlineEm >= 0))
-    out.push_back({"effects.outlineEm", floatText(fx.outlineEm), "must be finite and not negative" + most});
+    out.push_back({"effects.outlineEm", floatText(fx.outlineEm), "must be finite and not negative"});
   if (!(std::isfinite(fx.boldEm) && fx.boldEm >= 0))
-    out.push_back({"effects.boldEm", floatText(fx.boldEm), "must be finite and not negative" + most});
+    out.push_back({"effects.boldEm", floatText(fx.boldEm), "must be finite and not negative"});
   else if (std::isfinite(fx.outlineEm) && double(fx.outlineEm) + fx.boldEm > kEffectMaxGrowthEm * (1 + 1e-6))
     out.push_back({"effects.outlineEm", floatText(fx.outlineEm),
                    "plus effects.boldEm = " + floatText(fx.boldEm) + " must be at most " +

@@ -1,0 +1,137 @@
+// meshtext-bench --effects: the GPU cost of text effects (meshtext/text_effects.h) against plain
+// text, drawn by the text system in its one draw. N characters as HUD Text components of one
+// line each (64 characters), stacked down the canvas and wrapped back to the top (overdraw, as
+// the wrap scene), at the first of --sizes; each effect a run of its own per component.
+//
+//   none     the plain text
+//   outline  an outline of 1/16 em (grown glyphs under the opaque fill)
+//   ring     the same outline under a translucent fill (alpha 0.8): rings, grown minus fill
+//   shadow   a hard shadow moved by (1/16, 1/16) em
+//   both     shadow and outline
+// Per effect and N: the median GPU time of the text draw (timestamps around it), the median CPU
+// time of prepareText, runs and glyphlets launched, and the ratio to none.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "effects_bench.h"
+#include "meshtext/text.h"
+
+namespace meshtext {
+
+namespace {
+
+constexpr const char* kLine = "The quick brown fox jumps over the lazy dog; sphinx of black quartz";
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The components of one effect for n characters.
+void makeItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
+               std::vector<TextItem>& items) {
+  items.clear();
+  const std::string_view line(kLine, 64);
+  const uint32_t rows = std::max(1u, uint32_t((height - 32) / (sizePx * 1.2f)));
+  for (uint64_t i = 0; i * 64 < n; ++i) {
+    TextItem t;
+    t.key = i + 1;
+    t.font = font;
+    t.sizePx = sizePx;
+    t.positionPx[0] = 16 + float(i / rows % 8) * 3.0f;  // wrapped copies a little apart
+    t.positionPx[1] = 16 + float(i % rows) * sizePx * 1.2f;
+    t.utf8 = line.substr(0, size_t(std::min<uint64_t>(64, n - i * 64)));
+    if (effect == "outline" || effect == "ring" || effect == "both") {
+      t.effects.outlineEm = 1.0f / 16;
+      t.effects.outlineColor[0] = 1;
+    }
+    if (effect == "ring") t.color[3] = 0.8f;
+    if (effect == "shadow" || effect == "both") {
+      t.effects.shadowColor[3] = 0.6f;
+      t.effects.shadowOffsetEm[0] = t.effects.shadowOffsetEm[1] = 1.0f / 16;
+    }
+    items.push_back(t);
+  }
+}
+
+struct EffectResult {
+  double gpuMs = 0, cpuMs = 0;
+  uint32_t runs = 0;
+  uint64_t glyphlets = 0;
+};
+
+EffectResult measure(Context& ctx, TextSystem& sys, RenderTarget& target, const std::vector<TextItem>& items,
+                     const EffectsBenchOptions& o) {
+  TextView view;
+  view.width = o.width, view.height = o.height;
+  FrameRing ring = createFrameRing(ctx, 1);
+  std::vector<double> gpu, cpu;
+  EffectResult r;
+  for (uint32_t f = 0; f < o.warmup + o.frames; ++f) {
+    Frame& frame = beginFrame(ctx, ring);
+    const auto t0 = std::chrono::steady_clock::now();
+    prepareText(ctx, sys, TextFrameItems{.texts = items}, view);
+    const auto t1 = std::chrono::steady_clock::now();
+    beginRendering(ctx, frame.cmd, target, ClearValues{});
+    const uint32_t region = beginGpuRegion(ctx, frame, "text");
+    recordTextSystem(ctx, frame, sys, view);
+    endGpuRegion(ctx, frame, region);
+    endRendering(ctx, frame.cmd, target);
+    submitFrame(ctx, ring, frame);
+    waitFrames(ctx, ring);
+    if (f < o.warmup) continue;
+    if (!frame.lastGpuTimes.empty()) gpu.push_back(frame.lastGpuTimes[0].ms);
+    cpu.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  destroyFrameRing(ctx, ring);
+  r.gpuMs = median(gpu);
+  r.cpuMs = median(cpu);
+  r.runs = textStats(sys).runs;
+  r.glyphlets = textStats(sys).glyphlets;
+  return r;
+}
+
+}  // namespace
+
+int effectsBench(Context& ctx, const EffectsBenchOptions& o) {
+  RenderTargetDesc rd{o.width, o.height, VkSampleCountFlagBits(o.msaa), VK_FORMAT_R8G8B8A8_UNORM};
+  auto target = createRenderTarget(ctx, rd);
+  if (!target) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", target.error().c_str());
+    return 1;
+  }
+  TextPipelineDesc pd;
+  pd.samples = rd.samples;
+  pd.antiAliasing = o.antiAliasing;
+  int code = 0;
+  std::printf("%-8s %9s %7s %10s %10s %10s %7s\n", "effect", "N", "runs", "glyphlets", "gpu_ms", "cpu_ms", "x_none");
+  for (uint64_t n : o.n) {
+    double none = 0;
+    for (const std::string& effect : o.effects) {
+      Expected<TextSystemPtr> sys = createTextSystem(ctx, pd);
+      Expected<FontId> font = sys ? addSystemFont(**sys, o.font) : Expected<FontId>(Error{sys.error()});
+      if (!font) {
+        std::fprintf(stderr, "meshtext-bench: %s\n", font.error().c_str());
+        code = 1;
+        if (sys) destroyTextSystem(ctx, **sys);
+        break;
+      }
+      std::vector<TextItem> items;
+      makeItems(effect, n, o.sizePx, o.height, *font, items);
+      std::fprintf(stderr, "meshtext-bench: --effects %s N=%llu\n", effect.c_str(), (unsigned long long)n);
+      const EffectResult r = measure(ctx, **sys, *target, items, o);
+      if (effect == "none") none = r.gpuMs;
+      std::printf("%-8s %9llu %7u %10llu %10.3f %10.3f %7.2f\n", effect.c_str(), (unsigned long long)n, r.runs,
+                  (unsigned long long)r.glyphlets, r.gpuMs, r.cpuMs, none > 0 ? r.gpuMs / none : 0.0);
+      destroyTextSystem(ctx, **sys);
+    }
+  }
+  destroyRenderTarget(ctx, *target);
+  return code;
+}
+
+}  // namespace meshtext
