@@ -401,6 +401,31 @@ TEST_F(EffectsTest, LabelEffectRunsInLaterViews) {
   EXPECT_EQ(first[1].color.x, 0.0f);  // the outline's black
 }
 
+// Under a glyph budget the grown glyphs wait like any glyph: frames draw what is built, and
+// once everything is, the image is the one drawn without a budget (no ring was cached while a
+// glyph it is cut by was still waiting).
+TEST_F(EffectsTest, GrownGlyphsWaitForTheBudget) {
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  const float half[4] = {1, 1, 1, 0.5f};
+  TextItem t = item(half);
+  t.effects.outlineEm = 1.0f / 16;
+  t.effects.outlineColor[3] = 0.5f;
+  const auto unbudgeted = draw(t);
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  setGlyphBuildBudget(*sys, 3);
+  std::vector<uint8_t> img;
+  int frames = 0;
+  do {
+    img = draw(t);
+    ASSERT_LT(++frames, 40);
+  } while (textStats(*sys).glyphsWaiting > 0);
+  img = draw(t);  // the frame after the last glyph was built
+  EXPECT_GT(frames, 3);
+  uint32_t differ = 0;
+  for (size_t i = 0; i < img.size(); ++i) differ += img[i] != unbudgeted[i];
+  EXPECT_EQ(differ, 0u) << "after " << frames << " frames";
+}
+
 // Bad effect values are reported with their field and the component skipped.
 TEST_F(EffectsTest, BadValuesAreReported) {
   make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);

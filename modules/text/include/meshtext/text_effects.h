@@ -8,6 +8,8 @@
 //
 // Lengths are in em of the component's size (pixels per em for Text and constant-size labels,
 // metres per em otherwise), so an effect scales with the text and works under perspective.
+// A component with outline, shadow or faux bold is drawn without stem darkening. Not drawn:
+// soft (blurred) shadows; colour (COLR) glyphs show their base glyph's outline.
 #pragma once
 
 #include <cmath>
