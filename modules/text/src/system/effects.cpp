@@ -180,9 +180,49 @@ RunStyle runStyle(const TextEffects& fx, float fillAlpha) {
   return s;
 }
 
+size_t EffectKeyHash::operator()(const EffectKey& k) const {
+  uint64_t h = uint64_t(reinterpret_cast<uintptr_t>(k.layout));
+  for (uint64_t v :
+       {uint64_t(k.first) << 32 | k.count, uint64_t(k.boldSteps) << 32 | k.outlineSteps, uint64_t(k.flags)}) {
+    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  }
+  return size_t(h);
+}
+
+namespace {
+
+// The characters of a range drawn before (EffectState::runs): the layout's pens, the stored glyphs.
+uint64_t appendCachedCharacters(TextSystem& sys, const CachedLayout& cl, const EffectKey& key, const EffectGlyphs& e,
+                                uint32_t firstRun) {
+  for (size_t b = 0; b * key.count < e.glyphs.size(); ++b)
+    for (uint32_t i = 0; i < key.count; ++i) {
+      const GlyphPlacement& g = cl.layout.glyphs[key.first + i];
+      sys.characters.push_back({{float(g.x), float(g.y)}, e.glyphs[b * key.count + i], firstRun + uint32_t(b)});
+    }
+  return e.glyphlets;
+}
+
+bool allSettled(const std::vector<uint8_t>& ready) {
+  return std::all_of(ready.begin(), ready.end(), [](uint8_t r) { return r != 0; });
+}
+
+}  // namespace
+
 uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t first, uint32_t count,
                                 const RunStyle& style, uint32_t firstRun) {
   EffectState& fx = sys.effects;
+  if (fx.runsGeneration != sys.cacheGeneration) {
+    fx.runs.clear();  // layouts were evicted: keys may name freed ones
+    fx.runsGeneration = sys.cacheGeneration;
+  }
+  const EffectKey key{&cl,
+                      first,
+                      count,
+                      style.boldSteps,
+                      style.outlineSteps,
+                      uint8_t(uint8_t(style.shadow) | uint8_t(style.ringOutline) << 1)};
+  if (auto it = fx.runs.find(key); it != fx.runs.end())
+    return appendCachedCharacters(sys, cl, key, it->second, firstRun);
   const size_t begin = sys.characters.size();
   grownCharacters(sys, cl, first, count, style.boldSteps, fx.fill, fx.fillReady);
   if (style.outlineSteps)
@@ -219,6 +259,11 @@ uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_
       sys.characters[i].run = firstRun + uint32_t(b);
       glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
     }
+  if (allSettled(fx.fillReady) && (!style.outlineSteps || allSettled(fx.grownReady))) {
+    EffectGlyphs& e = fx.runs[key];
+    e.glyphlets = glyphlets;
+    for (size_t i = begin; i < sys.characters.size(); ++i) e.glyphs.push_back(sys.characters[i].glyph);
+  }
   return glyphlets;
 }
 

@@ -18,6 +18,24 @@ struct CachedLayout;
 // The runs of one component with effects, in draw order (text_effects.h).
 enum class EffectPass : uint8_t { Shadow = 0, Outline = 1, Fill = 2 };
 
+// What a layout's glyph range with a style draws, once every glyph of it is settled: the glyph of
+// each character of its runs in draw order (shadow, outline, fill), found per frame without the
+// join-variant and ring lookups. Keyed by the cached layout, so dropped when layouts are evicted
+// (TextSystem::cacheGeneration).
+struct EffectKey {
+  const CachedLayout* layout = nullptr;
+  uint32_t first = 0, count = 0, boldSteps = 0, outlineSteps = 0;
+  uint8_t flags = 0;  // 1 shadow, 2 ring outline
+  bool operator==(const EffectKey&) const = default;
+};
+struct EffectKeyHash {
+  size_t operator()(const EffectKey& k) const;
+};
+struct EffectGlyphs {
+  std::vector<uint32_t> glyphs;  // blocks of `count`, in draw order
+  uint64_t glyphlets = 0;
+};
+
 // Grown glyphs and outline rings, made on first use and kept like darkened slots.
 struct EffectState {
   // Grown slots per (system font, growth in kEffectStepEm steps): key font << 32 | steps.
@@ -31,6 +49,8 @@ struct EffectState {
   std::vector<gpu::GpuCharacter> fill, grown;  // the fill's and the grown glyphs, before join variants
   std::vector<uint8_t> fillReady, grownReady;  // per character: its glyph is built (or failed)
   std::vector<uint32_t> pending;
+  std::unordered_map<EffectKey, EffectGlyphs, EffectKeyHash> runs;
+  uint64_t runsGeneration = 0;  // the layout cache's generation `runs` was made in
 };
 
 // What a run of a layout is drawn with, per run (the hook for spans: a run-level style).
