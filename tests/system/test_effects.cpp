@@ -426,6 +426,24 @@ TEST_F(EffectsTest, GrownGlyphsWaitForTheBudget) {
   EXPECT_EQ(differ, 0u) << "after " << frames << " frames";
 }
 
+// Slant leans each glyph about its own baseline: on every line the pens move by -slant * y, so
+// that the run's shear (x += slant * y) puts each glyph's origin back where the layout has it.
+TEST_F(EffectsTest, SlantKeepsEveryLineInPlace) {
+  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  TextItem t = item(kWhite);
+  t.utf8 = "Line one\nLine two\nthree";
+  t.effects.slant = 0.3f;
+  draw(t);
+  const TextLayout& layout = measureText(*sys, font, t.utf8, kSize);
+  const auto chars = frameCharacters(*sys);
+  ASSERT_EQ(chars.size(), layout.glyphs.size());
+  ASSERT_LT(layout.glyphs.back().y, -1.0);  // the third line's baseline, em below the first
+  for (size_t i = 0; i < chars.size(); ++i) {
+    EXPECT_NEAR(chars[i].pen.x + 0.3f * chars[i].pen.y, layout.glyphs[i].x, 1e-5) << i;
+    EXPECT_NEAR(chars[i].pen.y, layout.glyphs[i].y, 1e-6) << i;
+  }
+}
+
 // Bad effect values are reported with their field and the component skipped.
 TEST_F(EffectsTest, BadValuesAreReported) {
   make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);

@@ -42,8 +42,8 @@ struct TextEffects {
   // Faux bold: the glyphs grown by this strength on every side (the fill of a family without
   // a bold face), advances unchanged. 0: none.
   float boldEm = 0;
-  // Faux slant: run-space shear x += slant * y (y up from the baseline), 0.2 ~ 11.3 degrees;
-  // advances unchanged, the ink leans right for slant > 0. 0: none.
+  // Faux slant: each glyph sheared about its own baseline, x += slant * y (y up), 0.2 ~ 11.3
+  // degrees; advances and line positions unchanged, the ink leans right for slant > 0. 0: none.
   float slant = 0;
 };
 

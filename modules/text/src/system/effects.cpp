@@ -304,12 +304,24 @@ gpu::GpuRun labelPassRun(const TextSystem& sys, const LabelItem& label, EffectPa
   return passRun(fill, label.effects, pass, fade, sys.linearColor, sys.depth.nearer(sys.depth.bias / 4));
 }
 
+namespace {
+// The run transform shears about the first baseline; moving each pen by -slant * pen.y makes
+// every glyph lean about its own baseline instead (x = pen.x + local.x + slant * local.y), so
+// the lines of a paragraph keep their places.
+void slantPens(TextSystem& sys, size_t first, float slant) {
+  if (slant == 0) return;
+  for (size_t i = first; i < sys.characters.size(); ++i) sys.characters[i].pen.x -= slant * sys.characters[i].pen.y;
+}
+}  // namespace
+
 uint64_t appendComponentRuns(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, const gpu::GpuRun& fill,
                              float fade, float darkenSizePx, float fartherStep) {
   const uint32_t firstRun = uint32_t(sys.runs.size());
+  const size_t firstCharacter = sys.characters.size();
   if (!needsEffectPath(fx)) {
     const uint64_t glyphlets = appendRunCharacters(sys, cl, darkenSizePx, firstRun);
     sys.runs.push_back(effectRun(fill, fx, EffectPass::Fill, fade, sys.linearColor));
+    slantPens(sys, firstCharacter, fx.slant);
     return glyphlets;
   }
   const RunStyle style = runStyle(fx, fill.color.w);
@@ -318,6 +330,7 @@ uint64_t appendComponentRuns(TextSystem& sys, const CachedLayout& cl, const Text
     if ((pass == EffectPass::Shadow && !style.shadow) || (pass == EffectPass::Outline && !style.outlineSteps)) continue;
     sys.runs.push_back(passRun(fill, fx, pass, fade, sys.linearColor, fartherStep));
   }
+  slantPens(sys, firstCharacter, fx.slant);
   return glyphlets;
 }
 
