@@ -68,6 +68,7 @@ meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sa
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
+meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_eviction SOURCES system/test_glyph_eviction.cpp LABELS gpu sanitize-ci)
@@ -128,6 +129,19 @@ meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 # Clip paths and group opacity: exact areas and point tests against the specifications.
 meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize-ci)
+# meshtext-render --outline / --shadow: shadow, outline and fill, 3 runs of 6 glyphs ("ff" is a
+# ligature) in one
+# draw; a blur radius is refused with what to do (exit 2).
+add_test(NAME render_effects
+         COMMAND meshtext-render --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 40 --text Effects
+                 --color ffffffff --outline 3:202020ff --shadow 4,3:00000080 --stats --validation
+                 -o ${CMAKE_BINARY_DIR}/test-output/render_effects.png)
+set_tests_properties(render_effects PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 runs=3 characters=18 ")
+add_test(NAME render_shadow_blur_refused
+         COMMAND sh -c "out=$(\"$0\" --font x.ttf --size 20 --text a --shadow 1,1,4 -o x.png 2>&1); rc=$?; echo \"$out\" | head -n 1; echo exit=$rc"
+                 $<TARGET_FILE:meshtext-render>)
+set_tests_properties(render_shadow_blur_refused PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
+  "--shadow wants DX,DY..RRGGBBAA. .no blur radius: soft shadows are not drawn., got '1,1,4'\nexit=2")
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
 # and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
 # (exit 0: the sh wrapper prints exit=0 only then).

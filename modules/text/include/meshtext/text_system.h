@@ -19,6 +19,7 @@
 #include "meshtext/layout.h"
 #include "meshtext/renderer.h"
 #include "meshtext/rich_text.h"
+#include "meshtext/text_effects.h"
 #include "meshtext/transforms.h"
 
 namespace meshtext {
@@ -72,6 +73,7 @@ struct TextFields {
   int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)
   std::optional<ClipRectPx> clipPx;  // none: not clipped
   ParagraphStyle paragraph;          // letter spacing, line height, maximum lines (rich_text.h)
+  TextEffects effects;               // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Text : TextFields {
   std::string utf8;
@@ -93,6 +95,7 @@ struct Label3DFields {
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
   ParagraphStyle paragraph;  // rich_text.h
+  TextEffects effects;  // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Label3D : Label3DFields {
   std::string utf8;

@@ -66,7 +66,10 @@ void forgetDropped(TextSystem& sys, const std::vector<uint8_t>& dropped) {
     };
     return any(cl.globalGlyphs) || any(cl.joinedGlyphs);
   });
-  if (erased) sys.cacheGeneration++;  // items' memos may point at erased layouts
+  // Items' memos may point at erased layouts, and what is cached per layout beyond it (effect
+  // runs) may name dropped entries: all are looked up again.
+  (void)erased;
+  sys.cacheGeneration++;
   std::erase_if(sys.joins.byKey, [&](const auto& kv) {
     if (!dropped[kv.second]) return false;
     sys.joins.freeEntries.push_back(kv.second);

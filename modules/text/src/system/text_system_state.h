@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "effects.h"
 #include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"
@@ -237,6 +238,7 @@ struct LabelSource {
   // Rich text: one source per run, its RichRun in TextSystem::labelRich (UINT32_MAX: plain).
   uint32_t rich = UINT32_MAX;
   float layerStep = 0;
+  EffectPass pass = EffectPass::Fill;  // which of the label's runs (effects.h)
 };
 struct ArtSource {
   uint32_t firstRun, runCount;
@@ -262,6 +264,10 @@ bool labelPose(const LabelItem& label, const TextView& view, const ViewBasis& vb
 // The label's run in that view, its layout anchored at (ax, ay) em.
 gpu::GpuRun labelRun(const TextSystem& sys, const LabelItem& label, const LabelPose& pose, const ViewBasis& vb,
                      double ax, double ay);
+
+// The label's run of `pass` (effects.cpp), from its fill run in that view.
+gpu::GpuRun labelPassRun(const TextSystem& sys, const LabelItem& label, EffectPass pass, float fade,
+                         const gpu::GpuRun& fill);
 
 // Per-frame GPU addresses recordTextUploads left for recordTextDraw.
 struct FrameAddresses {
@@ -313,6 +319,7 @@ struct TextSystem {
   std::vector<RichRun> labelRich;       // rich labels' runs of this frame (later views)
   ArtSlot decorationSquare;             // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
+  EffectState effects;                         // grown glyphs and outline rings (effects.cpp)
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
   // Depth conventions and how glyphs reach the GPU (createTextSystem).

@@ -81,7 +81,8 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
         runs[source.run] = culledRun();
         continue;
       }
-      runs[source.run] = labelRun(sys, label, pose, vb, source.ax, source.ay);
+      runs[source.run] =
+          labelPassRun(sys, label, source.pass, pose.fade, labelRun(sys, label, pose, vb, source.ax, source.ay));
       if (source.rich != UINT32_MAX)
         applyRichRun(runs[source.run], sys.labelRich[source.rich], label.color, pose.fade, sys.linearColor,
                      source.layerStep);
