@@ -513,7 +513,7 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   for (size_t r = firstRun; r < sys.runs.size(); ++r) {
     if (!here) sys.runs[r] = culledRun();
     const EffectPass pass = passOfRun(label.effects, uint32_t(r - firstRun));
-    if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(r), index, ax, ay, pass});
+    if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(r), index, ax, ay, UINT32_MAX, 0.0f, pass});
   }
 }
 
