@@ -63,6 +63,7 @@ meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sa
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_renderers SOURCES system/test_renderers.cpp LABELS gpu)
 meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 # The engine's own instance, device and command buffers, made with libvulkan's prototypes (a

@@ -1,7 +1,7 @@
 // Vulkan context: loader, instance (+ validation), physical-device choice, logical device.
 //
-// Requirements of the text pipeline (docs/DESIGN.md §2): VK_EXT_mesh_shader (mesh + task),
-// Vulkan 1.3 dynamic rendering and synchronization2, maintenance4 (glslang 12 emits
+// Requirements of the text pipeline (docs/DESIGN.md §2): VK_EXT_mesh_shader (mesh + task) or,
+// for the indirect vertex path, multiDrawIndirect with drawIndirectFirstInstance; Vulkan 1.3 dynamic rendering and synchronization2, maintenance4 (glslang 12 emits
 // LocalSizeId for mesh shaders under --target-env vulkan1.3), buffer device address
 // (per-frame buffers), sampleRateShading (per-sample f evaluation). Optional:
 // VK_KHR_fragment_shader_barycentric, pipeline statistics with mesh-shader queries.
@@ -68,10 +68,14 @@ struct Candidate {
   uint32_t queueFamily;
   std::string missing;  // empty: fits
   bool barycentrics;
+  bool meshShaders;  // VK_EXT_mesh_shader with meshShader and taskShader
 };
 
+// What the device has of what meshtext needs. Mesh shaders are optional: a device without
+// them (or a context asked not to use them) fits when it can draw the indirect vertex path
+// (multiDrawIndirect and drawIndirectFirstInstance).
 Candidate inspect(const VulkanFunctions& vk, VkPhysicalDevice pd) {
-  Candidate c{pd, {}, 0, {}, false};
+  Candidate c{pd, {}, 0, {}, false, false};
   vk.GetPhysicalDeviceProperties(pd, &c.props);
   uint32_t n = 0;
   vk.EnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
@@ -80,17 +84,20 @@ Candidate inspect(const VulkanFunctions& vk, VkPhysicalDevice pd) {
 
   std::vector<std::string> missing;
   if (c.props.apiVersion < VK_API_VERSION_1_3) missing.push_back("Vulkan 1.3");
-  if (!hasExtension(exts, VK_EXT_MESH_SHADER_EXTENSION_NAME)) missing.push_back(VK_EXT_MESH_SHADER_EXTENSION_NAME);
+  const bool meshExtension = hasExtension(exts, VK_EXT_MESH_SHADER_EXTENSION_NAME);
   c.barycentrics = hasExtension(exts, VK_KHR_FRAGMENT_SHADER_BARYCENTRIC_EXTENSION_NAME);
 
   if (missing.empty()) {
     VkPhysicalDeviceMeshShaderFeaturesEXT mesh{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MESH_SHADER_FEATURES_EXT};
-    VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &mesh};
+    VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
+                                         meshExtension ? &mesh : nullptr};
     VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
     vk.GetPhysicalDeviceFeatures2(pd, &f2);
-    if (!mesh.meshShader) missing.push_back("meshShader");
-    if (!mesh.taskShader) missing.push_back("taskShader");
+    c.meshShaders = meshExtension && mesh.meshShader && mesh.taskShader;
+    if (!c.meshShaders && !(f2.features.multiDrawIndirect && f2.features.drawIndirectFirstInstance))
+      missing.push_back(std::string(VK_EXT_MESH_SHADER_EXTENSION_NAME) +
+                        " (meshShader, taskShader) or multiDrawIndirect with drawIndirectFirstInstance");
     if (!v13.maintenance4) missing.push_back("maintenance4");
     if (!v13.dynamicRendering) missing.push_back("dynamicRendering");
     if (!v13.synchronization2) missing.push_back("synchronization2");
@@ -281,13 +288,20 @@ DeviceCapabilities queryCapabilities(const VulkanFunctions& vk, const Candidate&
                                      const ContextOptions& options) {
   VkPhysicalDeviceFragmentShaderBarycentricFeaturesKHR baryQ{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FRAGMENT_SHADER_BARYCENTRIC_FEATURES_KHR};
+  const bool mesh = chosen.meshShaders && options.enableMeshShaders;
   VkPhysicalDeviceMeshShaderFeaturesEXT meshQ{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MESH_SHADER_FEATURES_EXT,
                                               chosen.barycentrics ? &baryQ : nullptr};
-  VkPhysicalDeviceFeatures2 f2Q{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &meshQ};
+  VkPhysicalDeviceVulkan12Features v12Q{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+                                        mesh                  ? static_cast<void*>(&meshQ)
+                                        : chosen.barycentrics ? &baryQ
+                                                              : nullptr};
+  VkPhysicalDeviceFeatures2 f2Q{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12Q};
   vk.GetPhysicalDeviceFeatures2(chosen.device, &f2Q);
 
+  // Without the extension the mesh limits stay 0 (the struct is not chained).
   VkPhysicalDeviceMeshShaderPropertiesEXT meshProps{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MESH_SHADER_PROPERTIES_EXT};
-  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &meshProps};
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES,
+                                          mesh ? &meshProps : nullptr};
   VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
   vk.GetPhysicalDeviceProperties2(chosen.device, &p2);
 
@@ -301,22 +315,26 @@ DeviceCapabilities queryCapabilities(const VulkanFunctions& vk, const Candidate&
   vk.GetPhysicalDeviceQueueFamilyProperties(chosen.device, &qn, qs.data());
 
   DeviceFeatures& F = caps.features;
-  F.taskShader = true;
+  F.meshShader = mesh;
+  F.taskShader = mesh;
   F.sampleRateShading = true;
   F.pipelineStatistics = f2Q.features.pipelineStatisticsQuery;
-  F.meshShaderQueries = F.pipelineStatistics && meshQ.meshShaderQueries;
+  F.meshShaderQueries = mesh && F.pipelineStatistics && meshQ.meshShaderQueries;
   F.barycentrics = options.enableBarycentrics && chosen.barycentrics && baryQ.fragmentShaderBarycentric;
   // The indirect vertex baseline (modules/text/src/gpu/indirect_renderer.cpp): one
   // vkCmdDrawIndexedIndirect with a command per character and firstInstance = character.
   F.multiDrawIndirect = f2Q.features.multiDrawIndirect && f2Q.features.drawIndirectFirstInstance;
+  // The text system's indirect path draws a compacted command list with it (core in 1.2).
+  F.drawIndirectCount = v12Q.drawIndirectCount;
   F.timestamps = qs[chosen.queueFamily].timestampValidBits > 0 && chosen.props.limits.timestampPeriod > 0;
   F.swapchain = options.swapchain;  // VK_KHR_swapchain is enabled on the device when asked for
   return caps;
 }
 
-// The device extensions: mesh shaders always, barycentrics and the swapchain when turned on.
+// The device extensions: mesh shaders, barycentrics and the swapchain when turned on.
 std::vector<const char*> deviceExtensionNames(const DeviceFeatures& F) {
-  std::vector<const char*> deviceExtensions = {VK_EXT_MESH_SHADER_EXTENSION_NAME};
+  std::vector<const char*> deviceExtensions;
+  if (F.meshShader) deviceExtensions.push_back(VK_EXT_MESH_SHADER_EXTENSION_NAME);
   if (F.barycentrics) deviceExtensions.push_back(VK_KHR_FRAGMENT_SHADER_BARYCENTRIC_EXTENSION_NAME);
   if (F.swapchain) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   return deviceExtensions;
@@ -337,12 +355,16 @@ Status createDeviceAndQueue(Context& ctx) {
   mesh.meshShader = VK_TRUE;
   mesh.taskShader = VK_TRUE;
   mesh.meshShaderQueries = F.meshShaderQueries ? VK_TRUE : VK_FALSE;
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &mesh};
+  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
+                                       F.meshShader     ? static_cast<void*>(&mesh)
+                                       : F.barycentrics ? &bary
+                                                        : nullptr};
   v13.maintenance4 = VK_TRUE;
   v13.dynamicRendering = VK_TRUE;
   v13.synchronization2 = VK_TRUE;
   VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
   v12.bufferDeviceAddress = VK_TRUE;
+  v12.drawIndirectCount = F.drawIndirectCount ? VK_TRUE : VK_FALSE;
   VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
   f2.features.sampleRateShading = VK_TRUE;
   f2.features.pipelineStatisticsQuery = F.pipelineStatistics ? VK_TRUE : VK_FALSE;
@@ -520,7 +542,9 @@ std::string describeDevice(const Context& ctx) {
     << " preferredInvocations=" << L.maxPreferredMeshWorkGroupInvocations
     << " prefersLocalInvocationVertexOutput=" << L.prefersLocalInvocationVertexOutput
     << " prefersLocalInvocationPrimitiveOutput=" << L.prefersLocalInvocationPrimitiveOutput << "\n"
+    << "mesh shaders: " << (F.meshShader ? "yes" : "no") << "\n"
     << "barycentrics: " << (F.barycentrics ? "yes" : "no") << "\n"
+    << "draw indirect count: " << (F.drawIndirectCount ? "yes" : "no") << "\n"
     << "sample counts: " << counts(L.colorSampleCounts) << (L.standardSampleLocations ? " (standard locations)" : "")
     << "\n"
     << "pipeline statistics: " << (F.pipelineStatistics ? "yes" : "no")

@@ -23,7 +23,7 @@ namespace {
 struct EnabledFeatures {
   bool meshShader = false, taskShader = false, meshShaderQueries = false;
   bool dynamicRendering = false, synchronization2 = false, maintenance4 = false;
-  bool bufferDeviceAddress = false, barycentrics = false;
+  bool bufferDeviceAddress = false, barycentrics = false, drawIndirectCount = false;
   VkPhysicalDeviceFeatures core{};
 };
 
@@ -33,9 +33,12 @@ void readFeatureStruct(const VkBaseInStructure* s, EnabledFeatures& f) {
     case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2:
       f.core = reinterpret_cast<const VkPhysicalDeviceFeatures2*>(s)->features;
       break;
-    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES:
-      f.bufferDeviceAddress |= reinterpret_cast<const VkPhysicalDeviceVulkan12Features*>(s)->bufferDeviceAddress;
+    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES: {
+      const auto* v = reinterpret_cast<const VkPhysicalDeviceVulkan12Features*>(s);
+      f.bufferDeviceAddress |= v->bufferDeviceAddress;
+      f.drawIndirectCount |= v->drawIndirectCount;
       break;
+    }
     case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES: {
       const auto* v = reinterpret_cast<const VkPhysicalDeviceVulkan13Features*>(s);
       f.dynamicRendering |= v->dynamicRendering;
@@ -146,10 +149,21 @@ constexpr NamedEntry kEntries[] = {MT_VK_GLOBAL_FUNCTIONS(MT_VK_NAMED) MT_VK_INS
                                        MT_VK_DEVICE_FUNCTIONS(MT_VK_NAMED)};
 #undef MT_VK_NAMED
 
-void missingFunctions(const VulkanFunctions& vk, std::vector<std::string>& missing) {
+// The mesh draws, needed only when the text system may use mesh shaders.
+bool meshFunction(const char* name) { return std::strncmp(name, "vkCmdDrawMeshTasks", 18) == 0; }
+
+void missingFunctions(const VulkanFunctions& vk, bool mesh, std::vector<std::string>& missing) {
   if (!vk.GetDeviceProcAddr) missing.push_back("vkGetDeviceProcAddr");
   for (const NamedEntry& entry : kEntries)
-    if (!entry.loaded(vk) && !optionalFunction(entry.name)) missing.push_back(entry.name);
+    if (!entry.loaded(vk) && !optionalFunction(entry.name) && (mesh || !meshFunction(entry.name)))
+      missing.push_back(entry.name);
+}
+
+// Mesh shaders are needed unless the device can draw the indirect vertex path
+// (multiDrawIndirect with drawIndirectFirstInstance); they are used when enabled.
+bool indirectCapable(const EnabledFeatures& f) { return f.core.multiDrawIndirect && f.core.drawIndirectFirstInstance; }
+bool meshEnabled(const ExternalVulkan& e, const EnabledFeatures& f) {
+  return extensionEnabled(*e.deviceInfo, VK_EXT_MESH_SHADER_EXTENSION_NAME) && f.meshShader && f.taskShader;
 }
 
 // What the text pipeline needs of the device (engine/src/context.cpp's list), each missing one
@@ -159,10 +173,15 @@ void missingRequirements(const Context& ctx, const ExternalVulkan& e, const Enab
   if (ctx.properties.apiVersion < VK_API_VERSION_1_3)
     missing.push_back("Vulkan 1.3 (the physical device's apiVersion)");
   if (e.instanceApiVersion < VK_API_VERSION_1_3) missing.push_back("Vulkan 1.3 (instanceApiVersion)");
-  if (!extensionEnabled(*e.deviceInfo, VK_EXT_MESH_SHADER_EXTENSION_NAME))
-    missing.push_back(VK_EXT_MESH_SHADER_EXTENSION_NAME " (device extension)");
-  if (!f.meshShader) missing.push_back("meshShader (VkPhysicalDeviceMeshShaderFeaturesEXT)");
-  if (!f.taskShader) missing.push_back("taskShader (VkPhysicalDeviceMeshShaderFeaturesEXT)");
+  if (!indirectCapable(f)) {  // then mesh shaders are the only renderer
+    const char* orIndirect = ", or multiDrawIndirect with drawIndirectFirstInstance for the indirect renderer";
+    if (!extensionEnabled(*e.deviceInfo, VK_EXT_MESH_SHADER_EXTENSION_NAME))
+      missing.push_back(std::string(VK_EXT_MESH_SHADER_EXTENSION_NAME " (device extension)") + orIndirect);
+    if (!f.meshShader)
+      missing.push_back(std::string("meshShader (VkPhysicalDeviceMeshShaderFeaturesEXT)") + orIndirect);
+    if (!f.taskShader)
+      missing.push_back(std::string("taskShader (VkPhysicalDeviceMeshShaderFeaturesEXT)") + orIndirect);
+  }
   if (!f.synchronization2) missing.push_back("synchronization2 (VkPhysicalDeviceVulkan13Features)");
   if (!f.maintenance4) missing.push_back("maintenance4 (VkPhysicalDeviceVulkan13Features)");
   if (!f.bufferDeviceAddress) missing.push_back("bufferDeviceAddress (VkPhysicalDeviceVulkan12Features)");
@@ -190,10 +209,12 @@ void describeWrapped(Context& ctx, const ExternalVulkan& e, const EnabledFeature
   std::vector<VkQueueFamilyProperties> families(n);
   ctx.vk.GetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &n, families.data());
   DeviceFeatures& F = ctx.features;
-  F.taskShader = f.taskShader;
+  F.meshShader = meshEnabled(e, f);
+  F.taskShader = F.meshShader;
+  F.drawIndirectCount = f.drawIndirectCount;
   F.sampleRateShading = f.core.sampleRateShading;
   F.pipelineStatistics = f.core.pipelineStatisticsQuery;
-  F.meshShaderQueries = F.pipelineStatistics && f.meshShaderQueries;
+  F.meshShaderQueries = F.meshShader && F.pipelineStatistics && f.meshShaderQueries;
   F.barycentrics = f.barycentrics && extensionEnabled(*e.deviceInfo, VK_KHR_FRAGMENT_SHADER_BARYCENTRIC_EXTENSION_NAME);
   F.multiDrawIndirect = f.core.multiDrawIndirect && f.core.drawIndirectFirstInstance;
   F.timestamps = families[e.queueFamily].timestampValidBits > 0 && ctx.properties.limits.timestampPeriod > 0;
@@ -226,7 +247,7 @@ Expected<std::unique_ptr<Context>> wrapContext(const ExternalVulkan& e) {
   ctx->vk.GetPhysicalDeviceProperties(e.physicalDevice, &ctx->properties);
   const EnabledFeatures f = enabledFeatures(*e.deviceInfo);
   missingRequirements(*ctx, e, f, missing);
-  missingFunctions(ctx->vk, missing);
+  missingFunctions(ctx->vk, meshEnabled(e, f) || !indirectCapable(f), missing);
   if (!missing.empty())
     return Error{"wrapContext: the engine's device (" + std::string(ctx->properties.deviceName) +
                  ") lacks what meshtext needs: " + joined(missing)};

@@ -1,5 +1,5 @@
-// Graphics pipelines in one call each (docs/CONTRIBUTING.md §5): the mesh pipeline (task/mesh/fragment)
-// and the classic vertex pipeline, sharing every fixed-function struct below.
+// Pipelines in one call each (docs/CONTRIBUTING.md §5): the mesh pipeline (task/mesh/fragment)
+// and the classic vertex pipeline, sharing every fixed-function struct below, and compute.
 #include <vector>
 
 #include "meshtext/engine.h"
@@ -140,6 +140,18 @@ VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, co
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = input.topology;
   return build(ctx, desc, s, &vi, &ia);
+}
+
+VkPipeline createComputePipeline(const Context& ctx, const PipelineDesc& desc, ShaderCode compute) {
+  Stages s = makeStages(desc);
+  addStage(ctx, s, desc, VK_SHADER_STAGE_COMPUTE_BIT, compute);
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = s.infos[0];
+  info.layout = desc.layout;
+  VkPipeline pipeline;
+  VK_CHECK(ctx.vk.CreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  for (VkShaderModule m : s.modules) ctx.vk.DestroyShaderModule(ctx.device, m, nullptr);
+  return pipeline;
 }
 
 void destroyPipeline(const Context& ctx, VkPipeline& pipeline, VkPipelineLayout& layout) {

@@ -31,6 +31,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/gpu/gpu_tables.cpp
   src/gpu/mesh_renderer.cpp
   src/gpu/indirect_renderer.cpp
+  src/gpu/indirect_text.cpp
   # system/: components -> per-frame characters and runs -> one draw
   src/system/text_system.cpp
   src/system/glyph_budget.cpp
@@ -70,6 +71,23 @@ meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES $
                 NAME text_frag_mask DEFINES MT_SAMPLE_MASK=1)
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES ${include}
                 NAME text_frag_mask_bary DEFINES MT_SAMPLE_MASK=1 MT_BARYCENTRIC=1)
+# Renderer::Indirect: the culling pass's three steps, the vertex shader (Loop-Blinn, analytic)
+# and the fragment shaders above compiled for flat vertex outputs.
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_cull.comp.glsl INCLUDES ${include}
+                NAME text_cull_count DEFINES MT_CULL_STEP=0)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_cull.comp.glsl INCLUDES ${include}
+                NAME text_cull_scan DEFINES MT_CULL_STEP=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_cull.comp.glsl INCLUDES ${include}
+                NAME text_cull_compact DEFINES MT_CULL_STEP=2)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_indirect.vert.glsl INCLUDES ${include})
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_indirect.vert.glsl INCLUDES ${include}
+                NAME text_indirect_vert_analytic DEFINES MT_ANALYTIC=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES ${include}
+                NAME text_frag_vertex DEFINES MT_VERTEX_PATH=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text.frag.glsl INCLUDES ${include}
+                NAME text_frag_mask_vertex DEFINES MT_SAMPLE_MASK=1 MT_VERTEX_PATH=1)
+meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/text_analytic.frag.glsl INCLUDES ${include}
+                NAME text_analytic_frag_vertex DEFINES MT_VERTEX_PATH=1)
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/indirect.vert.glsl INCLUDES ${include})
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/indirect.frag.glsl INCLUDES ${include})
 meshtext_shader(TARGET meshtext_text SOURCE ${shaders}/indirect.frag.glsl INCLUDES ${include}

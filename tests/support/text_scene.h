@@ -76,6 +76,9 @@ struct RenderOptions {
   // draws them; false: the plain glyphs (overlaps counted twice).
   bool joinVariants = true;
   float background = 1;  // grey level of the clear colour (0 or 1 read the same in any encoding)
+  // The mesh path unless asked: the suites of tests/gpu measure it. Indirect: the culling
+  // pass recorded before the rendering pass, then the indirect draw.
+  Renderer renderer = Renderer::Mesh;
 };
 // Black text on white into an UNORM target; returns the red channel (255 = background).
 std::vector<uint8_t> renderTextScene(TextScene& scene, const RenderOptions& options);

@@ -49,6 +49,11 @@ VKAPI_ATTR void VKAPI_CALL countingDrawIndexedIndirect(VkCommandBuffer c, VkBuff
   bump(c, &CommandCounts::indirectDraws);
   g_real.CmdDrawIndexedIndirect(c, b, o, n, s);
 }
+VKAPI_ATTR void VKAPI_CALL countingDrawIndirectCount(VkCommandBuffer c, VkBuffer b, VkDeviceSize o, VkBuffer cb,
+                                                     VkDeviceSize co, uint32_t n, uint32_t s) {
+  bump(c, &CommandCounts::indirectDraws);
+  g_real.CmdDrawIndirectCount(c, b, o, cb, co, n, s);
+}
 VKAPI_ATTR void VKAPI_CALL countingDrawIndexedIndirectCount(VkCommandBuffer c, VkBuffer b, VkDeviceSize o, VkBuffer cb,
                                                             VkDeviceSize co, uint32_t n, uint32_t s) {
   bump(c, &CommandCounts::indirectDraws);
@@ -103,6 +108,7 @@ void installCommandCounter(Context& ctx) {
   ctx.vk.CmdDrawIndirect = countingDrawIndirect;
   ctx.vk.CmdDrawIndexedIndirect = countingDrawIndexedIndirect;
   ctx.vk.CmdDrawIndexedIndirectCount = countingDrawIndexedIndirectCount;
+  ctx.vk.CmdDrawIndirectCount = countingDrawIndirectCount;
   ctx.vk.CmdDrawMeshTasksEXT = countingMesh;
   ctx.vk.CmdDrawMeshTasksIndirectEXT = countingMeshIndirect;
   ctx.vk.CmdDrawMeshTasksIndirectCountEXT = countingMeshIndirectCount;

@@ -57,16 +57,20 @@ struct ValidationLog {
 };
 
 struct ContextOptions {
-  bool validation = false;                      // VK_LAYER_KHRONOS_validation + debug messenger
-  std::string deviceName;                       // substring of the device name; empty: $MESHTEXT_DEVICE,
-                                                // else the first discrete GPU, else the first that fits
-  bool enableBarycentrics = true;               // use VK_KHR_fragment_shader_barycentric when present
+  bool validation = false;         // VK_LAYER_KHRONOS_validation + debug messenger
+  std::string deviceName;          // substring of the device name; empty: $MESHTEXT_DEVICE,
+                                   // else the first discrete GPU, else the first that fits
+  bool enableBarycentrics = true;  // use VK_KHR_fragment_shader_barycentric when present
+  // Use VK_EXT_mesh_shader when present. false: the device is made without it, as on a GPU
+  // that lacks it (the text system then draws through its indirect vertex path).
+  bool enableMeshShaders = true;
   std::vector<const char*> instanceExtensions;  // e.g. GLFW's surface extensions
   bool swapchain = false;                       // enable VK_KHR_swapchain on the device
 };
 
 // Optional features and what the context turned on.
 struct DeviceFeatures {
+  bool meshShader = false;  // VK_EXT_mesh_shader enabled (mesh and task shaders)
   bool taskShader = false;
   bool meshShaderQueries = false;  // task/mesh invocation counts in pipeline statistics
   bool pipelineStatistics = false;
@@ -75,6 +79,7 @@ struct DeviceFeatures {
   bool timestamps = false;  // graphics queue has timestampValidBits > 0
   bool swapchain = false;
   bool multiDrawIndirect = false;  // multiDrawIndirect + drawIndirectFirstInstance enabled
+  bool drawIndirectCount = false;  // vkCmdDrawIndirectCount (Vulkan 1.2 feature drawIndirectCount)
   bool dynamicRendering = true;    // pipelines for vkCmdBeginRendering (else only for render passes)
 };
 
@@ -126,8 +131,10 @@ struct Context {
   bool external = false;
 };
 
-// Creates instance, device and queue. A missing loader, layer or a device without
-// VK_EXT_mesh_shader is an Error naming what is missing (and which devices were seen).
+// Creates instance, device and queue. A missing loader, layer or a device with neither
+// VK_EXT_mesh_shader nor multiDrawIndirect is an Error naming what is missing (and which
+// devices were seen). A device without mesh shaders fits: DeviceFeatures::meshShader is false
+// and the text system draws through its indirect vertex path (renderer.h, Renderer).
 Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options);
 void destroyContext(Context& ctx);
 
@@ -142,7 +149,9 @@ void destroyContext(Context& ctx);
 // `deviceInfo`, each missing one named in the Error):
 //   - Vulkan 1.3: the physical device's apiVersion and `instanceApiVersion` >= 1.3 (meshtext
 //     loads the core 1.3 entry points: vkCmdBeginRendering, vkCmdPipelineBarrier2, ...);
-//   - the device extension VK_EXT_mesh_shader with meshShader and taskShader enabled;
+//   - the device extension VK_EXT_mesh_shader with meshShader and taskShader enabled, or
+//     multiDrawIndirect with drawIndirectFirstInstance (VkPhysicalDeviceFeatures): without mesh
+//     shaders the text system draws through its indirect vertex path (renderer.h, Renderer);
 //   - synchronization2, maintenance4 (Vulkan13Features or the extension feature structs) and
 //     bufferDeviceAddress (Vulkan12Features or VkPhysicalDeviceBufferDeviceAddressFeatures);
 //   - a graphics queue family (`queueFamily`).
@@ -150,7 +159,8 @@ void destroyContext(Context& ctx);
 // TextPipelineDesc::renderPass: draws inside the engine's VkRenderPass), sampleRateShading (AntiAliasing::SampleShading needs it;
 // createTextPipeline names it otherwise), VK_KHR_fragment_shader_barycentric with
 // fragmentShaderBarycentric, pipelineStatisticsQuery and meshShaderQueries, multiDrawIndirect
-// with drawIndirectFirstInstance (the benchmark's indirect path).
+// with drawIndirectFirstInstance (the indirect renderer), drawIndirectCount (Vulkan12Features:
+// the indirect renderer's compacted command list).
 //
 // Threads: meshtext submits to `queue` only in the one-shot paths (uploadToBuffer,
 // GlyphUploads::OneShot of the text system, destroy's waits); Vulkan requires those calls
@@ -341,7 +351,8 @@ UploadSlice allocateUpload(const Context& ctx, UploadArena& arena, VkDeviceSize 
 // Where a frame's transient data goes: meshtext's UploadArena of the frame's slot (`arena`,
 // Frame::upload), or an engine's own per-frame ring (`allocate` and `retire`, with `user`).
 // The engine's slices must be host-visible and coherent, mapped (`data`), from a buffer made
-// with STORAGE_BUFFER, SHADER_DEVICE_ADDRESS and TRANSFER_SRC usage (`address`, `buffer`,
+// with STORAGE_BUFFER, SHADER_DEVICE_ADDRESS, TRANSFER_SRC and INDIRECT_BUFFER (the text
+// system's indirect renderer draws its commands from there) usage (`address`, `buffer`,
 // `offset`), `alignment`-aligned, and stay valid until the GPU has finished the frame. A buffer
 // handed to `retire` may still be read by the frame's commands: destroy it (destroyBuffer, or
 // vkDestroyBuffer + vkFreeMemory) once the frame's fence has signalled.
@@ -482,6 +493,9 @@ struct VertexInput {
 };
 VkPipeline createVertexPipeline(const Context& ctx, const PipelineDesc& desc, const VertexInput& input,
                                 ShaderCode vertex, ShaderCode fragment);
+
+// A compute pipeline; of `desc` only the layout and the specialization constants are used.
+VkPipeline createComputePipeline(const Context& ctx, const PipelineDesc& desc, ShaderCode compute);
 
 // Destroys a pipeline and its layout (either may be null) and nulls both.
 void destroyPipeline(const Context& ctx, VkPipeline& pipeline, VkPipelineLayout& layout);

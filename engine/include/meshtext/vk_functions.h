@@ -69,6 +69,7 @@
   X(CreatePipelineLayout)             \
   X(DestroyPipelineLayout)            \
   X(CreateGraphicsPipelines)          \
+  X(CreateComputePipelines)           \
   X(DestroyPipeline)                  \
   X(CreateDescriptorSetLayout)        \
   X(DestroyDescriptorSetLayout)       \
@@ -116,6 +117,7 @@
   X(CmdDraw)                          \
   X(CmdDrawIndexed)                   \
   X(CmdDrawIndirect)                  \
+  X(CmdDrawIndirectCount)             \
   X(CmdDrawIndexedIndirect)           \
   X(CmdDrawIndexedIndirectCount)      \
   X(CmdDrawMeshTasksEXT)              \

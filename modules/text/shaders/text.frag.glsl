@@ -2,8 +2,15 @@
 // anti-aliasing mode (curve_test.glsl), and the run's clip rectangle per sample.
 // MT_BARYCENTRIC takes (u,v) from VK_KHR_fragment_shader_barycentric instead of the
 // per-primitive matrix; both paths share the vertices and must give the same image.
+// MT_VERTEX_PATH: after the indirect renderer's vertex shader (text_indirect.vert.glsl), whose
+// (u,v) is interpolated from the corners and whose per-primitive word is a flat vertex output.
 #version 460
+#ifdef MT_VERTEX_PATH
+#define MT_PER_PRIMITIVE
+#else
 #extension GL_EXT_mesh_shader : require
+#define MT_PER_PRIMITIVE perprimitiveEXT
+#endif
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #extension GL_GOOGLE_include_directive : require
@@ -16,8 +23,10 @@
 
 // Layout of text.mesh.glsl's outputs (why so few: see there).
 layout(location = 0) flat in vec4 inColor;
-layout(location = 1) perprimitiveEXT flat in uint inWord;  // MT_PRIM_* fields
-#ifndef MT_BARYCENTRIC
+layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;  // MT_PRIM_* fields
+#if defined(MT_VERTEX_PATH)
+layout(location = 2) MT_SAMPLE_INPUT in vec2 inUV;  // canonical (u,v)
+#elif !defined(MT_BARYCENTRIC)
 layout(location = 2) MT_SAMPLE_INPUT in vec2 inLocal;
 layout(location = 3) perprimitiveEXT flat in vec3 inU;
 layout(location = 4) perprimitiveEXT flat in vec3 inV;
@@ -26,7 +35,9 @@ layout(location = 4) perprimitiveEXT flat in vec3 inV;
 layout(location = 0) out vec4 outColor;
 
 vec2 interpolatedUV() {
-#ifdef MT_BARYCENTRIC
+#if defined(MT_VERTEX_PATH)
+  return inUV;
+#elif defined(MT_BARYCENTRIC)
   return uvFromBarycentrics(gl_BaryCoordEXT);
 #else
   return vec2(dot(inU.xy, inLocal) + inU.z, dot(inV.xy, inLocal) + inV.z);

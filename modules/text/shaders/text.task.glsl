@@ -26,30 +26,6 @@ taskPayloadSharedEXT TextPayload payload;
 shared uint counts[MT_TASK_WORKGROUP_SIZE];  // glyphlets launched per character (0: none)
 shared uint sizes[MT_TASK_WORKGROUP_SIZE];   // the entry's firstGlyphletSize
 
-// True when the glyph's bounds, placed by the run, lie wholly outside one plane of the view
-// volume (x, y in [-w, w]) or of the run's clip rectangle. Homogeneous half-space tests, so
-// correct under perspective as long as the bounds are tested as a convex quad.
-bool culled(GpuCharacter c, GpuGlyphEntry e, GpuRun run) {
-  vec4 b = e.bounds * e.invUnitsPerEm;
-  vec4 p[4];
-  p[0] = run.transform * vec4(c.pen + b.xy, 0.0, 1.0);
-  p[1] = run.transform * vec4(c.pen + b.zy, 0.0, 1.0);
-  p[2] = run.transform * vec4(c.pen + b.xw, 0.0, 1.0);
-  p[3] = run.transform * vec4(c.pen + b.zw, 0.0, 1.0);
-  // Planes as (a, b, d): a*x + b*y + d*w >= 0 inside.
-  vec4 x0 = vec4(-1.0), x1 = vec4(1.0), y0 = vec4(-1.0), y1 = vec4(1.0);  // NDC of the box
-  if ((run.flags & MT_RUN_CLIP) != 0u) {
-    vec4 ndc = run.clip / vec4(pc.viewport, pc.viewport) * 2.0 - 1.0;
-    x0 = vec4(max(-1.0, ndc.x)); y0 = vec4(max(-1.0, ndc.y));
-    x1 = vec4(min(1.0, ndc.z));  y1 = vec4(min(1.0, ndc.w));
-  }
-  vec4 px = vec4(p[0].x, p[1].x, p[2].x, p[3].x), py = vec4(p[0].y, p[1].y, p[2].y, p[3].y);
-  vec4 pw = vec4(p[0].w, p[1].w, p[2].w, p[3].w);
-  return all(lessThan(px - x0 * pw, vec4(0.0))) || all(greaterThan(px - x1 * pw, vec4(0.0))) ||
-         all(lessThan(py - y0 * pw, vec4(0.0))) || all(greaterThan(py - y1 * pw, vec4(0.0))) ||
-         all(lessThanEqual(pw, vec4(0.0)));
-}
-
 void main() {
   uint group = gl_WorkGroupID.x + gl_WorkGroupID.y * pc.taskGroupsX;
   uint first = group * MT_TASK_WORKGROUP_SIZE;

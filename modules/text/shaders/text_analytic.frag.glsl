@@ -5,8 +5,15 @@
 // at a pixel, the only one its depth slice lets through, carries all of them), times the
 // clip rectangle's share of the pixel, scales the premultiplied colour (corrected for sRGB
 // compositing on targets that blend in linear light).
+// MT_VERTEX_PATH: after the indirect renderer's vertex shader (text_indirect.vert.glsl), the
+// per-primitive words flat vertex outputs.
 #version 460
+#ifdef MT_VERTEX_PATH
+#define MT_PER_PRIMITIVE
+#else
 #extension GL_EXT_mesh_shader : require
+#define MT_PER_PRIMITIVE perprimitiveEXT
+#endif
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #extension GL_GOOGLE_include_directive : require
@@ -15,9 +22,9 @@
 #include "analytic_coverage.glsl"
 
 layout(location = 0) flat in vec4 inColor;
-layout(location = 1) perprimitiveEXT flat in uint inWord;       // MT_PRIM_* fields
+layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;      // MT_PRIM_* fields
 layout(location = 2) in vec2 inLocal;                           // glyph-local, font units
-layout(location = 3) perprimitiveEXT flat in uint inCharacter;  // MT_ANALYTIC_* fields
+layout(location = 3) MT_PER_PRIMITIVE flat in uint inCharacter;  // MT_ANALYTIC_* fields
 
 layout(location = 0) out vec4 outColor;
 

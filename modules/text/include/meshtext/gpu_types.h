@@ -18,6 +18,9 @@
 #define MT_MESH_WORKGROUP_SIZE 32
 // Characters per task workgroup (one invocation each; docs/DESIGN.md §2 asks for 32-64).
 #define MT_TASK_WORKGROUP_SIZE 32
+// Characters per workgroup of the indirect renderer's culling pass (text_cull.comp.glsl): the
+// width of its shared-memory scan.
+#define MT_CULL_WORKGROUP_SIZE 256
 
 // ---- Triangle word: bits 0-7, 8-15, 16-23 = local vertex indices (a, c, b for curves),
 // bits 24-25 = type, bits 26-31 = paint index (0 for font glyphs; vector art will index a
@@ -143,6 +146,37 @@ MT_STRUCT(TextPush) {
   vec2 viewport;     // framebuffer size in pixels
 };
 
+// ---- The indirect renderer (Renderer::Indirect, docs/DESIGN.md §2 "Indirect renderer") ----
+
+// VkDrawIndirectCommand, written by the culling pass (text_cull.comp.glsl) per character:
+// firstInstance = the character's index. Loop-Blinn: firstVertex = 3 x the glyph's first
+// triangle word, vertexCount = 3 x its triangles (the vertex shader pulls triangle
+// gl_VertexIndex / 3, corner gl_VertexIndex % 3). Analytic: vertexCount 6 (one quad),
+// firstVertex = 6 x the MT_ANALYTIC_* neighbour bits. Culled: instanceCount 0 (the full list)
+// or left out (the compacted one).
+MT_STRUCT(GpuDrawCommand) {
+  uint vertexCount;
+  uint instanceCount;
+  uint firstVertex;
+  uint firstInstance;
+};
+
+// Push constants of the culling pass. The names the text pipeline's shaders share with
+// TextPush (characters, runs, entries, characterCount, viewport) mean the same.
+MT_STRUCT(CullPush) {
+  MT_ADDRESS characters;   // GpuCharacter[characterCount], this frame
+  MT_ADDRESS runs;         // GpuRun[], this view
+  MT_ADDRESS entries;      // GpuGlyphEntry[]
+  MT_ADDRESS glyphlets;    // GpuGlyphlet[]
+  MT_ADDRESS commands;     // GpuDrawCommand[characterCount]: every character, culled ones empty
+  MT_ADDRESS compacted;    // GpuDrawCommand[]: the drawn ones in character order (draw count)
+  MT_ADDRESS groupCounts;  // uint[groups]: drawn per workgroup, then their exclusive prefix
+  MT_ADDRESS drawCount;    // uint: the compacted list's length
+  uint characterCount;
+  uint groupsX;   // dispatch width: workgroup id = x + y * groupsX
+  vec2 viewport;  // framebuffer size in pixels
+};
+
 // ---- Vertex-pipeline comparison paths (docs/DESIGN.md §2 baselines; docs/PERFORMANCE.md) ----
 
 // Path (c), one vkCmdDrawIndexedIndirect: per character, read by gl_InstanceIndex
@@ -158,6 +192,8 @@ MT_STRUCT(IndirectPush) {
 };
 
 #ifdef __cplusplus
+static_assert(sizeof(GpuDrawCommand) == 16 && offsetof(GpuDrawCommand, firstInstance) == 12);
+static_assert(sizeof(CullPush) == 80 && offsetof(CullPush, characterCount) == 64 && offsetof(CullPush, viewport) == 72);
 static_assert(sizeof(GpuIndirectCharacter) == 16 && offsetof(GpuIndirectCharacter, run) == 12);
 static_assert(sizeof(IndirectPush) == 16);
 static_assert(sizeof(GpuGlyphlet) == 16);

@@ -1,11 +1,13 @@
 // meshtext renderer — the GPU side of the text module: glyph tables on the device, the
-// one-draw mesh-shader text pipeline (task + mesh + fragment, docs/DESIGN.md §2), and the same
-// frame through the vertex pipeline in one indirect draw. Both record every character of a
-// frame with one draw; colours are premultiplied, positions in em per run.
+// one-draw text pipeline in its two renderers (Renderer: task + mesh + fragment shaders, or a
+// culling compute pass and one indirect vertex draw, docs/DESIGN.md §2), and the benchmark's
+// older indirect path. All record every character of a frame with one draw; colours are
+// premultiplied, positions in em per run.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "meshtext/engine.h"
@@ -98,6 +100,32 @@ inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
   return compositing == Compositing::Linear || blendsInLinearLight(colorFormat);
 }
 
+// Which pipeline draws the text (docs/DESIGN.md §2 "Indirect renderer"). Both read the same
+// glyph tables and per-frame characters and runs, and give the same image (tests compare them
+// on lavapipe: tests/system/test_renderers.cpp).
+enum class Renderer : uint8_t {
+  // Mesh where the device has VK_EXT_mesh_shader and is not a CPU device, Indirect otherwise
+  // (defaultRenderer below).
+  Auto,
+  // One vkCmdDrawMeshTasksEXT: the task shader culls and packs, the mesh shader emits triangles.
+  Mesh,
+  // A compute pass before the rendering pass culls the characters and writes one draw command
+  // each, compacted in character order; then one vkCmdDrawIndirectCount (vkCmdDrawIndirect of
+  // the uncompacted list, culled commands empty, on devices without drawIndirectCount) whose
+  // vertex shader pulls the glyph tables' triangles. Needs multiDrawIndirect and
+  // drawIndirectFirstInstance.
+  Indirect,
+};
+// Renderer::Auto on this device: Indirect when the context has no mesh shaders
+// (DeviceFeatures::meshShader) or is a CPU device (VK_PHYSICAL_DEVICE_TYPE_CPU: on lavapipe the
+// indirect renderer draws the benchmark's frames faster, docs/PERFORMANCE.md "Renderers"),
+// else Mesh (on the NVIDIA H100 the mesh path was the faster vertex-free path from 10^4
+// characters up). A renderer other than Auto is returned as it is.
+Renderer defaultRenderer(const Context& ctx, Renderer requested = Renderer::Auto);
+const char* rendererName(Renderer renderer);  // "auto", "mesh", "indirect"
+// "auto", "mesh" or "indirect" (the tools' --renderer); false for anything else.
+bool parseRenderer(std::string_view name, Renderer& out);
+
 struct TextPipelineDesc;
 // What AntiAliasing::Auto becomes for `desc` on this device (docs/DESIGN.md §1, "Defaults"):
 //   1 sample: Analytic (the per-sample modes have one coverage level there: aliased text);
@@ -130,6 +158,8 @@ struct TextPipelineDesc {
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).
   bool packGlyphlets = true;
   Compositing compositing = Compositing::Srgb;
+  // Resolved by createTextPipeline (defaultRenderer); TextPipeline::desc holds the choice.
+  Renderer renderer = Renderer::Auto;
   // Drawn inside dynamic rendering (null, the default) or inside this subpass of the engine's
   // VkRenderPass, whose colour and depth attachments have the formats and sample count above.
   VkRenderPass renderPass = VK_NULL_HANDLE;
@@ -140,12 +170,19 @@ struct TextPipelineDesc {
 bool reversedDepth(const TextPipelineDesc& desc);
 
 struct TextPipeline {
-  TextPipelineDesc desc;
+  TextPipelineDesc desc;  // renderer and antiAliasing resolved
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
+  // Renderer::Indirect: the culling pass's three steps (text_cull.comp.glsl) and whether the
+  // draw is vkCmdDrawIndirectCount of the compacted list (the device has drawIndirectCount).
+  VkPipelineLayout cullLayout = VK_NULL_HANDLE;
+  VkPipeline cull[3] = {};
+  bool drawIndirectCount = false;
 };
 
-// Error when the path needs barycentrics the device lacks, the sample count is unusable,
+// Error when the renderer is Mesh on a context without mesh shaders or Indirect on one without
+// multiDrawIndirect, the path needs barycentrics the device lacks (the indirect renderer
+// interpolates (u,v) and ignores the path), the sample count is unusable,
 // SampleShading is asked of a device without sampleRateShading, no render pass is given on a
 // device without dynamicRendering, the depth format is not a
 // depth attachment format of the device or the compare is neither LESS nor GREATER, or sRGB
@@ -160,7 +197,8 @@ struct TextDrawInfo {
   uint32_t taskGroupsX = 0, taskGroupsY = 0;
 };
 
-// Copies the characters and runs into the frame's upload arena and records exactly one
+// Renderer::Mesh only (an Indirect pipeline aborts: its culling pass cannot be recorded inside
+// rendering). Copies the characters and runs into the frame's upload arena and records exactly one
 // vkCmdDrawMeshTasksEXT for all of them (none when there are no characters). Inside
 // rendering; viewport = the framebuffer size in pixels. Characters in one run keep their
 // order (mesh output order is task, mesh workgroup, primitive order).
@@ -174,6 +212,46 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
 TextDrawInfo recordTextMeshDraw(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
                                 const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
                                 VkDeviceAddress runs, size_t runCount, uint32_t viewportWidth, uint32_t viewportHeight);
+
+// ---- The indirect renderer's frame (gpu/indirect_text.cpp, Renderer::Indirect) -------------
+
+// One view's draw commands in the frame's memory (GpuDrawCommand, gpu_types.h).
+struct TextDrawCommands {
+  VkBuffer commands = VK_NULL_HANDLE;  // what the draw reads: the compacted list, or the full one
+  VkDeviceSize commandsOffset = 0;
+  VkBuffer count = VK_NULL_HANDLE;  // the compacted list's length; null: the full list is drawn
+  VkDeviceSize countOffset = 0;
+  uint32_t maxDraws = 0;  // characters: the full list's length, the compacted one's bound
+  // Host pointers of the same memory (mapped upload slices), for inspection after the fence.
+  const gpu::GpuDrawCommand* commandsData = nullptr;
+  const uint32_t* countData = nullptr;
+};
+// Commands that will draw after the GPU has run the culling pass (or at once, for
+// writeTextDrawCommands): the count buffer's value, else the full list's non-empty commands.
+// Read after the frame's fence.
+uint32_t drawnCommands(const TextDrawCommands& commands);
+
+// Outside rendering: records the culling pass of `pipeline` (Renderer::Indirect) over the
+// characters and one view's runs, already in the frame's memory, into `cmd`: the commands in
+// `upload`, then a barrier making them visible to the indirect draw. Nothing for no characters.
+TextDrawCommands recordTextCulling(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload,
+                                   const TextPipeline& pipeline, const GpuGlyphTables& tables,
+                                   VkDeviceAddress characters, uint32_t characterCount, VkDeviceAddress runs,
+                                   uint32_t viewportWidth, uint32_t viewportHeight);
+// The same commands written on the CPU, for recording that is already inside the rendering
+// pass (recordTextSystem): every character with a glyph drawn (the rasterizer and the fragment
+// shader's clip test leave out what the culling pass would have), the full list, no count.
+// Analytic: every later character of the run among the next MT_ANALYTIC_NEIGHBOURS is named a
+// neighbour (the fragment shader tests each against the pixel, so the image is the same).
+TextDrawCommands writeTextDrawCommands(const Context& ctx, const FrameUpload& upload, const TextPipeline& pipeline,
+                                       const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters);
+// Inside rendering: binds the pipeline, pushes TextPush and records exactly one draw,
+// vkCmdDrawIndirectCount or vkCmdDrawIndirect (none for no characters). At most
+// maxDrawIndirectCount characters (else a programming error, as recordText's limits).
+TextDrawInfo recordTextIndirectDraw(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
+                                    const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
+                                    VkDeviceAddress runs, size_t runCount, uint32_t viewportWidth,
+                                    uint32_t viewportHeight, const TextDrawCommands& commands);
 
 // A run for pixel-space text (HUD): em units at `sizePx` pixels per em, the run's origin at
 // pixel (x, y) (y down on screen, y up inside the run), premultiplied linear colour.

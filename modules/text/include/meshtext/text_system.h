@@ -99,6 +99,7 @@ struct Label3D : Label3DFields {
 };
 
 struct TextStats {
+  Renderer renderer = Renderer::Mesh;  // the system's renderer (TextPipeline::desc.renderer)
   uint32_t components = 0, runs = 0, characters = 0;
   uint64_t glyphlets = 0;        // launched if nothing is culled
   uint32_t draws = 0;            // text draws recorded this frame (1, or 0 without text)
@@ -261,22 +262,25 @@ void prepareText(const Context& ctx, TextSystem& system, Registry& registry, con
 void prepareText(const Context& ctx, TextSystem& system, Registry& registry, std::span<const TextView> views);
 
 // Before the rendering pass (no pass may be active on `cmd`): puts this frame's characters
-// (once) and each view's runs into `upload`, and, with GlyphUploads::InCommandBuffer, records
-// the glyph-table uploads into `cmd` (copies and barriers). `upload` must stay valid until the
+// (once) and each view's runs into `upload`, with Renderer::Indirect records each view's
+// culling pass (recordTextCulling: compute dispatches writing the draw commands), and, with
+// GlyphUploads::InCommandBuffer, records the glyph-table uploads into `cmd` (copies and barriers). `upload` must stay valid until the
 // GPU has finished `cmd`. Call once per prepareText.
 // Out of memory or a lost device (VulkanError): nothing is recorded, the frame's characters
 // are dropped (recordTextDraw draws nothing), and the glyphs stay pending for the next frame.
 void recordTextUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, TextSystem& system);
 // Inside the engine's rendering pass (dynamic rendering whose attachments have the formats and
 // sample count of the system's TextPipelineDesc, viewport and scissor set by the engine):
-// exactly one vkCmdDrawMeshTasksEXT for view `view` (an index into prepareText's views), none
-// when the frame has no characters. Each view's draw costs its push constants and the one
+// exactly one draw for view `view` (an index into prepareText's views), none when the frame
+// has no characters: vkCmdDrawMeshTasksEXT (Renderer::Mesh), vkCmdDrawIndirectCount or
+// vkCmdDrawIndirect (Renderer::Indirect). Each view's draw costs its push constants and the one
 // draw; nothing is laid out or uploaded again.
 void recordTextDraw(const Context& ctx, VkCommandBuffer cmd, TextSystem& system, uint32_t view = 0);
 
 // The convenient path: recordTextUploads into frame.upload (with GlyphUploads::InCommandBuffer
 // it uploads pending glyphs with a one-shot command buffer instead, since it is called inside
-// the pass) and recordTextDraw of view 0 at view's size.
+// the pass; Renderer::Indirect writes the draw commands on the CPU without culling,
+// writeTextDrawCommands, for the same reason) and recordTextDraw of view 0 at view's size.
 void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& system, const TextView& view);
 
 // Lays out with the system's cache (as prepareText does): for UI code measuring strings.
@@ -307,6 +311,11 @@ const TextStats& textStats(const TextSystem& system);
 // frameRuns of view v (an index into prepareText's views) for the views after the first.
 std::span<const gpu::GpuCharacter> frameCharacters(const TextSystem& system);
 std::span<const gpu::GpuRun> frameRuns(const TextSystem& system, uint32_t view = 0);
+// Renderer::Indirect: view v's draw commands of the last recordTextUploads (null for the mesh
+// renderer, another frame or no characters); drawnCommands of it after the frame's fence.
+const TextDrawCommands* textDrawCommands(const TextSystem& system, uint32_t view = 0);
+// The renderer the system draws with (TextPipelineDesc::renderer resolved; renderer.h).
+Renderer textRenderer(const TextSystem& system);
 // The glyph tables on the CPU and on the GPU, and the pipeline the system draws with.
 const GlyphTables& glyphTables(const TextSystem& system);
 const GpuGlyphTables& gpuGlyphTables(const TextSystem& system);

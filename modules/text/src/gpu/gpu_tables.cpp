@@ -73,9 +73,14 @@ std::array<TableRef, 6> tableRefs(GpuGlyphTables& g, const GlyphTables& t) {
           tableRef(g.entries, g.uploaded.entries, t.entries, "the glyph entry table")};
 }
 
-constexpr VkPipelineStageFlags2 kTextReadStages = VK_PIPELINE_STAGE_2_TASK_SHADER_BIT_EXT |
-                                                  VK_PIPELINE_STAGE_2_MESH_SHADER_BIT_EXT |
-                                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+// Both renderers' readers (the mesh stages only where the device has them: a stage the device
+// was not created with is invalid in a barrier).
+VkPipelineStageFlags2 textReadStages(const Context& ctx) {
+  const VkPipelineStageFlags2 mesh =
+      ctx.features.meshShader ? VK_PIPELINE_STAGE_2_TASK_SHADER_BIT_EXT | VK_PIPELINE_STAGE_2_MESH_SHADER_BIT_EXT : 0;
+  return mesh | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+}
 
 VkDeviceSize align16(size_t bytes) { return (VkDeviceSize(bytes) + 15) & ~VkDeviceSize(15); }
 
@@ -137,7 +142,7 @@ void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const Fram
   // tables (read by the growth copies) come before these copies: a barrier's first scope
   // holds every command earlier in submission order on the queue (Vulkan spec,
   // "Execution and Memory Dependencies").
-  memoryBarrier(ctx, cmd, kTextReadStages | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+  memoryBarrier(ctx, cmd, textReadStages(ctx) | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
   if (recordGrowth(ctx, cmd, upload, refs, grown))  // rewritten entries land after the copy of the old ones
     memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -157,7 +162,7 @@ void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const Fram
   put(g.entries, dirtyBegin, reinterpret_cast<const uint8_t*>(t.entries.data()) + dirtyBegin, dirtyEnd - dirtyBegin);
   t.dirtyBegin = SIZE_MAX;
   t.dirtyEnd = 0;
-  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTextReadStages,
+  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, textReadStages(ctx),
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 

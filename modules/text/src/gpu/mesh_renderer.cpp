@@ -68,10 +68,41 @@ AntiAliasing defaultAntiAliasing(const Context& ctx, const TextPipelineDesc& des
   return defaultMsaaAntiAliasing(ctx);
 }
 
+Renderer defaultRenderer(const Context& ctx, Renderer requested) {
+  if (requested != Renderer::Auto) return requested;
+  const bool cpu = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  return ctx.features.meshShader && !cpu ? Renderer::Mesh : Renderer::Indirect;
+}
+
+const char* rendererName(Renderer r) {
+  switch (r) {
+    case Renderer::Mesh: return "mesh";
+    case Renderer::Indirect: return "indirect";
+    default: return "auto";
+  }
+}
+
+bool parseRenderer(std::string_view name, Renderer& out) {
+  for (Renderer r : {Renderer::Auto, Renderer::Mesh, Renderer::Indirect})
+    if (name == rendererName(r)) {
+      out = r;
+      return true;
+    }
+  return false;
+}
+
 Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipelineDesc& requested) {
   TextPipelineDesc desc = requested;
   desc.antiAliasing = defaultAntiAliasing(ctx, requested);
-  const bool bary = desc.path == BarycentricPath::Extension;
+  desc.renderer = defaultRenderer(ctx, requested.renderer);
+  if (desc.renderer == Renderer::Mesh && !ctx.features.meshShader)
+    return Error{std::string(ctx.properties.deviceName) +
+                 " was not created with VK_EXT_mesh_shader (meshShader, taskShader): use Renderer::Indirect or "
+                 "Renderer::Auto"};
+  if (desc.renderer == Renderer::Indirect && !ctx.features.multiDrawIndirect)
+    return Error{"Renderer::Indirect needs multiDrawIndirect and drawIndirectFirstInstance, which " +
+                 std::string(ctx.properties.deviceName) + " was not created with"};
+  const bool bary = desc.path == BarycentricPath::Extension && desc.renderer == Renderer::Mesh;
   if (bary && !ctx.features.barycentrics)
     return Error{std::string(ctx.properties.deviceName) + " has no VK_KHR_fragment_shader_barycentric"};
   if (!(ctx.limits.colorSampleCounts & desc.samples))
@@ -95,22 +126,13 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
                  ") needs AntiAliasing::Analytic (coverage corrected by the colour's luminance); with MSAA use a "
                  "UNORM view of the target or Compositing::Linear"};
 
+  if (desc.renderer == Renderer::Indirect) return detail::createIndirectTextPipeline(ctx, desc);
   TextPipeline p;
   p.desc = desc;
   // The fragment shader reads clip rectangles from the run table.
   p.layout = createPipelineLayout(ctx, sizeof(gpu::TextPush), kTextPushStages);
   PipelineDesc pd = detail::textPipelineState(desc, p.layout);
-  auto specialize = [&](uint32_t id, VkBool32 value) {  // text.task.glsl constants
-    pd.specialization.push_back({id, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
-    pd.specializationData.resize(pd.specializationData.size() + sizeof(VkBool32));
-    std::memcpy(pd.specializationData.data() + pd.specializationData.size() - sizeof(VkBool32), &value,
-                sizeof(VkBool32));
-  };
-  specialize(1, desc.packGlyphlets);
-  specialize(3, analytic);
-  specialize(4, correct);                                  // text_analytic.frag.glsl
-  specialize(5, desc.depthFormat != VK_FORMAT_UNDEFINED);  // text.mesh.glsl kSumNeighbours
-
+  detail::specializeText(pd, desc);
   if (analytic) {
     p.pipeline = createMeshPipeline(ctx, pd, shaderCode(text_task), shaderCode(text_mesh_analytic),
                                     shaderCode(text_analytic_frag));
@@ -125,6 +147,10 @@ Expected<TextPipeline> createTextPipeline(const Context& ctx, const TextPipeline
 
 void destroyTextPipeline(const Context& ctx, TextPipeline& p) {
   destroyPipeline(ctx, p.pipeline, p.layout);
+  VkPipelineLayout noLayout = VK_NULL_HANDLE;
+  for (VkPipeline& cull : p.cull) destroyPipeline(ctx, cull, noLayout);
+  VkPipeline noPipeline = VK_NULL_HANDLE;
+  destroyPipeline(ctx, noPipeline, p.cullLayout);
   p = TextPipeline{};
 }
 
@@ -134,6 +160,10 @@ TextDrawInfo recordText(const Context& ctx, Frame& frame, const TextPipeline& pi
                         std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
                         uint32_t viewportWidth, uint32_t viewportHeight) {
   if (characters.empty()) return TextDrawInfo{};
+  if (pipeline.desc.renderer != Renderer::Mesh)  // its culling pass must come before the rendering pass
+    vkCheckFailed("recordText: the pipeline is Renderer::Indirect: record recordTextCulling before the rendering "
+                  "pass and recordTextIndirectDraw inside it",
+                  VK_ERROR_FEATURE_NOT_PRESENT, __FILE__, __LINE__);
   const UploadSlice chars = allocateUpload(ctx, frame.upload, characters.size_bytes(), 16);
   std::memcpy(chars.data, characters.data(), characters.size_bytes());
   const UploadSlice runSlice = allocateUpload(ctx, frame.upload, std::max<size_t>(runs.size_bytes(), 16), 16);
@@ -171,18 +201,8 @@ TextDrawInfo recordTextMeshDraw(const Context& ctx, VkCommandBuffer cmd, const T
     vkCheckFailed("recordText: more characters than one draw can launch on this device", VK_ERROR_TOO_MANY_OBJECTS,
                   __FILE__, __LINE__);
 
-  gpu::TextPush push{};
-  push.characters = characters;
-  push.runs = runs;
-  push.entries = tables.entries.address;
-  push.glyphlets = tables.glyphlets.address;
-  push.vertices = tables.vertices.address;
-  push.triangles = tables.triangles.address;
-  push.bands = tables.bands.address;
-  push.curves = tables.curves.address;
-  push.characterCount = info.characters;
+  gpu::TextPush push = detail::textPush(tables, characters, info.characters, runs, viewportWidth, viewportHeight);
   push.taskGroupsX = info.taskGroupsX;
-  push.viewport = {float(viewportWidth), float(viewportHeight)};
 
   ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline);
   ctx.vk.CmdPushConstants(cmd, pipeline.layout, kTextPushStages, 0, sizeof(push), &push);

@@ -35,4 +35,40 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
   return pd;
 }
 
+// The specialization constants of the text shaders (both renderers): 1 packing (task), 3
+// analytic (task, culling pass), 4 coverage correction (analytic fragment), 5 summing touching
+// glyphs (mesh, culling pass), after textPipelineState's 0 (samples).
+inline void specializeText(PipelineDesc& pd, const TextPipelineDesc& desc) {
+  auto specialize = [&](uint32_t id, VkBool32 value) {
+    pd.specialization.push_back({id, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
+    pd.specializationData.resize(pd.specializationData.size() + sizeof(VkBool32));
+    std::memcpy(pd.specializationData.data() + pd.specializationData.size() - sizeof(VkBool32), &value,
+                sizeof(VkBool32));
+  };
+  specialize(1, desc.packGlyphlets);
+  specialize(3, desc.antiAliasing == AntiAliasing::Analytic);
+  specialize(4, desc.compositing == Compositing::Srgb && blendsInLinearLight(desc.colorFormat));
+  specialize(5, desc.depthFormat != VK_FORMAT_UNDEFINED);
+}
+
+// The push constants of both renderers' draws (TextPush; taskGroupsX is the mesh path's).
+inline gpu::TextPush textPush(const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
+                              VkDeviceAddress runs, uint32_t viewportWidth, uint32_t viewportHeight) {
+  gpu::TextPush push{};
+  push.characters = characters;
+  push.runs = runs;
+  push.entries = tables.entries.address;
+  push.glyphlets = tables.glyphlets.address;
+  push.vertices = tables.vertices.address;
+  push.triangles = tables.triangles.address;
+  push.bands = tables.bands.address;
+  push.curves = tables.curves.address;
+  push.characterCount = characterCount;
+  push.viewport = {float(viewportWidth), float(viewportHeight)};
+  return push;
+}
+
+// Renderer::Indirect's pipelines for a checked, resolved desc (gpu/indirect_text.cpp).
+TextPipeline createIndirectTextPipeline(const Context& ctx, const TextPipelineDesc& desc);
+
 }  // namespace meshtext::detail

@@ -1,5 +1,6 @@
-// Recording a prepared frame (text_system.h): the uploads before the engine's rendering pass,
-// then one draw per view inside it. recordTextSystem, the convenient path, is the two in a row.
+// Recording a prepared frame (text_system.h): the uploads before the engine's rendering pass
+// (Renderer::Indirect: and each view's culling pass), then one draw per view inside it, by the
+// pipeline's renderer. recordTextSystem, the convenient path, is the two in a row.
 #include <algorithm>
 #include <cassert>
 #include <cstring>
@@ -26,6 +27,31 @@ void dropFrame(TextSystem& sys) {
   sys.uploaded = FrameAddresses{};
 }
 
+// Renderer::Indirect: each view's draw commands, by the culling pass before the rendering pass,
+// or on the CPU when called inside it (recordTextSystem: no command buffer).
+void recordCommands(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, TextSystem& sys) {
+  FrameAddresses& a = sys.uploaded;
+  const uint32_t n = uint32_t(sys.characters.size());
+  for (size_t v = 0; v < a.runs.size(); ++v) {
+    const TextView& view = sys.views[v];
+    a.commands.push_back(cmd ? recordTextCulling(ctx, cmd, upload, sys.pipeline, sys.gpu, a.characters, n, a.runs[v],
+                                                 view.width, view.height)
+                             : writeTextDrawCommands(ctx, upload, sys.pipeline, sys.tables, sys.characters));
+  }
+}
+
+// The one draw of view `view` by the system's renderer.
+TextDrawInfo recordViewDraw(const Context& ctx, VkCommandBuffer cmd, const TextSystem& sys, uint32_t view,
+                            uint32_t width, uint32_t height) {
+  const FrameAddresses& a = sys.uploaded;
+  const uint32_t n = uint32_t(sys.characters.size());
+  if (sys.pipeline.desc.renderer == Renderer::Indirect)
+    return recordTextIndirectDraw(ctx, cmd, sys.pipeline, sys.gpu, a.characters, n, a.runs[view], sys.runs.size(),
+                                  width, height, a.commands[view]);
+  return recordTextMeshDraw(ctx, cmd, sys.pipeline, sys.gpu, a.characters, n, a.runs[view], sys.runs.size(), width,
+                            height);
+}
+
 }  // namespace
 
 void recordTextUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, TextSystem& sys) {
@@ -37,11 +63,13 @@ void recordTextUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUploa
     FrameAddresses& a = sys.uploaded;
     a.frame = 0;
     a.runs.clear();
+    a.commands.clear();
     if (sys.characters.empty()) return;
     a.characters = putFrameData(ctx, upload, sys.characters.data(), sys.characters.size() * sizeof(gpu::GpuCharacter));
     a.runs.push_back(putFrameData(ctx, upload, sys.runs.data(), sys.runs.size() * sizeof(gpu::GpuRun)));
     for (const std::vector<gpu::GpuRun>& runs : sys.viewRuns)
       a.runs.push_back(putFrameData(ctx, upload, runs.data(), runs.size() * sizeof(gpu::GpuRun)));
+    if (sys.pipeline.desc.renderer == Renderer::Indirect) recordCommands(ctx, cmd, upload, sys);
     a.frame = sys.frame;
   } catch (const VulkanError&) {
     dropFrame(sys);
@@ -54,9 +82,7 @@ void recordTextDraw(const Context& ctx, VkCommandBuffer cmd, TextSystem& sys, ui
   assert(view < sys.views.size() && "recordTextDraw: no such view in the last prepareText");
   assert(sys.uploaded.frame == sys.frame && "recordTextDraw: recordTextUploads must come first in the frame");
   const TextView& v = sys.views[view];
-  const TextDrawInfo info = recordTextMeshDraw(ctx, cmd, sys.pipeline, sys.gpu, sys.uploaded.characters,
-                                               uint32_t(sys.characters.size()), sys.uploaded.runs[view],
-                                               sys.runs.size(), v.width, v.height);
+  const TextDrawInfo info = recordViewDraw(ctx, cmd, sys, view, v.width, v.height);
   sys.stats.draws += info.characters ? 1 : 0;
 }
 
@@ -65,10 +91,15 @@ void recordTextSystem(const Context& ctx, Frame& frame, TextSystem& sys, const T
   recordTextUploads(ctx, VK_NULL_HANDLE, FrameUpload{&frame.upload}, sys);
   sys.stats.draws = 0;
   if (sys.characters.empty()) return;
-  const TextDrawInfo info = recordTextMeshDraw(ctx, frame.cmd, sys.pipeline, sys.gpu, sys.uploaded.characters,
-                                               uint32_t(sys.characters.size()), sys.uploaded.runs[0], sys.runs.size(),
-                                               view.width, view.height);
+  const TextDrawInfo info = recordViewDraw(ctx, frame.cmd, sys, 0, view.width, view.height);
   sys.stats.draws = info.characters ? 1 : 0;
 }
+
+const TextDrawCommands* textDrawCommands(const TextSystem& sys, uint32_t view) {
+  const FrameAddresses& a = sys.uploaded;
+  return a.frame == sys.frame && view < a.commands.size() ? &a.commands[view] : nullptr;
+}
+
+Renderer textRenderer(const TextSystem& sys) { return sys.pipeline.desc.renderer; }
 
 }  // namespace meshtext

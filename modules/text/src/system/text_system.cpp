@@ -638,6 +638,7 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   assert(!views.empty() && "prepareText needs a view");
   sys.frame++;
   sys.stats = TextStats{};
+  sys.stats.renderer = sys.pipeline.desc.renderer;
   sys.diagnostics.clear();
   sys.characters.clear();
   sys.runs.clear();

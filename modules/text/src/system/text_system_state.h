@@ -198,6 +198,9 @@ struct FrameAddresses {
   uint64_t frame = 0;  // TextSystem::frame they were uploaded for (0: none yet)
   VkDeviceAddress characters = 0;
   std::vector<VkDeviceAddress> runs;  // per view
+  // Renderer::Indirect: per view, the draw commands (the culling pass's, or written on the CPU
+  // by recordTextSystem inside the pass).
+  std::vector<TextDrawCommands> commands;
 };
 
 struct TextSystem {

@@ -1,0 +1,55 @@
+// The quad of a glyph under analytic anti-aliasing (docs/DESIGN.md §1 "Analytic"): how far
+// its corners move out, and which of the next characters of its run reach it. Shared by the
+// mesh shader (text.mesh.glsl), the indirect renderer's culling pass (text_cull.comp.glsl) and
+// its vertex shader (text_indirect.vert.glsl), so both renderers emit the same quads. Needs
+// the buffer references of text_common.glsl and a push block `pc` with characters, runs,
+// entries, characterCount and viewport.
+#ifndef MESHTEXT_ANALYTIC_QUAD_GLSL
+#define MESHTEXT_ANALYTIC_QUAD_GLSL
+
+// The target's sample count (specialization constant 0 of the pipeline, as in curve_test.glsl).
+layout(constant_id = 0) const uint kSamples = 1u;
+
+// How far a corner of the quad moves out (glyph-local units, per axis) so that the quad holds
+// every pixel whose box the glyph reaches: at 1 sample the pixel's centre (half the local
+// extent of a pixel's box at that corner, from the inverse Jacobian of pixel position by local
+// position), with MSAA all its samples (the whole extent); 20% more for the Jacobian's change
+// across the quad under perspective; at most `size`.
+vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size) {
+  vec4 c = transform * vec4(place.xy + local * place.z, 0.0, 1.0);
+  if (c.w <= 0.0) return vec2(0.0);  // behind the eye: the rasterizer clips the quad there
+  vec4 dx = transform[0] * place.z, dy = transform[1] * place.z;
+  vec2 h = 0.5 * pc.viewport / (c.w * c.w);
+  vec2 jx = h * (dx.xy * c.w - c.xy * dx.w), jy = h * (dy.xy * c.w - c.xy * dy.w);  // pixels per local unit
+  float det = abs(jx.x * jy.y - jx.y * jy.x);
+  // The inverse's columns are (jy.y, -jx.y) / det and (-jy.x, jx.x) / det: local per pixel.
+  vec2 reach = (kSamples == 1u ? 0.6 : 1.2) * (abs(vec2(jy.y, jx.y)) + abs(vec2(jy.x, jx.x)));
+  return all(lessThan(reach, vec2(det * size))) ? reach / det : vec2(size);
+}
+
+// Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
+// glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds
+// their coverage to this glyph's (text_analytic.frag.glsl).
+// Without a depth attachment nothing stops the later glyph's quad from adding the same sum
+// again, so each glyph then carries only its own coverage (specialization constant 5, false:
+// touching glyphs blend as 1 - (1 - a)(1 - b), as they do in most renderers).
+layout(constant_id = 5) const bool kSumNeighbours = true;
+
+uint reachingNeighbours(uint index, GpuCharacter c, GpuGlyphEntry e) {
+  if (!kSumNeighbours) return 0u;
+  GpuRun run = RunRef(pc.runs).r[c.run];
+  vec2 reach = 2.0 * pixelReach(run.transform, vec4(c.pen, e.invUnitsPerEm, 0.0), e.bounds.xy,
+                                max(e.bounds.z - e.bounds.x, e.bounds.w - e.bounds.y)) * e.invUnitsPerEm;
+  vec4 box = vec4(c.pen, c.pen) + e.bounds * e.invUnitsPerEm + vec4(-reach, reach);  // run space, em
+  uint mask = 0u;
+  for (uint j = 1u; j <= MT_ANALYTIC_NEIGHBOURS && index + j < pc.characterCount; ++j) {
+    GpuCharacter cj = CharacterRef(pc.characters).c[index + j];
+    if (cj.run != c.run) break;
+    GpuGlyphEntry ej = EntryRef(pc.entries).e[cj.glyph];
+    vec4 bj = vec4(cj.pen, cj.pen) + ej.bounds * ej.invUnitsPerEm;
+    if (ej.bandCount != 0u && all(lessThanEqual(box.xy, bj.zw + reach)) && all(lessThanEqual(bj.xy - reach, box.zw)))
+      mask |= 1u << (j - 1u);
+  }
+  return mask;
+}
+#endif

@@ -1,0 +1,71 @@
+// The indirect renderer's vertex stage (docs/DESIGN.md §2 "Indirect renderer"): the mesh
+// shader's work, one vertex at a time, pulled from the same glyph tables. One draw command per
+// character (text_cull.comp.glsl), firstInstance = the character's index.
+//  - Loop-Blinn (default): vertex gl_VertexIndex is corner gl_VertexIndex % 3 of triangle word
+//    gl_VertexIndex / 3 (firstVertex = 3 x the glyph's first triangle), its local index read
+//    from the word and its position from the glyphlet's vertices; curve triangles are (a, c, b),
+//    so the corner gives the canonical (u,v) (0,0), (1/2,0), (1,1) (Loop & Blinn 2005, §4)
+//    and the word the type, the same on all three corners (flat, from the provoking vertex).
+//  - MT_ANALYTIC: six vertices, the two triangles of text.mesh.glsl's quad, corners moved out
+//    by pixelReach; firstVertex / 6 is the neighbour bits of the culling pass.
+// Outputs are text.mesh.glsl's with the per-primitive words flat per vertex, read by
+// text.frag.glsl / text_analytic.frag.glsl compiled with MT_VERTEX_PATH.
+#version 460
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_GOOGLE_include_directive : require
+#include "meshtext/gpu_types.h"
+#include "text_common.glsl"
+
+layout(location = 0) flat out vec4 outColor;  // premultiplied linear RGBA
+layout(location = 1) flat out uint outWord;   // MT_PRIM_* fields
+#ifdef MT_ANALYTIC
+#include "analytic_quad.glsl"
+layout(location = 2) out vec2 outLocal;           // glyph-local position, font units
+layout(location = 3) flat out uint outCharacter;  // MT_ANALYTIC_* fields
+#else
+layout(location = 2) out vec2 outUV;  // canonical (u,v); text.frag.glsl declares it `sample` under SampleShading
+#endif
+
+// The glyphlet of `entry` whose triangle range holds triangle word t (ranges are consecutive).
+uint glyphletOf(GpuGlyphEntry e, uint t) {
+  GlyphletRef glyphlets = GlyphletRef(pc.glyphlets);
+  uint lo = 0u, hi = e.glyphletCount - 1u;
+  while (lo < hi) {
+    uint mid = (lo + hi + 1u) >> 1;
+    if (glyphlets.g[e.firstGlyphlet + mid].triangleBase <= t) lo = mid;
+    else hi = mid - 1u;
+  }
+  return e.firstGlyphlet + lo;
+}
+
+void main() {
+  uint index = uint(gl_InstanceIndex);
+  GpuCharacter c = CharacterRef(pc.characters).c[index];
+  GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
+  GpuRun run = RunRef(pc.runs).r[c.run];
+  outWord = ((run.flags & MT_RUN_CLIP) != 0u ? MT_PRIM_CLIP : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
+  outColor = run.color;
+#ifdef MT_ANALYTIC
+  // Corner of the quad: bit 0 right, bit 1 top; triangles (0, 1, 3) and (0, 3, 2) as the mesh's.
+  const uint kCorner[6] = uint[](0u, 1u, 3u, 0u, 3u, 2u);
+  uint vertex = uint(gl_VertexIndex);
+  uint corner = kCorner[vertex % 6u];
+  vec4 b = e.bounds, place = vec4(c.pen, e.invUnitsPerEm, 0.0);
+  vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
+  vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
+  local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y));
+  outLocal = local;
+  outCharacter = index | ((vertex / 6u) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
+#else
+  uint t = uint(gl_VertexIndex) / 3u, corner = uint(gl_VertexIndex) % 3u;
+  uint w = TriangleRef(pc.triangles).t[t];
+  GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
+  vec2 local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
+  outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
+  outUV = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+#endif
+  vec4 p = run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0);
+  if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
+  gl_Position = p;
+}
