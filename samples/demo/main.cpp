@@ -115,8 +115,12 @@ int main(int argc, char** argv) {
 
   FrameRing ring = createFrameRing(c, 2);
   Frame& frame = beginFrame(c, ring);
+  // Before the rendering pass: the character and run into the frame's memory (and, with the
+  // indirect renderer, its culling pass); inside it, the one draw.
+  const TextFrameData text = prepareTextFrame(c, frame.cmd, FrameUpload{&frame.upload}, *pipeline, gpuTables,
+                                              {&character, 1}, {&run, 1}, desc.width, desc.height);
   beginRendering(c, frame.cmd, *target, ClearValues{});
-  recordText(c, frame, *pipeline, gpuTables, {&character, 1}, {&run, 1}, desc.width, desc.height);
+  recordTextFrame(c, frame.cmd, *pipeline, gpuTables, text, desc.width, desc.height);
   endRendering(c, frame.cmd, *target);
   recordReadback(c, frame.cmd, *target);
   submitFrame(c, ring, frame);

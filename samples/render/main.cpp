@@ -3,7 +3,8 @@
 // drawing in the same draw, under the text.
 //
 //   meshtext-render --font FILE [--face N] --size PX --text UTF8 [--width W --height H]
-//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--aa auto|shading|mask|analytic]
+//                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--renderer auto|mesh|indirect]
+//                   [--aa auto|shading|mask|analytic]
 //                   [--compositing srgb|linear] [--darken on|off] [--barycentrics auto|on|off] [--frames N] [--stats]
 //                   [--compare-freetype] [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
@@ -44,7 +45,8 @@ struct Args {
   uint32_t msaa = 4;
   float color[4] = {0, 0, 0, 1};  // sRGB-encoded RGBA
   bool vertexPath = false;
-  std::string aa = "auto";  // auto | shading | mask | analytic
+  Renderer renderer = Renderer::Auto;  // --path mesh: the text pipeline's renderer
+  std::string aa = "auto";             // auto | shading | mask | analytic
   Compositing compositing = Compositing::Srgb;
   bool darken = false;  // stem darkening (FreeType's CFF curve) at --size
   bool stats = false;
@@ -59,7 +61,8 @@ struct Args {
 constexpr const char* kUsage =
     "usage: meshtext-render --font FILE [--face N] --size PX --text UTF8 [options] -o OUT.png\n"
     "       meshtext-render --svg FILE [--font FILE [--face N] --size PX --text UTF8] [options] -o OUT.png\n"
-    "Shapes UTF8 with HarfBuzz and draws it in one mesh-shader draw (or one indirect draw of the vertex path),\n"
+    "Shapes UTF8 with HarfBuzz and draws it in one draw of the text pipeline (--renderer; or one indirect draw of\n"
+    "the vertex path),\n"
     "and/or an SVG drawing in the same draw under the text, on white, into a PNG.\n"
     "\n"
     "  --font FILE                 the text's font (TrueType, OpenType, collections); needs --size\n"
@@ -73,8 +76,12 @@ constexpr const char* kUsage =
     "                              or with --svg the drawing's width x height)\n"
     "  --msaa N                    samples per pixel: 1, 2, 4 or 8, as the device offers (default 4)\n"
     "  --color RRGGBBAA            the text's colour, sRGB, hex (default 000000ff: black)\n"
-    "  --path mesh|vertex          mesh: one mesh-shader draw; vertex: one indirect vertex-pipeline draw\n"
-    "                              (default mesh)\n"
+    "  --path mesh|vertex          mesh: the text pipeline, one draw (--renderer); vertex: the benchmark's older\n"
+    "                              indirect vertex-pipeline draw (default mesh)\n"
+    "  --renderer auto|mesh|indirect\n"
+    "                              --path mesh: mesh shaders, or the indirect renderer (a culling compute pass,\n"
+    "                              one indirect draw); auto: indirect on CPU devices and without mesh shaders,\n"
+    "                              else mesh (default auto; --stats prints the one taken)\n"
     "  --aa auto|shading|mask|analytic\n"
     "                              shading: per-sample invocations; mask: one per pixel writing gl_SampleMask;\n"
     "                              analytic: one quad per glyph, the exact area of each pixel (any --msaa, 1\n"
@@ -90,7 +97,8 @@ constexpr const char* kUsage =
     "                              missing), off: the emulated per-primitive matrix; auto: the extension where\n"
     "                              offered (default auto)\n"
     "  --frames N                  render N frames, --stats gives the median times (default 1)\n"
-    "  --stats                     print draws=D characters=C glyphlets=G gpu_ms=X cpu_record_ms=Y on stdout\n"
+    "  --stats                     print draws=D characters=C glyphlets=G gpu_ms=X cpu_record_ms=Y renderer=R\n"
+    "                              on stdout (R: mesh, indirect or vertex)\n"
     "  --compare-freetype          also render the text with FreeType (exact area, unhinted, the same glyph\n"
     "                              positions and colours) to OUT-freetype.png and print mae_edge=E p99=P max=M\n"
     "                              ink_ratio=R edge_pixels=N: this image against it on the edge pixels; the\n"
@@ -148,6 +156,9 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "mesh" && v != "vertex") usage("--path is mesh or vertex, got '" + v + "'");
       a.vertexPath = v == "vertex";
+    } else if (f == "--renderer") {
+      const std::string v = value();
+      if (!parseRenderer(v, a.renderer)) usage("--renderer is auto, mesh or indirect, got '" + v + "'");
     } else if (f == "--aa") {
       const std::string v = value();
       if (v != "auto" && v != "shading" && v != "mask" && v != "analytic")
@@ -328,7 +339,9 @@ int main(int argc, char** argv) {
     indirect = *r;
   } else {
     syncGlyphTables(c, gpuTables, tables);
-    auto p = createTextPipeline(c, pd);
+    TextPipelineDesc textDesc = pd;
+    textDesc.renderer = args.renderer;
+    auto p = createTextPipeline(c, textDesc);
     if (!p) {
       std::fprintf(stderr, "meshtext-render: %s\n", p.error().c_str());
       return 1;
@@ -342,17 +355,24 @@ int main(int argc, char** argv) {
   std::vector<double> gpuMs, cpuMs;
   for (uint32_t i = 0; i < args.frames; ++i) {
     Frame& frame = beginFrame(c, ring);
+    // The GPU time: the indirect renderer's culling pass (before the rendering pass) and the draw.
+    const uint32_t cull = beginGpuRegion(c, frame, "cull");
+    TextFrameData textFrame;
+    if (!args.vertexPath)
+      textFrame =
+          prepareTextFrame(c, frame.cmd, FrameUpload{&frame.upload}, pipeline, gpuTables, chars, runs, width, height);
+    endGpuRegion(c, frame, cull);
     beginRendering(c, frame.cmd, *target, ClearValues{});
     const uint32_t region = beginGpuRegion(c, frame, "text");
     if (args.vertexPath)
       draws = recordIndirect(c, frame.cmd, indirect, buildIndirectFrame(c, frame, indirect, chars, runs));
-    else draws = recordText(c, frame, pipeline, gpuTables, chars, runs, width, height).characters ? 1 : 0;
+    else draws = recordTextFrame(c, frame.cmd, pipeline, gpuTables, textFrame, width, height).characters ? 1 : 0;
     endGpuRegion(c, frame, region);
     endRendering(c, frame.cmd, *target);
     if (i + 1 == args.frames) recordReadback(c, frame.cmd, *target);
     submitFrame(c, ring, frame);
     waitFrames(c, ring);
-    if (!frame.lastGpuTimes.empty()) gpuMs.push_back(frame.lastGpuTimes[0].ms);
+    if (frame.lastGpuTimes.size() >= 2) gpuMs.push_back(frame.lastGpuTimes[0].ms + frame.lastGpuTimes[1].ms);
     cpuMs.push_back(frame.cpuRecordMs);
   }
   auto median = [](std::vector<double> v) {
@@ -363,8 +383,9 @@ int main(int argc, char** argv) {
   uint64_t glyphlets = 0;  // launched by the mesh path if nothing is culled
   for (const gpu::GpuCharacter& ch : chars) glyphlets += tables.entries[ch.glyph].glyphletCount;
   if (args.stats)
-    std::printf("draws=%u characters=%zu glyphlets=%llu gpu_ms=%.3f cpu_record_ms=%.3f\n", draws, chars.size(),
-                (unsigned long long)glyphlets, median(gpuMs), median(cpuMs));
+    std::printf("draws=%u characters=%zu glyphlets=%llu gpu_ms=%.3f cpu_record_ms=%.3f renderer=%s\n", draws,
+                chars.size(), (unsigned long long)glyphlets, median(gpuMs), median(cpuMs),
+                args.vertexPath ? "vertex" : rendererName(pipeline.desc.renderer));
   const ImageRGBA8 image{width, height, readPixels(c, *target)};
   const Status written = writePng(args.output, image);
   bool compared = true;

@@ -1,6 +1,7 @@
 // meshtext-scene-labels: the town square of assets/town.gltf, lit, with an orbit camera, a
 // Label3D above every building and HUD text (title, frame time, text statistics) -- all the
-// text of a frame in one mesh-shader draw, depth-tested against the scene.
+// text of a frame in one draw (mesh shaders, or the indirect renderer: --renderer), depth-tested
+// against the scene.
 //
 //   meshtext-scene-labels                    a window; drag / wheel / arrows / +- to orbit
 //   meshtext-scene-labels --frames N --capture out.png
@@ -14,7 +15,8 @@
 //                                            the window meanwhile)
 //   --resize WxH (windowed, scripted)      resizes the window half-way through the N frames
 //                                            (tests the swapchain and target rebuild)
-//   common: [--size WxH] [--msaa 1|2|4|8] [--validation] [--device NAME] [--scene FILE.gltf]
+//   common: [--size WxH] [--msaa 1|2|4|8] [--renderer auto|mesh|indirect] [--validation]
+//           [--device NAME] [--scene FILE.gltf]
 //   meshtext-scene-labels --help             every option, its value and default (kUsage)
 //
 // The window shows exactly the headless pixels: every frame is rendered into the same
@@ -44,6 +46,7 @@ struct Options {
   uint32_t resizeWidth = 0, resizeHeight = 0;  // --resize
   uint32_t msaa = 4;
   std::string aa = "auto";  // auto | shading | mask | analytic
+  Renderer renderer = Renderer::Auto;
   Compositing compositing = Compositing::Srgb;
   bool darken = false;  // stem darkening (setStemDarkening)
   uint32_t holdMs = 0;
@@ -130,9 +133,10 @@ OrbitCamera scriptedOrbit(uint32_t frame) {
 // after the scene, depth-tested against it (docs/DESIGN.md §2: world labels first, HUD last).
 // What it will use: app.anchors (NodeAnchor: name, originWorld, topWorld for each building),
 // viewProj (world -> clip) for world labels, and target.desc (width, height, samples,
-// formats) for HUD placement and its pipeline.
+// formats) for HUD placement and its pipeline. Its uploads (and the indirect renderer's
+// culling pass) were recorded before the pass (recordFrame).
 void recordLabels(const Context& ctx, Frame& frame, App& app, const glm::mat4&) {
-  recordTextSystem(ctx, frame, *app.text, app.textView);
+  recordTextDraw(ctx, frame.cmd, *app.text);
 }
 
 // Before the rendering pass: the HUD statistics line, then gathering, layout and glyph
@@ -169,6 +173,7 @@ void recordFrame(const Context& ctx, Frame& frame, App& app) {
   const float aspect = float(app.target.desc.width) / float(app.target.desc.height);
   const glm::mat4 viewProj = viewProjection(app.registry, app.camera, aspect);
   prepareLabels(ctx, app);
+  recordTextUploads(ctx, frame.cmd, FrameUpload{&frame.upload}, *app.text);
 
   ClearValues clear;
   std::copy(kClear, kClear + 4, clear.color);
@@ -216,10 +221,10 @@ int fail(const std::string& message) {
 // problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
     "usage: meshtext-scene-labels [--frames N [--capture OUT.png | [--ready-file F] [--hold-ms MS] [--resize WxH]]]\n"
-    "       [--size WxH] [--msaa N] [--aa MODE] [--compositing srgb|linear] [--darken on|off] [--validation]\n"
-    "       [--device NAME] [--scene FILE.gltf]\n"
+    "       [--size WxH] [--msaa N] [--aa MODE] [--compositing srgb|linear] [--darken on|off]\n"
+    "       [--renderer auto|mesh|indirect] [--validation] [--device NAME] [--scene FILE.gltf]\n"
     "The town square of a glTF scene, lit, with a label above every building and HUD text (title, frame time,\n"
-    "text statistics), all the text of a frame in one mesh-shader draw, depth-tested against the scene.\n"
+    "text statistics), all the text of a frame in one draw, depth-tested against the scene.\n"
     "Without --frames: a window with an orbit camera (drag, wheel, arrow keys, + and -) until it is closed.\n"
     "\n"
     "  --frames N          N frames of a scripted camera (a slow turn around the square), in the window unless\n"
@@ -237,6 +242,9 @@ constexpr const char* kUsage =
     "  --compositing C     srgb: text blends in sRGB-encoded values (UNORM target), linear: in linear light\n"
     "                      (sRGB target; with --capture only) (default srgb)\n"
     "  --darken on|off     stem darkening of HUD text and screen-sized labels, FreeType's CFF curve (default off)\n"
+    "  --renderer R        the text's renderer: mesh (mesh shaders), indirect (a culling compute pass and one\n"
+    "                      indirect draw) or auto (indirect on CPU devices and without mesh shaders, else mesh);\n"
+    "                      the one taken is printed on stdout (default auto)\n"
     "  --validation        the Vulkan validation layer on; any message makes the exit code 3\n"
     "  --device NAME       part of the Vulkan device's name (default: $MESHTEXT_DEVICE, else the first discrete\n"
     "                      GPU, else the first that fits)\n"
@@ -281,6 +289,9 @@ std::string parse(int argc, char** argv, Options& o) {
       const std::string v = next();
       if (v != "on" && v != "off") return "--darken is on or off, got '" + v + "'";
       o.darken = v == "on";
+    } else if (a == "--renderer") {
+      const std::string v = next();
+      if (!parseRenderer(v, o.renderer)) return "--renderer is auto, mesh or indirect, got '" + v + "'";
     } else if (a == "--validation") o.context.validation = true;
     else if (a == "--device") o.context.deviceName = next();
     else if (a == "--size") {
@@ -357,9 +368,11 @@ int main(int argc, char** argv) {
                           : opt.aa == "analytic" ? AntiAliasing::Analytic
                                                  : AntiAliasing::SampleShading;
   textDesc.compositing = opt.compositing;
+  textDesc.renderer = opt.renderer;
   auto text = createTextSystem(ctx, textDesc);
   if (!text) return fail(text.error());
   app.text = std::move(*text);
+  std::printf("text renderer: %s (--renderer %s)\n", rendererName(textRenderer(*app.text)), rendererName(opt.renderer));
   setStemDarkening(*app.text, opt.darken);
   app.scripted = opt.frames > 0;
   if (Status s = addText(app); !s) return fail(s.error());

@@ -63,6 +63,7 @@ TEST_F(Frames, OneDrawAndPipelineStatisticsOfTheParenGlyph) {
   auto gpuTablesGuard = atScopeExit([&] { destroyGpuGlyphTables(*ctx, gpuTables); });
   TextPipelineDesc pd;
   pd.samples = desc.samples;
+  pd.renderer = Renderer::Mesh;  // its counts are the mesh path's
   auto pipeline = createTextPipeline(*ctx, pd);
   ASSERT_TRUE(pipeline) << pipeline.error();
   auto pipelineGuard = atScopeExit([&] { destroyTextPipeline(*ctx, *pipeline); });

@@ -120,6 +120,7 @@ struct Canvas {
     d.depthFormat = target.desc.depthFormat;
     d.samples = target.desc.samples;
     d.antiAliasing = AntiAliasing::SampleShading;  // the triangle path's counts, at 1 sample too
+    d.renderer = Renderer::Mesh;                   // the task and mesh shaders' counts
     return d;
   }
   CapturedFrame draw(const GpuGlyphTables& gpu, std::span<const gpu::GpuCharacter> chars,
@@ -268,6 +269,7 @@ TEST_F(Limits, HundredThousandLabels) {
   TextPipelineDesc pd;
   pd.samples = VK_SAMPLE_COUNT_1_BIT;
   pd.antiAliasing = AntiAliasing::SampleShading;  // the triangle path's counts
+  pd.renderer = Renderer::Mesh;                   // of the task and mesh shaders
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
   auto sysGuard = atScopeExit([&] { destroyTextSystem(*ctx, **sys); });

@@ -273,6 +273,7 @@ TEST_F(TextQuality, SrgbTargetsBlendInLinearSpace) {
   pd.colorFormat = desc.colorFormat;
   pd.samples = desc.samples;
   pd.compositing = Compositing::Linear;
+  pd.renderer = Renderer::Mesh;  // recordText below
   auto pipeline = createTextPipeline(*ctx, pd);
   ASSERT_TRUE(pipeline) << pipeline.error();
   auto pipelineGuard = atScopeExit([&] { destroyTextPipeline(*ctx, *pipeline); });

@@ -55,6 +55,7 @@ struct Scene {
     d.samples = target.desc.samples;
     d.path = path;
     d.antiAliasing = aa;
+    d.renderer = Renderer::Mesh;  // the mesh path's counts; test_renderers compares the other
     return d;
   }
 

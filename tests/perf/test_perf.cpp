@@ -1,11 +1,13 @@
 // Frame-capture performance tests (label perf; docs/PERFORMANCE.md). No timed assertions:
 // timings are written as JSON beside the captured images, for people and charts.
 //  - A fixed scene rendered through each path, (a) mesh, (b) the 3-draws-per-character
-//    baseline, (c) one indirect draw, (d) the FreeType coverage atlas; each frame captured
+//    baseline, (c) one indirect draw, (d) the FreeType coverage atlas, (e) the text pipeline's
+//    indirect renderer (Renderer::Indirect: culling pass, one indirect draw); each frame captured
 //    to PNG in outputDir() and checked against its golden: for (a)-(c) the exact per-sample
 //    coverage of the original outlines (never an earlier output of the renderer), for (d)
 //    FreeType's own coverage at the same positions. The recorded commands are counted: (a)
-//    one mesh draw, (c) one indirect draw, (d) one draw.
+//    one mesh draw, (c) one indirect draw, (d) one draw, (e) one indirect draw after the
+//    culling pass's dispatches.
 //  - meshtext-bench --quick: its JSON has every path and N with sane values and the draw
 //    counts above.
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -30,14 +33,21 @@ const char* kText = "Frame capture: AVAWAY office 0123";
 constexpr double kSizePx = 28;
 constexpr uint32_t kFrames = 4;  // per path: enough for a median, cheap on lavapipe
 
+// The text's GPU time of a frame: the draw's region, and (e)'s culling pass.
+double textGpuMs(const std::vector<GpuRegionTime>& times) {
+  double ms = 0;
+  for (const GpuRegionTime& t : times) ms += t.ms;
+  return ms;
+}
+
 struct Capture {
   std::vector<uint8_t> red;  // last frame, 255 = background
   std::vector<double> gpuMs, cpuMs;
   CommandCounts counts;  // of the last frame
 };
 
-// Renders kFrames frames of the scene through `path` ('a'..'d'; (a)-(c) in anti-aliasing
-// mode `aa`), 2 frames in flight.
+// Renders kFrames frames of the scene through `path` ('a'..'e'; (a)-(c) and (e) in
+// anti-aliasing mode `aa`), 2 frames in flight.
 Capture renderPath(TextScene& s, char path, AntiAliasing aa = AntiAliasing::SampleShading) {
   Context& ctx = *s.ctx;
   Capture cap;
@@ -51,13 +61,14 @@ Capture renderPath(TextScene& s, char path, AntiAliasing aa = AntiAliasing::Samp
   pd.depthFormat = desc.depthFormat;
   pd.samples = desc.samples;
   pd.antiAliasing = aa;
+  pd.renderer = path == 'e' ? Renderer::Indirect : Renderer::Mesh;
 
   TextPipeline mesh;
   VertexBaseline baseline;
   IndirectRenderer indirect;
   GlyphAtlas atlas;
   IndirectTables indirectTables;
-  if (path == 'a') {
+  if (path == 'a' || path == 'e') {
     auto p = createTextPipeline(ctx, pd);
     EXPECT_TRUE(p) << p.error();
     if (p) mesh = *p;
@@ -96,13 +107,22 @@ Capture renderPath(TextScene& s, char path, AntiAliasing aa = AntiAliasing::Samp
   auto ringGuard = atScopeExit([&] { destroyFrameRing(ctx, ring); });
   for (uint32_t i = 0; i < kFrames; ++i) {
     Frame& f = beginFrame(ctx, ring);
-    if (!f.lastGpuTimes.empty()) cap.gpuMs.push_back(f.lastGpuTimes[0].ms);
+    if (!f.lastGpuTimes.empty()) cap.gpuMs.push_back(textGpuMs(f.lastGpuTimes));
     const CpuTimer cpu;
+    // (e): the culling pass before the rendering pass (its GPU time added to the draw's).
+    TextFrameData frame;
+    if (path == 'e') {
+      const uint32_t cull = beginGpuRegion(ctx, f, "cull");
+      frame = prepareTextFrame(ctx, f.cmd, FrameUpload{&f.upload}, mesh, s.gpu, s.text.characters, s.runs, s.width,
+                               s.height);
+      endGpuRegion(ctx, f, cull);
+    }
     beginRendering(ctx, f.cmd, *target, ClearValues{});
     const uint32_t region = beginGpuRegion(ctx, f, "text");
     switch (path) {
       case 'a': recordText(ctx, f, mesh, s.gpu, s.text.characters, s.runs, s.width, s.height); break;
       case 'b': recordVertexBaseline(ctx, f.cmd, baseline, s.text.characters, s.runs); break;
+      case 'e': recordTextFrame(ctx, f.cmd, mesh, s.gpu, frame, s.width, s.height); break;
       case 'c':
         recordIndirect(ctx, f.cmd, indirect, buildIndirectFrame(ctx, f, indirect, s.text.characters, s.runs));
         break;
@@ -119,7 +139,7 @@ Capture renderPath(TextScene& s, char path, AntiAliasing aa = AntiAliasing::Samp
   }
   waitFrames(ctx, ring);
   for (const Frame& f : ring.frames)
-    if (!f.lastGpuTimes.empty()) cap.gpuMs.push_back(f.lastGpuTimes[0].ms);
+    if (!f.lastGpuTimes.empty()) cap.gpuMs.push_back(textGpuMs(f.lastGpuTimes));
   cap.red = redChannel(readPixels(ctx, *target));
   return cap;
 }
@@ -172,9 +192,9 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
   nlohmann::json timings{{"scene", kText},     {"size_px", kSizePx}, {"width", s.width},
                          {"height", s.height}, {"msaa", 4},          {"device", ctx->properties.deviceName},
                          {"frames", kFrames}};
-  // (a)-(c) in both anti-aliasing modes (meshtext-bench runs them in the same one), "A"-"C"
-  // with gl_SampleMask; (d) once.
-  for (char run : std::string("abcdABC")) {
+  // (a)-(c) and (e) in both anti-aliasing modes (meshtext-bench runs them in the same one),
+  // "A"-"C" and "E" with gl_SampleMask; (d) once.
+  for (char run : std::string("abcdeABCE")) {
     const char path = char(std::tolower(run));
     const bool mask = run != path;
     SCOPED_TRACE(std::string("path ") + path + (mask ? " sample mask" : ""));
@@ -216,15 +236,20 @@ TEST_F(PerfCapture, EveryPathMatchesItsGolden) {
         EXPECT_EQ(cap.counts.indirectDraws, 1u);
         EXPECT_EQ(cap.counts.total(), 1u);
         break;
+      case 'e':
+        EXPECT_EQ(cap.counts.indirectDraws, 1u);
+        EXPECT_EQ(cap.counts.dispatches, ctx->features.drawIndirectCount ? 3u : 1u);
+        EXPECT_EQ(cap.counts.total(), 1u + cap.counts.dispatches);
+        break;
       default: EXPECT_EQ(cap.counts.draws, 1u); EXPECT_EQ(cap.counts.total(), 1u);
     }
   }
   std::ofstream(outputDir() + "/perf_capture.json") << timings.dump(2) << "\n";
 }
 
-// Path (c) gives the same image as path (a), as tests/test_text_quality.cpp's
+// Paths (c) and (e) give the same image as path (a), as tests/test_text_quality.cpp's
 // VertexBaselineGivesTheSameImage checks for (b): Latin with kerning and ligatures, accents,
-// CFF digits, CJK glyphs of several glyphlets.
+// CFF digits, CJK glyphs of several glyphlets (the indirect renderer's glyphlet search).
 TEST_F(PerfCapture, IndirectGivesTheSameImageAsMesh) {
   struct Case {
     const char* font;
@@ -241,12 +266,16 @@ TEST_F(PerfCapture, IndirectGivesTheSameImageAsMesh) {
     ASSERT_TRUE(loadTextScene(*ctx, s, c.font, c.text));
     auto sceneGuard = atScopeExit([&] { destroyTextScene(s); });
     placeHud(s, 40);
-    const Capture mesh = renderPath(s, 'a'), indirect = renderPath(s, 'c');
-    ASSERT_EQ(mesh.red.size(), indirect.red.size());
-    uint32_t differ = 0;
-    for (size_t i = 0; i < mesh.red.size(); ++i) differ += std::abs(int(mesh.red[i]) - int(indirect.red[i])) > 1;
-    std::printf("[indirect %s] %u of %zu pixels differ from the mesh path\n", c.font, differ, mesh.red.size());
-    EXPECT_LE(differ, mesh.red.size() / 1000) << c.font;
+    const Capture mesh = renderPath(s, 'a');
+    for (char path : {'c', 'e'}) {
+      const Capture indirect = renderPath(s, path);
+      ASSERT_EQ(mesh.red.size(), indirect.red.size());
+      uint32_t differ = 0;
+      for (size_t i = 0; i < mesh.red.size(); ++i) differ += std::abs(int(mesh.red[i]) - int(indirect.red[i])) > 1;
+      std::printf("[indirect %c %s] %u of %zu pixels differ from the mesh path\n", path, c.font, differ,
+                  mesh.red.size());
+      EXPECT_LE(differ, mesh.red.size() / 1000) << path << " " << c.font;
+    }
   }
 }
 
@@ -266,7 +295,7 @@ TEST(PerfBench, QuickRunReportsEveryPathAndN) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("validation_messages").get<int>(), 0);
   EXPECT_GT(j.at("atlas").at("texture_bytes").get<double>(), 0);
-  for (const char* path : {"a", "b", "c", "d"})
+  for (const char* path : {"a", "b", "c", "d", "e"})
     for (uint64_t n : {1000u, 10000u}) {
       SCOPED_TRACE(std::string(path) + " " + std::to_string(n));
       const nlohmann::json* r = nullptr;
@@ -292,6 +321,12 @@ TEST(PerfBench, QuickRunReportsEveryPathAndN) {
       }
       if (*path == 'a') {
         EXPECT_DOUBLE_EQ(r->at("frame_ratio_to_a").get<double>(), 1.0);
+        EXPECT_EQ(r->at("name"), "mesh");
+      }
+      if (*path == 'e') {  // the automatic choice, named by the renderer it took
+        Context* c = context();
+        ASSERT_TRUE(c);
+        EXPECT_EQ(r->at("name"), std::string("text-") + rendererName(defaultRenderer(*c)));
       }
     }
 }

@@ -15,13 +15,7 @@
 namespace meshtext::test {
 namespace {
 
-TEST(SceneLabels, MatchesItsGoldenImage) {
-  const std::string out = outputDir() + "/scene_labels.png";
-  const std::string golden = std::string(MESHTEXT_SOURCE_DIR) + "/tests/golden/scene_labels.png";
-  const std::string cmd = std::string(MESHTEXT_SCENE_LABELS_EXE) + " --frames 30 --validation --capture " +
-                          (std::getenv("MESHTEXT_UPDATE_GOLDENS") ? golden : out) + " > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (exit 3: validation messages)";
-  if (std::getenv("MESHTEXT_UPDATE_GOLDENS")) GTEST_SKIP() << "golden rewritten";
+void compareWithGolden(const std::string& out, const std::string& golden, const std::string& renderer) {
   auto a = readPng(out), b = readPng(golden);
   ASSERT_TRUE(a) << a.error();
   ASSERT_TRUE(b) << b.error();
@@ -44,10 +38,29 @@ TEST(SceneLabels, MatchesItsGoldenImage) {
   }
   const double mean = sum / (a->pixels.size() / 4 * 3);
   const size_t pixels = a->pixels.size() / 4;
-  std::printf("scene vs golden: mean %.3f/255, %zu of %zu pixels off by more than 8\n", mean, off, pixels);
+  std::printf("scene (--renderer %s) vs golden: mean %.3f/255, %zu of %zu pixels off by more than 8\n",
+              renderer.c_str(), mean, off, pixels);
   if (mean >= 0.5 || off > pixels / 200) {
-    (void)writePng(outputDir() + "/scene_labels_diff.png", diff);
-    ADD_FAILURE() << "scene differs from " << golden << "; diff at " << outputDir() << "/scene_labels_diff.png";
+    (void)writePng(outputDir() + "/scene_labels_diff_" + renderer + ".png", diff);
+    ADD_FAILURE() << "scene differs from " << golden << "; diff at " << outputDir() << "/scene_labels_diff_" << renderer
+                  << ".png";
+  }
+}
+
+// The golden image, drawn by the text renderer the device gets by default (the indirect one on
+// lavapipe) and by the mesh renderer.
+TEST(SceneLabels, MatchesItsGoldenImage) {
+  for (const char* renderer : {"auto", "mesh"}) {
+    SCOPED_TRACE(std::string("--renderer ") + renderer);
+    const bool update = std::getenv("MESHTEXT_UPDATE_GOLDENS") && std::string(renderer) == "mesh";
+    if (std::getenv("MESHTEXT_UPDATE_GOLDENS") && !update) continue;
+    const std::string out = outputDir() + "/scene_labels_" + renderer + ".png";
+    const std::string golden = std::string(MESHTEXT_SOURCE_DIR) + "/tests/golden/scene_labels.png";
+    const std::string cmd = std::string(MESHTEXT_SCENE_LABELS_EXE) + " --frames 30 --validation --renderer " +
+                            renderer + " --capture " + (update ? golden : out) + " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (exit 3: validation messages)";
+    if (update) GTEST_SKIP() << "golden rewritten";
+    compareWithGolden(out, golden, renderer);
   }
 }
 

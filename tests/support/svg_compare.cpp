@@ -12,6 +12,7 @@ Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa) {
   TextPipelineDesc pd;
   pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   pd.antiAliasing = aa;
+  pd.renderer = Renderer::Mesh;  // the corpus counts mesh draws and statistics
   auto sys = createTextSystem(ctx, pd);
   if (!sys) return Error{sys.error()};
   return OwnedTextSystem(ctx, std::move(*sys));

@@ -184,24 +184,15 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   }
   FrameRing ring = createFrameRing(ctx, 1);
   Frame& f = beginFrame(ctx, ring);
+  // The mesh path's recordText, or the indirect renderer's culling pass before the rendering
+  // pass and its draw inside.
   const bool indirect = !o.vertexBaseline && pipeline.desc.renderer == Renderer::Indirect;
-  VkDeviceAddress chars = 0, runAddress = 0;
-  TextDrawCommands commands;
-  if (indirect) {  // the culling pass before the rendering pass
-    const UploadSlice c = allocateUpload(ctx, f.upload, std::max<size_t>(characters.size_bytes(), 16), 16);
-    std::memcpy(c.data, characters.data(), characters.size_bytes());
-    const UploadSlice r = allocateUpload(ctx, f.upload, std::max<size_t>(runs.size() * sizeof(gpu::GpuRun), 16), 16);
-    std::memcpy(r.data, runs.data(), runs.size() * sizeof(gpu::GpuRun));
-    chars = c.address;
-    runAddress = r.address;
-    commands = recordTextCulling(ctx, f.cmd, FrameUpload{&f.upload}, pipeline, gpu, chars, uint32_t(characters.size()),
-                                 runAddress, width, height);
-  }
+  TextFrameData frame;
+  if (indirect)
+    frame = prepareTextFrame(ctx, f.cmd, FrameUpload{&f.upload}, pipeline, gpu, characters, runs, width, height);
   beginRendering(ctx, f.cmd, *target, ClearValues{{o.background, o.background, o.background, 1}});
   if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, characters, runs);
-  else if (indirect)
-    recordTextIndirectDraw(ctx, f.cmd, pipeline, gpu, chars, uint32_t(characters.size()), runAddress, runs.size(),
-                           width, height, commands);
+  else if (indirect) recordTextFrame(ctx, f.cmd, pipeline, gpu, frame, width, height);
   else recordText(ctx, f, pipeline, gpu, characters, runs, width, height);
   endRendering(ctx, f.cmd, *target);
   recordReadback(ctx, f.cmd, *target);

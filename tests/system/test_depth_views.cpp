@@ -226,7 +226,9 @@ TEST_F(DepthViewsTest, WithoutDepthHudIsInDrawOrderAndLabelsAreAlwaysVisible) {
 TEST_F(DepthViewsTest, TwoViewsMatchTheirSingleViewImages) {
   const TextView a = camera(160, 96, glm::vec3(0, 1, 6), glm::vec3(0, 1, 0), false);
   const TextView b = camera(120, 80, glm::vec3(0.5f, 1.5f, -6), glm::vec3(0, 1, 0), false);
-  const TextPipelineDesc desc{};
+  TextPipelineDesc desc{};
+  desc.renderer = Renderer::Mesh;  // its counts (two mesh draws, the bytes uploaded); the indirect
+                                   // renderer's views: test_renderers
   ASSERT_TRUE(makeSystem(desc));
   scene.label(glm::vec3(-2, 0.5f, 0), "both", true);
   scene.label(glm::vec3(0, 4.5f, -7), "A only", true);          // behind b

@@ -246,6 +246,7 @@ TEST_F(TextSystemTest, OneDrawForAnyNumberOfComponentsAndFonts) {
   auto targetGuard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
   TextPipelineDesc pd;
   pd.samples = desc.samples;
+  pd.renderer = Renderer::Mesh;  // the mesh path's counts (pipeline statistics)
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
   auto sysGuard = atScopeExit([&] { destroyTextSystem(*ctx, **sys); });

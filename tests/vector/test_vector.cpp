@@ -1229,6 +1229,7 @@ class VectorArtSystem : public VulkanTest {};
 
 TEST_F(VectorArtSystem, TextAndArtInOneDraw) {
   TextPipelineDesc pd;
+  pd.renderer = Renderer::Mesh;  // its counts are the mesh path's (pipeline statistics)
   auto sys = createTextSystem(*ctx, pd);
   ASSERT_TRUE(sys) << sys.error();
   auto sysGuard = atScopeExit([&] { destroyTextSystem(*ctx, **sys); });

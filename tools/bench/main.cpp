@@ -1,14 +1,17 @@
-// meshtext-bench: frames of N characters through the four paths of docs/PERFORMANCE.md,
+// meshtext-bench: frames of N characters through the five paths of docs/PERFORMANCE.md,
 //   (a) mesh      one vkCmdDrawMeshTasksEXT for all text (modules/text/src/gpu/mesh_renderer.cpp)
 //   (b) baseline  three vkCmdDrawIndexed per character (vertex_baseline.cpp, the seed's)
 //   (c) indirect  one vkCmdDrawIndexedIndirect, a command per character (gpu/indirect_renderer.cpp)
 //   (d) atlas     one indexed draw of textured quads from a FreeType coverage atlas (atlas_text.cpp)
+//   (e) text-*    the text pipeline by --renderer (default auto, the text system's choice for the
+//                 device): Renderer::Indirect is its culling pass before the rendering pass and one
+//                 vkCmdDrawIndirectCount (gpu/indirect_text.cpp), Renderer::Mesh path (a) again
 // with GPU time (timestamps around the text draw, and around the whole pass: clear, draw, MSAA
 // resolve), CPU time (building the per-frame buffers,
 // recording, submitting), the pipelined frame time (2 frames in flight), the GPU memory of
 // the glyph data and the ratio to (a); a table on stdout, --json and --chart files.
 //
-//   meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]
+//   meshtext-bench [--quick] [--paths a,b,c,d,e] [--renderer auto|mesh|indirect] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
 //                  [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation] [--json PATH]
@@ -46,7 +49,8 @@ constexpr uint32_t kMaxFrames = 5000;  // measured frames per path and N, whatev
 
 struct Args {
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  std::string paths = "abcd";
+  std::string paths = "abcde";
+  Renderer renderer = Renderer::Auto;  // (e)
   std::vector<uint64_t> n = {1000, 10000, 100000, 1000000};
   std::vector<float> sizes = {8, 11, 14, 18, 24, 32, 48, 64};
   uint32_t frames = 30, warmup = 5;
@@ -70,19 +74,26 @@ struct Args {
 // The whole help, once: --help (or no arguments) prints it on stdout (exit 0), a bad argument on
 // stderr under the problem (exit 2), so the two never disagree.
 constexpr const char* kUsage =
-    "usage: meshtext-bench [--quick] [--paths a,b,c,d] [--n 1000,10000,...] [--sizes 8,12,...]\n"
+    "usage: meshtext-bench [--quick] [--paths a,b,c,d,e] [--renderer auto|mesh|indirect] [--n 1000,10000,...]\n"
+    "       [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
     "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
     "       [--json PATH] [--chart PATH]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
-    "textured quads from a FreeType coverage atlas. Per path and N: GPU time, CPU time, the pipelined frame time\n"
+    "textured quads from a FreeType coverage atlas; (e) the text pipeline by --renderer (the text system's choice\n"
+    "for the device by default: on CPU devices and without mesh shaders the indirect renderer, a culling compute\n"
+    "pass and one indirect draw). Per path and N: GPU time, CPU time, the pipelined frame time\n"
     "(2 frames in flight), the glyph data's GPU memory and the ratio to (a); a table on stdout, progress on\n"
-    "stderr. With no arguments it prints this help: to run with every default, give any option (--paths a,b,c,d).\n"
+    "stderr. With no arguments it prints this help: to run with every default, give any option (--paths a,b,c,d,e).\n"
     "\n"
     "  --quick                   sets --n 1000,10000 --frames 10 --min-ms 0 --warmup 4 (later options override)\n"
-    "  --paths a,b,c,d           the paths to run, letters of a-d, commas optional (default a,b,c,d)\n"
+    "  --paths a,b,c,d,e         the paths to run, letters of a-e, commas optional (default a,b,c,d,e)\n"
+    "  --renderer auto|mesh|indirect\n"
+    "                            (e): the text pipeline's renderer; auto: the text system's choice for the\n"
+    "                            device (indirect on CPU devices and without mesh shaders, else mesh); its gpu\n"
+    "                            ms includes the culling pass (default auto)\n"
     "  --n N,N,...               characters per frame, each in [1, 1e8] (default 1000,10000,100000,1000000)\n"
     "  --sizes PX,PX,...         px per em, each in [1, 1024], cycled line by line; (d) has bitmaps at these\n"
     "                            sizes (default 8,11,14,18,24,32,48,64)\n"
@@ -175,13 +186,16 @@ Args parse(int argc, char** argv) {
       std::string v = value(), p;
       for (char c : v)
         if (c != ',') {
-          if (c < 'a' || c > 'd' || p.find(c) != std::string::npos)
-            usage("--paths wants letters of a,b,c,d, got '" + v + "'");
+          if (c < 'a' || c > 'e' || p.find(c) != std::string::npos)
+            usage("--paths wants letters of a,b,c,d,e, got '" + v + "'");
           p += c;
         }
       if (p.empty()) usage("--paths is empty");
       std::sort(p.begin(), p.end());
       a.paths = p;
+    } else if (f == "--renderer") {
+      const std::string v = value();
+      if (!parseRenderer(v, a.renderer)) usage("--renderer is auto, mesh or indirect, got '" + v + "'");
     } else if (f == "--n") a.n = parseList<uint64_t>(f, value(), 1, 1e8);
     else if (f == "--sizes") a.sizes = parseList<float>(f, value(), 1, 1024);
     else if (f == "--frames") a.frames = parseUint(f, value(), 1, 100000);
@@ -390,11 +404,15 @@ struct Result {
   VkDeviceSize glyphBytes = 0;
 };
 
+// (e)'s name: "text-" and the renderer the text pipeline resolved (main sets it).
+std::string g_rendererPath = "text";
+
 const char* pathName(char p) {
   switch (p) {
     case 'a': return "mesh";
     case 'b': return "baseline";
     case 'c': return "indirect";
+    case 'e': return g_rendererPath.c_str();
     default: return "atlas";
   }
 }
@@ -429,6 +447,32 @@ uint32_t recordMeshViews(const Context& ctx, Frame& frame, const TextPipeline& m
   }
   setViewportScissor(ctx, frame.cmd, width, height);
   return draws;
+}
+
+// Path (e)'s frame before the rendering pass: the characters and runs put in the frame's
+// memory (CPU time: buildMs) and, with Renderer::Indirect, the culling pass (GPU region "cull").
+struct RendererFrame {
+  TextFrameData data;
+  double buildMs = 0;
+};
+RendererFrame prepareRendererFrame(const Context& ctx, Frame& frame, const TextPipeline& pipeline,
+                                   const GpuGlyphTables& tables, const Scene& scene, uint32_t width, uint32_t height) {
+  RendererFrame out;
+  const auto t0 = std::chrono::steady_clock::now();
+  const uint32_t region = beginGpuRegion(ctx, frame, "cull");
+  out.data = prepareTextFrame(ctx, frame.cmd, FrameUpload{&frame.upload}, pipeline, tables, scene.characters,
+                              scene.runs, width, height);
+  endGpuRegion(ctx, frame, region);
+  out.buildMs = msSince(t0);
+  return out;
+}
+
+// The text's GPU time of a frame: every region but region 0 (the whole pass): the draw, and
+// the culling pass where the frame had one.
+double drawGpuMs(const std::vector<GpuRegionTime>& times) {
+  double ms = 0;
+  for (size_t i = 1; i < times.size(); ++i) ms += times[i].ms;
+  return ms;
 }
 
 }  // namespace
@@ -522,23 +566,33 @@ int main(int argc, char** argv) {
   IndirectRenderer indirect;
   GlyphAtlas atlas;
   std::string setupError;
+  TextPipeline chosen;  // (e)
   bool meshBarycentrics = false;
+  TextPipelineDesc meshDesc = pd;
+  meshDesc.packGlyphlets = args.pack;
+  meshDesc.renderer = Renderer::Mesh;
+  if (args.aa == "analytic") meshDesc.antiAliasing = AntiAliasing::Analytic;
+  // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
+  // extension where the device offers it, as the text system and meshtext-render do.
+  if (args.barycentrics == "on" && !ctx.features.barycentrics) {
+    std::fprintf(stderr, "meshtext-bench: --barycentrics on: %s has no VK_KHR_fragment_shader_barycentric\n",
+                 ctx.properties.deviceName);
+    return 1;
+  }
+  meshDesc.path = args.barycentrics == "off" ? BarycentricPath::Emulated : defaultBarycentricPath(ctx);
+  meshBarycentrics = meshDesc.path == BarycentricPath::Extension;
   if (args.paths.find('a') != std::string::npos) {
-    TextPipelineDesc meshDesc = pd;
-    meshDesc.packGlyphlets = args.pack;
-    if (args.aa == "analytic") meshDesc.antiAliasing = AntiAliasing::Analytic;
-    // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
-    // extension where the device offers it, as the text system and meshtext-render do.
-    if (args.barycentrics == "on" && !ctx.features.barycentrics) {
-      std::fprintf(stderr, "meshtext-bench: --barycentrics on: %s has no VK_KHR_fragment_shader_barycentric\n",
-                   ctx.properties.deviceName);
-      return 1;
-    }
-    meshDesc.path = args.barycentrics == "off" ? BarycentricPath::Emulated : defaultBarycentricPath(ctx);
-    meshBarycentrics = meshDesc.path == BarycentricPath::Extension;
     auto p = createTextPipeline(ctx, meshDesc);
     if (p) mesh = *p;
     else setupError = p.error();
+  }
+  if (args.paths.find('e') != std::string::npos) {
+    TextPipelineDesc chosenDesc = meshDesc;
+    chosenDesc.renderer = args.renderer;
+    auto p = createTextPipeline(ctx, chosenDesc);
+    if (p) chosen = *p;
+    else setupError = p.error();
+    g_rendererPath = std::string("text-") + rendererName(chosen.desc.renderer);
   }
   if (args.paths.find('b') != std::string::npos) {
     auto p = createVertexBaseline(ctx, pd, baselineTables);
@@ -572,6 +626,13 @@ int main(int argc, char** argv) {
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
               args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "");
+  if (args.paths.find('e') != std::string::npos)
+    std::printf("(e) the text pipeline, --renderer %s: %s%s\n", rendererName(args.renderer),
+                rendererName(chosen.desc.renderer),
+                chosen.desc.renderer == Renderer::Indirect
+                    ? (chosen.drawIndirectCount ? " (culling pass, vkCmdDrawIndirectCount)"
+                                                : " (culling pass, vkCmdDrawIndirect of the full list)")
+                    : "");
   if (args.paths.find('d') != std::string::npos)
     std::printf("atlas: %u bitmaps (%zu glyphs x %zu sizes), %ux%u R8 texels, %s\n", atlas.bitmaps, distinct.size(),
                 args.sizes.size(), atlas.width, atlas.height, args.hinting ? "hinted" : "unhinted");
@@ -638,12 +699,16 @@ int main(int argc, char** argv) {
         last = now;
         if (slotFrame[slotIndex] != UINT32_MAX && frame.lastGpuTimes.size() >= 2) {
           pass[slotFrame[slotIndex]] = frame.lastGpuTimes[0].ms;
-          gpu[slotFrame[slotIndex]] = frame.lastGpuTimes[1].ms;
+          gpu[slotFrame[slotIndex]] = drawGpuMs(frame.lastGpuTimes);
         }
         slotFrame[slotIndex] = f;
         const auto t0 = std::chrono::steady_clock::now();
         // Region 0: the whole pass (clear, the draw, the MSAA resolve); region 1: the draw.
         const uint32_t passRegion = beginGpuRegion(ctx, frame, "pass");
+        // (e), Renderer::Indirect: the characters and runs up, the culling pass (region 2) before
+        // the rendering pass; its time is added to the draw's.
+        RendererFrame chosenFrame;
+        if (p == 'e') chosenFrame = prepareRendererFrame(ctx, frame, chosen, gpuTables, scene, args.width, args.height);
         beginRendering(ctx, frame.cmd, *target, ClearValues{});
         const uint32_t region = beginGpuRegion(ctx, frame, pathName(p));
         double b = 0;
@@ -660,6 +725,13 @@ int main(int argc, char** argv) {
           case 'b':
             // Nothing to build: every character is push constants + draws, all recording.
             draws = recordVertexBaseline(ctx, frame.cmd, baseline, scene.characters, scene.runs);
+            break;
+          case 'e':
+            draws =
+                recordTextFrame(ctx, frame.cmd, chosen, gpuTables, chosenFrame.data, args.width, args.height).characters
+                    ? 1
+                    : 0;
+            b = chosenFrame.buildMs;
             break;
           case 'c': {
             const IndirectFrame fr = buildIndirectFrame(ctx, frame, indirect, scene.characters, scene.runs);
@@ -688,7 +760,7 @@ int main(int argc, char** argv) {
       for (uint32_t s = 0; s < ringSize; ++s)
         if (slotFrame[s] != UINT32_MAX && ring.frames[s].lastGpuTimes.size() >= 2) {
           pass[slotFrame[s]] = ring.frames[s].lastGpuTimes[0].ms;
-          gpu[slotFrame[s]] = ring.frames[s].lastGpuTimes[1].ms;
+          gpu[slotFrame[s]] = drawGpuMs(ring.frames[s].lastGpuTimes);
         }
       destroyFrameRing(ctx, ring);
       auto measured = [&](const std::vector<double>& v) {
@@ -706,10 +778,10 @@ int main(int argc, char** argv) {
       r.submit = stats(measured(submit));
       r.wall = stats(wall);
       r.frameMs = std::max(r.cpu.median, r.gpu.median);
-      r.glyphBytes = p == 'a'   ? gpuTables.bytes()
-                     : p == 'b' ? baseline.vertices.size + baseline.indices.size
-                     : p == 'c' ? indirect.bytes()
-                                : atlas.bytes();
+      r.glyphBytes = p == 'a' || p == 'e' ? gpuTables.bytes()
+                     : p == 'b'           ? baseline.vertices.size + baseline.indices.size
+                     : p == 'c'           ? indirect.bytes()
+                                          : atlas.bytes();
       results.push_back(r);
       std::fprintf(stderr, "[%c %llu] gpu %.3f ms, cpu %.3f ms, %u frames measured\n", p, (unsigned long long)n,
                    r.gpu.median, r.cpu.median, r.frames);
@@ -813,7 +885,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!args.chart.empty()) {
-    const std::array<uint8_t, 3> colors[4] = {{220, 40, 40}, {90, 90, 90}, {30, 90, 220}, {40, 160, 60}};
+    const std::array<uint8_t, 3> colors[5] = {
+        {220, 40, 40}, {90, 90, 90}, {30, 90, 220}, {40, 160, 60}, {200, 120, 20}};
     std::vector<bench::Series> series;
     for (char p : args.paths) {
       bench::Series frame{std::string("(") + p + ") " + pathName(p) + " frame", colors[p - 'a'], false, {}, {}};
@@ -841,6 +914,7 @@ int main(int argc, char** argv) {
   destroyIndirectRenderer(ctx, indirect);
   destroyVertexBaseline(ctx, baseline);
   destroyTextPipeline(ctx, mesh);
+  destroyTextPipeline(ctx, chosen);
   destroyGpuGlyphTables(ctx, gpuTables);
   destroyRenderTarget(ctx, *target);
   destroyShapingFont(*shaping);

@@ -118,9 +118,11 @@ enum class Renderer : uint8_t {
 };
 // Renderer::Auto on this device: Indirect when the context has no mesh shaders
 // (DeviceFeatures::meshShader) or is a CPU device (VK_PHYSICAL_DEVICE_TYPE_CPU: on lavapipe the
-// indirect renderer draws the benchmark's frames faster, docs/PERFORMANCE.md "Renderers"),
+// mesh path pays ~300-400 ns more per triangle than the vertex pipeline; docs/PERFORMANCE.md
+// "Renderers" has both renderers' frame times),
 // else Mesh (on the NVIDIA H100 the mesh path was the faster vertex-free path from 10^4
-// characters up). A renderer other than Auto is returned as it is.
+// characters up); Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
+// A renderer other than Auto is returned as it is.
 Renderer defaultRenderer(const Context& ctx, Renderer requested = Renderer::Auto);
 const char* rendererName(Renderer renderer);  // "auto", "mesh", "indirect"
 // "auto", "mesh" or "indirect" (the tools' --renderer); false for anything else.
@@ -252,6 +254,23 @@ TextDrawInfo recordTextIndirectDraw(const Context& ctx, VkCommandBuffer cmd, con
                                     const GpuGlyphTables& tables, VkDeviceAddress characters, uint32_t characterCount,
                                     VkDeviceAddress runs, size_t runCount, uint32_t viewportWidth,
                                     uint32_t viewportHeight, const TextDrawCommands& commands);
+
+// recordText for either renderer, in two halves. Before the rendering pass: copies the
+// characters and runs into `upload` and, for Renderer::Indirect, records the culling pass.
+struct TextFrameData {
+  VkDeviceAddress characters = 0, runs = 0;
+  uint32_t characterCount = 0;
+  size_t runCount = 0;
+  TextDrawCommands commands;  // Renderer::Indirect
+};
+TextFrameData prepareTextFrame(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload,
+                               const TextPipeline& pipeline, const GpuGlyphTables& tables,
+                               std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                               uint32_t viewportWidth, uint32_t viewportHeight);
+// Inside rendering: the one draw of that frame by the pipeline's renderer.
+TextDrawInfo recordTextFrame(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
+                             const GpuGlyphTables& tables, const TextFrameData& frame, uint32_t viewportWidth,
+                             uint32_t viewportHeight);
 
 // A run for pixel-space text (HUD): em units at `sizePx` pixels per em, the run's origin at
 // pixel (x, y) (y down on screen, y up inside the run), premultiplied linear colour.

@@ -194,4 +194,34 @@ TextDrawInfo recordTextIndirectDraw(const Context& ctx, VkCommandBuffer cmd, con
   return info;
 }
 
+TextFrameData prepareTextFrame(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload,
+                               const TextPipeline& pipeline, const GpuGlyphTables& tables,
+                               std::span<const gpu::GpuCharacter> characters, std::span<const gpu::GpuRun> runs,
+                               uint32_t viewportWidth, uint32_t viewportHeight) {
+  TextFrameData f;
+  f.characterCount = uint32_t(characters.size());
+  f.runCount = runs.size();
+  if (characters.empty()) return f;
+  const UploadSlice chars = allocateUpload(ctx, upload, characters.size_bytes(), 16);
+  std::memcpy(chars.data, characters.data(), characters.size_bytes());
+  const UploadSlice runSlice = allocateUpload(ctx, upload, std::max<size_t>(runs.size_bytes(), 16), 16);
+  std::memcpy(runSlice.data, runs.data(), runs.size_bytes());
+  f.characters = chars.address;
+  f.runs = runSlice.address;
+  if (pipeline.desc.renderer == Renderer::Indirect)
+    f.commands = recordTextCulling(ctx, cmd, upload, pipeline, tables, f.characters, f.characterCount, f.runs,
+                                   viewportWidth, viewportHeight);
+  return f;
+}
+
+TextDrawInfo recordTextFrame(const Context& ctx, VkCommandBuffer cmd, const TextPipeline& pipeline,
+                             const GpuGlyphTables& tables, const TextFrameData& f, uint32_t viewportWidth,
+                             uint32_t viewportHeight) {
+  if (pipeline.desc.renderer == Renderer::Indirect)
+    return recordTextIndirectDraw(ctx, cmd, pipeline, tables, f.characters, f.characterCount, f.runs, f.runCount,
+                                  viewportWidth, viewportHeight, f.commands);
+  return recordTextMeshDraw(ctx, cmd, pipeline, tables, f.characters, f.characterCount, f.runs, f.runCount,
+                            viewportWidth, viewportHeight);
+}
+
 }  // namespace meshtext
