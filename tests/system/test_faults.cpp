@@ -105,6 +105,7 @@ class Faults : public ::testing::Test {
     ring = createFrameRing(*ctx, 2);
     TextPipelineDesc pd;
     pd.samples = VK_SAMPLE_COUNT_1_BIT;
+    pd.renderer = Renderer::Mesh;  // a test drives its pipeline through recordText, the mesh path's
     auto s = createTextSystem(*ctx, pd);
     ASSERT_TRUE(s) << s.error();
     sys = std::move(*s);
@@ -285,6 +286,7 @@ TEST_F(Faults, OutOfMemoryRecordingGlyphUploadsChangesNothing) {
   const std::vector<uint8_t> expected = render(bigger);  // the fixture's one-shot system
   TextPipelineDesc pd;
   pd.samples = VK_SAMPLE_COUNT_1_BIT;
+  pd.renderer = Renderer::Mesh;  // compared byte for byte with the fixture's mesh-path image
   auto made = createTextSystem(*ctx, pd, TextSystemOptions{.glyphUploads = GlyphUploads::InCommandBuffer});
   ASSERT_TRUE(made) << made.error();
   TextSystem& recorded = **made;
