@@ -160,6 +160,7 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   pd.antiAliasing = o.antiAliasing;
   pd.packGlyphlets = o.packGlyphlets;
   pd.compositing = o.compositing;
+  pd.renderer = o.renderer;
   std::vector<gpu::GpuRun> runs(sceneRuns.begin(), sceneRuns.end());
   for (gpu::GpuRun& r : runs) {
     std::memcpy(&r.color, o.color, sizeof(o.color));
@@ -183,8 +184,15 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   }
   FrameRing ring = createFrameRing(ctx, 1);
   Frame& f = beginFrame(ctx, ring);
+  // The mesh path's recordText, or the indirect renderer's culling pass before the rendering
+  // pass and its draw inside.
+  const bool indirect = !o.vertexBaseline && pipeline.desc.renderer == Renderer::Indirect;
+  TextFrameData frame;
+  if (indirect)
+    frame = prepareTextFrame(ctx, f.cmd, FrameUpload{&f.upload}, pipeline, gpu, characters, runs, width, height);
   beginRendering(ctx, f.cmd, *target, ClearValues{{o.background, o.background, o.background, 1}});
   if (o.vertexBaseline) recordVertexBaseline(ctx, f.cmd, baseline, characters, runs);
+  else if (indirect) recordTextFrame(ctx, f.cmd, pipeline, gpu, frame, width, height);
   else recordText(ctx, f, pipeline, gpu, characters, runs, width, height);
   endRendering(ctx, f.cmd, *target);
   recordReadback(ctx, f.cmd, *target);
