@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The anti-aliasing comparison of docs/PERFORMANCE.md ("Anti-aliasing modes") on the lent NVIDIA
 # machine, through scripts/device-run.sh from the unpacked pack's folder: meshtext-bench's path
-# (a) in every mode (4x and 8x MSAA with the device's default mode, analytic at 1x and at 4x)
-# and the atlas (d) at 1x, on the page scene at 1920x1080 and 3840x2160, the labels scene and
-# the wrap scene; then the analytic tests (but the FreeType comparisons), the renderer suites,
-# the HUD tests and the external-Vulkan and depth-convention tests. Logs go to
+# (a) in every mode (4x and 8x MSAA with the device's default mode, analytic at 1x and at 4x),
+# the text pipeline through the indirect renderer (e) at 4x and the atlas (d) at 1x, on the page
+# scene at 1920x1080 and 3840x2160, the labels scene and the wrap scene; then the analytic tests
+# (but the FreeType comparisons), the renderer suites, the HUD tests, the external-Vulkan and
+# depth-convention tests and the mesh-against-indirect renderer tests. Logs go to
 # $MESHTEXT_TEST_OUTPUT; results.tgz holds them all.
 set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
@@ -14,7 +15,7 @@ bench() {  # name, then meshtext-bench arguments
   local name=$1
   shift
   bin/meshtext-bench --frames 30 --min-ms 300 "$@" --json "$out/$name.json" > "$out/$name.txt" 2> "$out/$name.err"
-  echo "$name exit=$? :: $(grep -E '^\([ad]\)' "$out/$name.txt" | tr -s ' ')"
+  echo "$name exit=$? :: $(grep -E '^\([ade]\)' "$out/$name.txt" | tr -s ' ')"
 }
 for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --height 2160 --sizes 16" \
              "labels --width 1920 --height 1080" "wrap --width 1920 --height 1080 --n 10000,100000"; do
@@ -25,9 +26,10 @@ for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --h
   bench "${tag}_analytic1" --paths a --scene $scene --aa analytic --msaa 1
   bench "${tag}_analytic4" --paths a --scene $scene --aa analytic --msaa 4
   bench "${tag}_atlas1" --paths d --scene $scene --msaa 1
+  bench "${tag}_indirect4" --paths e --renderer indirect --scene $scene --msaa 4
 done
 for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout \
-         test_hud test_external_vulkan test_depth_views; do
+         test_hud test_external_vulkan test_depth_views test_renderers; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""

@@ -151,7 +151,7 @@ void recordFreshGlyphTables(const Context& ctx, VkCommandBuffer cmd, const Frame
   t.dirtyBegin = SIZE_MAX;
   t.dirtyEnd = 0;
   g.generation = t.generation;
-  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTextReadStages,
+  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, textReadStages(ctx),
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
