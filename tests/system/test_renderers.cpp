@@ -213,10 +213,9 @@ void expectAlike(const Pixels& mesh, const Pixels& indirect, const Mode& mode, c
   }
 }
 
-TEST_F(RenderersTest, AutoPicksIndirectOnCpuDevicesAndMeshElsewhere) {
-  const bool cpu = ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  const Renderer expected = (cpu || !ctx->features.meshShader) && ctx->features.multiDrawIndirect ? Renderer::Indirect
-                                                                                                  : Renderer::Mesh;
+TEST_F(RenderersTest, AutoPicksIndirectWithoutMeshShadersAndMeshElsewhere) {
+  const Renderer expected = !ctx->features.meshShader && ctx->features.multiDrawIndirect ? Renderer::Indirect
+                                                                                         : Renderer::Mesh;
   EXPECT_EQ(defaultRenderer(*ctx), expected);
   EXPECT_EQ(defaultRenderer(*ctx, Renderer::Mesh), Renderer::Mesh);
   Expected<TextSystemPtr> created = createTextSystem(*ctx, TextPipelineDesc{});

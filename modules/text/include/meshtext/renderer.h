@@ -108,7 +108,7 @@ inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
 // glyph tables and per-frame characters and runs, and give the same image (tests compare them
 // on lavapipe: tests/system/test_renderers.cpp).
 enum class Renderer : uint8_t {
-  // Mesh where the device has VK_EXT_mesh_shader and is not a CPU device, Indirect otherwise
+  // Mesh where the device has VK_EXT_mesh_shader, Indirect otherwise
   // (defaultRenderer below).
   Auto,
   // One vkCmdDrawMeshTasksEXT: the task shader culls and packs, the mesh shader emits triangles.
@@ -121,11 +121,10 @@ enum class Renderer : uint8_t {
   Indirect,
 };
 // Renderer::Auto on this device: Indirect when the context has no mesh shaders
-// (DeviceFeatures::meshShader) or is a CPU device (VK_PHYSICAL_DEVICE_TYPE_CPU: on lavapipe the
-// mesh path pays ~300-400 ns more per triangle than the vertex pipeline; docs/PERFORMANCE.md
-// "Renderers" has both renderers' frame times),
-// else Mesh (on the NVIDIA H100 the mesh path was the faster vertex-free path from 10^4
-// characters up); Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
+// (DeviceFeatures::meshShader), else Mesh, also on CPU devices: on lavapipe the indirect
+// renderer measured 0.66-1.09x the mesh path's frame time (docs/PERFORMANCE.md "Renderers"),
+// no clear win, and its analytic mode has an open fault with several colour runs (docs/DESIGN.md
+// §7); Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
 // A renderer other than Auto is returned as it is.
 Renderer defaultRenderer(const Context& ctx, Renderer requested = Renderer::Auto);
 const char* rendererName(Renderer renderer);  // "auto", "mesh", "indirect"

@@ -70,9 +70,8 @@ AntiAliasing defaultAntiAliasing(const Context& ctx, const TextPipelineDesc& des
 
 Renderer defaultRenderer(const Context& ctx, Renderer requested) {
   if (requested != Renderer::Auto) return requested;
-  const bool cpu = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   if (!ctx.features.multiDrawIndirect) return Renderer::Mesh;  // the only one the device can draw
-  return ctx.features.meshShader && !cpu ? Renderer::Mesh : Renderer::Indirect;
+  return ctx.features.meshShader ? Renderer::Mesh : Renderer::Indirect;
 }
 
 const char* rendererName(Renderer r) {
