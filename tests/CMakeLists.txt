@@ -70,7 +70,9 @@ meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu saniti
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
 meshtext_test(test_renderers SOURCES system/test_renderers.cpp LABELS gpu)
-meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu sanitize-ci)
+# Not in sanitize-ci: alloc_count.cpp replaces operator new and delete, which ASan's own
+# allocator reports as alloc-dealloc-mismatch.
+meshtext_test(test_items SOURCES system/test_items.cpp system/alloc_count.cpp LABELS gpu)
 meshtext_test(test_glyph_budget SOURCES system/test_glyph_budget.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_eviction SOURCES system/test_glyph_eviction.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_glyph_worker SOURCES system/test_glyph_worker.cpp LABELS gpu sanitize-ci)

@@ -170,9 +170,9 @@ TEST_F(RichTextTest, ColourSpansDrawThePlainStringsGlyphs) {
   EXPECT_EQ(greenInWolf, 0u);
   EXPECT_GT(redInWolf, 255u * 50);
   // Against FreeType of the whole string at HarfBuzz's positions, at 1 sample (box filter).
+  const double oy = 10 + 32 * l.ascender;  // before makeSystem: `l` is the old system's
   makeSystem(VK_SAMPLE_COUNT_1_BIT, AntiAliasing::Analytic);
   const Pixels c = draw(std::span(&coloured, 1));
-  const double oy = 10 + 32 * l.ascender;
   const auto [err, edges] = meanEdgeError(channel(c, 0), freetype(fonts::kDejaVuSans, text, 32, 10, oy));
   std::printf("[colour spans] red channel vs FreeType: mean edge error %.2f%% over %u px\n", 100 * err, edges);
   EXPECT_LE(err, 0.02);

@@ -123,8 +123,7 @@ enum class Renderer : uint8_t {
 // Renderer::Auto on this device: Indirect when the context has no mesh shaders
 // (DeviceFeatures::meshShader), else Mesh, also on CPU devices: on lavapipe the indirect
 // renderer measured 0.66-1.09x the mesh path's frame time (docs/PERFORMANCE.md "Renderers"),
-// no clear win, and its analytic mode has an open fault with several colour runs (docs/DESIGN.md
-// §7); Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
+// no clear win; Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
 // A renderer other than Auto is returned as it is.
 Renderer defaultRenderer(const Context& ctx, Renderer requested = Renderer::Auto);
 const char* rendererName(Renderer renderer);  // "auto", "mesh", "indirect"
