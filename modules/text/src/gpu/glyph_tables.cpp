@@ -129,8 +129,8 @@ size_t glyphDataBytes(const GlyphTables& t, uint32_t globalIndex) {
 
 size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
   assert(evict.size() == t.entries.size());
-  const size_t before = glyphTablesSize(t).glyphlets + glyphTablesSize(t).vertices + glyphTablesSize(t).triangles +
-                        glyphTablesSize(t).bands + glyphTablesSize(t).curves;
+  auto dataBytes = [](const GlyphTablesSize& s) { return s.glyphlets + s.vertices + s.triangles + s.bands + s.curves; };
+  const size_t before = dataBytes(glyphTablesSize(t));
   GlyphTables n;
   n.entries = std::move(t.entries);
   // Entries that share data (a failed glyph showing its font's .notdef) keep sharing it.
@@ -173,8 +173,7 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
   n.dirtyBegin = 0;
   n.dirtyEnd = n.entries.size();
   t = std::move(n);
-  const GlyphTablesSize after = glyphTablesSize(t);
-  return before - (after.glyphlets + after.vertices + after.triangles + after.bands + after.curves);
+  return before - dataBytes(glyphTablesSize(t));
 }
 
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount, double unitsPerEm) {

@@ -59,7 +59,7 @@ std::vector<Candidate> evictionCandidates(TextSystem& sys) {
 // After a compaction: layouts naming a dropped entry leave the cache (none of them was used
 // this frame), and the join variants dropped leave theirs.
 void forgetDropped(TextSystem& sys, const std::vector<uint8_t>& dropped) {
-  const size_t erased = std::erase_if(sys.cache, [&](const auto& kv) {
+  std::erase_if(sys.cache, [&](const auto& kv) {
     const CachedLayout& cl = kv.second;
     auto any = [&](const std::vector<uint32_t>& glyphs) {
       return std::any_of(glyphs.begin(), glyphs.end(), [&](uint32_t g) { return dropped[g] != 0; });
@@ -68,7 +68,6 @@ void forgetDropped(TextSystem& sys, const std::vector<uint8_t>& dropped) {
   });
   // Items' memos may point at erased layouts, and what is cached per layout beyond it (effect
   // runs) may name dropped entries: all are looked up again.
-  (void)erased;
   sys.cacheGeneration++;
   std::erase_if(sys.joins.byKey, [&](const auto& kv) {
     if (!dropped[kv.second]) return false;
