@@ -203,14 +203,14 @@ Status createInstanceAndMessenger(Context& ctx, const ContextOptions& options) {
   ici.ppEnabledLayerNames = request->layers.data();
   ici.enabledExtensionCount = static_cast<uint32_t>(request->extensions.size());
   ici.ppEnabledExtensionNames = request->extensions.data();
-  VkResult r = vk.CreateInstance(&ici, nullptr, &ctx.instance);
+  VkResult r = vk.CreateInstance(&ici, ctx.hostAllocator, &ctx.instance);
   if (r != VK_SUCCESS) return Error{std::string("vkCreateInstance failed: ") + vkResultName(r)};
 
 #define MT_VK_LOAD_INSTANCE(name) loadInto(vk.name, vk.GetInstanceProcAddr(ctx.instance, "vk" #name));
   MT_VK_INSTANCE_FUNCTIONS(MT_VK_LOAD_INSTANCE)
 #undef MT_VK_LOAD_INSTANCE
   if (options.validation)
-    VK_CHECK(vk.CreateDebugUtilsMessengerEXT(ctx.instance, &messengerInfo, nullptr, &ctx.messenger));
+    VK_CHECK(vk.CreateDebugUtilsMessengerEXT(ctx.instance, &messengerInfo, ctx.hostAllocator, &ctx.messenger));
   return Ok{};
 }
 
@@ -382,7 +382,7 @@ Status createDeviceAndQueue(Context& ctx) {
   dci.pQueueCreateInfos = &qci;
   dci.enabledExtensionCount = static_cast<uint32_t>(deviceExtensions.size());
   dci.ppEnabledExtensionNames = deviceExtensions.data();
-  VkResult r = vk.CreateDevice(ctx.physicalDevice, &dci, nullptr, &ctx.device);
+  VkResult r = vk.CreateDevice(ctx.physicalDevice, &dci, ctx.hostAllocator, &ctx.device);
   if (r != VK_SUCCESS)
     return Error{"vkCreateDevice failed on " + std::string(ctx.properties.deviceName) + ": " + vkResultName(r)};
 
@@ -436,12 +436,13 @@ void loadDeviceFunctions(VulkanFunctions& vk, VkDevice device) {
 }
 
 // The command pool for one-shot uploads (transient, resettable), on the queue's family.
-VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, uint32_t queueFamily) {
+VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, uint32_t queueFamily,
+                                  const VkAllocationCallbacks* hostAllocator) {
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = queueFamily;
   VkCommandPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vk.CreateCommandPool(device, &pci, nullptr, &pool));
+  VK_CHECK(vk.CreateCommandPool(device, &pci, hostAllocator, &pool));
   return pool;
 }
 
@@ -449,6 +450,9 @@ VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, ui
 
 Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) {
   auto ctx = std::make_unique<Context>();
+  ctx->memoryAllocator = options.memoryAllocator;
+  ctx->hostAllocator = options.hostAllocator;
+  ctx->memoryCounters = std::make_shared<detail::MemoryCounters>();
 
   // Loader, then instance (+ validation layer and messenger). A failure here returns at once.
   if (Status loaded = loadVulkanLoader(*ctx); !loaded) return Error{loaded.error()};
@@ -476,7 +480,7 @@ Expected<std::unique_ptr<Context>> createContext(const ContextOptions& options) 
     destroyContext(*ctx);
     return Error{device.error()};
   }
-  ctx->transientPool = detail::createTransientPool(ctx->vk, ctx->device, ctx->queueFamily);
+  ctx->transientPool = detail::createTransientPool(ctx->vk, ctx->device, ctx->queueFamily, ctx->hostAllocator);
   return ctx;
 }
 
@@ -489,7 +493,7 @@ void destroyContext(Context& ctx) {
   if (ctx.external) {  // the engine's instance and device: only meshtext's pool goes
     if (ctx.device && ctx.transientPool) {
       waitIdleForTeardown(ctx);
-      vk.DestroyCommandPool(ctx.device, ctx.transientPool, nullptr);
+      vk.DestroyCommandPool(ctx.device, ctx.transientPool, ctx.hostAllocator);
     }
     ctx.transientPool = VK_NULL_HANDLE;
     ctx.device = VK_NULL_HANDLE;
@@ -498,11 +502,11 @@ void destroyContext(Context& ctx) {
   }
   if (ctx.device) {
     waitIdleForTeardown(ctx);
-    if (ctx.transientPool) vk.DestroyCommandPool(ctx.device, ctx.transientPool, nullptr);
-    vk.DestroyDevice(ctx.device, nullptr);
+    if (ctx.transientPool) vk.DestroyCommandPool(ctx.device, ctx.transientPool, ctx.hostAllocator);
+    vk.DestroyDevice(ctx.device, ctx.hostAllocator);
   }
-  if (ctx.messenger) vk.DestroyDebugUtilsMessengerEXT(ctx.instance, ctx.messenger, nullptr);
-  if (ctx.instance) vk.DestroyInstance(ctx.instance, nullptr);
+  if (ctx.messenger) vk.DestroyDebugUtilsMessengerEXT(ctx.instance, ctx.messenger, ctx.hostAllocator);
+  if (ctx.instance) vk.DestroyInstance(ctx.instance, ctx.hostAllocator);
   if (ctx.loader) dlclose(ctx.loader);
   ctx.transientPool = VK_NULL_HANDLE;
   ctx.device = VK_NULL_HANDLE;

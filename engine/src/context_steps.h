@@ -16,6 +16,7 @@ DeviceLimits deviceLimits(const VkPhysicalDeviceMeshShaderPropertiesEXT& meshPro
 // Loads the device-level functions of `device` into the table, past the loader's dispatch.
 void loadDeviceFunctions(VulkanFunctions& vk, VkDevice device);
 // The command pool for one-shot uploads (transient, resettable), on the queue's family.
-VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, uint32_t queueFamily);
+VkCommandPool createTransientPool(const VulkanFunctions& vk, VkDevice device, uint32_t queueFamily,
+                                  const VkAllocationCallbacks* hostAllocator);
 
 }  // namespace meshtext::detail

@@ -235,6 +235,9 @@ Expected<std::unique_ptr<Context>> wrapContext(const ExternalVulkan& e) {
     return Error{"wrapContext: ExternalVulkan has no " + joined(fields)};
   auto ctx = std::make_unique<Context>();
   ctx->external = true;
+  ctx->memoryAllocator = e.memoryAllocator;
+  ctx->hostAllocator = e.hostAllocator;
+  ctx->memoryCounters = std::make_shared<detail::MemoryCounters>();
   ctx->instance = e.instance;
   ctx->physicalDevice = e.physicalDevice;
   ctx->device = e.device;
@@ -252,7 +255,7 @@ Expected<std::unique_ptr<Context>> wrapContext(const ExternalVulkan& e) {
     return Error{"wrapContext: the engine's device (" + std::string(ctx->properties.deviceName) +
                  ") lacks what meshtext needs: " + joined(missing)};
   describeWrapped(*ctx, e, f);
-  ctx->transientPool = detail::createTransientPool(ctx->vk, ctx->device, ctx->queueFamily);
+  ctx->transientPool = detail::createTransientPool(ctx->vk, ctx->device, ctx->queueFamily, ctx->hostAllocator);
   return ctx;
 }
 

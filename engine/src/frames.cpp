@@ -110,19 +110,19 @@ FrameRing createFrameRing(const Context& ctx, uint32_t framesInFlight) {
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     pci.queueFamilyIndex = ctx.queueFamily;
-    VK_CHECK(vk.CreateCommandPool(ctx.device, &pci, nullptr, &f.pool));
+    VK_CHECK(vk.CreateCommandPool(ctx.device, &pci, ctx.hostAllocator, &f.pool));
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = f.pool;
     ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     ai.commandBufferCount = 1;
     VK_CHECK(vk.AllocateCommandBuffers(ctx.device, &ai, &f.cmd));
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK(vk.CreateFence(ctx.device, &fi, nullptr, &f.fence));
+    VK_CHECK(vk.CreateFence(ctx.device, &fi, ctx.hostAllocator, &f.fence));
     if (ctx.features.timestamps) {
       VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
       qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
       qi.queryCount = kMaxGpuRegionsPerFrame * 2;
-      VK_CHECK(vk.CreateQueryPool(ctx.device, &qi, nullptr, &f.timestamps));
+      VK_CHECK(vk.CreateQueryPool(ctx.device, &qi, ctx.hostAllocator, &f.timestamps));
     }
   }
   return ring;
@@ -135,9 +135,9 @@ void destroyFrameRing(const Context& ctx, FrameRing& ring) {
     if (f.submitted) ctx.vk.WaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX);
   for (Frame& f : ring.frames) {
     destroyUploadArena(ctx, f.upload);
-    if (f.timestamps) ctx.vk.DestroyQueryPool(ctx.device, f.timestamps, nullptr);
-    ctx.vk.DestroyFence(ctx.device, f.fence, nullptr);
-    ctx.vk.DestroyCommandPool(ctx.device, f.pool, nullptr);
+    if (f.timestamps) ctx.vk.DestroyQueryPool(ctx.device, f.timestamps, ctx.hostAllocator);
+    ctx.vk.DestroyFence(ctx.device, f.fence, ctx.hostAllocator);
+    ctx.vk.DestroyCommandPool(ctx.device, f.pool, ctx.hostAllocator);
   }
   ring.frames.clear();
 }
@@ -238,12 +238,12 @@ Expected<PipelineStatsQuery> createPipelineStatsQuery(const Context& ctx) {
   qi.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
   qi.queryCount = 1;
   qi.pipelineStatistics = statFlags(q.mesh);
-  VK_CHECK(ctx.vk.CreateQueryPool(ctx.device, &qi, nullptr, &q.pool));
+  VK_CHECK(ctx.vk.CreateQueryPool(ctx.device, &qi, ctx.hostAllocator, &q.pool));
   return q;
 }
 
 void destroyPipelineStatsQuery(const Context& ctx, PipelineStatsQuery& q) {
-  if (q.pool) ctx.vk.DestroyQueryPool(ctx.device, q.pool, nullptr);
+  if (q.pool) ctx.vk.DestroyQueryPool(ctx.device, q.pool, ctx.hostAllocator);
   q = PipelineStatsQuery{};
 }
 

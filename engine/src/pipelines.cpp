@@ -1,5 +1,7 @@
 // Pipelines in one call each (docs/CONTRIBUTING.md §5): the mesh pipeline (task/mesh/fragment)
 // and the classic vertex pipeline, sharing every fixed-function struct below, and compute.
+#include <cstring>
+#include <string>
 #include <vector>
 
 #include "meshtext/engine.h"
@@ -13,7 +15,7 @@ VkShaderModule createModule(const Context& ctx, ShaderCode code) {
   info.codeSize = code.bytes;
   info.pCode = code.words;
   VkShaderModule m;
-  VK_CHECK(ctx.vk.CreateShaderModule(ctx.device, &info, nullptr, &m));
+  VK_CHECK(ctx.vk.CreateShaderModule(ctx.device, &info, ctx.hostAllocator, &m));
   return m;
 }
 
@@ -102,8 +104,8 @@ VkPipeline build(const Context& ctx, const PipelineDesc& desc, Stages& stages,
   info.layout = desc.layout;
 
   VkPipeline pipeline;
-  VK_CHECK(ctx.vk.CreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  for (VkShaderModule m : stages.modules) ctx.vk.DestroyShaderModule(ctx.device, m, nullptr);
+  VK_CHECK(ctx.vk.CreateGraphicsPipelines(ctx.device, desc.cache, 1, &info, ctx.hostAllocator, &pipeline));
+  for (VkShaderModule m : stages.modules) ctx.vk.DestroyShaderModule(ctx.device, m, ctx.hostAllocator);
   return pipeline;
 }
 
@@ -149,16 +151,77 @@ VkPipeline createComputePipeline(const Context& ctx, const PipelineDesc& desc, S
   info.stage = s.infos[0];
   info.layout = desc.layout;
   VkPipeline pipeline;
-  VK_CHECK(ctx.vk.CreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  for (VkShaderModule m : s.modules) ctx.vk.DestroyShaderModule(ctx.device, m, nullptr);
+  VK_CHECK(ctx.vk.CreateComputePipelines(ctx.device, desc.cache, 1, &info, ctx.hostAllocator, &pipeline));
+  for (VkShaderModule m : s.modules) ctx.vk.DestroyShaderModule(ctx.device, m, ctx.hostAllocator);
   return pipeline;
 }
 
 void destroyPipeline(const Context& ctx, VkPipeline& pipeline, VkPipelineLayout& layout) {
-  if (pipeline) ctx.vk.DestroyPipeline(ctx.device, pipeline, nullptr);
-  if (layout) ctx.vk.DestroyPipelineLayout(ctx.device, layout, nullptr);
+  if (pipeline) ctx.vk.DestroyPipeline(ctx.device, pipeline, ctx.hostAllocator);
+  if (layout) ctx.vk.DestroyPipelineLayout(ctx.device, layout, ctx.hostAllocator);
   pipeline = VK_NULL_HANDLE;
   layout = VK_NULL_HANDLE;
+}
+
+namespace {
+
+// Why `data` cannot start a cache on this device (empty: it can), from its header
+// (VkPipelineCacheHeaderVersionOne: length, version, vendorID, deviceID, pipelineCacheUUID).
+std::string cacheDataMismatch(const Context& ctx, std::span<const uint8_t> data) {
+  auto word = [&](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, data.data() + at, sizeof v);
+    return v;
+  };
+  constexpr size_t headerBytes = 16 + VK_UUID_SIZE;
+  if (data.size() < headerBytes)
+    return "pipeline cache data of " + std::to_string(data.size()) + " bytes is shorter than its header";
+  if (word(0) < headerBytes || word(0) > data.size())
+    return "pipeline cache header length " + std::to_string(word(0)) + " is out of range";
+  if (word(4) != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+    return "pipeline cache header version " + std::to_string(word(4)) + " is not 1";
+  if (word(8) != ctx.properties.vendorID || word(12) != ctx.properties.deviceID)
+    return "pipeline cache data is for another device (vendor " + std::to_string(word(8)) + ", device " +
+           std::to_string(word(12)) + ")";
+  if (std::memcmp(data.data() + 16, ctx.properties.pipelineCacheUUID, VK_UUID_SIZE) != 0)
+    return "pipeline cache data is for another driver version (pipelineCacheUUID differs)";
+  return {};
+}
+
+}  // namespace
+
+VkPipelineCache createPipelineCache(const Context& ctx, std::span<const uint8_t> data, std::string* ignored) {
+  std::string why = data.empty() ? std::string() : cacheDataMismatch(ctx, data);
+  VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  if (!data.empty() && why.empty()) {
+    info.initialDataSize = data.size();
+    info.pInitialData = data.data();
+  }
+  if (ignored) *ignored = why;
+  VkPipelineCache cache = VK_NULL_HANDLE;
+  VK_CHECK_CTX(ctx, ctx.vk.CreatePipelineCache(ctx.device, &info, ctx.hostAllocator, &cache),
+               "creating a pipeline cache");
+  return cache;
+}
+
+std::vector<uint8_t> pipelineCacheData(const Context& ctx, VkPipelineCache cache) {
+  std::vector<uint8_t> data;
+  for (int attempt = 0; attempt < 4; ++attempt) {  // the cache may grow between the two calls
+    size_t size = 0;
+    VK_CHECK(ctx.vk.GetPipelineCacheData(ctx.device, cache, &size, nullptr));
+    data.resize(size);
+    VkResult r = ctx.vk.GetPipelineCacheData(ctx.device, cache, &size, data.data());
+    if (r == VK_INCOMPLETE) continue;
+    VK_CHECK(r);
+    data.resize(size);
+    return data;
+  }
+  vkCheckFailed("vkGetPipelineCacheData (the cache kept growing)", VK_INCOMPLETE, __FILE__, __LINE__);
+}
+
+void destroyPipelineCache(const Context& ctx, VkPipelineCache& cache) {
+  if (cache) ctx.vk.DestroyPipelineCache(ctx.device, cache, ctx.hostAllocator);
+  cache = VK_NULL_HANDLE;
 }
 
 VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantBytes, VkShaderStageFlags pushStages,
@@ -170,7 +233,7 @@ VkPipelineLayout createPipelineLayout(const Context& ctx, uint32_t pushConstantB
   info.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
   info.pPushConstantRanges = pushConstantBytes ? &range : nullptr;
   VkPipelineLayout layout;
-  VK_CHECK(ctx.vk.CreatePipelineLayout(ctx.device, &info, nullptr, &layout));
+  VK_CHECK(ctx.vk.CreatePipelineLayout(ctx.device, &info, ctx.hostAllocator, &layout));
   return layout;
 }
 

@@ -1,4 +1,5 @@
 // Buffers, images, one-shot submissions and offscreen render targets.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -6,8 +7,6 @@
 #include "meshtext/engine.h"
 
 namespace meshtext {
-
-namespace {
 
 uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, VkMemoryPropertyFlags required,
                         VkMemoryPropertyFlags preferred) {
@@ -20,6 +19,19 @@ uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, VkMemoryPropertyF
   vkCheckFailed("findMemoryType (no memory type fits)", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
 }
 
+MemoryStats memoryStats(const Context& ctx) {
+  MemoryStats s;
+  if (const detail::MemoryCounters* c = ctx.memoryCounters.get()) {
+    s.liveBytes = c->liveBytes.load();
+    s.peakBytes = c->peakBytes.load();
+    s.allocations = c->allocations.load();
+    s.frees = c->frees.load();
+  }
+  return s;
+}
+
+namespace {
+
 // "4.0 MiB", for messages.
 std::string sizeText(VkDeviceSize bytes) {
   char text[32];
@@ -29,52 +41,117 @@ std::string sizeText(VkDeviceSize bytes) {
   return text;
 }
 
-VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
-                        VkMemoryPropertyFlags preferred, bool deviceAddress, VkMemoryPropertyFlags* gotFlags,
-                        const char* purpose) {
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return a > 1 ? (v + a - 1) / a * a : v; }
+
+// meshtext's own allocator: one vkAllocateMemory per resource, mapped whole.
+MemoryBlock ownAllocate(const Context& ctx, const MemoryRequest& r) {
   VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
   flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, deviceAddress ? &flags : nullptr};
-  info.allocationSize = req.size;
-  info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, preferred);
-  if (gotFlags) *gotFlags = ctx.memory.memoryTypes[info.memoryTypeIndex].propertyFlags;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK_CTX(ctx, ctx.vk.AllocateMemory(ctx.device, &info, nullptr, &memory),
-               "allocating " + sizeText(req.size) + " for " + purpose);
-  return memory;
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, r.deviceAddress ? &flags : nullptr};
+  info.allocationSize = r.requirements.size;
+  info.memoryTypeIndex = findMemoryType(ctx, r.requirements.memoryTypeBits, r.required, r.preferred);
+  MemoryBlock b;
+  b.size = r.requirements.size;
+  b.flags = ctx.memory.memoryTypes[info.memoryTypeIndex].propertyFlags;
+  VK_CHECK_CTX(ctx, ctx.vk.AllocateMemory(ctx.device, &info, ctx.hostAllocator, &b.memory),
+               "allocating " + sizeText(b.size) + " for " + r.purpose);
+  if (r.mapped) {
+    VkResult mr = ctx.vk.MapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
+    if (mr != VK_SUCCESS) {
+      ctx.vk.FreeMemory(ctx.device, b.memory, ctx.hostAllocator);
+      VK_CHECK_CTX(ctx, mr, std::string("mapping the memory of ") + r.purpose);
+    }
+  }
+  return b;
+}
+
+void ownFree(const Context& ctx, const MemoryBlock& b) {
+  if (b.memory) ctx.vk.FreeMemory(ctx.device, b.memory, ctx.hostAllocator);  // unmaps too
+}
+
+// The context's allocator, checked: a block that breaks the request is an error naming it.
+MemoryBlock allocate(const Context& ctx, MemoryRequest r) {
+  if (r.mapped) {
+    const VkDeviceSize atom = ctx.properties.limits.nonCoherentAtomSize;
+    r.requirements.alignment = std::max(r.requirements.alignment, atom);
+    r.requirements.size = alignUp(r.requirements.size, atom);
+  }
+  MemoryBlock b = ctx.memoryAllocator ? ctx.memoryAllocator->allocate(ctx, r) : ownAllocate(ctx, r);
+  const char* broken = nullptr;
+  if (!b.memory) broken = "no memory";
+  else if (b.size < r.requirements.size) broken = "a block smaller than the request";
+  else if (r.requirements.alignment > 1 && b.offset % r.requirements.alignment) broken = "a misaligned block";
+  else if ((b.flags & r.required) != r.required) broken = "memory without the required properties";
+  else if (r.mapped && !b.mapped) broken = "an unmapped block for a mapped request";
+  if (broken) {
+    if (b.memory && ctx.memoryAllocator) ctx.memoryAllocator->free(ctx, b);
+    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "the memory allocator returned " + std::string(broken) +
+                                                         " for " + r.purpose + " (" +
+                                                         sizeText(r.requirements.size) + ")");
+  }
+  if (detail::MemoryCounters* c = ctx.memoryCounters.get()) {
+    const uint64_t live = c->liveBytes += b.size;
+    uint64_t peak = c->peakBytes.load();
+    while (live > peak && !c->peakBytes.compare_exchange_weak(peak, live)) {
+    }
+    ++c->allocations;
+  }
+  return b;
+}
+
+void release(const Context& ctx, MemoryBlock& b) {
+  if (!b.memory) return;
+  if (detail::MemoryCounters* c = ctx.memoryCounters.get()) {
+    c->liveBytes -= b.size;
+    ++c->frees;
+  }
+  if (ctx.memoryAllocator) ctx.memoryAllocator->free(ctx, b);
+  else ownFree(ctx, b);
+  b = MemoryBlock{};
 }
 
 // Memory, binding, mapping and address of a created buffer.
 void fillBuffer(const Context& ctx, Buffer& b, VkBufferUsageFlags usage, MemoryUse use, const char* purpose) {
   const VulkanFunctions& vk = ctx.vk;
-  VkMemoryRequirements req;
-  vk.GetBufferMemoryRequirements(ctx.device, b.buffer, &req);
-
-  VkMemoryPropertyFlags required = 0, preferred = 0;
+  MemoryRequest r;
+  vk.GetBufferMemoryRequirements(ctx.device, b.buffer, &r.requirements);
   switch (use) {
-    case MemoryUse::DeviceLocal: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryUse::DeviceLocal: r.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
     case MemoryUse::Upload:
-      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      r.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
       break;
     case MemoryUse::Readback:
-      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
-      preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+      r.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+      r.preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
       break;
   }
-  const bool address = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
-  VkMemoryPropertyFlags got = 0;
-  b.memory = allocate(ctx, req, required, preferred, address, &got, purpose);
-  VK_CHECK_CTX(ctx, vk.BindBufferMemory(ctx.device, b.buffer, b.memory, 0),
+  r.deviceAddress = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
+  r.mapped = use != MemoryUse::DeviceLocal;
+  r.purpose = purpose;
+  b.memory = allocate(ctx, r);
+  VK_CHECK_CTX(ctx, vk.BindBufferMemory(ctx.device, b.buffer, b.memory.memory, b.memory.offset),
                std::string("binding memory for ") + purpose);
-  b.coherent = (got & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
-  if (use != MemoryUse::DeviceLocal)
-    VK_CHECK_CTX(ctx, vk.MapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped),
-                 std::string("mapping the memory of ") + purpose);
-  if (address) {
+  b.coherent = (b.memory.flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+  b.mapped = b.memory.mapped;
+  if (r.deviceAddress) {
     VkBufferDeviceAddressInfo ai{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
     ai.buffer = b.buffer;
     b.address = vk.GetBufferDeviceAddress(ctx.device, &ai);
   }
+}
+
+// The memory range of bytes [offset, offset + size) of a mapped buffer, widened to whole
+// non-coherent atoms inside its block (MemoryRequest::requirements).
+VkMappedMemoryRange mappedRange(const Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size) {
+  const VkDeviceSize atom = std::max<VkDeviceSize>(ctx.properties.limits.nonCoherentAtomSize, 1);
+  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+  range.memory = b.memory.memory;
+  const VkDeviceSize limit = b.memory.size / atom * atom;  // >= the request, rounded to atoms
+  const VkDeviceSize end = size == VK_WHOLE_SIZE ? limit : std::min(offset + size, limit);
+  const VkDeviceSize begin = std::min(offset / atom * atom, limit);
+  range.offset = b.memory.offset + begin;
+  range.size = std::min(alignUp(end, atom), limit) - begin;
+  return range;
 }
 
 }  // namespace
@@ -89,7 +166,7 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK_CTX(ctx, vk.CreateBuffer(ctx.device, &info, nullptr, &b.buffer),
+  VK_CHECK_CTX(ctx, vk.CreateBuffer(ctx.device, &info, ctx.hostAllocator, &b.buffer),
                "creating a buffer of " + sizeText(size) + " for " + purpose);
   try {
     fillBuffer(ctx, b, usage, use, purpose);
@@ -112,25 +189,21 @@ Buffer createBufferWithData(const Context& ctx, const void* data, VkDeviceSize b
 }
 
 void destroyBuffer(const Context& ctx, Buffer& b) {
-  if (b.buffer) ctx.vk.DestroyBuffer(ctx.device, b.buffer, nullptr);
-  if (b.memory) ctx.vk.FreeMemory(ctx.device, b.memory, nullptr);
+  if (b.buffer) ctx.vk.DestroyBuffer(ctx.device, b.buffer, ctx.hostAllocator);
+  release(ctx, b.memory);
   b = Buffer{};
 }
 
 void flushBuffer(const Context& ctx, const Buffer& b, VkDeviceSize offset, VkDeviceSize size) {
   if (b.coherent) return;
-  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-  range.memory = b.memory;
-  range.offset = offset;
-  range.size = size;
+  const VkMappedMemoryRange range = mappedRange(ctx, b, offset, size);
+  if (range.size == 0) return;
   VK_CHECK(ctx.vk.FlushMappedMemoryRanges(ctx.device, 1, &range));
 }
 
 void invalidateBuffer(const Context& ctx, const Buffer& b) {
   if (b.coherent) return;
-  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-  range.memory = b.memory;
-  range.size = VK_WHOLE_SIZE;
+  const VkMappedMemoryRange range = mappedRange(ctx, b, 0, VK_WHOLE_SIZE);
   VK_CHECK(ctx.vk.InvalidateMappedMemoryRanges(ctx.device, 1, &range));
 }
 
@@ -155,14 +228,14 @@ void endOneShot(const Context& ctx, VkCommandBuffer cmd) {
   // never waited for; a failed wait means the device is lost and will not run it).
   VkFence fence = VK_NULL_HANDLE;
   auto release = [&] {
-    if (fence) ctx.vk.DestroyFence(ctx.device, fence, nullptr);
+    if (fence) ctx.vk.DestroyFence(ctx.device, fence, ctx.hostAllocator);
     ctx.vk.FreeCommandBuffers(ctx.device, ctx.transientPool, 1, &cmd);
   };
   try {
     throwIfDeviceLost(ctx, "submit a one-shot command buffer");
     VK_CHECK_CTX(ctx, ctx.vk.EndCommandBuffer(cmd), "ending a one-shot command buffer");
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK_CTX(ctx, ctx.vk.CreateFence(ctx.device, &fi, nullptr, &fence), "creating a one-shot fence");
+    VK_CHECK_CTX(ctx, ctx.vk.CreateFence(ctx.device, &fi, ctx.hostAllocator, &fence), "creating a one-shot fence");
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &cmd;
@@ -225,20 +298,26 @@ Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, V
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK_CTX(ctx, vk.CreateImage(ctx.device, &info, nullptr, &img.image),
+  VK_CHECK_CTX(ctx, vk.CreateImage(ctx.device, &info, ctx.hostAllocator, &img.image),
                "creating a " + std::to_string(w) + "x" + std::to_string(h) + " image");
   VkMemoryRequirements req;
   vk.GetImageMemoryRequirements(ctx.device, img.image, &req);
   img.bytes = req.size;
   try {
-    img.memory = allocate(ctx, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, false, nullptr, "an image");
-    VK_CHECK_CTX(ctx, vk.BindImageMemory(ctx.device, img.image, img.memory, 0), "binding memory for an image");
+    MemoryRequest r;
+    r.requirements = req;
+    r.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    r.image = true;
+    r.purpose = "an image";
+    img.memory = allocate(ctx, r);
+    VK_CHECK_CTX(ctx, vk.BindImageMemory(ctx.device, img.image, img.memory.memory, img.memory.offset),
+                 "binding memory for an image");
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = img.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format;
     vi.subresourceRange = {aspect, 0, 1, 0, 1};
-    VK_CHECK_CTX(ctx, vk.CreateImageView(ctx.device, &vi, nullptr, &img.view), "creating an image view");
+    VK_CHECK_CTX(ctx, vk.CreateImageView(ctx.device, &vi, ctx.hostAllocator, &img.view), "creating an image view");
   } catch (...) {
     destroyImage(ctx, img);  // nothing stays allocated
     throw;
@@ -247,9 +326,9 @@ Image createImage(const Context& ctx, uint32_t w, uint32_t h, VkFormat format, V
 }
 
 void destroyImage(const Context& ctx, Image& img) {
-  if (img.view) ctx.vk.DestroyImageView(ctx.device, img.view, nullptr);
-  if (img.image) ctx.vk.DestroyImage(ctx.device, img.image, nullptr);
-  if (img.memory) ctx.vk.FreeMemory(ctx.device, img.memory, nullptr);
+  if (img.view) ctx.vk.DestroyImageView(ctx.device, img.view, ctx.hostAllocator);
+  if (img.image) ctx.vk.DestroyImage(ctx.device, img.image, ctx.hostAllocator);
+  release(ctx, img.memory);
   img = Image{};
 }
 

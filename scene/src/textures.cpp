@@ -37,20 +37,20 @@ Texture createTexture(const Context& ctx, uint32_t width, uint32_t height, VkFor
   si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.maxLod = 0.0f;
-  VK_CHECK(vk.CreateSampler(ctx.device, &si, nullptr, &t.sampler));
+  VK_CHECK(vk.CreateSampler(ctx.device, &si, ctx.hostAllocator, &t.sampler));
 
   VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr};
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   li.bindingCount = 1;
   li.pBindings = &binding;
-  VK_CHECK(vk.CreateDescriptorSetLayout(ctx.device, &li, nullptr, &t.setLayout));
+  VK_CHECK(vk.CreateDescriptorSetLayout(ctx.device, &li, ctx.hostAllocator, &t.setLayout));
 
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
   VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pi.maxSets = 1;
   pi.poolSizeCount = 1;
   pi.pPoolSizes = &size;
-  VK_CHECK(vk.CreateDescriptorPool(ctx.device, &pi, nullptr, &t.pool));
+  VK_CHECK(vk.CreateDescriptorPool(ctx.device, &pi, ctx.hostAllocator, &t.pool));
 
   VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   ai.descriptorPool = t.pool;
@@ -70,9 +70,9 @@ Texture createTexture(const Context& ctx, uint32_t width, uint32_t height, VkFor
 }
 
 void destroyTexture(const Context& ctx, Texture& t) {
-  if (t.pool) ctx.vk.DestroyDescriptorPool(ctx.device, t.pool, nullptr);  // frees the set
-  if (t.setLayout) ctx.vk.DestroyDescriptorSetLayout(ctx.device, t.setLayout, nullptr);
-  if (t.sampler) ctx.vk.DestroySampler(ctx.device, t.sampler, nullptr);
+  if (t.pool) ctx.vk.DestroyDescriptorPool(ctx.device, t.pool, ctx.hostAllocator);  // frees the set
+  if (t.setLayout) ctx.vk.DestroyDescriptorSetLayout(ctx.device, t.setLayout, ctx.hostAllocator);
+  if (t.sampler) ctx.vk.DestroySampler(ctx.device, t.sampler, ctx.hostAllocator);
   destroyImage(ctx, t.image);
   t = Texture{};
 }

@@ -42,12 +42,12 @@ void onResize(GLFWwindow* w, int, int) { owner(w).rebuild = true; }
 VkSemaphore createSemaphore(const Context& ctx) {
   VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   VkSemaphore s;
-  VK_CHECK(ctx.vk.CreateSemaphore(ctx.device, &info, nullptr, &s));
+  VK_CHECK(ctx.vk.CreateSemaphore(ctx.device, &info, ctx.hostAllocator, &s));
   return s;
 }
 
 void destroySemaphores(const Context& ctx, std::vector<VkSemaphore>& list) {
-  for (VkSemaphore s : list) ctx.vk.DestroySemaphore(ctx.device, s, nullptr);
+  for (VkSemaphore s : list) ctx.vk.DestroySemaphore(ctx.device, s, ctx.hostAllocator);
   list.clear();
 }
 
@@ -93,8 +93,8 @@ bool buildSwapchain(const Context& ctx, Window& w) {
   info.clipped = VK_TRUE;
   info.oldSwapchain = w.swapchain.swapchain;
   VkSwapchainKHR created;
-  VK_CHECK(vk.CreateSwapchainKHR(ctx.device, &info, nullptr, &created));
-  if (w.swapchain.swapchain) vk.DestroySwapchainKHR(ctx.device, w.swapchain.swapchain, nullptr);
+  VK_CHECK(vk.CreateSwapchainKHR(ctx.device, &info, ctx.hostAllocator, &created));
+  if (w.swapchain.swapchain) vk.DestroySwapchainKHR(ctx.device, w.swapchain.swapchain, ctx.hostAllocator);
   destroySemaphores(ctx, w.swapchain.renderDone);
 
   Swapchain& s = w.swapchain;
@@ -166,7 +166,7 @@ void destroyWindow(const Context& ctx, Window& w) {
   if (ctx.device) ctx.vk.DeviceWaitIdle(ctx.device);
   destroySemaphores(ctx, w.acquired);
   destroySemaphores(ctx, w.swapchain.renderDone);
-  if (w.swapchain.swapchain) ctx.vk.DestroySwapchainKHR(ctx.device, w.swapchain.swapchain, nullptr);
+  if (w.swapchain.swapchain) ctx.vk.DestroySwapchainKHR(ctx.device, w.swapchain.swapchain, ctx.hostAllocator);
   if (w.surface) ctx.vk.DestroySurfaceKHR(ctx.instance, w.surface, nullptr);
   if (w.handle) glfwDestroyWindow(w.handle);
   w.swapchain = Swapchain{};
@@ -230,8 +230,9 @@ void recordPresentCopy(const Context& ctx, VkCommandBuffer cmd, Window& w, Rende
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   // The swapchain image is wholly overwritten: its old contents are discarded (UNDEFINED).
   // Its stage is the one the acquire semaphore is waited at (SubmitSemaphores::waitStage).
-  Image image{w.swapchain.images[w.imageIndex], VK_NULL_HANDLE, VK_NULL_HANDLE, w.swapchain.format,
-              VK_IMAGE_LAYOUT_UNDEFINED};
+  Image image;
+  image.image = w.swapchain.images[w.imageIndex];
+  image.format = w.swapchain.format;
   imageBarrier(ctx, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
                VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   VkImageBlit blit{};

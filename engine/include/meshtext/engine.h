@@ -5,6 +5,7 @@
 // Context calls Vulkan through ctx.vk. Sizes are in bytes, image sizes in pixels.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -56,6 +57,72 @@ struct ValidationLog {
   bool print = true;                  // echo each message to stderr as it arrives
 };
 
+// ---- Allocators (engine/src/resources.cpp) ----------------------------------------------------
+//
+// Every buffer and image meshtext creates takes its device memory from the context's
+// MemoryAllocator: the engine's (ContextOptions / ExternalVulkan::memoryAllocator), or, when
+// none is given, meshtext's own, which makes one vkAllocateMemory per resource. Every Vulkan
+// object meshtext creates or destroys passes Context::hostAllocator (VkAllocationCallbacks,
+// null: the driver's) to vkCreate* / vkDestroy* / vkAllocateMemory / vkFreeMemory; with
+// wrapContext, objects of the engine are never created or destroyed by meshtext.
+
+struct Context;
+namespace detail {
+struct MemoryCounters {
+  std::atomic<uint64_t> liveBytes{0}, peakBytes{0}, allocations{0}, frees{0};
+};
+}  // namespace detail
+
+// What meshtext asks for, once per buffer or image.
+struct MemoryRequest {
+  // size, alignment and memoryTypeBits. For `mapped` requests meshtext has already raised the
+  // alignment and size to multiples of nonCoherentAtomSize, so a block that honours them can
+  // be flushed on its own.
+  VkMemoryRequirements requirements{};
+  VkMemoryPropertyFlags required = 0;   // the memory type must have all of these
+  VkMemoryPropertyFlags preferred = 0;  // and, where one has them, these
+  bool deviceAddress = false;  // the memory needs VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT
+  bool mapped = false;         // host-visible: the block comes back mapped
+  bool image = false;          // for an image (bufferImageGranularity), else a buffer
+  const char* purpose = "a buffer";  // for messages: "the glyph vertex table", ...
+};
+
+// Where a resource lives: `size` bytes at `offset` of `memory`.
+struct MemoryBlock {
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize offset = 0;
+  VkDeviceSize size = 0;
+  VkMemoryPropertyFlags flags = 0;  // the property flags of the memory's type
+  void* mapped = nullptr;           // host address of `offset`, for `mapped` requests
+  uint64_t handle = 0;              // the allocator's own (a suballocation's id, ...)
+};
+
+// The engine's device-memory allocator. allocate returns a block that satisfies the request
+// (memory.memoryTypeBits, alignment, size, required flags, device address, mapped) or throws
+// (VulkanError for out-of-memory, so meshtext's callers see the same errors as with its own);
+// free gets back exactly what allocate returned, after the resource is destroyed. meshtext calls
+// both from the threads that create and destroy its resources (the frame thread: the text
+// system's worker builds glyphs on the CPU only).
+class MemoryAllocator {
+ public:
+  virtual ~MemoryAllocator() = default;
+  virtual MemoryBlock allocate(const Context& ctx, const MemoryRequest& request) = 0;
+  virtual void free(const Context& ctx, const MemoryBlock& block) = 0;
+};
+
+// The memory type index of `typeBits` with all of `required` (and `preferred` where a type has
+// them); throws VulkanError (VK_ERROR_OUT_OF_DEVICE_MEMORY) when none fits. For allocators.
+uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred);
+
+// Device memory meshtext holds through the context's allocator (either one), counted by
+// meshtext itself: what it asked for, not what an allocator rounded it up to.
+struct MemoryStats {
+  uint64_t liveBytes = 0, peakBytes = 0;
+  uint64_t allocations = 0, frees = 0;  // since the context was made
+};
+MemoryStats memoryStats(const Context& ctx);
+
 struct ContextOptions {
   bool validation = false;         // VK_LAYER_KHRONOS_validation + debug messenger
   std::string deviceName;          // substring of the device name; empty: $MESHTEXT_DEVICE,
@@ -66,6 +133,10 @@ struct ContextOptions {
   bool enableMeshShaders = true;
   std::vector<const char*> instanceExtensions;  // e.g. GLFW's surface extensions
   bool swapchain = false;                       // enable VK_KHR_swapchain on the device
+  // The engine's allocators ("Allocators" below); null: meshtext's own. Not owned; they must
+  // outlive the context.
+  MemoryAllocator* memoryAllocator = nullptr;
+  const VkAllocationCallbacks* hostAllocator = nullptr;
 };
 
 // Optional features and what the context turned on.
@@ -129,6 +200,10 @@ struct Context {
   // True for a context made by wrapContext: instance, device and queue are the engine's, and
   // destroyContext releases only what meshtext created on them (the one-shot command pool).
   bool external = false;
+  // The allocators of ContextOptions / ExternalVulkan (null: meshtext's own; "Allocators").
+  MemoryAllocator* memoryAllocator = nullptr;
+  const VkAllocationCallbacks* hostAllocator = nullptr;
+  std::shared_ptr<detail::MemoryCounters> memoryCounters;  // memoryStats; made with the context
 };
 
 // Creates instance, device and queue. A missing loader, layer or a device with neither
@@ -181,6 +256,9 @@ struct ExternalVulkan {
   // structs of its pNext chain. Vulkan cannot be asked which features a device has enabled,
   // so this is how meshtext checks them. Read during wrapContext only.
   const VkDeviceCreateInfo* deviceInfo = nullptr;
+  // The engine's allocators ("Allocators"); null: meshtext's own. Not owned.
+  MemoryAllocator* memoryAllocator = nullptr;
+  const VkAllocationCallbacks* hostAllocator = nullptr;
 };
 
 // A Context on the engine's objects (Context::external). Error: a null handle or entry point
@@ -223,7 +301,7 @@ enum class MemoryUse {
 
 struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
+  MemoryBlock memory;  // from the context's MemoryAllocator
   VkDeviceSize size = 0;
   void* mapped = nullptr;
   VkDeviceAddress address = 0;  // when created with SHADER_DEVICE_ADDRESS usage
@@ -254,7 +332,7 @@ void endOneShot(const Context& ctx, VkCommandBuffer cmd);
 
 struct Image {
   VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
+  MemoryBlock memory;  // from the context's MemoryAllocator
   VkImageView view = VK_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // tracked by the functions below
@@ -480,7 +558,19 @@ struct PipelineDesc {
   uint32_t subpass = 0;
   std::vector<VkSpecializationMapEntry> specialization;  // applied to every stage
   std::vector<uint8_t> specializationData;
+  VkPipelineCache cache = VK_NULL_HANDLE;  // the engine's (createPipelineCache), or none
 };
+
+// A pipeline cache for PipelineDesc::cache / TextPipelineDesc::pipelineCache, started from
+// `data` (what pipelineCacheData saved, on this or an earlier run). Data that does not fit
+// this device — shorter than its header, another header version, vendor, device or
+// pipelineCacheUUID (VkPipelineCacheHeaderVersionOne) — is not passed to the driver: the cache
+// starts empty and `ignored` (when given) says why. Empty data: an empty cache, `ignored` empty.
+VkPipelineCache createPipelineCache(const Context& ctx, std::span<const uint8_t> data = {},
+                                    std::string* ignored = nullptr);
+// The cache's contents (vkGetPipelineCacheData), for the engine to save.
+std::vector<uint8_t> pipelineCacheData(const Context& ctx, VkPipelineCache cache);
+void destroyPipelineCache(const Context& ctx, VkPipelineCache& cache);
 
 // Task stage optional (words == nullptr).
 VkPipeline createMeshPipeline(const Context& ctx, const PipelineDesc& desc, ShaderCode task, ShaderCode mesh,

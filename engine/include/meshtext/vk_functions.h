@@ -71,6 +71,9 @@
   X(CreateGraphicsPipelines)          \
   X(CreateComputePipelines)           \
   X(DestroyPipeline)                  \
+  X(CreatePipelineCache)              \
+  X(DestroyPipelineCache)             \
+  X(GetPipelineCacheData)             \
   X(CreateDescriptorSetLayout)        \
   X(DestroyDescriptorSetLayout)       \
   X(CreateDescriptorPool)             \

@@ -168,6 +168,9 @@ struct TextPipelineDesc {
   // VkRenderPass, whose colour and depth attachments have the formats and sample count above.
   VkRenderPass renderPass = VK_NULL_HANDLE;
   uint32_t subpass = 0;
+  // The engine's pipeline cache (createPipelineCache in meshtext/engine.h, or its own); every
+  // pipeline of the text pipeline (draw and culling passes) is created through it. Null: none.
+  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
 };
 
 // Reversed Z: a depth attachment compared with GREATER (near 1).

@@ -28,6 +28,7 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
   pd.depthCompare = desc.depthCompare;
   pd.renderPass = desc.renderPass;
   pd.subpass = desc.subpass;
+  pd.cache = desc.pipelineCache;
   const uint32_t samples = uint32_t(desc.samples);
   pd.specialization = {{0, 0, sizeof(uint32_t)}};
   pd.specializationData.resize(sizeof(uint32_t));
