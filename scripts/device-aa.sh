@@ -28,8 +28,10 @@ for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --h
   bench "${tag}_atlas1" --paths d --scene $scene --msaa 1
   bench "${tag}_indirect4" --paths e --renderer indirect --scene $scene --msaa 4
 done
+# The automatic renderer (mesh here) against the indirect renderer, docs/PERFORMANCE.md "Renderers".
+bench renderers_wrap --paths a,e --renderer indirect --n 1000,10000,100000
 for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout \
-         test_hud test_external_vulkan test_depth_views test_renderers; do
+         test_hud test_external_vulkan test_depth_views test_renderers test_allocators; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""
