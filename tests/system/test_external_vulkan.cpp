@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "meshtext/text.h"
+#include "support/chunk_allocator.h"
 #include "support/fonts.h"
 #include "support/vk_test.h"
 
@@ -606,13 +607,23 @@ TEST_F(ExternalVulkanTest, EngineDeviceAndCommandBuffersDrawWhatTheConvenientPat
   }
 }
 
-// An engine that draws in a VkRenderPass and never enabled dynamic rendering.
+// An engine that draws in a VkRenderPass, never enabled dynamic rendering, and allocates the
+// device memory itself.
 TEST_F(ExternalVulkanTest, InsideTheEnginesRenderPass) {
   const std::vector<uint8_t> expected = expectedImage();
   DeviceRequest request(engine.family, true, true, true, false);
   VkDevice device = addDevice(request);
   ASSERT_TRUE(device);
-  Expected<std::unique_ptr<Context>> ctx = wrapContext(external(engine, device, request.info));
+  // The engine's own device-memory allocator: every block back once meshtext is gone.
+  ChunkAllocator engineMemory;
+  auto memoryCheck = atScopeExit([&] {
+    EXPECT_GT(engineMemory.allocations, 0u);
+    EXPECT_GT(engineMemory.shared, 0u);
+    EXPECT_EQ(engineMemory.liveChunks(), 0u) << "blocks meshtext did not give back";
+  });
+  ExternalVulkan vulkan = external(engine, device, request.info);
+  vulkan.memoryAllocator = &engineMemory;
+  Expected<std::unique_ptr<Context>> ctx = wrapContext(vulkan);
   ASSERT_TRUE(ctx) << ctx.error();
   auto ctxGuard = atScopeExit([&] { destroyContext(**ctx); });
   EngineFrame frame;
