@@ -132,6 +132,8 @@ meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 # Clip paths and group opacity: exact areas and point tests against the specifications.
 meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize-ci)
+# Gradients: evaluation from the definitions, the importer, both renderers and AA paths against rsvg-convert.
+meshtext_test(test_svg_gradients SOURCES vector/test_svg_gradients.cpp LABELS gpu sanitize-ci)
 # meshtext-render --outline / --shadow: shadow, outline and fill, 3 runs of 6 glyphs ("ff" is a
 # ligature) in one
 # draw; a blur radius is refused with what to do (exit 2).

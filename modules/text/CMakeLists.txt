@@ -27,6 +27,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/vector/dash.cpp
   src/vector/regions.cpp
   src/vector/svg_import.cpp
+  src/vector/paint.cpp
   src/vector/drawing.cpp
   # gpu/: glyph tables (CPU and GPU), the mesh-shader pipeline, the indirect vertex path
   src/gpu/glyph_tables.cpp

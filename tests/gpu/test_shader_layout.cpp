@@ -65,7 +65,7 @@ TEST(ShaderLayout, MeshShaderTablesMatchTheSharedHeader) {
                  {"clip", offsetof(gpu::GpuRun, clip)},
                  {"flags", offsetof(gpu::GpuRun, flags)},
                  {"depth", offsetof(gpu::GpuRun, depth)},
-                 {"pad0", offsetof(gpu::GpuRun, pad0)},
+                 {"paint", offsetof(gpu::GpuRun, paint)},
                  {"pad1", offsetof(gpu::GpuRun, pad1)}});
   expectStride(j, "GlyphletRef", sizeof(gpu::GpuGlyphlet));
   expectStride(j, "RunRef", sizeof(gpu::GpuRun));
@@ -96,6 +96,8 @@ TEST(ShaderLayout, TaskShaderTablesAndPushConstantsMatchTheSharedHeader) {
                  {"triangles", offsetof(gpu::TextPush, triangles)},
                  {"bands", offsetof(gpu::TextPush, bands)},
                  {"curves", offsetof(gpu::TextPush, curves)},
+                 {"paints", offsetof(gpu::TextPush, paints)},
+                 {"paintStops", offsetof(gpu::TextPush, paintStops)},
                  {"characterCount", offsetof(gpu::TextPush, characterCount)},
                  {"taskGroupsX", offsetof(gpu::TextPush, taskGroupsX)},
                  {"viewport", offsetof(gpu::TextPush, viewport)}});
@@ -117,6 +119,32 @@ TEST(ShaderLayout, AnalyticTablesMatchTheSharedHeader) {
   expectStride(j, "BandRef", sizeof(gpu::GpuBand));
   expectStride(j, "CurveRef", sizeof(gpu::GpuCurve));
   expectStride(j, "EntryRef", sizeof(gpu::GpuGlyphEntry));
+}
+
+// The paint table (gradients) as the fragment shaders read it, in both anti-aliasing paths.
+TEST(ShaderLayout, PaintTablesMatchTheSharedHeader) {
+  for (const char* spv : {"text_frag.spv", "text_analytic_frag.spv"}) {
+    SCOPED_TRACE(spv);
+    const auto j = reflect(spv);
+    expectMembers(j, "GpuPaint",
+                  {{"mapX", offsetof(gpu::GpuPaint, mapX)},
+                   {"mapY", offsetof(gpu::GpuPaint, mapY)},
+                   {"focal", offsetof(gpu::GpuPaint, focal)},
+                   {"under", offsetof(gpu::GpuPaint, under)},
+                   {"over", offsetof(gpu::GpuPaint, over)},
+                   {"kind", offsetof(gpu::GpuPaint, kind)},
+                   {"spread", offsetof(gpu::GpuPaint, spread)},
+                   {"firstStop", offsetof(gpu::GpuPaint, firstStop)},
+                   {"stopCount", offsetof(gpu::GpuPaint, stopCount)}});
+    expectMembers(j, "GpuPaintStop",
+                  {{"color", offsetof(gpu::GpuPaintStop, color)},
+                   {"offset", offsetof(gpu::GpuPaintStop, offset)},
+                   {"pad0", offsetof(gpu::GpuPaintStop, pad0)},
+                   {"pad1", offsetof(gpu::GpuPaintStop, pad1)},
+                   {"pad2", offsetof(gpu::GpuPaintStop, pad2)}});
+    expectStride(j, "PaintRef", sizeof(gpu::GpuPaint));
+    expectStride(j, "PaintStopRef", sizeof(gpu::GpuPaintStop));
+  }
 }
 
 }  // namespace

@@ -8,11 +8,13 @@
 
 namespace meshtext::test {
 
-Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa) {
+Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa, Renderer renderer, VkFormat format,
+                                              Compositing compositing) {
   TextPipelineDesc pd;
-  pd.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  pd.colorFormat = format;
   pd.antiAliasing = aa;
-  pd.renderer = Renderer::Mesh;  // the corpus counts mesh draws and statistics
+  pd.renderer = renderer;  // Mesh by default: the corpus counts mesh draws and statistics
+  pd.compositing = compositing;
   auto sys = createTextSystem(ctx, pd);
   if (!sys) return Error{sys.error()};
   return OwnedTextSystem(ctx, std::move(*sys));
@@ -22,9 +24,9 @@ const char* antiAliasingName(AntiAliasing aa) { return aa == AntiAliasing::Analy
 
 // One frame of the text system with `registry`, into an R8G8B8A8_UNORM 4x MSAA target on white.
 Rendered renderFrame(Context& ctx, TextSystem& sys, Registry& registry, uint32_t width, uint32_t height,
-                     PipelineStatsQuery* query, PipelineStats* stats) {
+                     PipelineStatsQuery* query, PipelineStats* stats, VkFormat format) {
   Rendered out;
-  RenderTargetDesc desc{width, height, VK_SAMPLE_COUNT_4_BIT, VK_FORMAT_R8G8B8A8_UNORM};
+  RenderTargetDesc desc{width, height, VK_SAMPLE_COUNT_4_BIT, format};
   auto target = createRenderTarget(ctx, desc);
   EXPECT_TRUE(target) << target.error();
   if (!target) return out;
@@ -90,6 +92,63 @@ EdgeError compareImages(const ImageRGBA8& a, const ImageRGBA8& b) {
   e.mean = e.edgePixels ? sum / e.edgePixels : 0;
   e.flatBad = flat ? double(flatBad) / flat : 0;
   return e;
+}
+
+PixelError compareAllPixels(const ImageRGBA8& a, const ImageRGBA8& b) {
+  PixelError e;
+  const size_t n = size_t(a.width) * a.height;
+  if (n == 0 || a.pixels.size() != b.pixels.size()) return {1, 1};
+  size_t bad = 0;
+  for (size_t i = 0; i < n; ++i) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(a.pixels[i * 4 + c]) - int(b.pixels[i * 4 + c]));
+      e.mean += d / (3 * 255.0);
+      worst = std::max(worst, d);
+    }
+    bad += worst > 25.5;
+  }
+  e.mean /= double(n);
+  e.bad = double(bad) / double(n);
+  return e;
+}
+
+Expected<ArtId> addTestSvg(TextSystem& sys, const std::string& path, size_t warnings) {
+  std::vector<std::string> got;
+  Expected<ArtId> art = addSystemSvg(sys, path, &got);
+  if (art) EXPECT_EQ(got.size(), warnings) << path << ": " << (got.empty() ? std::string() : got.front());
+  return art;
+}
+
+Expected<SvgComparison> compareWithRsvg(Context& ctx, TextSystem& sys, ArtId art, const std::string& path,
+                                        uint32_t width, uint32_t height, double zoom, double cx, double cy,
+                                        VkFormat format) {
+  const ArtSlot& slot = systemArt(sys, art);
+  Expected<Drawing> drawing = loadSvg(path);
+  if (!drawing) return Error{drawing.error()};
+  ArtPlacement p = fitViewBox(slot, width, height);
+  if (zoom != 1) {
+    p.scale = float(p.scale * zoom);
+    p.x = float(width / 2.0 - p.scale * cx);
+    p.y = float(height / 2.0 - p.scale * cy);
+  }
+  Registry registry;
+  VectorArt& va = add<VectorArt>(registry, createEntity(registry));
+  va.art = art;
+  va.scale = p.scale;
+  va.positionPx[0] = float(p.x + p.scale * slot.viewBox[0]);  // the viewBox's top-left corner
+  va.positionPx[1] = float(p.y + p.scale * slot.viewBox[1]);
+  SvgComparison c;
+  c.got = renderFrame(ctx, sys, registry, width, height, nullptr, nullptr, format);
+  // The drawing's box is the viewport: its width in px is the file's intrinsic width.
+  Expected<ImageRGBA8> ref = rsvgReference(path, p.scale * slot.viewBox[2] / drawing->width, va.positionPx[0],
+                                           va.positionPx[1], width, height);
+  if (!ref) return Error{ref.error()};
+  if (ref->width != width || ref->height != height) return Error{"rsvg-convert made an image of another size"};
+  c.reference = std::move(*ref);
+  c.edge = compareImages(c.got.image, c.reference);
+  c.all = compareAllPixels(c.got.image, c.reference);
+  return c;
 }
 
 void writeDiff(const std::string& base, const ImageRGBA8& got, const ImageRGBA8& ref) {

@@ -41,13 +41,16 @@ struct OwnedTextSystem {
   }
   TextSystem& operator*() const { return *system; }
 };
-Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa);
+Expected<OwnedTextSystem> createSvgTextSystem(Context& ctx, AntiAliasing aa, Renderer renderer = Renderer::Mesh,
+                                              VkFormat format = VK_FORMAT_R8G8B8A8_UNORM,
+                                              Compositing compositing = Compositing::Srgb);
 // "msaa4" or "analytic", as the tests print it.
 const char* antiAliasingName(AntiAliasing aa);
 
 // One frame of the text system with `registry`, into an R8G8B8A8_UNORM 4x MSAA target on white.
 Rendered renderFrame(Context& ctx, TextSystem& sys, Registry& registry, uint32_t width, uint32_t height,
-                     PipelineStatsQuery* query = nullptr, PipelineStats* stats = nullptr);
+                     PipelineStatsQuery* query = nullptr, PipelineStats* stats = nullptr,
+                     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM);
 
 struct EdgeError {
   double mean = 0;  // 0..1 per channel
@@ -56,6 +59,33 @@ struct EdgeError {
 };
 // RGB only (both images are opaque on white).
 EdgeError compareImages(const ImageRGBA8& a, const ImageRGBA8& b);
+
+// Every pixel (gradients: the inside of shapes matters as much as their edges): the mean
+// absolute error per channel, 0..1, and the fraction of pixels with a channel off by more
+// than 0.1.
+struct PixelError {
+  double mean = 0;
+  double bad = 0;
+};
+PixelError compareAllPixels(const ImageRGBA8& a, const ImageRGBA8& b);
+
+// addSystemSvg of a test file that must load with `warnings` warnings (checked, the first one
+// printed where the count differs).
+Expected<ArtId> addTestSvg(TextSystem& sys, const std::string& path, size_t warnings);
+
+// One drawing of `sys` (`art`, loaded from `path`) rendered on a width x height canvas and
+// rsvg-convert's rendering of the same file at the same place: the drawing's viewport fitted
+// to the canvas (fitViewBox) times `zoom`, centred on user point (cx, cy) when zoom > 1, into
+// a target of `format` (the system's).
+struct SvgComparison {
+  Rendered got;
+  ImageRGBA8 reference;
+  EdgeError edge;
+  PixelError all;
+};
+Expected<SvgComparison> compareWithRsvg(Context& ctx, TextSystem& sys, ArtId art, const std::string& path,
+                                        uint32_t width, uint32_t height, double zoom = 1, double cx = 0, double cy = 0,
+                                        VkFormat format = VK_FORMAT_R8G8B8A8_UNORM);
 
 // base + "_rendered.png", "_reference.png" and "_diff.png" (4x the difference, inverted).
 void writeDiff(const std::string& base, const ImageRGBA8& got, const ImageRGBA8& ref);

@@ -148,14 +148,14 @@ TEST(SvgStyle, FillRulesNonzeroAndEvenOdd) {
 }
 
 TEST(SvgImport, UnsupportedFeaturesAreReportedOnceAndSkipped) {
-  const Drawing d = parseOk(svg("<defs><linearGradient id='a'/><radialGradient id='b'/></defs>\n"
+  const Drawing d = parseOk(svg("<defs><pattern id='a'/><pattern id='b'/></defs>\n"
                                 "<rect width='10' height='10' fill='url(#a)' stroke='blue'/>\n"
                                 "<rect width='10' height='10' fill='url(#b)'/>\n"
                                 "<text x='1' y='1'>hi</text><text x='1' y='1'>again</text>\n"
                                 "<filter id='f'/><rect width='5' height='5' filter='url(#f)' mask='url(#m)'/>\n"
                                 "<circle r='3' cx='5' cy='5'/>"));
   EXPECT_EQ(d.shapes.size(), 3u) << "the stroke of the first rect, the filtered rect, the circle";
-  std::vector<std::string> expected = {"gradients and patterns", "text", "filters", "masks"};
+  std::vector<std::string> expected = {"patterns", "text", "filters", "masks"};
   for (const std::string& e : expected) {
     int n = 0;
     for (const std::string& w : d.warnings) n += w.find(e) != std::string::npos;
@@ -1167,10 +1167,8 @@ void SvgGolden::matchesRsvg(AntiAliasing aa) {
   const char* mode = antiAliasingName(aa);
   auto sys = createSvgTextSystem(*ctx, aa);
   ASSERT_TRUE(sys) << sys.error();
-  std::vector<std::string> warnings;
-  auto art = addSystemSvg(**sys, path, &warnings);
+  auto art = addTestSvg(**sys, path, c.warnings);
   ASSERT_TRUE(art) << art.error();
-  EXPECT_EQ(warnings.size(), c.warnings) << (warnings.empty() ? std::string() : warnings.front());
   const ArtSlot& slot = systemArt(**sys, *art);
   auto drawing = loadSvg(path);
   ASSERT_TRUE(drawing) << drawing.error();

@@ -20,16 +20,20 @@
 #include "meshtext/gpu_types.h"
 #include "text_common.glsl"
 #include "curve_test.glsl"
+#include "paint.glsl"
 
 // Layout of text.mesh.glsl's outputs (why so few: see there).
 layout(location = 0) flat in vec4 inColor;
 layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;  // MT_PRIM_* fields
 #if defined(MT_VERTEX_PATH)
 layout(location = 2) MT_SAMPLE_INPUT in vec2 inUV;  // canonical (u,v)
-#elif !defined(MT_BARYCENTRIC)
-layout(location = 2) MT_SAMPLE_INPUT in vec2 inLocal;
+layout(location = 3) MT_SAMPLE_INPUT in vec2 inLocal;  // glyph-local, font units (paint)
+#else
+layout(location = 2) MT_SAMPLE_INPUT in vec2 inLocal;  // glyph-local, font units ((u,v), paint)
+#ifndef MT_BARYCENTRIC
 layout(location = 3) perprimitiveEXT flat in vec3 inU;
 layout(location = 4) perprimitiveEXT flat in vec3 inV;
+#endif
 #endif
 
 layout(location = 0) out vec4 outColor;
@@ -69,4 +73,9 @@ void main() {
   if (clipped && (any(lessThan(gl_FragCoord.xy, clip.xy)) || any(greaterThanEqual(gl_FragCoord.xy, clip.zw)))) discard;
 #endif
   outColor = inColor;
+  if ((inWord & MT_PRIM_PAINT) != 0u) {  // a gradient: per sample (per pixel under SampleMask)
+    uint run = inWord >> MT_PRIM_RUN_SHIFT;
+    bool linearize = (RunRef(pc.runs).r[run].flags & MT_RUN_LINEAR_PAINT) != 0u;
+    outColor = paintColor(RunRef(pc.runs).r[run].paint, inLocal, inColor, linearize);
+  }
 }

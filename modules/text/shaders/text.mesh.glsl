@@ -33,16 +33,20 @@ taskPayloadSharedEXT TextPayload payload;
 // the same on every vertex of a glyphlet: a flat per-vertex output (any provoking vertex
 // gives the same value). The clip rectangle, rarely used, is read by the fragment shader from
 // the run table, by the run index in the per-primitive word. The barycentric path needs
-// nothing else; the emulated one adds glyph-local position and the (u,v) matrix.
+// nothing else but the glyph-local position (gradient runs evaluate their paint there); the
+// emulated one adds the (u,v) matrix.
 layout(location = 0) flat out vec4 outColor[];                  // premultiplied linear RGBA
 layout(location = 1) perprimitiveEXT flat out uint outWord[];   // MT_PRIM_* fields
 #if defined(MT_ANALYTIC)
 layout(location = 2) out vec2 outLocal[];                            // glyph-local position, font units
 layout(location = 3) perprimitiveEXT flat out uint outCharacter[];   // index into the frame's characters
-#elif !defined(MT_BARYCENTRIC)
-layout(location = 2) out vec2 outLocal[];                       // glyph-local position, font units
+#else
+// Glyph-local position, font units: the emulated (u,v) and the paint of gradient runs.
+layout(location = 2) out vec2 outLocal[];
+#ifndef MT_BARYCENTRIC
 layout(location = 3) perprimitiveEXT out vec3 outU[];           // u = dot(xy, local) + z
 layout(location = 4) perprimitiveEXT out vec3 outV[];           // v = dot(xy, local) + z
+#endif
 #endif
 
 // The segment's glyphlets ("items", at most one per character of the task workgroup), in
@@ -107,7 +111,8 @@ void main() {
 #endif
     itemRun[k] = c.run;
     bool clipped = (RunRef(pc.runs).r[c.run].flags & MT_RUN_CLIP) != 0u;
-    itemWord[k] = (clipped ? MT_PRIM_CLIP : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
+    bool painted = RunRef(pc.runs).r[c.run].paint != 0u;
+    itemWord[k] = (clipped ? MT_PRIM_CLIP : 0u) | (painted ? MT_PRIM_PAINT : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
     itemPlacement[k] = vec4(c.pen, e.invUnitsPerEm, 0.0);
   }
   barrier();
@@ -160,9 +165,7 @@ void main() {
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;
     outColor[i] = run.color;
-#ifndef MT_BARYCENTRIC
     outLocal[i] = local;
-#endif
   }
   for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k;

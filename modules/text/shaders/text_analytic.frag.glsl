@@ -20,6 +20,7 @@
 #include "meshtext/gpu_types.h"
 #include "text_common.glsl"
 #include "analytic_coverage.glsl"
+#include "paint.glsl"
 
 layout(location = 0) flat in vec4 inColor;
 layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;      // MT_PRIM_* fields
@@ -39,7 +40,6 @@ layout(early_fragment_tests) in;
 // as Skia's luminance-keyed gamma correction does. Exact on those backgrounds, close on others.
 layout(constant_id = 4) const bool kCorrectCoverage = false;
 
-float toLinear(float c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
 float toSrgb(float c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * pow(c, 1.0 / 2.4) - 0.055; }
 
 // The premultiplied colour for opacity a = coverage * alpha of the straight linear colour.
@@ -48,7 +48,7 @@ vec4 correctedColor(vec4 premultiplied, float coverage) {
   vec3 straight = premultiplied.rgb / alpha;
   float lum = dot(straight, vec3(0.2126, 0.7152, 0.0722)), lumS = toSrgb(lum);
   float bgS = lumS < 0.5 ? 1.0 : 0.0, bg = bgS;  // 0 and 1 are the same in both encodings
-  float blended = toLinear(a * lumS + (1.0 - a) * bgS);
+  float blended = srgbToLinear(a * lumS + (1.0 - a) * bgS);
   float corrected = clamp((blended - bg) / (lum - bg), 0.0, 1.0);
   return vec4(straight * corrected, corrected);
 }
@@ -80,6 +80,12 @@ void main() {
     vec2 lo = max(gl_FragCoord.xy - 0.5, clip.xy), hi = min(gl_FragCoord.xy + 0.5, clip.zw);
     coverage *= clamp(hi.x - lo.x, 0.0, 1.0) * clamp(hi.y - lo.y, 0.0, 1.0);
   }
-  if (coverage <= 0.0 || inColor.a <= 0.0) discard;
-  outColor = kCorrectCoverage ? correctedColor(inColor, coverage) : inColor * coverage;
+  vec4 colour = inColor;
+  if ((inWord & MT_PRIM_PAINT) != 0u) {  // a gradient, per pixel at its centre
+    uint run = inWord >> MT_PRIM_RUN_SHIFT;
+    bool linearize = (RunRef(pc.runs).r[run].flags & MT_RUN_LINEAR_PAINT) != 0u;
+    colour = paintColor(RunRef(pc.runs).r[run].paint, p, inColor, linearize);
+  }
+  if (coverage <= 0.0 || colour.a <= 0.0) discard;
+  outColor = kCorrectCoverage ? correctedColor(colour, coverage) : colour * coverage;
 }

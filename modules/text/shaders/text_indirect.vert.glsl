@@ -25,6 +25,7 @@ layout(location = 2) out vec2 outLocal;           // glyph-local position, font 
 layout(location = 3) flat out uint outCharacter;  // MT_ANALYTIC_* fields
 #else
 layout(location = 2) out vec2 outUV;  // canonical (u,v); text.frag.glsl declares it `sample` under SampleShading
+layout(location = 3) out vec2 outLocal;  // glyph-local position, font units (gradient runs' paint)
 #endif
 
 // The glyphlet of `entry` whose triangle range holds triangle word t (ranges are consecutive).
@@ -44,7 +45,8 @@ void main() {
   GpuCharacter c = CharacterRef(pc.characters).c[index];
   GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
   GpuRun run = RunRef(pc.runs).r[c.run];
-  outWord = ((run.flags & MT_RUN_CLIP) != 0u ? MT_PRIM_CLIP : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
+  outWord = ((run.flags & MT_RUN_CLIP) != 0u ? MT_PRIM_CLIP : 0u) | (run.paint != 0u ? MT_PRIM_PAINT : 0u) |
+            (c.run << MT_PRIM_RUN_SHIFT);
   outColor = run.color;
 #ifdef MT_ANALYTIC
   // Corner of the quad: bit 0 right, bit 1 top; triangles (0, 1, 3) and (0, 3, 2) as the mesh's.
@@ -64,6 +66,7 @@ void main() {
   vec2 local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
   outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
   outUV = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+  outLocal = local;
 #endif
   vec4 p = run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0);
   if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;

@@ -25,6 +25,11 @@ struct GlyphTables {
   std::vector<uint32_t> triangles;          // triangle words (gpu::packTriangle)
   std::vector<gpu::GpuBand> bands;          // analytic anti-aliasing: per glyph, its bands
   std::vector<gpu::GpuCurve> curves;        // the bands' boundary curves, glyph-local font units
+  // Paint servers of vector art (gradients, docs/DESIGN.md §3 "Paints"): GpuRun::paint indexes
+  // `paints` (index 0 is a placeholder, so 0 means the run's flat colour); each names its
+  // stops in `paintStops`. Append-only; never dropped by compaction.
+  std::vector<gpu::GpuPaint> paints;
+  std::vector<gpu::GpuPaintStop> paintStops;
   // Entries rewritten in place since the last GPU sync, [dirtyBegin, dirtyEnd) in entries;
   // the other tables only ever grow, but for compactGlyphTables.
   size_t dirtyBegin = SIZE_MAX, dirtyEnd = 0;
@@ -34,7 +39,7 @@ struct GlyphTables {
 
 // Sizes in bytes of the tables at some moment (what the GPU already has).
 struct GlyphTablesSize {
-  size_t entries = 0, glyphlets = 0, vertices = 0, triangles = 0, bands = 0, curves = 0;
+  size_t entries = 0, glyphlets = 0, vertices = 0, triangles = 0, bands = 0, curves = 0, paints = 0, paintStops = 0;
 };
 GlyphTablesSize glyphTablesSize(const GlyphTables& tables);
 
@@ -43,7 +48,7 @@ struct ByteRange {
 };
 // What is new in each table since `since` (offset = since's size, size = what was added).
 struct GlyphTablesUpload {
-  ByteRange entries, glyphlets, vertices, triangles, bands, curves;
+  ByteRange entries, glyphlets, vertices, triangles, bands, curves, paints, paintStops;
 };
 GlyphTablesUpload newSince(const GlyphTables& tables, const GlyphTablesSize& since);
 
@@ -55,6 +60,10 @@ size_t glyphDataBytes(const GlyphTables& tables, uint32_t globalIndex);
 // others point at is copied, in entry order, into tables holding nothing else; entries keep
 // their global indices. Bumps `generation` and marks every entry dirty. Returns the bytes freed.
 size_t compactGlyphTables(GlyphTables& tables, std::span<const uint8_t> evict);
+
+// Appends a paint and its stops (at least 2, offsets non-decreasing; firstStop and stopCount
+// are set here) and returns its index for GpuRun::paint (never 0).
+uint32_t appendPaint(GlyphTables& tables, gpu::GpuPaint paint, std::span<const gpu::GpuPaintStop> stops);
 
 // Appends one glyph's glyphlets, vertices and triangles, and its boundary in bands (not its
 // entry), and returns the entry that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).

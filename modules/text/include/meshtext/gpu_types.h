@@ -35,9 +35,11 @@
 
 // ---- Per-primitive word from the text mesh shader to its fragment shader: bits 0-1 the
 // triangle type, bit 2 set when the run has a clip rectangle (the fragment shader reads it
-// from the run table), bits 3-31 the run index.
+// from the run table), bit 3 set when the run has a paint (GpuRun::paint: the fragment shader
+// reads the run and the paint table only then), bits 4-31 the run index.
 #define MT_PRIM_CLIP 4u
-#define MT_PRIM_RUN_SHIFT 3
+#define MT_PRIM_PAINT 8u
+#define MT_PRIM_RUN_SHIFT 4
 #define MT_MAX_RUNS (1u << (32 - MT_PRIM_RUN_SHIFT))
 
 // ---- Per-primitive character word of analytic anti-aliasing (text.mesh.glsl to
@@ -124,12 +126,50 @@ MT_STRUCT(GpuRun) {
   vec4 clip;       // clip rectangle in framebuffer pixels (x0, y0, x1, y1); x1 < x0 = none
   uint flags;      // MT_RUN_* bits
   float depth;     // NDC depth of the whole run (its slice; strict LESS: first write wins)
-  uint pad0;
+  // 0: the run is `color`. Else an index into the paint table (GpuPaint): the fragment shader
+  // evaluates the paint at the glyph-local position and multiplies it by `color` (a
+  // premultiplied modulator: opacity and tint).
+  uint paint;
   uint pad1;
 };
 #define MT_RUN_WORLD 1u                 // a world label (else HUD); informational for the shaders
 #define MT_RUN_DEPTH_FROM_TRANSFORM 2u  // depth from the transform, not the constant slice
 #define MT_RUN_CLIP 4u                  // clip rectangle active
+#define MT_RUN_LINEAR_PAINT 8u          // the paint's sRGB-encoded colour is linearized (sRGB targets)
+
+// ---- Paint servers (SVG gradients, docs/DESIGN.md §3 "Paints") ------------------------------
+#define MT_PAINT_LINEAR 0u
+#define MT_PAINT_RADIAL 1u
+#define MT_SPREAD_PAD 0u
+#define MT_SPREAD_REFLECT 1u
+#define MT_SPREAD_REPEAT 2u
+// One gradient, in the glyph-local units of the shape that uses it (vector art: root user
+// units, y up). Linear: t = dot(mapX.xy, local) + mapX.z. Radial (SVG 2's two circles, the
+// focal circle at the origin of the mapped space): q = (dot(mapX.xy, local) + mapX.z,
+// dot(mapY.xy, local) + mapY.z), t the largest s with |q - s * focal.xy| = focal.z + s *
+// focal.w and focal.z + s * focal.w >= 0. The stops' colour at t (spread applied), straight
+// sRGB interpolated then premultiplied as librsvg does, times mapX.w (an opacity), then
+// over + (1 - over.a) * (g + (1 - g.a) * under): the cells of a composited group.
+MT_STRUCT(GpuPaint) {
+  vec4 mapX;       // w: opacity of the gradient inside its layer (1 outside composited groups)
+  vec4 mapY;       // w: unused
+  vec4 focal;      // radial: centre minus focus (xy), focal radius (z), radius minus focal radius (w)
+  vec4 under;      // premultiplied sRGB-encoded colour under the gradient (0: none)
+  vec4 over;       // premultiplied sRGB-encoded colour over it (0: none)
+  uint kind;       // MT_PAINT_*
+  uint spread;     // MT_SPREAD_*
+  uint firstStop;  // into the stop table
+  uint stopCount;  // >= 2
+};
+// One gradient stop: straight sRGB colour and alpha (stop-opacity multiplied in) at `offset`
+// (0..1, non-decreasing within a gradient).
+MT_STRUCT(GpuPaintStop) {
+  vec4 color;
+  float offset;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
 
 // Push constants of the text pipeline: per-frame and table buffers by device address.
 MT_STRUCT(TextPush) {
@@ -141,6 +181,8 @@ MT_STRUCT(TextPush) {
   MT_ADDRESS triangles;   // uint[] packed triangle words
   MT_ADDRESS bands;       // GpuBand[] (analytic anti-aliasing)
   MT_ADDRESS curves;      // GpuCurve[] (analytic anti-aliasing)
+  MT_ADDRESS paints;      // GpuPaint[] by GpuRun::paint (0 unused)
+  MT_ADDRESS paintStops;  // GpuPaintStop[]
   uint characterCount;
   uint taskGroupsX;  // task grid width: workgroup id = x + y * taskGroupsX
   vec2 viewport;     // framebuffer size in pixels
@@ -200,10 +242,13 @@ static_assert(sizeof(GpuGlyphlet) == 16);
 static_assert(sizeof(GpuGlyphEntry) == 48 && offsetof(GpuGlyphEntry, invUnitsPerEm) == 8 &&
               offsetof(GpuGlyphEntry, bounds) == 16 && offsetof(GpuGlyphEntry, firstBand) == 32);
 static_assert(sizeof(GpuBand) == 8 && sizeof(GpuCurve) == 32 && offsetof(GpuCurve, firstBand) == 24);
-static_assert(sizeof(TextPush) == 80 && offsetof(TextPush, characterCount) == 64 && offsetof(TextPush, viewport) == 72);
+static_assert(sizeof(TextPush) == 96 && offsetof(TextPush, paints) == 64 && offsetof(TextPush, characterCount) == 80 &&
+              offsetof(TextPush, viewport) == 88);
+static_assert(sizeof(GpuPaint) == 96 && offsetof(GpuPaint, under) == 48 && offsetof(GpuPaint, kind) == 80);
+static_assert(sizeof(GpuPaintStop) == 32 && offsetof(GpuPaintStop, offset) == 16);
 static_assert(sizeof(GpuCharacter) == 16 && offsetof(GpuCharacter, glyph) == 8);
 static_assert(sizeof(GpuRun) == 112 && offsetof(GpuRun, color) == 64 && offsetof(GpuRun, clip) == 80 &&
-              offsetof(GpuRun, flags) == 96 && offsetof(GpuRun, depth) == 100);
+              offsetof(GpuRun, flags) == 96 && offsetof(GpuRun, depth) == 100 && offsetof(GpuRun, paint) == 104);
 
 constexpr uint packTriangle(uint i0, uint i1, uint i2, uint type, uint paint = 0) {
   return i0 | (i1 << 8) | (i2 << 16) | (type << MT_TRI_TYPE_SHIFT) | (paint << MT_TRI_PAINT_SHIFT);

@@ -31,11 +31,12 @@ inline BarycentricPath defaultBarycentricPath(const Context& ctx) {
 // ---- GPU glyph tables on the device (gpu/gpu_tables.cpp) ------------------------------------
 
 struct GpuGlyphTables {
-  Buffer entries, glyphlets, vertices, triangles, bands, curves;
+  Buffer entries, glyphlets, vertices, triangles, bands, curves, paints, paintStops;
   GlyphTablesSize uploaded;  // bytes already on the GPU, per table
   uint64_t generation = 0;   // GlyphTables::generation of what the GPU holds
   VkDeviceSize bytes() const {
-    return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size;
+    return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size + paints.size +
+           paintStops.size;
   }
 };
 

@@ -44,6 +44,9 @@ struct ClipRectPx {
 };
 // Sets the run's clip rectangle and MT_RUN_CLIP (a clip), or clears both (none).
 void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip);
+// Sets the run's paint (GpuRun::paint, 0: its flat colour) and MT_RUN_LINEAR_PAINT when the
+// paint's sRGB-encoded colours are to be linearized (`linearColor`: sRGB targets).
+void paintRun(gpu::GpuRun& run, uint32_t paint, bool linearColor);
 
 // ---- HUD draw order ---------------------------------------------------------------------------
 //
@@ -95,7 +98,7 @@ struct Label3DFields {
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
   ParagraphStyle paragraph;  // rich_text.h
-  TextEffects effects;  // outline, shadow, faux bold and slant (meshtext/text_effects.h)
+  TextEffects effects;       // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Label3D : Label3DFields {
   std::string utf8;

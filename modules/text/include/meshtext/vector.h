@@ -70,15 +70,49 @@ void appendArc(std::vector<Segment>& out, Vec2 from, double rx, double ry, doubl
 // of at most 45 degrees. Cubics in `path` are converted first (cubicsToQuadratics).
 Outline strokePath(const Path& path, const StrokeStyle& style, double tolerance);
 
+// ---- Gradients (vector/paint.cpp) -----------------------------------------------------------
+
+// A linear or radial gradient (SVG 1.1 §13.2, SVG 2 §14.4: fr) resolved for one shape: units,
+// transforms and href inheritance applied, so every coordinate is in the gradient's own space
+// and `toGradient` takes a root-space point (y down) there.
+struct GradientStop {
+  double offset = 0;              // 0..1, non-decreasing along the list
+  float color[4] = {0, 0, 0, 1};  // straight sRGB; alpha = stop-color's alpha times stop-opacity
+};
+struct Gradient {
+  enum class Kind : uint8_t { Linear, Radial };
+  enum class Spread : uint8_t { Pad, Reflect, Repeat };
+  Kind kind = Kind::Linear;
+  Spread spread = Spread::Pad;
+  std::array<double, 6> toGradient{1, 0, 0, 1, 0, 0};              // SVG matrix(a b c d e f): root -> gradient space
+  double x1 = 0, y1 = 0, x2 = 1, y2 = 0;                           // linear: the gradient vector (distinct points)
+  double cx = 0.5, cy = 0.5, r = 0.5, fx = 0.5, fy = 0.5, fr = 0;  // radial: end circle, focal circle
+  std::vector<GradientStop> stops;                                 // at least 2
+  // Inside a composited group (docs/DESIGN.md "Group opacity"): the gradient's alpha factor in
+  // the layer, and premultiplied sRGB-encoded colours under and over it in its cell.
+  double opacity = 1;
+  std::array<double, 4> under{0, 0, 0, 0}, over{0, 0, 0, 0};
+};
+// The premultiplied sRGB-encoded colour of `g` at a root-space point, from SVG's definitions:
+// the parameter t of the point (linear: its projection on the gradient vector; radial: the
+// largest s whose circle, interpolated from the focal circle to the end circle, passes
+// through it; none: transparent), spreadMethod, the stops interpolated in straight sRGB and
+// then premultiplied (as librsvg does), times `opacity`, then composited over `under` and
+// under `over`. The fragment shaders (shaders/paint.glsl) compute the same.
+std::array<double, 4> evaluateGradient(const Gradient& g, Vec2 rootPoint);
+
 // ---- Drawings (vector/svg_import.cpp) -------------------------------------------------------
 
 struct VectorShape {
   // Root user units, y down; fill rule from the SVG (strokes, clipped shapes and the cells of
   // a composited group: nonzero).
   Outline outline;
-  float color[4] = {0, 0, 0, 1};  // sRGB, straight alpha; the element's opacities multiplied in
-  bool stroke = false;            // a stroke outline (else a fill, or a cell of a composited group)
-  int line = 0;                   // line of the element in the file
+  // sRGB, straight alpha; the element's opacities multiplied in. With a gradient: the
+  // modulator of the gradient's colour (white, the opacities in its alpha).
+  float color[4] = {0, 0, 0, 1};
+  std::optional<Gradient> gradient;  // a gradient fill or stroke (else the flat colour)
+  bool stroke = false;               // a stroke outline (else a fill, or a cell of a composited group)
+  int line = 0;                      // line of the element in the file
 };
 
 // One warning of the import, as data. An invalid value: "name:12: fill: unknown colour 'grean',
@@ -139,9 +173,13 @@ struct SvgOptions {
 // its children; the clip is applied to the outlines on the CPU (shapes stay triangles).
 // Group opacity (opacity on a group, a <use>, a viewport or a shape with fill and stroke) is
 // composited once: where the element's shapes overlap they are replaced by disjoint cells with
-// the layer's colour (docs/DESIGN.md, "Group opacity"). Gradients, patterns, filters, text,
-// masks, images, markers, references to other files and CSS at-rules or other selectors are
-// reported once in warnings and skipped.
+// the layer's colour (docs/DESIGN.md, "Group opacity"). fill and stroke of url(#id) [fallback]
+// naming a linearGradient or radialGradient (SVG 1.1 §13.2, SVG 2 §14.4): gradientUnits,
+// gradientTransform, spreadMethod, x1 y1 x2 y2, cx cy r fx fy fr, stops with offset, stop-color
+// and stop-opacity (attributes, `style`, sheets), href / xlink:href inheritance of attributes
+// and stops; drawn on the GPU from a paint table (VectorShape::gradient). Patterns, filters,
+// text, masks, images, markers, references to other files and CSS at-rules or other selectors
+// are reported once in warnings and skipped.
 //
 // Coordinates: Drawing::viewBox is the root viewport in the drawing's units. Those are the
 // root's user units when the viewBox maps into the viewport by one scale (then the box is the
@@ -165,6 +203,7 @@ Expected<Drawing> loadSvg(const std::string& path, const SvgOptions& options = {
 struct ArtSlot {
   uint32_t base = 0;
   std::vector<std::array<float, 4>> colors;   // per shape: sRGB, straight alpha
+  std::vector<uint32_t> paints;               // per shape: GpuRun::paint (0: the flat colour)
   std::vector<uint32_t> glyphlets;            // per shape (0: empty, nothing drawn)
   std::array<double, 4> viewBox{0, 0, 0, 0};  // x, y, width, height, user units (y down)
 };

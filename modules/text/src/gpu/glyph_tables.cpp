@@ -12,14 +12,26 @@ namespace meshtext {
 GlyphTablesSize glyphTablesSize(const GlyphTables& t) {
   return {t.entries.size() * sizeof(gpu::GpuGlyphEntry), t.glyphlets.size() * sizeof(gpu::GpuGlyphlet),
           t.vertices.size() * sizeof(gpu::vec2),         t.triangles.size() * sizeof(uint32_t),
-          t.bands.size() * sizeof(gpu::GpuBand),         t.curves.size() * sizeof(gpu::GpuCurve)};
+          t.bands.size() * sizeof(gpu::GpuBand),         t.curves.size() * sizeof(gpu::GpuCurve),
+          t.paints.size() * sizeof(gpu::GpuPaint),       t.paintStops.size() * sizeof(gpu::GpuPaintStop)};
 }
 
 GlyphTablesUpload newSince(const GlyphTables& t, const GlyphTablesSize& s) {
   const GlyphTablesSize now = glyphTablesSize(t);
   auto range = [](size_t n, size_t before) { return ByteRange{before, n - before}; };
-  return {range(now.entries, s.entries),     range(now.glyphlets, s.glyphlets), range(now.vertices, s.vertices),
-          range(now.triangles, s.triangles), range(now.bands, s.bands),         range(now.curves, s.curves)};
+  return {range(now.entries, s.entries),     range(now.glyphlets, s.glyphlets),  range(now.vertices, s.vertices),
+          range(now.triangles, s.triangles), range(now.bands, s.bands),          range(now.curves, s.curves),
+          range(now.paints, s.paints),       range(now.paintStops, s.paintStops)};
+}
+
+uint32_t appendPaint(GlyphTables& t, gpu::GpuPaint paint, std::span<const gpu::GpuPaintStop> stops) {
+  assert(stops.size() >= 2);
+  if (t.paints.empty()) t.paints.push_back({});  // index 0: no paint
+  paint.firstStop = uint32_t(t.paintStops.size());
+  paint.stopCount = uint32_t(stops.size());
+  t.paintStops.insert(t.paintStops.end(), stops.begin(), stops.end());
+  t.paints.push_back(paint);
+  return uint32_t(t.paints.size() - 1);
 }
 
 namespace {
@@ -133,6 +145,8 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
   const size_t before = dataBytes(glyphTablesSize(t));
   GlyphTables n;
   n.entries = std::move(t.entries);
+  n.paints = std::move(t.paints);  // vector art is never dropped, nor its paints
+  n.paintStops = std::move(t.paintStops);
   // Entries that share data (a failed glyph showing its font's .notdef) keep sharing it.
   std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> moved;  // (firstGlyphlet, firstBand) -> new
   for (size_t i = 0; i < n.entries.size(); ++i) {

@@ -64,12 +64,14 @@ TableRef tableRef(Buffer& buffer, size_t& uploaded, const std::vector<T>& table,
   return {&buffer, &uploaded, table.size() * sizeof(T), reinterpret_cast<const uint8_t*>(table.data()), name};
 }
 
-std::array<TableRef, 6> tableRefs(GpuGlyphTables& g, const GlyphTables& t) {
+std::array<TableRef, 8> tableRefs(GpuGlyphTables& g, const GlyphTables& t) {
   return {tableRef(g.glyphlets, g.uploaded.glyphlets, t.glyphlets, "the glyphlet table"),
           tableRef(g.vertices, g.uploaded.vertices, t.vertices, "the glyph vertex table"),
           tableRef(g.triangles, g.uploaded.triangles, t.triangles, "the glyph triangle table"),
           tableRef(g.bands, g.uploaded.bands, t.bands, "the glyph band table"),
           tableRef(g.curves, g.uploaded.curves, t.curves, "the glyph curve table"),
+          tableRef(g.paints, g.uploaded.paints, t.paints, "the paint table"),
+          tableRef(g.paintStops, g.uploaded.paintStops, t.paintStops, "the paint stop table"),
           tableRef(g.entries, g.uploaded.entries, t.entries, "the glyph entry table")};
 }
 
@@ -86,8 +88,8 @@ VkDeviceSize align16(size_t bytes) { return (VkDeviceSize(bytes) + 15) & ~VkDevi
 
 // The grown buffers of the tables that outgrow theirs (empty where one fits), all created
 // before any is used: out of memory leaves none behind.
-std::array<Buffer, 6> growBuffers(const Context& ctx, const std::array<TableRef, 6>& refs) {
-  std::array<Buffer, 6> grown{};
+std::array<Buffer, 8> growBuffers(const Context& ctx, const std::array<TableRef, 8>& refs) {
+  std::array<Buffer, 8> grown{};
   try {
     for (size_t i = 0; i < refs.size(); ++i)
       if (refs[i].need > refs[i].buffer->size)
@@ -103,7 +105,7 @@ std::array<Buffer, 6> growBuffers(const Context& ctx, const std::array<TableRef,
 // Copies what each old buffer holds into its grown one and retires the old (the frame's
 // commands before this copy may still read it). True when any grew.
 bool recordGrowth(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload,
-                  const std::array<TableRef, 6>& refs, std::array<Buffer, 6>& grown) {
+                  const std::array<TableRef, 8>& refs, std::array<Buffer, 8>& grown) {
   bool any = false;
   for (size_t i = 0; i < refs.size(); ++i) {
     if (!grown[i].buffer) continue;
@@ -122,11 +124,11 @@ bool recordGrowth(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& up
 // and the staging memory exist.
 void recordFreshGlyphTables(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& g,
                             GlyphTables& t) {
-  const std::array<TableRef, 6> refs = tableRefs(g, t);
+  const std::array<TableRef, 8> refs = tableRefs(g, t);
   VkDeviceSize staging = 0;
   for (const TableRef& r : refs) staging += align16(r.need);
   const UploadSlice slice = allocateUpload(ctx, upload, std::max<VkDeviceSize>(staging, 16), 16);
-  std::array<Buffer, 6> fresh{};
+  std::array<Buffer, 8> fresh{};
   try {
     for (size_t i = 0; i < refs.size(); ++i)
       fresh[i] = createBuffer(ctx, std::max<VkDeviceSize>(refs[i].need, 4096), kTableUsage, MemoryUse::DeviceLocal,
@@ -160,7 +162,7 @@ void recordFreshGlyphTables(const Context& ctx, VkCommandBuffer cmd, const Frame
 void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& upload, GpuGlyphTables& g,
                              GlyphTables& t) {
   if (g.generation != t.generation) return recordFreshGlyphTables(ctx, cmd, upload, g, t);
-  const std::array<TableRef, 6> refs = tableRefs(g, t);
+  const std::array<TableRef, 8> refs = tableRefs(g, t);
   constexpr size_t kEntry = sizeof(gpu::GpuGlyphEntry);
   // Entries rewritten in place within what the GPU already has (the tail covers the rest).
   size_t dirtyBegin = 0, dirtyEnd = 0;
@@ -175,7 +177,7 @@ void recordGlyphTableUploads(const Context& ctx, VkCommandBuffer cmd, const Fram
   }
   // Everything that can fail comes first, before anything is recorded or changed.
   const UploadSlice slice = allocateUpload(ctx, upload, staging, 16);
-  std::array<Buffer, 6> grown = growBuffers(ctx, refs);
+  std::array<Buffer, 8> grown = growBuffers(ctx, refs);
 
   // Earlier frames' shader reads (entries are rewritten in place) and earlier copies into the
   // tables (read by the growth copies) come before these copies: a barrier's first scope
@@ -211,7 +213,9 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   // data reachable. What was not uploaded stays pending for the next call.
   if (g.generation != t.generation) {  // compacted: everything again, into buffers of its size
     VK_CHECK_CTX(ctx, ctx.vk.QueueWaitIdle(ctx.queue), "replacing compacted glyph tables");
-    for (Buffer* b : {&g.entries, &g.glyphlets, &g.vertices, &g.triangles, &g.bands, &g.curves}) destroyBuffer(ctx, *b);
+    for (Buffer* b :
+         {&g.entries, &g.glyphlets, &g.vertices, &g.triangles, &g.bands, &g.curves, &g.paints, &g.paintStops})
+      destroyBuffer(ctx, *b);
     g.uploaded = {};
     g.generation = t.generation;
   }
@@ -222,11 +226,15 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   growTable(ctx, g.triangles, g.uploaded.triangles, need.triangles, "the glyph triangle table");
   growTable(ctx, g.bands, g.uploaded.bands, need.bands, "the glyph band table");
   growTable(ctx, g.curves, g.uploaded.curves, need.curves, "the glyph curve table");
+  growTable(ctx, g.paints, g.uploaded.paints, need.paints, "the paint table");
+  growTable(ctx, g.paintStops, g.uploaded.paintStops, need.paintStops, "the paint stop table");
   uploadTail(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
   uploadTail(ctx, g.vertices, g.uploaded.vertices, t.vertices);
   uploadTail(ctx, g.triangles, g.uploaded.triangles, t.triangles);
   uploadTail(ctx, g.bands, g.uploaded.bands, t.bands);
   uploadTail(ctx, g.curves, g.uploaded.curves, t.curves);
+  uploadTail(ctx, g.paints, g.uploaded.paints, t.paints);
+  uploadTail(ctx, g.paintStops, g.uploaded.paintStops, t.paintStops);
   // Entries rewritten in place within what the GPU already has.
   constexpr size_t kEntry = sizeof(gpu::GpuGlyphEntry);
   if (t.dirtyBegin < t.dirtyEnd && t.dirtyBegin * kEntry < g.uploaded.entries) {
@@ -246,6 +254,8 @@ void destroyGpuGlyphTables(const Context& ctx, GpuGlyphTables& g) {
   destroyBuffer(ctx, g.triangles);
   destroyBuffer(ctx, g.bands);
   destroyBuffer(ctx, g.curves);
+  destroyBuffer(ctx, g.paints);
+  destroyBuffer(ctx, g.paintStops);
   g = GpuGlyphTables{};
 }
 

@@ -63,6 +63,8 @@ inline gpu::TextPush textPush(const GpuGlyphTables& tables, VkDeviceAddress char
   push.triangles = tables.triangles.address;
   push.bands = tables.bands.address;
   push.curves = tables.curves.address;
+  push.paints = tables.paints.address;
+  push.paintStops = tables.paintStops.address;
   push.characterCount = characterCount;
   push.viewport = {float(viewportWidth), float(viewportHeight)};
   return push;

@@ -195,6 +195,7 @@ void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, uin
     r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(u), float(u), 1.0f));
     r.hasColor = true;
     for (int c = 0; c < 4; ++c) r.color[c] = art.colors[k][c] * (s.hasColor ? s.color[c] : 1.0f);
+    r.paint = art.paints[k];
     sys.characters.push_back({pen, art.base + k, firstRun + uint32_t(out.size() - 1)});
   }
 }
@@ -317,6 +318,7 @@ void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4
   std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
   run.color = premultipliedColor(rich.hasColor ? rich.color : itemColor, alphaScale, linear);
   run.depth -= layerStep * float(rich.layer);  // steps are towards the near plane as stored (DepthSlices)
+  paintRun(run, rich.paint, linear);
 }
 
 float richLayerStep(const std::vector<RichRun>& runs, float step) {

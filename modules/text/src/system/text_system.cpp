@@ -214,6 +214,11 @@ void joinRunCharacters(TextSystem& sys, size_t first) {
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
 
+void paintRun(gpu::GpuRun& run, uint32_t paint, bool linearColor) {
+  run.paint = paint;
+  run.flags = (run.flags & ~MT_RUN_LINEAR_PAINT) | (paint != 0 && linearColor ? MT_RUN_LINEAR_PAINT : 0u);
+}
+
 void clipRun(gpu::GpuRun& run, const std::optional<ClipRectPx>& clip) {
   if (clip) {
     run.clip = {clip->x0, clip->y0, clip->x1, clip->y1};
@@ -534,7 +539,8 @@ void emitWorldArt(TextSystem& sys, const WorldArtItem& a, const TextView& view, 
                d.nearer((d.alwaysVisible - d.alwaysVisibleArtNear) / float(art.colors.size() + 1)), sys.characters,
                sys.runs);
   for (size_t r = first; r < sys.runs.size(); ++r) {
-    sys.runs[r].flags = MT_RUN_WORLD | (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
+    sys.runs[r].flags = (sys.runs[r].flags & MT_RUN_LINEAR_PAINT) | MT_RUN_WORLD |
+                        (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
   }
   placeWorldArt(sys.depth, vb.viewProj * model, std::span(sys.runs).subspan(first));
   if (sys.views.size() > 1) sys.artSources.push_back({uint32_t(first), uint32_t(sys.runs.size() - first), model});

@@ -39,6 +39,7 @@ struct RichRun {
   float color[4] = {1, 1, 1, 1};
   bool hasColor = false;
   uint32_t layer = 0;  // its place among the item's runs: drawn that many layer steps nearer
+  uint32_t paint = 0;  // an icon shape's gradient (GpuRun::paint; its colour is the modulator)
 };
 
 // What an item gives besides its string and font: spans and paragraph style (span_runs.cpp).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "meshtext/vector.h"
+#include "vector/svg.h"
 
 namespace meshtext {
 
@@ -16,6 +17,7 @@ ArtSlot addDrawing(GlyphTables& tables, const Drawing& drawing, const std::strin
                                             : std::max(drawing.viewBox[2], drawing.viewBox[3]) / 8000;
   std::vector<GlyphletMesh> meshes;
   meshes.reserve(drawing.shapes.size());
+  std::vector<gpu::GpuPaintStop> stops;
   for (const VectorShape& shape : drawing.shapes) {
     // y up in the tables, like font units (the run transforms of text expect it).
     Outline flipped = shape.outline;
@@ -32,6 +34,12 @@ ArtSlot addDrawing(GlyphTables& tables, const Drawing& drawing, const std::strin
       meshes.push_back(buildGlyphlets(*mesh));
     }
     art.colors.push_back({shape.color[0], shape.color[1], shape.color[2], shape.color[3]});
+    uint32_t paint = 0;
+    if (shape.gradient) {
+      const gpu::GpuPaint p = svg::gradientPaint(*shape.gradient, stops);  // fills `stops`
+      paint = appendPaint(tables, p, stops);
+    }
+    art.paints.push_back(paint);
     art.glyphlets.push_back(uint32_t(meshes.back().glyphlets.size()));
   }
   art.base = appendFont(tables, meshes, uint32_t(meshes.size()), 1.0);
@@ -60,6 +68,7 @@ void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, const ArtPa
     characters.push_back({{0, 0}, art.base + k, uint32_t(runs.size())});
     runs.push_back(hudRun(placement.x, placement.y, placement.scale, width, height, color,
                           depth - float(k) * depthStep));
+    paintRun(runs.back(), art.paints[k], linearColor);
     clipRun(runs.back(), paint.clipPx);
   }
 }

@@ -147,6 +147,12 @@ std::string stripCssComments(std::string_view text);
 // Curves are measured by arc length within `tolerance`.
 Path dashPath(const Path& path, const std::vector<double>& dashes, double offset, double tolerance);
 
+// ---- paint.cpp ------------------------------------------------------------------------------
+
+// The GPU record of a gradient (gpu_types.h GpuPaint) in glyph-local units (root x, -y), and
+// its stops in `stops` (firstStop and stopCount are set by appendPaint).
+gpu::GpuPaint gradientPaint(const Gradient& g, std::vector<gpu::GpuPaintStop>& stops);
+
 // ---- regions.cpp ----------------------------------------------------------------------------
 
 // A region is an outline of closed contours of lines and quadratics whose winding number is 0

@@ -38,9 +38,11 @@ using svg::Affine;
 namespace {
 
 struct Paint {
-  enum Kind : uint8_t { None, Color, CurrentColor };
+  enum Kind : uint8_t { None, Color, CurrentColor, Server };
   Kind kind = None;  // None also for a paint server we do not draw
   float rgba[4] = {0, 0, 0, 1};
+  const tinyxml2::XMLElement* server = nullptr;  // Server: a linearGradient or radialGradient
+  int line = 0;                                  // Server: of the declaration
 };
 
 // Inherited properties (SVG 1.1 §11, "Inherited: yes"), plus the accumulated opacity.
@@ -83,6 +85,7 @@ struct Importer {
   // given then: `muted` while one is evaluated again).
   std::vector<const tinyxml2::XMLElement*> clipping;
   std::set<const tinyxml2::XMLElement*> clipsEvaluated;
+  std::set<const tinyxml2::XMLElement*> gradientsRead;  // gradients resolved once (their warnings given)
   bool muted = false;
   // While some element wants its bounding box (objectBoundingBox clips): the fill geometry of
   // every shape drawn, root space (`boxesWanted` elements want it).
@@ -306,16 +309,51 @@ void applyDashes(Importer& im, const Declarations& d, const Style& parent, Style
           });
 }
 
+bool isGradient(std::string_view tag) { return tag == "linearGradient" || tag == "radialGradient"; }
+
+// A paint "url(#id) [fallback]" (SVG 1.1 §11.2): a gradient of this file; a pattern (not drawn,
+// reported) or a reference to nothing takes the fallback colour, else none (SVG 2 §13.2).
+bool paintServer(Importer& im, std::string_view v, int line, const char* property, Paint& p, std::string& why) {
+  const size_t close = v.find(')');
+  if (close == std::string_view::npos) return why = "invalid paint '" + std::string(v) + "'", false;
+  std::string_view ref = svg::trim(v.substr(4, close - 4));
+  if (ref.size() >= 2 && (ref[0] == '"' || ref[0] == '\'') && ref.back() == ref[0]) ref = ref.substr(1, ref.size() - 2);
+  const std::string_view fallback = svg::trim(v.substr(close + 1));
+  Paint fb;  // none
+  if (svg::equalsIgnoringCase(fallback, "currentColor")) fb.kind = Paint::CurrentColor;
+  else if (!fallback.empty() && !svg::equalsIgnoringCase(fallback, "none")) {
+    if (!svg::parseColor(fallback, fb.rgba)) return why = colourError(fallback), false;
+    fb.kind = Paint::Color;
+  }
+  if (ref.empty() || ref[0] != '#') {
+    im.unsupported(line, property, "references to other files");
+    return p = fb, true;
+  }
+  const auto it = im.ids.find(std::string(ref.substr(1)));
+  const std::string_view tag = it == im.ids.end() ? std::string_view() : localName(it->second->Name());
+  if (isGradient(tag)) {
+    p.kind = Paint::Server;
+    p.server = it->second;
+    p.line = line;
+    return true;
+  }
+  if (tag == "pattern") im.unsupported(line, property, "patterns");
+  else
+    im.invalid(line, property,
+               "'" + std::string(ref) + "' " + (it == im.ids.end() ? "names no element" : "is not a gradient") + ", " +
+                   (fb.kind == Paint::None ? "not painted" : "the fallback colour used"));
+  p = fb;
+  return true;
+}
+
 // Reads the style properties of `el` over the inherited `s` (font-size already applied).
 void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style& s) {
   const int line = d.el->GetLineNum();
   auto paint = [&](const char* property) {
     return [&im, property](std::string_view v, int at, Paint& p, std::string& why) {
       if (svg::equalsIgnoringCase(v, "none")) p.kind = Paint::None;
-      else if (svg::equalsIgnoringCase(v.substr(0, 4), "url(")) {
-        im.unsupported(at, property, "gradients and patterns (paint servers)");
-        p.kind = Paint::None;
-      } else if (svg::equalsIgnoringCase(v, "currentColor")) p.kind = Paint::CurrentColor;
+      else if (svg::equalsIgnoringCase(v.substr(0, 4), "url(")) return paintServer(im, v, at, property, p, why);
+      else if (svg::equalsIgnoringCase(v, "currentColor")) p.kind = Paint::CurrentColor;
       else if (svg::parseColor(v, p.rgba)) p.kind = Paint::Color;
       else return why = colourError(v), false;
       return true;
@@ -450,6 +488,221 @@ std::vector<Contour> fillContours(const Path& path) {
   return contours;
 }
 
+Affine inverse(const Affine& m) {
+  const double det = m.a * m.d - m.b * m.c;
+  return {m.d / det, -m.b / det, -m.c / det, m.a / det, (m.c * m.f - m.d * m.e) / det, (m.b * m.e - m.a * m.f) / det};
+}
+
+// ---- gradients (SVG 1.1 §13.2, SVG 2 §14.4) ---------------------------------------------------
+
+// A gradient element and the ones it inherits from through href / xlink:href (SVG 1.1
+// §13.2.2: attributes not given and, when it has no stops of its own, the stops), nearest
+// first. A reference to something that is not a gradient or to nothing ends it with a
+// warning; one back into the chain is an error (SVG 1.1 §5.3.1 "circular references"), so the
+// chain is returned empty and nothing is painted, as librsvg does.
+std::vector<const tinyxml2::XMLElement*> gradientChain(Importer& im, const tinyxml2::XMLElement* el) {
+  std::vector<const tinyxml2::XMLElement*> chain{el};
+  for (;;) {
+    const tinyxml2::XMLElement* last = chain.back();
+    const char* href = nullptr;
+    const char* attribute = "href";
+    for (const tinyxml2::XMLAttribute* a = last->FirstAttribute(); a && !href; a = a->Next())
+      if (localName(a->Name()) == "href") href = a->Value(), attribute = a->Name();
+    if (!href) return chain;
+    const std::string_view ref = svg::trim(href);
+    const int line = attributeLine(last, attribute);
+    const auto it = ref.size() > 1 && ref[0] == '#' ? im.ids.find(std::string(ref.substr(1))) : im.ids.end();
+    if (it == im.ids.end() || !isGradient(localName(it->second->Name()))) {
+      im.invalid(line, attribute, "'" + std::string(ref) + "' is not a gradient of this file, nothing inherited");
+      return chain;
+    }
+    if (std::find(chain.begin(), chain.end(), it->second) != chain.end()) {
+      im.invalid(line, attribute, "'" + std::string(ref) + "' refers back to itself, the gradient not painted");
+      return {};
+    }
+    chain.push_back(it->second);
+  }
+}
+
+// The first element of the chain that has `name`, and its value (nullptr: none has it).
+std::pair<const tinyxml2::XMLElement*, const char*> chainAttribute(
+    const std::vector<const tinyxml2::XMLElement*>& chain, const char* name) {
+  for (const tinyxml2::XMLElement* e : chain)
+    if (const char* v = e->Attribute(name)) return {e, v};
+  return {nullptr, nullptr};
+}
+
+// A coordinate attribute of the chain: with objectBoundingBox a number or a percentage of
+// the box (a fraction), with userSpaceOnUse a length (percentages of the viewport along
+// `axis`). Absent or invalid (reported): `out` unchanged.
+void gradientLength(Importer& im, const std::vector<const tinyxml2::XMLElement*>& chain, const char* name,
+                    bool boundingBox, Axis axis, bool nonNegative, double& out) {
+  const auto [el, v] = chainAttribute(chain, name);
+  if (!v) return;
+  std::string why;
+  svg::Length l;
+  double x = 0;
+  bool ok;
+  if (boundingBox) {
+    ok = svg::parseLength(v, l) && (l.unit == svg::Unit::Px || l.unit == svg::Unit::Percent);
+    x = l.unit == svg::Unit::Percent ? l.value / 100 : l.value;
+    if (!ok) why = "expected a number or a percentage, got '" + std::string(svg::trim(v)) + "'";
+    else if (nonNegative && x < 0) ok = false, why = "negative value '" + std::string(svg::trim(v)) + "'";
+  } else {
+    ok = parseLengthValue(im, svg::trim(v), 16, axis, nonNegative, x, why);
+  }
+  if (ok) out = x;
+  else im.invalid(attributeLine(el, name), name, why + ", ignored");
+}
+
+// The stops of the first element of the chain that has any (SVG 1.1 §13.2.4): offset (a number
+// or a percentage, clamped to 0..1 and to at least the previous stop's), stop-color and
+// stop-opacity as attributes, in `style` or in a sheet (currentColor: the stop's `color`).
+std::vector<GradientStop> gradientStops(Importer& im, const std::vector<const tinyxml2::XMLElement*>& chain) {
+  std::vector<GradientStop> stops;
+  for (const tinyxml2::XMLElement* e : chain) {
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (localName(c->Name()) != "stop") continue;
+      GradientStop& st = stops.emplace_back();
+      if (const char* v = c->Attribute("offset")) {
+        svg::Length l;
+        if (svg::parseLength(v, l) && (l.unit == svg::Unit::Px || l.unit == svg::Unit::Percent))
+          st.offset = std::clamp(l.unit == svg::Unit::Percent ? l.value / 100 : l.value, 0.0, 1.0);
+        else
+          im.invalid(attributeLine(c, "offset"), "offset",
+                     "expected a number or a percentage, got '" + std::string(svg::trim(v)) + "', 0 used");
+      }
+      if (stops.size() > 1) st.offset = std::max(st.offset, stops[stops.size() - 2].offset);
+      const Declarations d(c, im.sheet);
+      using Rgba = std::array<float, 4>;
+      Rgba color{0, 0, 0, 1}, stopColor{0, 0, 0, 1};
+      cascade(im, d, "color", color, color, [&](std::string_view v, int, Rgba& out, std::string& why) {
+        return svg::parseColor(v, out.data()) ? true : (why = colourError(v), false);
+      });
+      cascade(im, d, "stop-color", stopColor, stopColor, [&](std::string_view v, int, Rgba& out, std::string& why) {
+        if (svg::equalsIgnoringCase(v, "currentColor")) return out = color, true;
+        return svg::parseColor(v, out.data()) ? true : (why = colourError(v), false);
+      });
+      double opacity = 1;
+      cascade(im, d, "stop-opacity", 1.0, opacity,
+              [](std::string_view v, int, double& out, std::string& why) { return parseAlpha(v, out, why); });
+      for (int k = 0; k < 4; ++k) st.color[k] = stopColor[k];
+      st.color[3] = float(stopColor[3] * opacity);
+    }
+    if (!stops.empty()) break;
+  }
+  return stops;
+}
+
+// What a gradient paints on an element: nothing, one colour (a gradient of one stop, or of
+// zero length: SVG 1.1 §13.2.2-3, the last stop's), or the gradient.
+struct GradientPaint {
+  enum Kind : uint8_t { Nothing, Solid, Varying } kind = Nothing;
+  float color[4] = {0, 0, 0, 0};
+  Gradient gradient;
+};
+
+// The geometry of the gradient in its units: x1 y1 x2 y2 (linear), cx cy r fx fy fr (radial).
+void gradientGeometry(Importer& im, const std::vector<const tinyxml2::XMLElement*>& chain, bool bbox, Gradient& g) {
+  // Defaults are fractions of the box or of the viewport (SVG 1.1 §13.2.2-3).
+  auto len = [&](const char* name, Axis axis, bool nonNegative, double& out, double fraction) {
+    out = bbox ? fraction : fraction * im.percentBase(axis);
+    gradientLength(im, chain, name, bbox, axis, nonNegative, out);
+  };
+  if (g.kind == Gradient::Kind::Linear) {
+    len("x1", Axis::X, false, g.x1, 0);
+    len("y1", Axis::Y, false, g.y1, 0);
+    len("x2", Axis::X, false, g.x2, 1);
+    len("y2", Axis::Y, false, g.y2, 0);
+    return;
+  }
+  len("cx", Axis::X, false, g.cx, 0.5);
+  len("cy", Axis::Y, false, g.cy, 0.5);
+  len("r", Axis::Diagonal, true, g.r, 0.5);
+  g.fx = g.cx, g.fy = g.cy;
+  gradientLength(im, chain, "fx", bbox, Axis::X, false, g.fx);
+  gradientLength(im, chain, "fy", bbox, Axis::Y, false, g.fy);
+  len("fr", Axis::Diagonal, true, g.fr, 0);
+}
+
+// Resolves the gradient `el` for an element of style `s` whose bounding box in its user
+// space is `box` (objectBoundingBox units), its geometry and stops taken through href.
+GradientPaint resolveGradient(Importer& im, const tinyxml2::XMLElement* el, const Style& s, const detail::Box& box) {
+  GradientPaint out;
+  const std::vector<const tinyxml2::XMLElement*> chain = gradientChain(im, el);
+  if (chain.empty()) return out;
+  Gradient& g = out.gradient;
+  g.kind = localName(el->Name()) == "radialGradient" ? Gradient::Kind::Radial : Gradient::Kind::Linear;
+  bool bbox = true;
+  if (const auto [e, v] = chainAttribute(chain, "gradientUnits"); v) {
+    const std::string_view u = svg::trim(v);
+    bbox = u != "userSpaceOnUse";
+    if (bbox && u != "objectBoundingBox")
+      im.invalid(attributeLine(e, "gradientUnits"), "gradientUnits",
+                 "unknown value '" + std::string(u) + "', objectBoundingBox used");
+  }
+  Affine transform;
+  if (const auto [e, v] = chainAttribute(chain, "gradientTransform"); v) {
+    Expected<Affine> m = svg::parseTransform(v);
+    if (m) transform = *m;
+    else im.invalid(attributeLine(e, "gradientTransform"), "gradientTransform", m.error() + ", the attribute ignored");
+  }
+  if (const auto [e, v] = chainAttribute(chain, "spreadMethod"); v) {
+    const std::string_view m = svg::trim(v);
+    if (m == "reflect") g.spread = Gradient::Spread::Reflect;
+    else if (m == "repeat") g.spread = Gradient::Spread::Repeat;
+    else if (m != "pad")
+      im.invalid(attributeLine(e, "spreadMethod"), "spreadMethod", "unknown value '" + std::string(m) + "', pad used");
+  }
+  gradientGeometry(im, chain, bbox, g);
+  g.stops = gradientStops(im, chain);
+  if (g.stops.empty()) return out;                                // no stops: as if none (SVG 1.1 §13.2.4)
+  if (bbox && !(box.x1 > box.x0 && box.y1 > box.y0)) return out;  // no box: not rendered (SVG 2 §8.10)
+  const bool zeroLength = g.kind == Gradient::Kind::Linear ? g.x1 == g.x2 && g.y1 == g.y2 : g.r == 0;
+  if (g.stops.size() == 1 || zeroLength) {
+    out.kind = GradientPaint::Solid;
+    std::copy(g.stops.back().color, g.stops.back().color + 4, out.color);
+    return out;
+  }
+  // SVG 1.1 §13.2.3: a focal point outside the end circle is moved onto it (fr = 0 only).
+  if (g.kind == Gradient::Kind::Radial && g.fr == 0) {
+    const double dx = g.fx - g.cx, dy = g.fy - g.cy, d = std::hypot(dx, dy);
+    if (d > g.r) g.fx = g.cx + dx * g.r / d, g.fy = g.cy + dy * g.r / d;
+  }
+  const Affine units = bbox ? Affine{box.x1 - box.x0, 0, 0, box.y1 - box.y0, box.x0, box.y0} : Affine{};
+  const Affine toRoot = s.ctm * units * transform;
+  if (!(std::abs(toRoot.a * toRoot.d - toRoot.b * toRoot.c) > 0)) return out;  // singular: nothing
+  const Affine m = inverse(toRoot);
+  g.toGradient = {m.a, m.b, m.c, m.d, m.e, m.f};
+  out.kind = GradientPaint::Varying;
+  return out;
+}
+
+// Paints `shape` with `p` for an element of style `s` (opacity: the product of its opacities);
+// false: nothing to draw. `path` gives the bounding box of objectBoundingBox gradients.
+bool paintShape(Importer& im, const Paint& p, const Style& s, double opacity, const Path& path, VectorShape& shape) {
+  if (p.kind != Paint::Server) {
+    paintColor(p, s, opacity, shape.color);
+    return true;
+  }
+  Outline geometry;
+  geometry.contours = fillContours(path);
+  const bool wasMuted = im.muted;
+  im.muted |= !im.gradientsRead.insert(p.server).second;  // each invalid value reported once
+  const GradientPaint g = resolveGradient(im, p.server, s, svg::outlineBounds(geometry));
+  im.muted = wasMuted;
+  if (g.kind == GradientPaint::Nothing) return false;
+  if (g.kind == GradientPaint::Solid) {
+    std::copy(g.color, g.color + 4, shape.color);
+    shape.color[3] = float(shape.color[3] * opacity);
+    return true;
+  }
+  shape.gradient = g.gradient;
+  shape.color[0] = shape.color[1] = shape.color[2] = 1;
+  shape.color[3] = float(opacity);
+  return true;
+}
+
 // The element's fill and stroke as shapes, from its geometry in its own user space.
 void addShapes(Importer& im, const Style& s, const Path& path, int line) {
   if (im.boxesWanted > 0) im.geometry.push_back(transformed(fillContours(path), s.ctm, s.fillRule));
@@ -457,11 +710,11 @@ void addShapes(Importer& im, const Style& s, const Path& path, int line) {
   if (s.fill.kind != Paint::None) {
     Outline o = transformed(fillContours(path), s.ctm, s.fillRule);
     clipToViewports(im, o);
-    if (!o.contours.empty()) {
-      VectorShape& shape = im.drawing.shapes.emplace_back();
+    VectorShape shape;
+    if (!o.contours.empty() && paintShape(im, s.fill, s, s.fillOpacity * s.opacity, path, shape)) {
       shape.outline = std::move(o);
-      paintColor(s.fill, s, s.fillOpacity * s.opacity, shape.color);
       shape.line = line;
+      im.drawing.shapes.push_back(std::move(shape));
     }
   }
   if (s.stroke.kind != Paint::None && s.strokeStyle.width > 0) {
@@ -469,12 +722,12 @@ void addShapes(Importer& im, const Style& s, const Path& path, int line) {
     Outline o = strokePath(dashed(im, s, path, local, line), s.strokeStyle, local);
     o = transformed(std::move(o.contours), s.ctm, FillRule::NonZero);
     clipToViewports(im, o);
-    if (!o.contours.empty()) {
-      VectorShape& shape = im.drawing.shapes.emplace_back();
+    VectorShape shape;
+    if (!o.contours.empty() && paintShape(im, s.stroke, s, s.strokeOpacity * s.opacity, path, shape)) {
       shape.outline = std::move(o);
-      paintColor(s.stroke, s, s.strokeOpacity * s.opacity, shape.color);
       shape.stroke = true;
       shape.line = line;
+      im.drawing.shapes.push_back(std::move(shape));
     }
   }
 }
@@ -584,8 +837,7 @@ void shapePath(Importer& im, const tinyxml2::XMLElement* el, std::string_view ta
 
 // The feature an element we do not draw stands for.
 std::string unsupportedElement(std::string_view tag) {
-  if (tag == "linearGradient" || tag == "radialGradient" || tag == "pattern")
-    return "gradients and patterns (paint servers)";
+  if (tag == "pattern") return "patterns";
   if (tag == "filter") return "filters";
   if (tag == "text") return "text";
   if (tag == "mask") return "masks";
@@ -859,11 +1111,6 @@ std::optional<ClipRef> clipReference(Importer& im, const Declarations& d) {
   return out;
 }
 
-Affine inverse(const Affine& m) {
-  const double det = m.a * m.d - m.b * m.c;
-  return {m.d / det, -m.b / det, -m.c / det, m.a / det, (m.c * m.f - m.d * m.e) / det, (m.b * m.e - m.a * m.f) / det};
-}
-
 // The bounding box of root-space outlines in the user space of `ctm` (SVG 2 §8.10 "object
 // bounding box": the fill geometry, strokes and clips left out); x0 > x1 when there is none.
 detail::Box localBox(const std::vector<Outline>& outlines, size_t first, const Affine& ctm) {
@@ -982,20 +1229,62 @@ void applyClip(Importer& im, const ClipRef& ref, const Style& s, size_t geometry
 }
 
 // One cell of a translucent group's layer: a region and the layer's colour there
-// (premultiplied sRGB-encoded values, alpha within the layer).
+// (premultiplied sRGB-encoded values, alpha within the layer), or a gradient with the colours
+// under and over it in the cell.
 struct Cell {
   Outline region;
-  std::array<double, 4> premul;
-  int line;
-  detail::Box box;
+  std::array<double, 4> premul{0, 0, 0, 0};
+  int line = 0;
+  detail::Box box{0, 0, 0, 0};
+  std::optional<Gradient> gradient;
 };
 
+// What a shape paints in the layer: its colour (alpha within the layer `a`) or its gradient.
+struct LayerPaint {
+  std::array<double, 4> premul;
+  double a;
+  std::optional<Gradient> gradient;  // with its alpha within the layer in `opacity`
+  bool opaque;
+};
+
+LayerPaint layerPaint(const VectorShape& sh, double layerOpacity) {
+  // The alpha inside the layer; within float rounding of 1 it is opaque (alphas are floats).
+  double a = double(sh.color[3]) / layerOpacity;
+  if (a > 1 - 1e-6) a = 1;
+  LayerPaint p{{sh.color[0] * a, sh.color[1] * a, sh.color[2] * a, a}, a, sh.gradient, a == 1};
+  if (p.gradient) {
+    p.gradient->opacity *= a;
+    for (const GradientStop& st : p.gradient->stops) p.opaque &= st.color[3] == 1;
+    p.opaque &= p.gradient->kind == Gradient::Kind::Linear || p.gradient->fr == 0;  // radial: every point painted
+  }
+  return p;
+}
+
+// The shape's paint over a cell's (source over in premultiplied sRGB-encoded values): a colour
+// over a colour, a gradient over a colour (under it), a colour over a gradient (over it). A
+// translucent gradient over another gradient is an Error (one paint a cell).
+Expected<Cell> paintOver(const LayerPaint& p, const Cell& below) {
+  Cell c;
+  c.line = below.line;
+  if (p.gradient && below.gradient) return Error{"translucent gradients overlap"};
+  if (p.gradient) {
+    c.gradient = p.gradient;
+    c.gradient->under = below.premul;
+    return c;
+  }
+  c.gradient = below.gradient;
+  c.premul = below.premul;
+  std::array<double, 4>& base = c.gradient ? c.gradient->over : c.premul;
+  for (int i = 0; i < 4; ++i) base[i] = p.premul[i] + base[i] * (1 - p.a);
+  return c;
+}
+
 // The layer of shapes [first, end) as disjoint cells, painted in document order: a shape
-// splits every cell it overlaps into the part it covers (its colour over the cell's, source
-// over in premultiplied sRGB-encoded values as librsvg composites; an opaque shape just
-// covers) and the rest, and adds the part that covers no cell. `layerOpacity` is what the
-// shapes' alphas were multiplied by on top of the layer's. An Error where a region cannot be
-// resolved or the cells pass kMaxCells.
+// splits every cell it overlaps into the part it covers (its paint over the cell's,
+// paintOver; an opaque shape just covers) and the rest, and adds the part that covers no cell.
+// `layerOpacity` is what the shapes' alphas were multiplied by on top of the layer's. An
+// Error where a region cannot be resolved, the cells pass kMaxCells or two translucent
+// gradients overlap.
 Expected<std::vector<Cell>> layerCells(const Importer& im, size_t first, double layerOpacity) {
   constexpr size_t kMaxCells = 1024;
   using svg::RegionOp;
@@ -1003,19 +1292,17 @@ Expected<std::vector<Cell>> layerCells(const Importer& im, size_t first, double 
   Outline covered;
   for (size_t k = first; k < im.drawing.shapes.size(); ++k) {
     const VectorShape& sh = im.drawing.shapes[k];
-    // The alpha inside the layer; within float rounding of 1 it is opaque (alphas are floats).
-    double a = double(sh.color[3]) / layerOpacity;
-    if (a > 1 - 1e-6) a = 1;
-    if (!(a > 0)) continue;
-    const std::array<double, 4> p{sh.color[0] * a, sh.color[1] * a, sh.color[2] * a, a};
+    const LayerPaint p = layerPaint(sh, layerOpacity);
+    if (!(p.a > 0)) continue;
     Expected<Outline> r = svg::resolveRegion(sh.outline, im.drawing.tolerance);
     if (!r) return Error{r.error()};
     const detail::Box rb = svg::outlineBounds(*r);
     next.clear();
-    auto keep = [&](Expected<Outline> o, const std::array<double, 4>& colour, int line) -> bool {
+    auto keep = [&](Expected<Outline> o, Cell c) -> bool {
       if (o && !o->contours.empty()) {
-        const detail::Box box = svg::outlineBounds(*o);  // before the outline is moved
-        next.push_back({std::move(*o), colour, line, box});
+        c.box = svg::outlineBounds(*o);  // before the outline is moved
+        c.region = std::move(*o);
+        next.push_back(std::move(c));
       }
       return bool(o);
     };
@@ -1024,16 +1311,21 @@ Expected<std::vector<Cell>> layerCells(const Importer& im, size_t first, double 
         next.push_back(std::move(c));
         continue;
       }
-      std::array<double, 4> over;
-      for (int i = 0; i < 4; ++i) over[i] = p[i] + c.premul[i] * (1 - a);
-      if (a < 1 && !keep(svg::combineRegions(c.region, *r, RegionOp::Intersection), over, sh.line))
-        return Error{"an overlap cannot be resolved"};
-      if (!keep(svg::combineRegions(c.region, *r, RegionOp::Difference), c.premul, c.line))
+      if (!p.opaque) {  // an opaque shape covers the cells under it whole (added below)
+        Expected<Cell> over = paintOver(p, c);
+        if (!over) return Error{over.error()};
+        over->line = sh.line;
+        if (!keep(svg::combineRegions(c.region, *r, RegionOp::Intersection), std::move(*over)))
+          return Error{"an overlap cannot be resolved"};
+      }
+      Cell rest{Outline{}, c.premul, c.line, {}, c.gradient};
+      if (!keep(svg::combineRegions(c.region, *r, RegionOp::Difference), std::move(rest)))
         return Error{"an overlap cannot be resolved"};
     }
-    // An opaque shape covers the cells under it whole; a translucent one adds what it does
-    // not share with them (the shared parts were blended above).
-    if (!keep(a < 1 ? svg::combineRegions(*r, covered, RegionOp::Difference) : Expected<Outline>(*r), p, sh.line))
+    // An opaque shape covers the cells under it whole; a translucent one adds what it does not
+    // share with them (the shared parts were painted above).
+    if (!keep(p.opaque ? Expected<Outline>(*r) : svg::combineRegions(*r, covered, RegionOp::Difference),
+              Cell{Outline{}, p.premul, sh.line, {}, p.gradient}))
       return Error{"an overlap cannot be resolved"};
     Expected<Outline> u = svg::combineRegions(covered, *r, RegionOp::Union);
     if (!u) return Error{u.error()};
@@ -1075,8 +1367,14 @@ void groupOpacity(Importer& im, size_t first, const Style& s, int line) {
   for (Cell& c : *cells) {
     VectorShape& sh = shapes.emplace_back();
     sh.outline = std::move(c.region);
-    for (int i = 0; i < 3; ++i) sh.color[i] = float(c.premul[i] / c.premul[3]);
-    sh.color[3] = float(c.premul[3] * s.opacity);
+    if (c.gradient) {
+      sh.gradient = std::move(c.gradient);
+      sh.color[0] = sh.color[1] = sh.color[2] = 1;
+      sh.color[3] = float(s.opacity);
+    } else {
+      for (int i = 0; i < 3; ++i) sh.color[i] = float(c.premul[i] / c.premul[3]);
+      sh.color[3] = float(c.premul[3] * s.opacity);
+    }
     sh.line = c.line;
   }
 }
@@ -1093,12 +1391,12 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
   if (tag == "defs") {
     for (const tinyxml2::XMLElement* d = c->FirstChildElement(); d; d = d->NextSiblingElement()) {
       const std::string_view t = localName(d->Name());
-      if (t == "linearGradient" || t == "radialGradient" || t == "pattern")
-        im.unsupported(d->GetLineNum(), "", unsupportedElement(t));
+      if (t == "pattern") im.unsupported(d->GetLineNum(), "", unsupportedElement(t));
     }
     return;  // definitions are only drawn when referenced
   }
-  if ((tag == "symbol" && !use) || tag == "clipPath") return;  // drawn only through <use>, clip-path
+  if ((tag == "symbol" && !use) || tag == "clipPath" || isGradient(tag))
+    return;  // drawn only through <use>, clip-path, a paint
   if (!isShape(tag) && !isContainer(tag)) {
     im.unsupported(c->GetLineNum(), "", unsupportedElement(tag));
     return;
