@@ -16,7 +16,7 @@ MAIN_PKGS=(
   libfreetype-dev libharfbuzz-dev libharfbuzz-bin libfribidi-dev libunibreak-dev
   libcgal-dev libgmp-dev libmpfr-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libpng-dev
-  xvfb x11-apps librsvg2-bin
+  xvfb x11-apps librsvg2-bin breeze-icon-theme
   fonts-dejavu-core fonts-dejavu-extra fonts-liberation fonts-liberation2
   fonts-noto-core fonts-noto-cjk fonts-inter-variable
   clang libclang-rt-14-dev llvm python3 clang-tidy clang-format

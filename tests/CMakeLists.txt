@@ -134,6 +134,8 @@ meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize-ci)
 # Gradients: evaluation from the definitions, the importer, both renderers and AA paths against rsvg-convert.
 meshtext_test(test_svg_gradients SOURCES vector/test_svg_gradients.cpp LABELS gpu sanitize-ci)
+# Real icons: a fixed sample of breeze-icon-theme (tests/data/breeze-sample.txt) against rsvg-convert.
+meshtext_test(test_svg_breeze SOURCES vector/test_svg_breeze.cpp LABELS gpu)
 # meshtext-render --outline / --shadow: shadow, outline and fill, 3 runs of 6 glyphs ("ff" is a
 # ligature) in one
 # draw; a blur radius is refused with what to do (exit 2).
