@@ -3,7 +3,8 @@
 # machine, through scripts/device-run.sh from the unpacked pack's folder: meshtext-bench's path
 # (a) in every mode (4x and 8x MSAA with the device's default mode, analytic at 1x and at 4x),
 # the text pipeline through the indirect renderer (e) at 4x and the atlas (d) at 1x, on the page
-# scene at 1920x1080 and 3840x2160, the labels scene and the wrap scene; then the analytic tests
+# scene at 1920x1080 and 3840x2160, the labels scene and the wrap scene, and the gradient scene
+# (--gradients) at 4x and at 1x analytic; then the analytic tests
 # (but the FreeType comparisons), the renderer suites, the HUD tests, the external-Vulkan and
 # depth-convention tests and the mesh-against-indirect renderer tests. Logs go to
 # $MESHTEXT_TEST_OUTPUT; results.tgz holds them all.
@@ -15,7 +16,7 @@ bench() {  # name, then meshtext-bench arguments
   local name=$1
   shift
   bin/meshtext-bench --frames 30 --min-ms 300 "$@" --json "$out/$name.json" > "$out/$name.txt" 2> "$out/$name.err"
-  echo "$name exit=$? :: $(grep -E '^\([ade]\)' "$out/$name.txt" | tr -s ' ')"
+  echo "$name exit=$? :: $(grep -E '^(\([ade]\)|solid|gradient) ' "$out/$name.txt" | tr -s ' ')"
 }
 for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --height 2160 --sizes 16" \
              "labels --width 1920 --height 1080" "wrap --width 1920 --height 1080 --n 10000,100000"; do
@@ -28,6 +29,10 @@ for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --h
   bench "${tag}_atlas1" --paths d --scene $scene --msaa 1
   bench "${tag}_indirect4" --paths e --renderer indirect --scene $scene --msaa 4
 done
+# Gradient paints (docs/PERFORMANCE.md "Gradients"): 1,000 gradient icons beside 10,000
+# characters in the one draw, against the same scene with solid colours.
+bench gradients_msaa4 --gradients 1000 --n 10000 --msaa 4
+bench gradients_analytic1 --gradients 1000 --n 10000 --aa analytic --msaa 1
 for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout \
          test_hud test_external_vulkan test_depth_views test_renderers; do
   [ -x bin/$t ] || continue

@@ -31,9 +31,11 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+}  // namespace
+
 // The components of one effect for n characters.
-void makeItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
-               std::vector<TextItem>& items) {
+void makeEffectItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
+                     std::vector<TextItem>& items) {
   items.clear();
   const std::string_view line(kLine, 64);
   const uint32_t rows = std::max(1u, uint32_t((height - 32) / (sizePx * 1.2f)));
@@ -58,23 +60,17 @@ void makeItems(const std::string& effect, uint64_t n, float sizePx, uint32_t hei
   }
 }
 
-struct EffectResult {
-  double gpuMs = 0, cpuMs = 0;
-  uint32_t runs = 0;
-  uint64_t glyphlets = 0;
-};
-
-EffectResult measure(Context& ctx, TextSystem& sys, RenderTarget& target, const std::vector<TextItem>& items,
-                     const EffectsBenchOptions& o) {
+SystemBenchResult measureTextSystem(Context& ctx, TextSystem& sys, RenderTarget& target, const TextFrameItems& items,
+                                    uint32_t frames, uint32_t warmup) {
   TextView view;
-  view.width = o.width, view.height = o.height;
+  view.width = target.desc.width, view.height = target.desc.height;
   FrameRing ring = createFrameRing(ctx, 1);
   std::vector<double> gpu, cpu;
-  EffectResult r;
-  for (uint32_t f = 0; f < o.warmup + o.frames; ++f) {
+  SystemBenchResult r;
+  for (uint32_t f = 0; f < warmup + frames; ++f) {
     Frame& frame = beginFrame(ctx, ring);
     const auto t0 = std::chrono::steady_clock::now();
-    prepareText(ctx, sys, TextFrameItems{.texts = items}, view);
+    prepareText(ctx, sys, items, view);
     const auto t1 = std::chrono::steady_clock::now();
     beginRendering(ctx, frame.cmd, target, ClearValues{});
     const uint32_t region = beginGpuRegion(ctx, frame, "text");
@@ -83,7 +79,7 @@ EffectResult measure(Context& ctx, TextSystem& sys, RenderTarget& target, const 
     endRendering(ctx, frame.cmd, target);
     submitFrame(ctx, ring, frame);
     waitFrames(ctx, ring);
-    if (f < o.warmup) continue;
+    if (f < warmup) continue;
     if (!frame.lastGpuTimes.empty()) gpu.push_back(frame.lastGpuTimes[0].ms);
     cpu.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
@@ -95,42 +91,60 @@ EffectResult measure(Context& ctx, TextSystem& sys, RenderTarget& target, const 
   return r;
 }
 
-}  // namespace
+bool openBenchTarget(Context& ctx, uint32_t width, uint32_t height, uint32_t msaa, AntiAliasing aa,
+                     RenderTarget& target, TextPipelineDesc& pipeline) {
+  RenderTargetDesc rd{width, height, VkSampleCountFlagBits(msaa), VK_FORMAT_R8G8B8A8_UNORM};
+  auto t = createRenderTarget(ctx, rd);
+  if (!t) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", t.error().c_str());
+    return false;
+  }
+  target = *t;
+  pipeline = TextPipelineDesc{};
+  pipeline.samples = rd.samples;
+  pipeline.antiAliasing = aa;
+  return true;
+}
+
+TextSystemPtr openBenchSystem(Context& ctx, const TextPipelineDesc& pipeline, const std::string& path, FontId& font) {
+  Expected<TextSystemPtr> sys = createTextSystem(ctx, pipeline);
+  Expected<FontId> f = sys ? addSystemFont(**sys, path) : Expected<FontId>(Error{sys.error()});
+  if (!f) {
+    std::fprintf(stderr, "meshtext-bench: %s\n", f.error().c_str());
+    if (sys) destroyTextSystem(ctx, **sys);
+    return nullptr;
+  }
+  font = *f;
+  return std::move(*sys);
+}
 
 int effectsBench(Context& ctx, const EffectsBenchOptions& o) {
-  RenderTargetDesc rd{o.width, o.height, VkSampleCountFlagBits(o.msaa), VK_FORMAT_R8G8B8A8_UNORM};
-  auto target = createRenderTarget(ctx, rd);
-  if (!target) {
-    std::fprintf(stderr, "meshtext-bench: %s\n", target.error().c_str());
-    return 1;
-  }
+  RenderTarget target;
   TextPipelineDesc pd;
-  pd.samples = rd.samples;
-  pd.antiAliasing = o.antiAliasing;
+  if (!openBenchTarget(ctx, o.width, o.height, o.msaa, o.antiAliasing, target, pd)) return 1;
   int code = 0;
   std::printf("%-8s %9s %7s %10s %10s %10s %7s\n", "effect", "N", "runs", "glyphlets", "gpu_ms", "cpu_ms", "x_none");
   for (uint64_t n : o.n) {
     double none = 0;
     for (const std::string& effect : o.effects) {
-      Expected<TextSystemPtr> sys = createTextSystem(ctx, pd);
-      Expected<FontId> font = sys ? addSystemFont(**sys, o.font) : Expected<FontId>(Error{sys.error()});
-      if (!font) {
-        std::fprintf(stderr, "meshtext-bench: %s\n", font.error().c_str());
+      FontId font;
+      TextSystemPtr sys = openBenchSystem(ctx, pd, o.font, font);
+      if (!sys) {
         code = 1;
-        if (sys) destroyTextSystem(ctx, **sys);
         break;
       }
       std::vector<TextItem> items;
-      makeItems(effect, n, o.sizePx, o.height, *font, items);
+      makeEffectItems(effect, n, o.sizePx, o.height, font, items);
       std::fprintf(stderr, "meshtext-bench: --effects %s N=%llu\n", effect.c_str(), (unsigned long long)n);
-      const EffectResult r = measure(ctx, **sys, *target, items, o);
+      const SystemBenchResult r =
+          measureTextSystem(ctx, *sys, target, TextFrameItems{.texts = items}, o.frames, o.warmup);
       if (effect == "none") none = r.gpuMs;
       std::printf("%-8s %9llu %7u %10llu %10.3f %10.3f %7.2f\n", effect.c_str(), (unsigned long long)n, r.runs,
                   (unsigned long long)r.glyphlets, r.gpuMs, r.cpuMs, none > 0 ? r.gpuMs / none : 0.0);
-      destroyTextSystem(ctx, **sys);
+      destroyTextSystem(ctx, *sys);
     }
   }
-  destroyRenderTarget(ctx, *target);
+  destroyRenderTarget(ctx, target);
   return code;
 }
 

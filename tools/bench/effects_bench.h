@@ -22,4 +22,27 @@ struct EffectsBenchOptions {
 // Prints a table on stdout (progress on stderr); 1 on a font or target error.
 int effectsBench(Context& ctx, const EffectsBenchOptions& options);
 
+// The R8G8B8A8_UNORM target of width x height at `msaa` samples that the text-system benchmarks
+// draw into, and their pipeline for it; false (reported on stderr) when the target cannot be made.
+bool openBenchTarget(Context& ctx, uint32_t width, uint32_t height, uint32_t msaa, AntiAliasing aa,
+                     RenderTarget& target, TextPipelineDesc& pipeline);
+
+// A text system of `pipeline` with the font at `path` in `font`; null (reported on stderr, the
+// system destroyed) on an error.
+TextSystemPtr openBenchSystem(Context& ctx, const TextPipelineDesc& pipeline, const std::string& path, FontId& font);
+
+// What one scene costs through the text system: the median GPU time of its draw (timestamps
+// around it) and CPU time of prepareText over `frames` frames after `warmup`, and what it drew.
+struct SystemBenchResult {
+  double gpuMs = 0, cpuMs = 0;
+  uint32_t runs = 0;
+  uint64_t glyphlets = 0;
+};
+SystemBenchResult measureTextSystem(Context& ctx, TextSystem& sys, RenderTarget& target, const TextFrameItems& items,
+                                    uint32_t frames, uint32_t warmup);
+// HUD Text items of n characters in lines of 64, stacked down a canvas `height` px tall and
+// wrapped back to the top (the effects scene without effects: `effect` "none").
+void makeEffectItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
+                     std::vector<TextItem>& items);
+
 }  // namespace meshtext

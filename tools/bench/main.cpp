@@ -39,6 +39,7 @@
 #include "baselines.h"
 #include "chart.h"
 #include "effects_bench.h"
+#include "gradient_bench.h"
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
 
@@ -72,6 +73,7 @@ struct Args {
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
   std::vector<std::string> effects;  // --effects: the text-effects benchmark instead (effects_bench.cpp)
+  uint32_t gradientIcons = 0;        // --gradients M: the gradient benchmark instead (gradient_bench.cpp)
 };
 
 // The whole help, once: --help (or no arguments) prints it on stdout (exit 0), a bad argument on
@@ -138,6 +140,10 @@ constexpr const char* kUsage =
     "                            none (plain), outline (1/16 em, opaque fill), ring (the same, fill at alpha 0.8),\n"
     "                            shadow (hard, (1/16, 1/16) em), both (shadow and outline); GPU ms of the draw,\n"
     "                            CPU ms of prepareText and the ratio to none\n"
+    "  --gradients M             instead of the paths: M icons with gradient fills and a gradient stroke (32 px)\n"
+    "                            beside the first of --n characters (as --effects none) in the text system's one\n"
+    "                            draw, against the same scene with solid colours; GPU ms of the draw, CPU ms of\n"
+    "                            prepareText and the ratio to the solid scene\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -263,7 +269,8 @@ Args parse(int argc, char** argv) {
         a.effects.push_back(e);
         start = comma + 1;
       }
-    } else usage("unknown argument '" + f + "'");
+    } else if (f == "--gradients") a.gradientIcons = parseUint(f, value(), 1, 1000000);
+    else usage("unknown argument '" + f + "'");
   }
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if (a.darken && a.paths != "a") usage("--darken on applies to path (a) only: add --paths a");
@@ -552,6 +559,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "meshtext-bench: %s has no timestamp queries on its graphics queue\n",
                  ctx.properties.deviceName);
     return 1;
+  }
+  if (args.gradientIcons > 0) {
+    GradientBenchOptions go;
+    go.font = args.font, go.characters = args.n.at(0), go.icons = args.gradientIcons, go.sizePx = args.sizes.at(0);
+    go.width = args.width, go.height = args.height, go.msaa = args.msaa, go.frames = args.frames;
+    go.warmup = args.warmup;
+    go.antiAliasing = args.aa == "analytic"  ? AntiAliasing::Analytic
+                      : args.aa == "mask"    ? AntiAliasing::SampleMask
+                      : args.aa == "shading" ? AntiAliasing::SampleShading
+                                             : AntiAliasing::Auto;
+    const int code = gradientBench(ctx, go);
+    const bool messages = ctx.validation && ctx.validation->count > 0;
+    destroyShapingFont(*shaping);
+    destroyContext(ctx);
+    return code ? code : messages ? 1 : 0;
   }
   if (!args.effects.empty()) {
     const EffectsBenchOptions eo{args.effects, args.n,
