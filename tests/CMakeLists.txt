@@ -157,6 +157,11 @@ add_test(NAME render_svg_with_text
                  --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 24 --text Strokes --stats --validation
                  -o ${CMAKE_BINARY_DIR}/test-output/render_svg.png)
 set_tests_properties(render_svg_with_text PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 characters=20 ")
+# Gradients through meshtext-render: the paint table in the same one draw, no validation message.
+add_test(NAME render_svg_gradients
+         COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/gradient-radial.svg --stats --validation
+                 -o ${CMAKE_BINARY_DIR}/test-output/render_svg_gradients.png)
+set_tests_properties(render_svg_gradients PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 characters=4 ")
 add_test(NAME render_svg_malformed
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/malformed.svg -o ${CMAKE_BINARY_DIR}/test-output/x.png)
 set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu

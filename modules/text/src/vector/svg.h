@@ -5,6 +5,7 @@
 //   svg_css.cpp      <style> sheets: selectors, specificity, the CSS 2.1 cascade
 //   dash.cpp         stroke-dasharray: a path cut into its dashes
 //   regions.cpp      union, intersection and difference of fill regions (clip paths, group opacity)
+//   paint.cpp        gradients: their colour at a point, their GPU paint record
 //   svg_import.cpp   the XML tree (tinyxml2): styles, inheritance, use/symbol/switch, shapes -> Drawing
 //
 // Value parsers return false (or an Error, or an error text) with a message saying what was
