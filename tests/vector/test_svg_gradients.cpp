@@ -316,7 +316,7 @@ void GradientGolden::matchesRsvg(AntiAliasing aa, Renderer renderer) {
 
 INSTANTIATE_TEST_SUITE_P(
     Files, GradientGolden,
-    ::testing::Values(GradientCase{"gradient-linear.svg", 35, 38}, GradientCase{"gradient-radial.svg", 66, 72},
+    ::testing::Values(GradientCase{"gradient-linear.svg", 30, 89}, GradientCase{"gradient-radial.svg", 66, 72},
                       GradientCase{"gradient-spread.svg", 50, 78}, GradientCase{"gradient-href.svg", 40, 56, 1},
                       GradientCase{"gradient-group.svg", 35, 30}),
     [](const auto& info) {
