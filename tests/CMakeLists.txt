@@ -133,6 +133,10 @@ meshtext_test(test_vector SOURCES vector/test_vector.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_svg_corpus SOURCES vector/test_svg_corpus.cpp LABELS gpu)
 # Clip paths and group opacity: exact areas and point tests against the specifications.
 meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize-ci)
+# Gradients: evaluation from the definitions, the importer, both renderers and AA paths against rsvg-convert.
+meshtext_test(test_svg_gradients SOURCES vector/test_svg_gradients.cpp LABELS gpu sanitize-ci)
+# Real icons: a fixed sample of breeze-icon-theme (tests/data/breeze-sample.txt) against rsvg-convert.
+meshtext_test(test_svg_breeze SOURCES vector/test_svg_breeze.cpp LABELS gpu)
 # meshtext-render --outline / --shadow: shadow, outline and fill, 3 runs of 6 glyphs ("ff" is a
 # ligature) in one
 # draw; a blur radius is refused with what to do (exit 2).
@@ -154,6 +158,11 @@ add_test(NAME render_svg_with_text
                  --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 24 --text Strokes --stats --validation
                  -o ${CMAKE_BINARY_DIR}/test-output/render_svg.png)
 set_tests_properties(render_svg_with_text PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 characters=20 ")
+# Gradients through meshtext-render: the paint table in the same one draw, no validation message.
+add_test(NAME render_svg_gradients
+         COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/gradient-radial.svg --stats --validation
+                 -o ${CMAKE_BINARY_DIR}/test-output/render_svg_gradients.png)
+set_tests_properties(render_svg_gradients PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 characters=4 ")
 add_test(NAME render_svg_malformed
          COMMAND meshtext-render --svg ${CMAKE_CURRENT_SOURCE_DIR}/svg/malformed.svg -o ${CMAKE_BINARY_DIR}/test-output/x.png)
 set_tests_properties(render_svg_malformed PROPERTIES LABELS cpu

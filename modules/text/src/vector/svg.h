@@ -5,6 +5,7 @@
 //   svg_css.cpp      <style> sheets: selectors, specificity, the CSS 2.1 cascade
 //   dash.cpp         stroke-dasharray: a path cut into its dashes
 //   regions.cpp      union, intersection and difference of fill regions (clip paths, group opacity)
+//   paint.cpp        gradients: their colour at a point, their GPU paint record
 //   svg_import.cpp   the XML tree (tinyxml2): styles, inheritance, use/symbol/switch, shapes -> Drawing
 //
 // Value parsers return false (or an Error, or an error text) with a message saying what was
@@ -146,6 +147,12 @@ std::string stripCssComments(std::string_view text);
 // (an odd list already repeated), not all zero; the pattern restarts on every subpath.
 // Curves are measured by arc length within `tolerance`.
 Path dashPath(const Path& path, const std::vector<double>& dashes, double offset, double tolerance);
+
+// ---- paint.cpp ------------------------------------------------------------------------------
+
+// The GPU record of a gradient (gpu_types.h GpuPaint) in glyph-local units (root x, -y), and
+// its stops in `stops` (firstStop and stopCount are set by appendPaint).
+gpu::GpuPaint gradientPaint(const Gradient& g, std::vector<gpu::GpuPaintStop>& stops);
 
 // ---- regions.cpp ----------------------------------------------------------------------------
 
