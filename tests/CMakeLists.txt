@@ -69,6 +69,7 @@ meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
+meshtext_test(test_color_glyphs_gpu SOURCES system/test_color_glyphs.cpp LABELS gpu)
 meshtext_test(test_renderers SOURCES system/test_renderers.cpp LABELS gpu)
 # Not in sanitize-ci: alloc_count.cpp replaces operator new and delete, which ASan's own
 # allocator reports as alloc-dealloc-mismatch.
@@ -125,6 +126,9 @@ endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
 # Emboldening and stem darkening against FreeType's FT_Outline_EmboldenXY.
 meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
+# COLRv0 colour glyphs read back from a colour font the test writes (FreeType reads it too).
+meshtext_test(test_color_glyphs SOURCES glyph/test_color_glyphs.cpp LABELS cpu sanitize-ci)
+target_link_libraries(test_color_glyphs PRIVATE Freetype::Freetype)
 # Stem darkening drawn by the text system: ink against FreeType's darkening of the same amount.
 meshtext_test(test_darkening SOURCES glyph/test_darkening.cpp LABELS gpu)
 # Vector art: SVG import, strokes, goldens against rsvg-convert, text + art in one draw.

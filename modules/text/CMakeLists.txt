@@ -11,6 +11,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/glyph/mesh.cpp
   src/glyph/glyphlets.cpp
   src/glyph/embolden.cpp
+  src/glyph/color.cpp
   # layout/: shaping (HarfBuzz), paragraphs (FriBidi, libunibreak)
   src/layout/shaping.cpp
   src/layout/measure.cpp
@@ -49,7 +50,8 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/validate.cpp
   src/system/darkening.cpp
   src/system/span_runs.cpp
-  src/system/effects.cpp)
+  src/system/effects.cpp
+  src/system/color_glyphs.cpp)
 add_library(meshtext::text ALIAS meshtext_text)
 target_include_directories(meshtext_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(meshtext_text PUBLIC

@@ -19,6 +19,7 @@
 
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
+#include "support/angled_view.h"
 #include "support/coverage.h"
 #include "support/fonts.h"
 #include "support/freetype_embolden.h"
@@ -318,12 +319,7 @@ TEST_F(EffectsTest, OutlinedLabelUnderPerspective) {
     label.world = &world;
     label.effects.outlineEm = outline;
     std::copy(kWhite, kWhite + 4, label.effects.outlineColor);
-    TextView view;
-    view.width = w, view.height = h;
-    view.cameraPosition = {0.4f, -2.0f, 1.6f};
-    view.view = glm::lookAt(view.cameraPosition, glm::vec3(0), glm::vec3(0, 0, 1));
-    view.projection = glm::perspective(glm::radians(45.0f), float(w) / h, 0.1f, 50.0f);
-    view.projection[1][1] *= -1;
+    const TextView view = angledView(w, h);
     prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, view);
     ASSERT_EQ(frameRuns(*sys).size(), 2u);
     RenderTargetDesc rd{w, h, m.samples, VK_FORMAT_R8G8B8A8_UNORM};

@@ -111,6 +111,9 @@ struct FontOptions {
   // Variable fonts: empty = default instance; a named instance ("Bold", "SemiBold Italic");
   // or axis values in design units, "wght=700,opsz=32" (axes not named keep their default).
   std::string instance;
+  // Colour glyphs (COLRv0 + CPAL): the CPAL palette their layers take colours from; a palette
+  // the font lacks is reported (ColorGlyphs::warnings) and palette 0 used.
+  uint32_t palette = 0;
 };
 
 // A loaded face. Copies share one FreeType face, which is not thread-safe: use a Font and its
@@ -158,6 +161,43 @@ struct GlyphOutline {
 // Glyph `glyphId` (< font.glyphCount) unhinted, unscaled. A glyph without contours (space)
 // gives an empty outline; a glyph FreeType cannot load gives an Error naming font and glyph.
 Expected<GlyphOutline> loadGlyphOutline(const Font& font, uint32_t glyphId);
+
+// ---- Colour glyphs (glyph/color.cpp, OpenType COLR version 0 + CPAL) -----------------------
+//
+// A base glyph with COLR layers is drawn as its layers in order, each an ordinary glyph of the
+// font filled with a palette colour, or with the text's colour for palette index 0xFFFF. Read
+// through HarfBuzz (hb_ot_color_glyph_get_layers, hb_ot_color_palette_get_colors), checked
+// here: a layer naming a glyph past the font's glyph count or a colour past the palette makes
+// its base glyph an ordinary (outline) glyph, with a warning naming base glyph, layer and
+// value. Not drawn in colour (one warning per font each, the glyphs keep their outlines, or
+// .notdef where they have none): COLR version 1 paint graphs (their version 0 records are
+// used), bitmap colour glyphs (CBDT, sbix) and SVG glyphs.
+
+inline constexpr uint16_t kForegroundColor = 0xFFFF;  // CPAL index meaning "the text's colour"
+
+struct ColorLayer {
+  uint32_t glyph = 0;       // glyph id in the same font
+  uint16_t colorIndex = 0;  // into ColorGlyphs::palette, or kForegroundColor
+};
+
+struct ColorGlyphs {
+  // Per glyph id, its layers layers[layerStart[g], layerStart[g + 1]); empty when the font has
+  // no usable colour glyphs.
+  std::vector<uint32_t> layerStart;
+  std::vector<ColorLayer> layers;
+  std::vector<std::array<float, 4>> palette;  // the chosen palette: sRGB, straight alpha, 0..1
+  uint32_t paletteIndex = 0;                  // the palette used
+  std::vector<std::string> warnings;          // what could not be drawn in colour, and why
+  std::span<const ColorLayer> layersOf(uint32_t glyph) const {
+    if (glyph + 1 >= layerStart.size()) return {};
+    return std::span(layers).subspan(layerStart[glyph], layerStart[glyph + 1] - layerStart[glyph]);
+  }
+  bool any() const { return !layers.empty(); }
+};
+
+// The font's COLRv0 colour glyphs in palette `paletteIndex` (FontOptions::palette by default).
+// Never fails: problems are warnings, the glyphs concerned keep their outlines.
+ColorGlyphs readColorGlyphs(const Font& font);
 
 // ---- Cubics to quadratics (glyph/outline.cpp) -----------------------------------------------
 

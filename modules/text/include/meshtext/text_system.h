@@ -95,7 +95,7 @@ struct Label3DFields {
   float fadeStartMeters = 1e30f;           // fades out between these camera distances
   float fadeEndMeters = 1e30f;
   ParagraphStyle paragraph;  // rich_text.h
-  TextEffects effects;  // outline, shadow, faux bold and slant (meshtext/text_effects.h)
+  TextEffects effects;       // outline, shadow, faux bold and slant (meshtext/text_effects.h)
 };
 struct Label3D : Label3DFields {
   std::string utf8;
@@ -119,6 +119,8 @@ struct TextStats {
   uint32_t glyphsEvicted = 0;
   bool glyphTableOverBudget = false;
   uint32_t shapes = 0;  // vector-art shapes drawn (one run each)
+  // Colour glyphs drawn as their COLR layers, and the runs their layers took.
+  uint32_t colorGlyphs = 0, colorLayerRuns = 0;
   // Bad input (textDiagnostics below): components skipped or drawn with U+FFFD this frame
   // (every frame while the input stays bad), and diagnostics first reported this frame.
   uint32_t invalidComponents = 0;
@@ -205,8 +207,17 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
 void destroyTextSystem(const Context& ctx, TextSystem& system);
 // Loads a font; `fallbacks` are tried for characters it lacks. Errors name the file. A variable
 // font's FontOptions::instance is applied to its outlines and to its shaping (advances).
+// COLRv0 colour glyphs are drawn as their layers (docs/DESIGN.md §2 "Colour glyphs") in palette
+// FontOptions::palette; what cannot be drawn in colour is appended to `warnings` (each line
+// names the file; ColorGlyphs::warnings keeps them too) and drawn from its outline.
 Expected<FontId> addSystemFont(TextSystem& system, const std::string& path, const FontOptions& options = {},
-                               std::vector<FontId> fallbacks = {});
+                               std::vector<FontId> fallbacks = {}, std::vector<std::string>* warnings = nullptr);
+// The same for a font in memory (kept by the system); `name` stands for the file in errors.
+Expected<FontId> addSystemFontFromMemory(TextSystem& system, std::vector<uint8_t> bytes, const std::string& name,
+                                         const FontOptions& options = {}, std::vector<FontId> fallbacks = {},
+                                         std::vector<std::string>* warnings = nullptr);
+// The colour glyphs of a system font as read when it was added (layers, palette, warnings).
+const ColorGlyphs& fontColorGlyphs(const TextSystem& system, FontId font);
 // A family for markup's <b> and <i> (rich_text.h, MarkupFonts) from one font file: regular is
 // the default instance; a variable font with a `wght` axis gives bold at wght=700 (clamped to
 // the axis); with an `ital` axis italic at ital=1, else with a `slnt` axis at its most slanted

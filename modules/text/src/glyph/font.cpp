@@ -237,6 +237,8 @@ Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
 
 std::span<const uint8_t> fontBytes(const Font& font) { return faceBytes(*font.face); }
 
+const FontOptions& detail::fontOptions(const Font& font) { return font.face->options; }
+
 Expected<Font> reopenFont(const Font& font) {
   assert(font.face && "reopenFont of a Font that was not loaded");
   auto f = std::make_shared<FontFace>();

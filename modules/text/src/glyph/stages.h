@@ -32,6 +32,9 @@ namespace meshtext::detail {
 // implied on-curve points of TrueType become explicit.
 Outline outlineFromFreeType(const FT_Outline_& outline, double scale);
 
+// What a loaded font was opened with (font.cpp).
+const FontOptions& fontOptions(const Font& font);
+
 // ---- pieces.cpp, split.cpp ------------------------------------------------------------------
 
 // A directed boundary piece: a line a -> b (c its midpoint), or a quadratic (a, c, b).

@@ -268,6 +268,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, std::vector<Ric
   bool glyphRun = false;  // the last run holds glyphs (not an icon's shape)
   double scale = 0;
   const float* color = nullptr;
+  uint32_t nextColor = 0;  // the next of cl.colorGlyphs (ascending by layout glyph)
   const auto& glyphs = cl.layout.glyphs;
   for (size_t i = 0; i < glyphs.size(); ++i) {
     const GlyphPlacement& g = glyphs[i];
@@ -289,6 +290,8 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, std::vector<Ric
     }
     sys.characters.push_back(
         {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size() - 1)});
+    if (nextColor < cl.colorGlyphs.size() && cl.colorGlyphs[nextColor].glyph == i)
+      placeColorGlyph(sys, nextColor++, sys.characters.back().pen, uint32_t(out.size() - 1));
   }
   joinRunCharacters(sys, runStart);
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
@@ -303,6 +306,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, std::vector<Ric
     r.layer = uint32_t(out.size() - 1);
     sys.characters.push_back({{0, 0}, square, firstRun + uint32_t(out.size() - 1)});
   }
+  appendColorLayers(sys, cl, firstRun, out);  // colour glyphs' layers: runs after the item's own
   uint64_t glyphlets = 0;
   for (size_t i = firstCharacter; i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;

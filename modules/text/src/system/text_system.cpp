@@ -69,6 +69,7 @@ void layoutGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::v
     const FontSlot& slot = sys.fonts[chainIds[g.chain][g.font]]->slot;
     entry.globalGlyphs.push_back(g.icon ? 0 : slot.base + (g.glyphId < slot.state.size() ? g.glyphId : 0));
   }
+  findColorGlyphs(sys, entry, chainIds);  // colour glyphs: their layers (color_glyphs.cpp)
 }
 
 // A layout made while some of its glyphs waited (glyph budget, glyph worker): once they are all
@@ -250,9 +251,12 @@ void destroyTextSystem(const Context& ctx, TextSystem& sys) {
   sys.cache.clear();
 }
 
-Expected<FontId> addSystemFont(TextSystem& sys, const std::string& path, const FontOptions& options,
-                               std::vector<FontId> fallbacks) {
-  Expected<Font> font = loadFont(path, options);
+namespace {
+
+// addSystemFont and addSystemFontFromMemory once the font is loaded (`path`: its name).
+Expected<FontId> addLoadedFont(TextSystem& sys, Expected<Font> font, const std::string& path,
+                               const FontOptions& options, std::vector<FontId> fallbacks,
+                               std::vector<std::string>* warnings) {
   if (!font) return Error{font.error()};
   auto f = std::make_unique<SystemFont>();
   Expected<ShapingFont> shaping = createShapingFont(fontBytes(*font), options.faceIndex, path);
@@ -265,8 +269,24 @@ Expected<FontId> addSystemFont(TextSystem& sys, const std::string& path, const F
     }
   f->slot = addFont(sys.tables, *font);
   f->fallbacks = std::move(fallbacks);
+  f->colors = readColorGlyphs(*font);
+  if (warnings) warnings->insert(warnings->end(), f->colors.warnings.begin(), f->colors.warnings.end());
   sys.fonts.push_back(std::move(f));
   return FontId{uint32_t(sys.fonts.size() - 1)};
+}
+
+}  // namespace
+
+Expected<FontId> addSystemFont(TextSystem& sys, const std::string& path, const FontOptions& options,
+                               std::vector<FontId> fallbacks, std::vector<std::string>* warnings) {
+  return addLoadedFont(sys, loadFont(path, options), path, options, std::move(fallbacks), warnings);
+}
+
+Expected<FontId> addSystemFontFromMemory(TextSystem& sys, std::vector<uint8_t> bytes, const std::string& name,
+                                         const FontOptions& options, std::vector<FontId> fallbacks,
+                                         std::vector<std::string>* warnings) {
+  return addLoadedFont(sys, loadFontFromMemory(std::move(bytes), options, name), name, options, std::move(fallbacks),
+                       warnings);
 }
 
 ArtId addSystemArt(TextSystem& sys, const Drawing& drawing, const std::string& name,
@@ -510,10 +530,22 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   sys.stats.glyphlets += appendComponentRuns(sys, cl, label.effects, fill, pose.fade,
                                              label.constantScreenSize ? label.size : 0.0f,
                                              sys.depth.nearer(sys.depth.bias / 4));
+  // Colour glyphs' layers: runs after the fill, within the depth bias nearer (as a rich
+  // label's runs: a quarter of it is a single float step near the far plane).
+  const size_t fillRun = sys.runs.size() - 1;
+  float layerStep = 0;
+  sys.stats.glyphlets +=
+      appendPlainColorLayers(sys, cl, label.color, pose.fade, sys.depth.nearer(sys.depth.bias), layerStep);
   for (size_t r = firstRun; r < sys.runs.size(); ++r) {
     if (!here) sys.runs[r] = culledRun();
     const EffectPass pass = passOfRun(label.effects, uint32_t(r - firstRun));
-    if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(r), index, ax, ay, UINT32_MAX, 0.0f, pass});
+    if (sys.views.size() == 1) continue;
+    uint32_t rich = UINT32_MAX;  // a layer run: its RichRun over the fill run (views.cpp)
+    if (r > fillRun) {
+      rich = uint32_t(sys.labelRich.size());
+      sys.labelRich.push_back(sys.color.layers[r - fillRun]);
+    }
+    sys.labelSources.push_back({uint32_t(r), index, ax, ay, rich, layerStep, pass});
   }
 }
 
@@ -662,6 +694,8 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   const size_t n = cl.layout.glyphs.size();  // each run of the component: n characters
   for (size_t c = firstCharacter; text.snapBaseline && c < sys.characters.size(); c += n)
     snapBaselines(cl.layout, std::span(sys.characters).subspan(c, n), originY, text.sizePx);
+  float layerStep;  // colour glyphs' layers: runs after the fill, within its slice
+  sys.stats.glyphlets += appendPlainColorLayers(sys, cl, text.color, 1.0f, slices.step(), layerStep);
 }
 
 // HUD art and text in draw order, every run a depth slice of its own, each later one nearer.
@@ -804,5 +838,6 @@ const TextPipeline& textPipeline(const TextSystem& sys) { return sys.pipeline; }
 uint32_t systemArtCount(const TextSystem& sys) { return uint32_t(sys.arts.size()); }
 const ArtSlot& systemArt(const TextSystem& sys, ArtId art) { return sys.arts.at(art.index); }
 const FontSlot& fontSlot(const TextSystem& sys, FontId font) { return sys.fonts.at(font.index)->slot; }
+const ColorGlyphs& fontColorGlyphs(const TextSystem& sys, FontId font) { return sys.fonts.at(font.index)->colors; }
 
 }  // namespace meshtext

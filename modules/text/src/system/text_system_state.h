@@ -23,6 +23,13 @@ struct SystemFont {
   FontSlot slot;
   ShapingFont shaping;
   std::vector<FontId> fallbacks;  // tried in order for characters this font lacks
+  ColorGlyphs colors;             // COLRv0 layers and palette (glyph/color.cpp)
+};
+
+// A colour glyph of a cached layout: layout glyph `glyph`, base glyph `id` of system font `font`
+// (its layers in SystemFont::colors). Its entry in globalGlyphs is the empty one.
+struct ColorGlyphRef {
+  uint32_t glyph, font, id;
 };
 
 // A decoration of a rich layout (underline, strikethrough; a piece between two ink gaps): a
@@ -76,6 +83,7 @@ struct CachedLayout {
   std::vector<SpanProblem> spanProblems;
   std::vector<uint32_t> chainFonts;
   std::vector<DecorationRect> decorations;
+  std::vector<ColorGlyphRef> colorGlyphs;  // by layout glyph, ascending (color_glyphs.cpp)
 };
 
 // What an item was last laid out with: checked against the item before use.
@@ -216,6 +224,26 @@ struct GlyphWorker {
   ~GlyphWorker();  // stops the thread (after the glyph it is building) and joins it
 };
 
+// Colour glyphs of this frame's item (color_glyphs.cpp): where each was placed, reused.
+struct ColorPlacement {
+  gpu::vec2 pen;       // run space of its source run
+  uint32_t ref;        // CachedLayout::colorGlyphs index
+  uint32_t sourceRun;  // the run it would have been drawn in, among the item's RichRuns
+};
+struct ColorScratch {
+  std::vector<ColorPlacement> placed;
+  struct LayerRun {
+    uint32_t layer, source;
+    uint16_t colorIndex;
+    uint32_t font;
+  };
+  std::vector<LayerRun> runs;                                   // this item's layer runs
+  std::vector<std::pair<uint32_t, gpu::GpuCharacter>> pending;  // (layer run, character)
+  std::vector<RichRun> layers;                                  // a plain item's fill and layer runs
+  std::vector<uint32_t> ids;                                    // layer glyphs to build
+  uint32_t emptyGlyph = UINT32_MAX;                             // the entry colour glyphs draw in their run
+};
+
 // The depth values of the text system's slices in the pipeline's convention (renderer.h,
 // "Depth conventions"; docs/DESIGN.md §2 "Depth slices"). Values are written as standard-Z
 // distances from the near plane (0 = near) and stored() maps them: 1 - d for reversed Z.
@@ -323,6 +351,7 @@ struct TextSystem {
   ArtSlot decorationSquare;             // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
   EffectState effects;                         // grown glyphs and outline rings (effects.cpp)
+  ColorScratch color;                          // colour glyphs' layers per frame (color_glyphs.cpp)
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
 
   // Depth conventions and how glyphs reach the GPU (createTextSystem).
@@ -396,6 +425,27 @@ void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4
 float richLayerStep(const std::vector<RichRun>& runs, float step);
 // The spans' problems as the item's (field "spans").
 void checkSpanProblems(const CachedLayout& layout, std::vector<InputProblem>& out);
+
+// ---- Colour glyphs (color_glyphs.cpp, docs/DESIGN.md §2 "Colour glyphs") -------------------
+// A new layout's colour glyphs: each found in its system font's COLR layers gets the empty
+// entry in globalGlyphs and a ColorGlyphRef, and its layer glyphs are asked for (built within
+// the glyph budget). chainIds: the system fonts of each chain, as layoutGlyphs.
+void findColorGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::vector<uint32_t>>& chainIds);
+// Where colour glyph `ref` of a layout is drawn this frame: its pen in run space and its
+// source run, the k-th of the runs `appendColorLayers` is given.
+void placeColorGlyph(TextSystem& sys, uint32_t ref, gpu::vec2 pen, uint32_t sourceRun);
+// Appends the layers of the colour glyphs placed since the last call: `runs` are the item's
+// RichRuns, run firstRun + k in sys.runs (pushed by the caller); the layer runs are appended to
+// `runs` (one per layer index, colour and source run, layer numbers after the largest of
+// `runs`) with their characters (join variants on analytic pipelines), and the caller pushes a
+// GpuRun for each. Returns the glyphlets their characters launch.
+uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t firstRun, std::vector<RichRun>& runs);
+// A plain component's fill run (sys.runs.back(), its characters the last layout-glyph-count
+// of sys.characters): its colour glyphs' layer runs pushed after it, each made from the fill
+// run by applyRichRun (`color` times `fade` for the text colour; layers within `step`, the
+// step of one layer in `layerStep`). sys.color.layers holds the fill (0) and the layer runs.
+uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4], float fade,
+                                float step, float& layerStep);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their
