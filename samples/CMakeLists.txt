@@ -12,6 +12,7 @@ target_link_libraries(meshtext-render PRIVATE meshtext::reference)  # --compare-
 
 # The town square: lit glTF scene, orbit camera, window or headless capture.
 meshtext_sample(meshtext-scene-labels scene_labels/main.cpp)
-target_link_libraries(meshtext-scene-labels PRIVATE meshtext::scene)
+# meshtext::reference: the colour font writer (meshtext/colr_font.h) the HUD's colour glyphs use.
+target_link_libraries(meshtext-scene-labels PRIVATE meshtext::scene meshtext::reference)
 target_compile_definitions(meshtext-scene-labels PRIVATE
   MESHTEXT_SCENE_LABELS_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/scene_labels/assets")

@@ -1,6 +1,7 @@
 // meshtext-scene-labels: the town square of assets/town.gltf, lit, with an orbit camera, a
-// Label3D above every building and HUD text (title, frame time, text statistics) -- all the
-// text of a frame in one draw (mesh shaders, or the indirect renderer: --renderer), depth-tested
+// Label3D above every building and HUD text (an outlined title, a shadowed line, coloured
+// markup spans with an inline icon, COLR colour glyphs, frame time and text statistics) -- all
+// the text of a frame in one draw (mesh shaders, or the indirect renderer: --renderer), depth-tested
 // against the scene.
 //
 //   meshtext-scene-labels                    a window; drag / wheel / arrows / +- to orbit
@@ -29,6 +30,7 @@
 #include <string>
 #include <thread>
 
+#include "meshtext/colr_font.h"
 #include "meshtext/scene.h"
 #include "meshtext/text.h"
 #include "meshtext/window.h"
@@ -82,6 +84,13 @@ Status addText(App& app) {
   if (!regular) return Error{regular.error()};
   auto bold = addSystemFont(*app.text, kBoldFont, {}, {*regular});
   if (!bold) return Error{bold.error()};
+  // Colour glyphs: DejaVu Sans with COLRv0 layers added (meshtext/colr_font.h, the tests' font).
+  Expected<TestColorFont> colorBytes = makeTestColorFont(kFont);
+  if (!colorBytes) return Error{colorBytes.error()};
+  std::vector<std::string> warnings;
+  auto color = addSystemFontFromMemory(*app.text, colorBytes->bytes, "colour DejaVu Sans", {}, {}, &warnings);
+  if (!color) return Error{color.error()};
+  for (const std::string& w : warnings) std::fprintf(stderr, "meshtext-scene-labels: %s\n", w.c_str());
   updateTransforms(app.registry);
   collectNodeAnchors(app.registry, app.scene.data.meshes, app.anchors);
   for (const NodeAnchor& a : app.anchors) {
@@ -98,19 +107,67 @@ Status addText(App& app) {
     label.color[0] = 1.0f, label.color[1] = 0.97f, label.color[2] = 0.85f, label.color[3] = 1.0f;
     label.fadeStartMeters = 80;
     label.fadeEndMeters = 110;
+    if (a.name == std::string_view("Market")) {  // a colour glyph in a span of the colour font
+      label.utf8 += " \u2605";
+      TextSpan star;
+      star.begin = uint32_t(label.utf8.size() - 3), star.end = uint32_t(label.utf8.size());
+      star.font = *color;
+      label.spans.push_back(star);
+    }
     add<Label3D>(app.registry, a.entity, label);
   }
+  // The HUD shows each text effect: an outlined title, a line with a hard shadow, coloured
+  // spans with an inline icon (markup), and colour glyphs.
   app.title = createEntity(app.registry);
-  Text& title = add<Text>(app.registry, app.title);
+  // A HUD line: its font, size in px per em and top-left corner in framebuffer pixels.
+  auto hudLine = [&](Entity e, FontId font, float sizePx, float x, float y) -> Text& {
+    Text& t = add<Text>(app.registry, e);
+    t.font = font;
+    t.sizePx = sizePx;
+    t.positionPx[0] = x, t.positionPx[1] = y;
+    return t;
+  };
+  Text& title = hudLine(app.title, *bold, 30, 16, 12);
   title.utf8 = "meshtext \u2014 town square";
-  title.font = *bold;
-  title.sizePx = 28;
-  title.positionPx[0] = 16;
-  title.positionPx[1] = 14;
+  title.effects.outlineEm = 0.07f;  // em on every side, in the outline colour
+  title.effects.outlineColor[0] = 0.08f, title.effects.outlineColor[1] = 0.12f, title.effects.outlineColor[2] = 0.3f;
+  Text& subtitle = hudLine(createEntity(app.registry), *regular, 16, 18, 52);
+  subtitle.utf8 = "Market day \u2014 every label, icon and glyph drawn from its outline";
+  subtitle.effects.shadowColor[3] = 0.75f;  // a hard shadow, black at 75%
+  subtitle.effects.shadowOffsetEm[0] = subtitle.effects.shadowOffsetEm[1] = 0.1f;
+  // A translucent panel under the HUD lines (vector art: drawn before the text of its layer).
+  Expected<Drawing> panelSvg =
+      parseSvg("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 492 70'><rect width='492' height='70' rx='10' "
+               "fill='#0c1428'/></svg>",
+               "HUD panel");
+  if (!panelSvg) return Error{panelSvg.error()};
+  VectorArt& panel = add<VectorArt>(app.registry, createEntity(app.registry));
+  panel.art = addSystemArt(*app.text, *panelSvg, "HUD panel");
+  panel.positionPx[0] = 8;
+  panel.positionPx[1] = 80;
+  panel.opacity = 0.6f;
+  // Coloured spans and an inline icon, from markup; the coin is an SVG drawn as vector art.
+  Expected<Drawing> coin = parseSvg(
+      "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 20 20'><circle cx='10' cy='10' r='9.5' fill='#9a6a12'/>"
+      "<circle cx='10' cy='10' r='7.5' fill='#f2c230'/><rect x='8.6' y='5' width='2.8' height='10' rx='1' "
+      "fill='#9a6a12'/></svg>",
+      "coin icon");
+  if (!coin) return Error{coin.error()};
+  MarkupFonts markupFonts{*regular, *bold};
+  markupFonts.icons.push_back({"coin", addSystemArt(*app.text, *coin, "coin icon"), 0.9f});
+  Text& market = hudLine(createEntity(app.registry), *regular, 18, 18, 88);
+  MarkedUpText marked =
+      parseMarkup("<b><color=#ffd75e>Gold 120</color></b> <icon=coin>   <color=#b6f07a>Wood 48</color>   "
+                  "<color=#ff8a7a>Bread 12</color>   <u>open until dusk</u>",
+                  markupFonts);
+  if (!marked.errors.empty()) return Error{"markup: " + marked.errors[0].message};
+  market.utf8 = marked.utf8;
+  market.spans = marked.spans;
+  Text& glyphs = hudLine(createEntity(app.registry), *color, 26, 18, 114);
+  glyphs.utf8 = "\u2605 \u2665 colour glyphs (COLR) \u2665 \u2605";
+  glyphs.color[0] = 0.95f, glyphs.color[1] = 0.95f, glyphs.color[2] = 1.0f;  // the layers in the text colour
   app.hudStats = createEntity(app.registry);
-  Text& stats = add<Text>(app.registry, app.hudStats);
-  stats.font = *regular;
-  stats.sizePx = 14;
+  Text& stats = hudLine(app.hudStats, *regular, 14, 16, 0);  // placed each frame (prepareLabels)
   stats.anchor = TextAnchor::BottomLeft;
   stats.color[0] = 0.08f, stats.color[1] = 0.1f, stats.color[2] = 0.16f;
   return Ok{};
