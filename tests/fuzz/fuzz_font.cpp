@@ -1,6 +1,6 @@
 // libFuzzer target: font bytes -> FreeType face -> the first glyphs built (outline, fill-region
 // resolution, CDT, glyphlets), and the same bytes through HarfBuzz (createShapingFont, a
-// line laid out). The input is a font file as it is, so a crashing input opens in
+// line laid out), and its COLRv0 colour glyphs read and checked. The input is a font file as it is, so a crashing input opens in
 // meshtext-glyphcheck too.
 //
 // Expected outcomes: a font or glyph rejected with an Error that names the font. Bugs (the
@@ -52,6 +52,26 @@ void buildFirstGlyphs(const Font& font) {
   }
 }
 
+// COLRv0 layers (glyph/color.cpp): whatever the tables hold, every layer read back names a glyph
+// of the font and a colour of the palette (or the text's), the index is consistent, warnings
+// name the font; the first colour glyphs' layers are built like any glyph.
+void colorGlyphs(const Font& font) {
+  const ColorGlyphs c = readColorGlyphs(font);
+  for (const std::string& w : c.warnings) expectNamed(w);
+  if (!c.any()) return;
+  if (c.layerStart.size() != size_t(font.glyphCount) + 1 || c.layerStart.back() != c.layers.size())
+    bug("colour glyphs: layer index of " + std::to_string(c.layerStart.size()) + " entries for " +
+        std::to_string(font.glyphCount) + " glyphs");
+  for (size_t g = 0; g + 1 < c.layerStart.size(); ++g)
+    if (c.layerStart[g] > c.layerStart[g + 1])
+      bug("colour glyphs: layer index decreases at glyph " + std::to_string(g));
+  for (const ColorLayer& l : c.layers)
+    if (l.glyph >= font.glyphCount || (l.colorIndex != kForegroundColor && l.colorIndex >= c.palette.size()))
+      bug("colour glyphs: layer glyph " + std::to_string(l.glyph) + " colour " + std::to_string(l.colorIndex) +
+          " out of range");
+  for (size_t k = 0; k < c.layers.size() && k < kFirstGlyphs; ++k) buildOne(font, c.layers[k].glyph);
+}
+
 void shape(const Font& font) {
   Expected<ShapingFont> shaping = createShapingFont(fontBytes(font), 0, kName);
   if (!shaping) return expectNamed(shaping.error());
@@ -70,6 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   buildFirstGlyphs(*font);
+  colorGlyphs(*font);
   shape(*font);
   if (font->variable) {
     // An instance away from the default: gvar / CFF2 blending, HVAR.

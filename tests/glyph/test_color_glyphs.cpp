@@ -6,8 +6,11 @@
 //  - readColorGlyphs gives the same layers and palettes (palette 0 and FontOptions::palette 1);
 //  - bad data (a layer glyph or colour out of range, a truncated table, a palette the font
 //    lacks) is a warning naming the font, base glyph, layer and value, and those glyphs keep
-//    their outlines; nothing crashes.
+//    their outlines; random bytes over the tables never give a layer out of range; nothing
+//    crashes.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -173,6 +176,46 @@ TEST(ColorFont, TruncatedTableIsReported) {
     EXPECT_NE(c.warnings[0].find(keep < 14 ? "fewer than its 14-byte header" : "past the table's"), std::string::npos)
         << c.warnings[0];
   }
+}
+
+// Random bytes written over the COLR and CPAL tables (a fixed seed): every layer read back still
+// names a glyph of the font and a colour of the palette, and every warning names the font.
+TEST(ColorFont, CorruptTablesNeverGiveLayersOutOfRange) {
+  const TestColorFont f = colorFont();
+  const std::vector<uint8_t> base = *readFileBytes(fonts::kDejaVuSans);
+  const std::vector<uint8_t> colr = colrTableV0(f.spec), cpal = cpalTableV0(f.spec);
+  uint64_t state = 12345;
+  auto next = [&] {  // splitmix64
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  uint32_t withLayers = 0, withWarnings = 0;
+  for (int round = 0; round < 150; ++round) {
+    std::vector<uint8_t> c = colr, p = cpal;
+    for (int k = 0, n = 1 + int(next() % 4); k < n; ++k) {
+      std::vector<uint8_t>& t = next() % 3 == 0 ? p : c;
+      t[next() % t.size()] = uint8_t(next());
+    }
+    const SfntTable tables[] = {{"COLR", c}, {"CPAL", p}};
+    Expected<std::vector<uint8_t>> bytes = withSfntTables(base, tables);
+    ASSERT_TRUE(bytes) << bytes.error();
+    Expected<Font> font = loadFontFromMemory(std::move(*bytes), {}, "colr-test.ttf");
+    ASSERT_TRUE(font) << font.error();
+    const ColorGlyphs got = readColorGlyphs(*font);
+    for (const std::string& w : got.warnings) EXPECT_EQ(w.rfind("colr-test.ttf: ", 0), 0u) << w;
+    for (const ColorLayer& l : got.layers) {
+      EXPECT_LT(l.glyph, font->glyphCount) << "round " << round;
+      if (l.colorIndex != kForegroundColor) {
+        EXPECT_LT(l.colorIndex, got.palette.size()) << "round " << round;
+      }
+    }
+    withLayers += got.any();
+    withWarnings += !got.warnings.empty();
+  }
+  std::printf("[colr corrupt] 150 rounds: %u with colour glyphs, %u with warnings\n", withLayers, withWarnings);
+  EXPECT_GT(withWarnings, 0u);  // some corruption was found and reported
 }
 
 TEST(ColorFont, MissingPaletteFallsBackToTheFirst) {
