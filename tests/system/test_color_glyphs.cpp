@@ -4,7 +4,8 @@
 //    reference: FreeType's exact-area coverage (areaCoverage) of each layer's outline,
 //    composited in order in sRGB-encoded values (source over, as browsers and FreeType-based
 //    toolkits blend), with the edge error of the text-quality tests per colour channel; in both
-//    anti-aliasing paths (analytic at 1 sample, Loop-Blinn triangles at 4x MSAA);
+//    anti-aliasing paths (analytic at 1 sample, Loop-Blinn triangles at 4x MSAA), and through
+//    the indirect renderer;
 //  - the layer runs (one per layer index and colour), one draw, and the stats;
 //  - a Label3D under perspective against the exact winding test of each layer's outline
 //    through the inverse of the label's run transform, composited the same way;
@@ -40,9 +41,12 @@ struct Mode {
   // |ink ratio - 1|: 4x MSAA blends each sample and resolves, where the area reference blends
   // each layer's coverage: the two differ where stacked layers share an edge pixel.
   double maxInk;
+  Renderer renderer = Renderer::Auto;  // the indirect one: the same runs through the vertex pipeline
 };
-const Mode kModes[] = {{"analytic", AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT, 0.01, 0.05, 0.01},
-                       {"msaa4", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0.09, 0.25, 0.02}};
+const Mode kModes[] = {
+    {"analytic", AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT, 0.01, 0.05, 0.01},
+    {"msaa4", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0.09, 0.25, 0.02},
+    {"indirect-msaa4", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0.09, 0.25, 0.02, Renderer::Indirect}};
 
 // One pass of the reference: outlines of one colour, composited over what is below.
 struct Pass {
@@ -73,6 +77,7 @@ class ColorGlyphsTest : public VulkanTest {
     desc = TextPipelineDesc{};
     desc.antiAliasing = m.aa;
     desc.samples = m.samples;
+    desc.renderer = m.renderer;
     sys = createTestTextSystem(*ctx, plain, desc);
     ASSERT_TRUE(sys);
     std::vector<std::string> warnings;
@@ -360,6 +365,33 @@ TEST_F(ColorGlyphsTest, RichTextLayersTakeTheSpanColourAndSize) {
   EXPECT_FLOAT_EQ(runs[1].transform.m[0], 1.5f * runs[0].transform.m[0]);
   EXPECT_LT(runs[3].depth, runs[2].depth);
   EXPECT_LT(runs[2].depth, runs[1].depth);
+}
+
+// Under a glyph budget the layer glyphs wait like any glyph: frames draw what is built (a
+// colour glyph never shows another glyph), and once none waits the image is the one drawn
+// without a budget.
+TEST_F(ColorGlyphsTest, LayerGlyphsWaitForTheBudget) {
+  TextItem t;
+  t.key = 1, t.sizePx = kSize, t.utf8 = kString;
+  t.positionPx[0] = 12, t.positionPx[1] = 12;
+  TextView view;
+  view.width = 300, view.height = 80;
+  make(kModes[0]);
+  t.font = font;
+  const std::vector<uint8_t> expected = draw(TextFrameItems{.texts = std::span(&t, 1)}, view);
+  make(kModes[0]);
+  t.font = font;
+  setGlyphBuildBudget(*sys, 2);
+  std::vector<uint8_t> img;
+  uint32_t frames = 0, waitedFrames = 0;
+  do {
+    img = draw(TextFrameItems{.texts = std::span(&t, 1)}, view);
+    waitedFrames += textStats(*sys).glyphsWaiting > 0;
+    ASSERT_EQ(textStats(*sys).draws, 1u);
+  } while (textStats(*sys).glyphsWaiting > 0 && ++frames < 20);
+  EXPECT_GT(waitedFrames, 1u);  // 13 glyphs at 2 a frame
+  EXPECT_EQ(textStats(*sys).glyphsWaiting, 0u);
+  EXPECT_EQ(img, expected);
 }
 
 // Bad COLR data through the text system: reported once by addSystemFont, those glyphs drawn from
