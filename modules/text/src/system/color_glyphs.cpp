@@ -84,15 +84,30 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
       c.pending.push_back({run, {p.pen, f.slot.base + layers[k].glyph, 0}});
     }
   }
-  // Runs in layer order (then first use), characters grouped by run in that order.
-  std::vector<uint32_t> order(c.runs.size()), rank(c.runs.size());
-  for (uint32_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](uint32_t a, uint32_t b) { return c.runs[a].layer < c.runs[b].layer; });
-  for (uint32_t k = 0; k < order.size(); ++k) rank[order[k]] = k;
-  std::stable_sort(c.pending.begin(), c.pending.end(),
-                   [&](const auto& a, const auto& b) { return rank[a.first] < rank[b.first]; });
+  // Runs in layer order (then first use; an insertion sort, stable, of a handful of runs), and
+  // the characters grouped by run in that order (counting sort). Scratch reused: no allocation
+  // once warm.
+  std::vector<uint32_t>& order = c.order;
+  std::vector<uint32_t>& start = c.rank;  // per rank: where its characters begin in c.sorted
+  order.clear();
+  for (uint32_t k = 0; k < c.runs.size(); ++k) {
+    order.push_back(k);
+    for (size_t j = order.size() - 1; j > 0 && c.runs[order[j - 1]].layer > c.runs[k].layer; --j)
+      std::swap(order[j - 1], order[j]);
+  }
   const uint32_t firstLayerRun = firstRun + uint32_t(runs.size());
+  std::vector<uint32_t>& rankOf = c.rankOf;  // per layer run: its place in `order`
+  rankOf.assign(c.runs.size(), 0);
+  for (uint32_t k = 0; k < order.size(); ++k) rankOf[order[k]] = k;
+  start.assign(c.runs.size() + 1, 0);
+  for (const auto& [run, ch] : c.pending) start[rankOf[run] + 1]++;
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  c.sorted.resize(c.pending.size());
+  for (const auto& [run, ch] : c.pending) {
+    gpu::GpuCharacter placed = ch;
+    placed.run = firstLayerRun + rankOf[run];
+    c.sorted[start[rankOf[run]]++] = placed;
+  }
   for (uint32_t k : order) {
     const ColorScratch::LayerRun& lr = c.runs[k];
     RichRun r = runs[lr.source];
@@ -106,17 +121,15 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
   }
   uint64_t glyphlets = 0;
   size_t runStart = sys.characters.size();
-  for (size_t i = 0; i < c.pending.size(); ++i) {
-    gpu::GpuCharacter ch = c.pending[i].second;
-    ch.run = firstLayerRun + rank[c.pending[i].first];
-    if (i > 0 && c.pending[i].first != c.pending[i - 1].first) {
+  for (size_t i = 0; i < c.sorted.size(); ++i) {
+    if (i > 0 && c.sorted[i].run != c.sorted[i - 1].run) {
       joinRunCharacters(sys, runStart);
       runStart = sys.characters.size();
     }
-    sys.characters.push_back(ch);
+    sys.characters.push_back(c.sorted[i]);
   }
   joinRunCharacters(sys, runStart);
-  for (size_t i = sys.characters.size() - c.pending.size(); i < sys.characters.size(); ++i)
+  for (size_t i = sys.characters.size() - c.sorted.size(); i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   sys.stats.colorGlyphs += uint32_t(c.placed.size());
   sys.stats.colorLayerRuns += uint32_t(c.runs.size());

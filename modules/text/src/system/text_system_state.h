@@ -241,6 +241,8 @@ struct ColorScratch {
   std::vector<std::pair<uint32_t, gpu::GpuCharacter>> pending;  // (layer run, character)
   std::vector<RichRun> layers;                                  // a plain item's fill and layer runs
   std::vector<uint32_t> ids;                                    // layer glyphs to build
+  std::vector<uint32_t> order, rank, rankOf;                    // layer runs in draw order; counting sort
+  std::vector<gpu::GpuCharacter> sorted;                        // the layer characters grouped by run
   uint32_t emptyGlyph = UINT32_MAX;                             // the entry colour glyphs draw in their run
 };
 
