@@ -66,6 +66,7 @@ meshtext_test(test_text_system SOURCES system/test_text_system.cpp LABELS gpu sa
 meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
+meshtext_test(test_pixel_bounds SOURCES system/test_pixel_bounds.cpp LABELS gpu)
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)

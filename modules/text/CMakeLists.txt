@@ -44,6 +44,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/item_state.cpp
   src/system/registry_items.cpp
   src/system/views.cpp
+  src/system/pixel_bounds.cpp
   src/system/depth.cpp
   src/system/recording.cpp
   src/system/validate.cpp

@@ -82,6 +82,9 @@ void prepareText(const Context& ctx, TextSystem& system, const TextFrameItems& i
 
 // textBounds of the TextItem with this key (the Registry overload: key = Entity::bits).
 std::optional<TextBoundsPx> textBounds(const TextSystem& system, uint64_t key);
+// labelBounds, artBounds and worldArtBounds of the item of this kind with this key.
+std::optional<PixelBoundsPx> itemPixelBounds(const TextSystem& system, TextComponent component, uint64_t key,
+                                             uint32_t view = 0);
 
 // Vectors to build a frame's items in, kept from frame to frame so that building them
 // allocates nothing once warm.

@@ -137,7 +137,7 @@ struct TextStats {
 //     components): finite                                          else skipped
 //   color, opacity, fadeStartMeters, fadeEndMeters: not NaN, and
 //     color finite                                                 else skipped
-//   tint (VectorArt): finite                                        else skipped
+//   tint (VectorArt, VectorArt3D): finite                           else skipped
 //   clipPx (Text, VectorArt): finite, x1 >= x0 and y1 >= y0         else skipped
 //   paragraph (Text, Label3D): letterSpacingEm finite, lineHeight
 //     finite and above 0                                           else skipped
@@ -358,6 +358,21 @@ struct TextBoundsPx {
   std::vector<LineBoxPx> lines;  // framebuffer pixels
 };
 std::optional<TextBoundsPx> textBounds(const TextSystem& system, Entity entity);
+
+// Where the last prepareText drew a Label3D, a VectorArt or a VectorArt3D in view `view` (an
+// index into prepareText's views): the box, in that view's framebuffer pixels (y down), of its
+// glyphs' or shapes' meshes as the run transforms place them (each glyph's bounds, control
+// points included, projected: under perspective the box of the projected corners), effects
+// included, cut by the component's clip rectangle. It contains every pixel the component
+// covers; a glyph with a corner at or behind the eye's plane makes it the whole view. Not cut
+// to the framebuffer. Empty when the component drew nothing in that view (hidden, behind the
+// camera, faded out, skipped for bad input, every glyph empty or waiting to be built).
+struct PixelBoundsPx {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+std::optional<PixelBoundsPx> labelBounds(const TextSystem& system, Entity entity, uint32_t view = 0);
+std::optional<PixelBoundsPx> artBounds(const TextSystem& system, Entity entity, uint32_t view = 0);
+std::optional<PixelBoundsPx> worldArtBounds(const TextSystem& system, Entity entity, uint32_t view = 0);
 
 // This frame's counts (prepareText and recordTextSystem fill them).
 const TextStats& textStats(const TextSystem& system);

@@ -235,6 +235,9 @@ struct VectorArt3D {
   TextAnchor anchor = TextAnchor::Center;
   float opacity = 1;
   bool depthTested = true;  // hidden behind scene geometry; else always visible
+  // Multiplied into every shape's colour, component by component (sRGB, straight alpha), as
+  // VectorArt::tint.
+  float tint[4] = {1, 1, 1, 1};
 };
 
 // Adds a drawing to the system's glyph tables. Warnings and shapes that could not be built go

@@ -502,7 +502,11 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   reportProblems(sys, TextComponent::Label3D, slot, sys.problems);
   double ax, ay;
   anchorPoint(cl.layout, cl.layout.width, label.anchor, ax, ay);
-  if (cl.rich) return emitRichLabel(sys, label, index, cl, here ? &pose : nullptr, vb, ax, ay);
+  const size_t firstCharacter = sys.characters.size();
+  if (cl.rich) {
+    emitRichLabel(sys, label, index, cl, here ? &pose : nullptr, vb, ax, ay);
+    return noteDrawn(sys, TextComponent::Label3D, slot, firstCharacter);
+  }
   const size_t firstRun = sys.runs.size();
   // Darkened glyphs only at a known pixel size (constant screen size). Effects: runs before
   // the fill (effects.cpp), each a quarter of the depth bias farther.
@@ -515,11 +519,14 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
     const EffectPass pass = passOfRun(label.effects, uint32_t(r - firstRun));
     if (sys.views.size() > 1) sys.labelSources.push_back({uint32_t(r), index, ax, ay, UINT32_MAX, 0.0f, pass});
   }
+  noteDrawn(sys, TextComponent::Label3D, slot, firstCharacter);
 }
 
 // World art in its entity's XY plane; depth from the transform, each shape nudged nearer
 // than the one before (in NDC, by (k + 1) kLabelDepthBias) so that they blend in order.
-void emitWorldArt(TextSystem& sys, const WorldArtItem& a, const TextView& view, const ViewBasis& vb) {
+void emitWorldArt(TextSystem& sys, const TextFrameItems& items, uint32_t index, const TextView& view,
+                  const ViewBasis& vb) {
+  const WorldArtItem& a = items.worldArts[index];
   const glm::mat4& world = *a.world;
   const ArtSlot& art = *artFor(sys, a.art);
   const glm::vec3 p = glm::vec3(world[3]) + a.offsetWorld;
@@ -528,9 +535,12 @@ void emitWorldArt(TextSystem& sys, const WorldArtItem& a, const TextView& view, 
   double ax, ay;
   artAnchor(art, a.anchor, ax, ay);
   const glm::mat4 model = planeToWorld(p, right, up, s, ax, ay);
-  const size_t first = sys.runs.size();
+  const size_t first = sys.runs.size(), firstCharacter = sys.characters.size();
   const DepthSlices& d = sys.depth;
-  appendHudArt(art, {}, a.opacity, sys.linearColor, view.width, view.height, d.stored(d.alwaysVisible),
+  ArtPaint paint;
+  paint.opacity = a.opacity;
+  std::copy(a.tint, a.tint + 4, paint.tint);
+  appendHudArt(art, {}, paint, sys.linearColor, view.width, view.height, d.stored(d.alwaysVisible),
                d.nearer((d.alwaysVisible - d.alwaysVisibleArtNear) / float(art.colors.size() + 1)), sys.characters,
                sys.runs);
   for (size_t r = first; r < sys.runs.size(); ++r) {
@@ -540,6 +550,8 @@ void emitWorldArt(TextSystem& sys, const WorldArtItem& a, const TextView& view, 
   if (sys.views.size() > 1) sys.artSources.push_back({uint32_t(first), uint32_t(sys.runs.size() - first), model});
   sys.stats.shapes += uint32_t(sys.runs.size() - first);
   sys.stats.glyphlets += artGlyphlets(art);
+  noteDrawn(sys, TextComponent::VectorArt3D, sys.items[int(TextComponent::VectorArt3D)].frameSlots[index],
+            firstCharacter);
 }
 
 // Labels and art merged back to front (both lists are sorted by distance, descending).
@@ -548,7 +560,7 @@ void emitWorld(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   const std::vector<std::pair<uint32_t, uint32_t>>& arts = sys.artOrder;
   for (size_t li = 0, ai = 0; li < labels.size() || ai < arts.size();) {
     if (ai < arts.size() && (li == labels.size() || arts[ai].first > labels[li].first))
-      emitWorldArt(sys, items.worldArts[arts[ai++].second], view, vb);
+      emitWorldArt(sys, items, arts[ai++].second, view, vb);
     else {
       emitLabel(sys, items, view, vb, labels[li].second);
       ++li;
@@ -601,11 +613,12 @@ void emitHudArt(TextSystem& sys, const TextView& view, uint32_t slot, const ArtI
   paint.opacity = a.opacity;
   std::copy(a.tint, a.tint + 4, paint.tint);
   paint.clipPx = a.clipPx;
-  const size_t before = sys.runs.size();
+  const size_t before = sys.runs.size(), firstCharacter = sys.characters.size();
   appendHudArt(art, placement, paint, sys.linearColor, view.width, view.height, slices.depth(slice), slices.step(),
                sys.characters, sys.runs);
   sys.stats.shapes += uint32_t(sys.runs.size() - before);
   sys.stats.glyphlets += artGlyphlets(art);
+  noteDrawn(sys, TextComponent::VectorArt, slot, firstCharacter);
 }
 
 // Moves each line of `layout` (its characters from `characters`) so that its baseline, at pixel

@@ -101,6 +101,13 @@ struct HudPlacement {
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
 };
 
+// What a world component or a drawing put into the frame (pixel_bounds.cpp): characters
+// [firstCharacter, characterEnd) of sys.characters, drawn by runs of the frame's run lists.
+struct DrawnRange {
+  uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it (0: never)
+  uint32_t firstCharacter = 0, characterEnd = 0;
+};
+
 // ---- State per item (item_state.cpp; meshtext/text_items.h) -----------------------------------
 //
 // What the system remembers of one item between frames, per kind of item and key.
@@ -113,6 +120,7 @@ struct ItemState {
   uint64_t problemsHash = 0;       // what it reported last (FNV-1a of its problems); 0: nothing wrong
   uint64_t sequence = 0;           // HUD creation order
   HudPlacement placement;          // Text: textBounds
+  DrawnRange drawn;                // Label3D, VectorArt, VectorArt3D: pixel bounds
 };
 
 constexpr uint32_t kNoSlot = UINT32_MAX;
@@ -362,6 +370,10 @@ bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> id
 void startGlyphBudget(TextSystem& sys);
 // A frame's end: TextStats::glyphsWaiting.
 void finishGlyphBudget(TextSystem& sys);
+
+// ---- Pixel bounds (pixel_bounds.cpp) ------------------------------------------------------------
+// Records that the item in `slot` of `component`'s table drew sys.characters from `first` on.
+void noteDrawn(TextSystem& sys, TextComponent component, uint32_t slot, size_t firstCharacter);
 
 // ---- Views (views.cpp) --------------------------------------------------------------------------
 // True when the label is drawn in one of the views after the first.

@@ -215,6 +215,7 @@ bool checkWorldArt(const TextSystem& sys, const WorldArtItem& a, std::vector<Inp
   finite(kOffsetWorld, &a.offsetWorld[0], out);
   if (placed("VectorArt3D", a.world, out)) finite(kWorldTranslation, &(*a.world)[3][0], out);
   notNan("opacity", a.opacity, out);
+  finite(kTint, a.tint, out);
   return drawable(out, first);
 }
 
