@@ -18,6 +18,9 @@ option(MESHTEXT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang;
 # BUILD_SHARED_LIBS sets the default). Every symbol keeps the default visibility: the ECS's
 # per-type ids (componentTypeId, a function-local static of a header template) must be one
 # object across the libraries and the program, which hidden visibility would split.
+# The glyph builder (outlines -> meshes; CGAL's CDT, with GMP and MPFR). OFF: a shipping build
+# that draws only glyphs baked ahead of time (meshtext/baked_glyphs.h) and builds nothing.
+option(MESHTEXT_GLYPH_BUILDER "Build meshtext's glyph builder (needs CGAL, GMP, MPFR)" ON)
 option(MESHTEXT_SHARED "Build meshtext's libraries as shared libraries" ${BUILD_SHARED_LIBS})
 if(MESHTEXT_SHARED)
   set(MESHTEXT_LIBRARY_TYPE SHARED)
@@ -44,7 +47,9 @@ include(MeshtextShaders)
 find_package(Vulkan REQUIRED)   # headers only: the engine loads libvulkan.so.1 itself
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
-find_package(CGAL REQUIRED)     # header-only; used by modules/text/src/glyph/triangulate.cpp alone
+if(MESHTEXT_GLYPH_BUILDER)
+  find_package(CGAL REQUIRED)   # header-only; used by modules/text/src/glyph/triangulate.cpp alone
+endif()
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)        # libglm-dev: glm::glm
 find_package(glfw3 3.3 REQUIRED)  # libglfw3-dev: glfw

@@ -67,6 +67,14 @@ meshtext_test(test_hud_snapping SOURCES system/test_hud_snapping.cpp LABELS gpu)
 meshtext_test(test_diagnostics SOURCES system/test_diagnostics.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_hud SOURCES system/test_hud.cpp LABELS gpu sanitize-ci)
 meshtext_test(test_pixel_bounds SOURCES system/test_pixel_bounds.cpp LABELS gpu)
+# Baked glyph files. Linked with the validated context alone (not the test support library, its
+# oracles and benchmark paths), so that a build without the glyph builder
+# (scripts/check-no-builder.sh) builds little more than the library for it.
+add_executable(test_baked system/test_baked.cpp support/vk_test.cpp)
+target_include_directories(test_baked PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_baked PRIVATE meshtext::text GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_baked PRIVATE MESHTEXT_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
+gtest_discover_tests(test_baked DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu,sanitize-ci")
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
@@ -246,7 +254,7 @@ set_tests_properties(glyphcheck_unreadable_font glyphcheck_bad_arguments PROPERT
 # stderr, -h the same text, a bad argument the same text on stderr under the problem, exit 2.
 # meshtext-bench with no arguments prints the help too, rather than starting the full run.
 foreach(program meshtext-render meshtext-demo meshtext-hello-text meshtext-scene-labels meshtext-glyphcheck meshtext-glyphbench
-        meshtext-textbench meshtext-bench)
+        meshtext-textbench meshtext-bench meshtext-bake)
   if(NOT TARGET ${program})  # the samples are optional (MESHTEXT_BUILD_SAMPLES)
     continue()
   endif()
@@ -312,7 +320,7 @@ meshtext_test(test_malformed_fonts SOURCES glyph/test_malformed_fonts.cpp LABELS
 
 # The fuzz targets' checks on their committed regression inputs (tests/fuzz/replay.cpp), in
 # every build; the fuzzers themselves are the fuzz preset's (tests/fuzz/CMakeLists.txt).
-foreach(target font shaping svg)
+foreach(target font shaping svg baked)
   meshtext_test(test_fuzz_replay_${target} SOURCES fuzz/replay.cpp fuzz/fuzz_${target}.cpp LABELS cpu sanitize-ci)
   target_compile_definitions(test_fuzz_replay_${target} PRIVATE
     MESHTEXT_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}"

@@ -6,6 +6,11 @@ add_executable(meshtext-glyphbench glyphbench/main.cpp)
 target_link_libraries(meshtext-glyphbench PRIVATE meshtext::text)
 add_executable(meshtext-textbench textbench/main.cpp)
 target_link_libraries(meshtext-textbench PRIVATE meshtext::text)
+# Baked glyph files (meshtext/baked_glyphs.h): needs the glyph builder.
+if(MESHTEXT_GLYPH_BUILDER)
+  add_executable(meshtext-bake bake/main.cpp)
+  target_link_libraries(meshtext-bake PRIVATE meshtext::text)
+endif()
 
 # The comparison paths only the benchmark (and its capture tests) use: (b) three draws per
 # character, (d) a FreeType coverage atlas (docs/PERFORMANCE.md).

@@ -7,7 +7,6 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/glyph/pieces.cpp
   src/glyph/resolve.cpp
   src/glyph/split.cpp
-  src/glyph/triangulate.cpp
   src/glyph/mesh.cpp
   src/glyph/glyphlets.cpp
   src/glyph/embolden.cpp
@@ -32,6 +31,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/gpu/glyph_tables.cpp
   src/gpu/glyph_cache.cpp
   src/gpu/joins.cpp
+  src/gpu/baked_glyphs.cpp
   src/gpu/gpu_tables.cpp
   src/gpu/mesh_renderer.cpp
   src/gpu/indirect_renderer.cpp
@@ -45,6 +45,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/system/registry_items.cpp
   src/system/views.cpp
   src/system/pixel_bounds.cpp
+  src/system/baked.cpp
   src/system/depth.cpp
   src/system/recording.cpp
   src/system/validate.cpp
@@ -59,8 +60,17 @@ target_include_directories(meshtext_text PUBLIC
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
 target_link_libraries(meshtext_text PUBLIC meshtext::engine meshtext::harfbuzz
-  PRIVATE Freetype::Freetype CGAL::CGAL PkgConfig::FRIBIDI PkgConfig::UNIBREAK tinyxml2::tinyxml2 Threads::Threads)
+  PRIVATE Freetype::Freetype PkgConfig::FRIBIDI PkgConfig::UNIBREAK tinyxml2::tinyxml2 Threads::Threads)
 target_compile_definitions(meshtext_text PRIVATE VK_NO_PROTOTYPES)  # Vulkan through ctx.vk only
+# The glyph builder's CDT, the one user of CGAL (and through it GMP and MPFR). Without it
+# (MESHTEXT_GLYPH_BUILDER=OFF) buildGlyphMesh is an Error and only baked glyphs are drawn.
+if(MESHTEXT_GLYPH_BUILDER)
+  target_sources(meshtext_text PRIVATE src/glyph/triangulate.cpp)
+  target_link_libraries(meshtext_text PRIVATE CGAL::CGAL)
+  target_compile_definitions(meshtext_text PRIVATE MESHTEXT_GLYPH_BUILDER=1)
+else()
+  target_compile_definitions(meshtext_text PRIVATE MESHTEXT_GLYPH_BUILDER=0)
+endif()
 
 # The text pipeline: task + mesh + fragment, in both barycentric paths and both AA modes;
 # the indirect vertex path in both AA modes.

@@ -3,20 +3,21 @@
 # other, starting from the seed corpus (make_corpus.py) plus the committed regression inputs.
 # Prints one summary line per target; exits non-zero when a target found a crash, a leak, a
 # sanitizer report or a hang (the input is kept in build-fuzz/artifacts/).
-#   tests/fuzz/run.sh [SECONDS] [TARGET...]     (targets: font shaping svg)
+#   tests/fuzz/run.sh [SECONDS] [TARGET...]     (targets: font shaping svg baked)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(font shaping svg)
+[ ${#targets[@]} -gt 0 ] || targets=(font shaping svg baked)
 build=build-fuzz
 corpus=$build/corpus
 [ -d "$corpus/svg" ] || python3 tests/fuzz/make_corpus.py "$corpus"
+mkdir -p "$corpus/baked"  # seeded by the regression inputs (a valid file)
 mkdir -p "$build/artifacts" "$build/logs"
 
 # Per-input limits: a font or a string that takes longer than 10 s, or 2 GiB, is a bug.
-declare -A max_len=([font]=65536 [shaping]=4096 [svg]=16384)
+declare -A max_len=([font]=65536 [shaping]=4096 [svg]=16384 [baked]=16384)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0

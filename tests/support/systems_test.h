@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "support/system_list.h"
 #include "support/text_scene.h"
 #include "support/vk_test.h"
 
@@ -12,9 +13,7 @@ namespace meshtext::test {
 class TextSystemsTest : public VulkanTest {
  protected:
   void TearDown() override {
-    for (TextSystemPtr& s : systems)
-      if (s) destroyTextSystem(*ctx, *s);
-    systems.clear();
+    destroySystems(*ctx, systems);
     VulkanTest::TearDown();
   }
   // Null (and a test failure) when it cannot be made; `font` is its DejaVu Sans.

@@ -124,6 +124,9 @@ struct Font {
   bool variable = false;  // has variation axes (then outlines come unrounded, see font.cpp)
 };
 
+// A whole file's bytes; an Error "path: cannot open the <what> (reason)", "... is empty".
+Expected<std::vector<uint8_t>> readFileBytes(const std::string& path, const std::string& what);
+
 // Errors name the file and what failed (not found, not a font, no such face / instance).
 Expected<Font> loadFont(const std::string& path, const FontOptions& options = {});
 // The bytes are kept alive by the Font. `name` is used in error messages.
@@ -136,6 +139,21 @@ uint32_t glyphForCodepoint(const Font& font, char32_t codepoint);
 
 // The font file's bytes (kept by the Font for its whole life), e.g. for HarfBuzz.
 std::span<const uint8_t> fontBytes(const Font& font);
+
+// What tells one font from another (baked glyph files, meshtext/baked_glyphs.h): the face's
+// family and style names, the file's size and FNV-1a 64 hash of its bytes, the face index, and
+// a variable font's design coordinates (FreeType's 16.16 fixed values, one per axis; empty
+// for a static font).
+struct FontIdentity {
+  std::string family, style;
+  uint64_t fileSize = 0, fileHash = 0;
+  uint32_t faceIndex = 0;
+  std::vector<int32_t> coordinates;
+};
+FontIdentity fontIdentity(const Font& font);
+// FNV-1a, 64 bits (Fowler, Noll, Vo): the offset basis 14695981039346656037, the prime
+// 1099511628211; `hash` continues an earlier call.
+uint64_t fnv1a64(std::span<const uint8_t> bytes, uint64_t hash = 14695981039346656037ull);
 
 // The same font (face, instance) with a FreeType face of its own over the same bytes (not
 // copied; the first Font's bytes live as long as either): one per thread that builds glyphs.
@@ -199,6 +217,11 @@ struct MeshStats {
 // curve triangles (docs/DESIGN.md §1). The outline's fill rule is used; cubics are converted with
 // options.tolerance. An outline that cannot be resolved gives an Error (never a wrong mesh).
 Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& options = {}, MeshStats* stats = nullptr);
+
+// True when this build has the glyph builder (CMake option MESHTEXT_GLYPH_BUILDER, ON by
+// default). Without it buildGlyphMesh, and so every glyph, drawing shape, join variant and
+// effect ring made from outlines, is an Error: only baked glyphs (meshtext/baked_glyphs.h) draw.
+bool hasGlyphBuilder();
 
 // Area a mesh covers, by the partition (font units squared): solid triangles in full, the
 // kept part of convex curve triangles 2/3 of the triangle, of concave ones 1/3.

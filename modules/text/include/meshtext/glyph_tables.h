@@ -101,7 +101,8 @@ struct GlyphBuildError {
 // pure, so any thread may call it with a Font of its own (reopenFont). Errors name the glyph.
 Expected<GlyphletMesh> buildSlotGlyph(const Font& font, const MeshOptions& options, double darken, uint32_t id);
 // Puts a glyph built by buildSlotGlyph into the tables (its entry rewritten, state 1), or, for
-// an error, the font's .notdef in its place (state 2, reported in `errors`, may be null).
+// an error, the font's .notdef in its place (state 2, reported in `errors`, may be null;
+// without the glyph builder, hasGlyphBuilder, nothing: its entry stays empty).
 // Nothing happens to a glyph built or failed meanwhile. True when the glyph went in.
 bool installGlyph(GlyphTables& tables, FontSlot& slot, uint32_t id, const Expected<GlyphletMesh>& glyph,
                   std::vector<GlyphBuildError>* errors);

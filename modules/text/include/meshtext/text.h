@@ -2,6 +2,7 @@
 //
 //   meshtext/glyph.h         outlines, fonts, cubics to quadratics, glyph meshes, glyphlets
 //   meshtext/glyph_tables.h  the GPU glyph tables on the CPU; glyphs built on first use
+//   meshtext/baked_glyphs.h  glyphs baked into files ahead of time, loaded without building
 //   meshtext/layout.h        shaping and paragraph layout, carets, hit tests
 //   meshtext/renderer.h      glyph tables on the GPU; the one-draw text pipelines
 //   meshtext/text_system.h   Text / Label3D components and the text system
@@ -13,6 +14,7 @@
 // docs/DESIGN.md is the map: the method, the data flow, the GPU tables, the invariants.
 #pragma once
 
+#include "meshtext/baked_glyphs.h"
 #include "meshtext/glyph.h"
 #include "meshtext/glyph_tables.h"
 #include "meshtext/gpu_types.h"

@@ -262,6 +262,11 @@ void setGlyphBuildBudget(TextSystem& system, uint32_t glyphsPerFrame);  // UINT3
 Expected<uint32_t> prewarmText(TextSystem& system, FontId font, std::string_view utf8);
 // Builds every glyph of the font not built yet; returns how many were built.
 Expected<uint32_t> prewarmFont(TextSystem& system, FontId font);
+// Every glyph the system could not build (a broken outline; without the glyph builder, every
+// glyph not loaded from a baked file, meshtext/baked_glyphs.h), once per glyph and font slot
+// (a failed glyph is not tried again), in the order they failed; each message names the font
+// and the glyph. Such a glyph shows the font's .notdef, or nothing without the builder.
+std::span<const GlyphBuildError> glyphBuildErrors(const TextSystem& system);
 
 // ---- Glyph-table budget (system/glyph_eviction.cpp) ----------------------------------------
 //

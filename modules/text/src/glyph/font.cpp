@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -36,6 +37,8 @@ struct FontFace {
   // reopenFont: the face whose bytes FreeType reads (kept alive by this one); bytes is empty.
   std::shared_ptr<const FontFace> bytesOwner;
   FontOptions options;  // what it was opened with
+  // fontIdentity's hash of the bytes, made on first use (a CJK collection is ~20 MB).
+  std::optional<uint64_t> bytesHash;
   double scale = 1;     // FreeType coordinates -> font units
   FT_Int32 loadFlags = 0;
   ~FontFace() {
@@ -216,26 +219,56 @@ Expected<Font> openFace(std::shared_ptr<FontFace> f, const std::string& path, co
 
 }  // namespace
 
-Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
-  // Read the file ourselves: the bytes then serve FreeType and HarfBuzz alike (fontBytes).
+Expected<std::vector<uint8_t>> readFileBytes(const std::string& path, const std::string& what) {
   // C stdio, not a stream: a stream's read error (a directory: EISDIR) is an exception out of
   // istreambuf_iterator, and errno says why either call failed.
   std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return Error{path + ": cannot open the font file (" + std::strerror(errno) + ")"};
+  if (!file) return Error{path + ": cannot open the " + what + " (" + std::strerror(errno) + ")"};
   std::vector<uint8_t> bytes;
   uint8_t chunk[65536];
   size_t got;
   while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.insert(bytes.end(), chunk, chunk + got);
   const int readError = std::ferror(file) ? errno : 0;
   std::fclose(file);
-  if (readError) return Error{path + ": cannot read the font file (" + std::strerror(readError) + ")"};
-  if (bytes.empty()) return Error{path + ": the font file is empty"};
+  if (readError) return Error{path + ": cannot read the " + what + " (" + std::strerror(readError) + ")"};
+  if (bytes.empty()) return Error{path + ": the " + what + " is empty"};
+  return bytes;
+}
+
+Expected<Font> loadFont(const std::string& path, const FontOptions& options) {
+  // Read the file ourselves: the bytes then serve FreeType and HarfBuzz alike (fontBytes).
+  Expected<std::vector<uint8_t>> bytes = readFileBytes(path, "font file");
+  if (!bytes) return Error{bytes.error()};
   auto f = std::make_shared<FontFace>();
-  f->bytes = std::move(bytes);
+  f->bytes = std::move(*bytes);
   return openFace(std::move(f), "", options, path);
 }
 
 std::span<const uint8_t> fontBytes(const Font& font) { return faceBytes(*font.face); }
+
+uint64_t fnv1a64(std::span<const uint8_t> bytes, uint64_t hash) {
+  for (uint8_t b : bytes) hash = (hash ^ b) * 1099511628211ull;
+  return hash;
+}
+
+FontIdentity fontIdentity(const Font& font) {
+  FontFace& f = *font.face;
+  FontIdentity id;
+  id.family = f.face->family_name ? f.face->family_name : "";
+  id.style = f.face->style_name ? f.face->style_name : "";
+  const std::span<const uint8_t> bytes = faceBytes(f);
+  id.fileSize = bytes.size();
+  if (!f.bytesHash) f.bytesHash = fnv1a64(bytes);
+  id.fileHash = *f.bytesHash;
+  id.faceIndex = f.options.faceIndex;
+  FT_MM_Var* mm = nullptr;
+  if (!FT_HAS_MULTIPLE_MASTERS(f.face) || FT_Get_MM_Var(f.face, &mm)) return id;
+  std::vector<FT_Fixed> coords(mm->num_axis);
+  if (!FT_Get_Var_Design_Coordinates(f.face, mm->num_axis, coords.data()))
+    for (FT_Fixed c : coords) id.coordinates.push_back(int32_t(c));
+  FT_Done_MM_Var(f.library, mm);
+  return id;
+}
 
 Expected<Font> reopenFont(const Font& font) {
   assert(font.face && "reopenFont of a Font that was not loaded");

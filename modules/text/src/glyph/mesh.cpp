@@ -42,6 +42,9 @@ std::vector<BoundaryCurve> boundaryOf(const std::vector<Piece>& pieces) {
 }  // namespace
 
 Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& options, MeshStats* stats) {
+  if (!hasGlyphBuilder())
+    return Error{"not built: this meshtext has no glyph builder (MESHTEXT_GLYPH_BUILDER=OFF); bake the glyph "
+                 "(meshtext-bake) and load it with loadBakedGlyphs"};
   GlyphMesh mesh;
   bool hasCubic = false;
   double extent = 0;
@@ -127,7 +130,11 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
       region.edges.push_back({a, b});
     }
   }
+#if MESHTEXT_GLYPH_BUILDER
   Expected<SolidTriangulation> tri = triangulateSolid(region);
+#else
+  Expected<SolidTriangulation> tri = Error{"no CDT without the glyph builder"};  // not reached: checked above
+#endif
   if (!tri) return Error{tri.error()};
 
   // Shared vertices: the CDT's points (with any it added), then the convex control points.

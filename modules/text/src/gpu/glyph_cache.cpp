@@ -9,6 +9,8 @@
 
 namespace meshtext {
 
+bool hasGlyphBuilder() { return MESHTEXT_GLYPH_BUILDER != 0; }
+
 FontSlot addFont(GlyphTables& tables, Font font) {
   FontSlot slot;
   slot.base = appendFont(tables, {}, font.glyphCount, font.unitsPerEm);
@@ -54,8 +56,9 @@ bool installGlyph(GlyphTables& tables, FontSlot& slot, uint32_t id, const Expect
   }
   slot.state[id] = 2;
   if (errors) errors->push_back({id, glyph.error()});
-  if (id != 0) {
-    // The visible fallback: the font's .notdef (glyph 0) in this glyph's place.
+  if (id != 0 && hasGlyphBuilder()) {
+    // The visible fallback: the font's .notdef (glyph 0) in this glyph's place. Without the
+    // builder a glyph that is not baked draws nothing (its entry stays empty).
     if (slot.state[0] != 1 && slot.state[0] != 2)
       installGlyph(tables, slot, 0, buildSlotGlyph(slot.font, slot.options, slot.darken, 0), errors);
     setGlyphEntry(tables, slot.base + id, tables.entries[slot.base]);

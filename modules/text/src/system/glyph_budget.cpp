@@ -17,9 +17,10 @@ bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> id
     if (id >= slot.state.size()) continue;
     const uint8_t state = slot.state[id];
     if (state != kGlyphNotBuilt && state != kGlyphWaiting) continue;
+    if (installBakedGlyph(sys, slot, id)) continue;  // dropped by the table budget, back from its file
     if (b.left > 0) {
       b.left -= b.left != UINT32_MAX;  // no budget: nothing to count down
-      sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, slot, std::span(&id, 1), nullptr);
+      sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, slot, std::span(&id, 1), &sys.glyphErrors);
       continue;
     }
     all = false;
@@ -49,7 +50,7 @@ void startGlyphBudget(TextSystem& sys) {
     const WaitingGlyph w = b.waiting[next];
     if (w.slot->state[w.id] != kGlyphWaiting) continue;
     b.left -= b.left != UINT32_MAX;
-    sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, *w.slot, std::span(&w.id, 1), nullptr);
+    sys.stats.glyphsBuiltThisFrame += buildGlyphs(sys.tables, *w.slot, std::span(&w.id, 1), &sys.glyphErrors);
   }
   b.next = next;
   if (b.next == b.waiting.size()) b.waiting.clear(), b.next = 0;  // keeps its capacity

@@ -78,7 +78,7 @@ void collectWorkerGlyphs(TextSystem& sys) {
     // Built meanwhile by prewarm (the slot's own thread): the worker's copy is dropped.
     if (r.slot->state[r.id] != kGlyphWaiting) continue;
     r.slot->state[r.id] = kGlyphNotBuilt;
-    sys.stats.glyphsFromWorker += installGlyph(sys.tables, *r.slot, r.id, r.glyph, nullptr);
+    sys.stats.glyphsFromWorker += installGlyph(sys.tables, *r.slot, r.id, r.glyph, &sys.glyphErrors);
   }
   w.installing.clear();
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "effects.h"
+#include "meshtext/baked_glyphs.h"
 #include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"
@@ -320,6 +321,10 @@ struct TextSystem {
   TextStats stats;
   Darkening darkening;
   GlyphBudget glyphBudget;
+  std::vector<GlyphBuildError> glyphErrors;  // glyphBuildErrors: every glyph that failed, once
+  // Baked glyphs loaded per system font's slot (loadBakedGlyphs), kept so that a glyph the
+  // glyph-table budget dropped goes back in from here instead of being built (baked.cpp).
+  std::unordered_map<const FontSlot*, BakedGlyphs> baked;
   // The glyph-table budget (glyph_eviction.cpp): bytes (SIZE_MAX: none), and per entry the
   // frame that last drew it (kept only with a budget).
   size_t glyphTableBudget = SIZE_MAX;
@@ -361,6 +366,10 @@ void noteGlyphsDrawn(TextSystem& sys);
 // Past the budget, drops the glyphs drawn least recently (none of this frame's) down to 3/4 of
 // it; sets TextStats::glyphTableBytes, glyphsEvicted and glyphTableOverBudget.
 void enforceGlyphTableBudget(TextSystem& sys);
+
+// ---- Baked glyphs (baked.cpp) ---------------------------------------------------------------------
+// Installs glyph `id` of `slot` from the baked glyphs loaded for it; false when it has none.
+bool installBakedGlyph(TextSystem& sys, FontSlot& slot, uint32_t id);
 
 // ---- Glyph budget (glyph_budget.cpp) -----------------------------------------------------------
 // Builds the glyphs of `ids` in `slot` not built yet while this frame's budget lasts; the rest
