@@ -288,6 +288,17 @@ TEST_F(BakedDrawTest, BakedFileFromTheEnvironment) {
       << glyphBuildErrors(*sys)[0].message;
   EXPECT_NE(glyphBuildErrors(*sys)[0].message.find("MESHTEXT_GLYPH_BUILDER=OFF"), std::string::npos);
   EXPECT_EQ(inked(draw(*sys, font, "Q")), 0u) << "an unbaked glyph drew something";
+  // Vector art cannot be built: every shape empty, each named in the warnings.
+  Expected<Drawing> square = parseSvg("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 4'>"
+                                      "<rect width='4' height='4' fill='red'/></svg>",
+                                      "square.svg");
+  ASSERT_TRUE(square) << square.error();
+  std::vector<std::string> warnings;
+  const ArtId art = addSystemArt(*sys, *square, "square.svg", &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("square.svg:1: ", 0), 0u) << warnings[0];
+  EXPECT_NE(warnings[0].find("MESHTEXT_GLYPH_BUILDER=OFF"), std::string::npos) << warnings[0];
+  EXPECT_EQ(systemArt(*sys, art).glyphlets, std::vector<uint32_t>{0});
 }
 
 }  // namespace
