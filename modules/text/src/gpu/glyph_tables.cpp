@@ -37,7 +37,12 @@ void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry&
   e.firstBand = uint32_t(tables.bands.size());
   e.bandCount = n;
   e.bandScale = float(n) / (e.bounds.w - e.bounds.y);
-  auto band = [&](float y) { return uint32_t(std::clamp(int((y - e.bounds.y) * e.bandScale), 0, int(n) - 1)); };
+  // Clamped as a float: a curve far outside the bounds (a baked file's) or a glyph a hair high
+  // gives a value past int's range, or NaN (0 x inf), which go to the nearest band, or 0.
+  auto band = [&](float y) {
+    const float v = (y - e.bounds.y) * e.bandScale;
+    return !(v > 0) ? 0u : v >= float(n - 1) ? n - 1 : uint32_t(v);
+  };
   std::vector<std::vector<gpu::GpuCurve>> bands(n);
   for (const BoundaryCurve& c : g.boundary) {
     const uint32_t lo = band(std::min({c.a.y, c.b.y, c.c.y})), hi = band(std::max({c.a.y, c.b.y, c.c.y}));
