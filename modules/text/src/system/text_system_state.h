@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "effects.h"
+#include "meshtext/baked_glyphs.h"
 #include "meshtext/text_items.h"
 #include "meshtext/text_system.h"
 #include "meshtext/vector.h"
@@ -110,6 +111,13 @@ struct HudPlacement {
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
 };
 
+// What a world component or a drawing put into the frame (pixel_bounds.cpp): characters
+// [firstCharacter, characterEnd) of sys.characters, drawn by runs of the frame's run lists.
+struct DrawnRange {
+  uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it (0: never)
+  uint32_t firstCharacter = 0, characterEnd = 0;
+};
+
 // ---- State per item (item_state.cpp; meshtext/text_items.h) -----------------------------------
 //
 // What the system remembers of one item between frames, per kind of item and key.
@@ -122,6 +130,7 @@ struct ItemState {
   uint64_t problemsHash = 0;       // what it reported last (FNV-1a of its problems); 0: nothing wrong
   uint64_t sequence = 0;           // HUD creation order
   HudPlacement placement;          // Text: textBounds
+  DrawnRange drawn;                // Label3D, VectorArt, VectorArt3D: pixel bounds
 };
 
 constexpr uint32_t kNoSlot = UINT32_MAX;
@@ -343,6 +352,10 @@ struct TextSystem {
   TextStats stats;
   Darkening darkening;
   GlyphBudget glyphBudget;
+  std::vector<GlyphBuildError> glyphErrors;  // glyphBuildErrors: every glyph that failed, once
+  // Baked glyphs loaded per system font's slot (loadBakedGlyphs), kept so that a glyph the
+  // glyph-table budget dropped goes back in from here instead of being built (baked.cpp).
+  std::unordered_map<const FontSlot*, BakedGlyphs> baked;
   // The glyph-table budget (glyph_eviction.cpp): bytes (SIZE_MAX: none), and per entry the
   // frame that last drew it (kept only with a budget).
   size_t glyphTableBudget = SIZE_MAX;
@@ -386,6 +399,10 @@ void noteGlyphsDrawn(TextSystem& sys);
 // it; sets TextStats::glyphTableBytes, glyphsEvicted and glyphTableOverBudget.
 void enforceGlyphTableBudget(TextSystem& sys);
 
+// ---- Baked glyphs (baked.cpp) ---------------------------------------------------------------------
+// Installs glyph `id` of `slot` from the baked glyphs loaded for it; false when it has none.
+bool installBakedGlyph(TextSystem& sys, FontSlot& slot, uint32_t id);
+
 // ---- Glyph budget (glyph_budget.cpp) -----------------------------------------------------------
 // Builds the glyphs of `ids` in `slot` not built yet while this frame's budget lasts; the rest
 // wait (FontSlot::state kGlyphWaiting). Returns false when any was left waiting.
@@ -394,6 +411,10 @@ bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> id
 void startGlyphBudget(TextSystem& sys);
 // A frame's end: TextStats::glyphsWaiting.
 void finishGlyphBudget(TextSystem& sys);
+
+// ---- Pixel bounds (pixel_bounds.cpp) ------------------------------------------------------------
+// Records that the item in `slot` of `component`'s table drew sys.characters from `first` on.
+void noteDrawn(TextSystem& sys, TextComponent component, uint32_t slot, size_t firstCharacter);
 
 // ---- Views (views.cpp) --------------------------------------------------------------------------
 // True when the label is drawn in one of the views after the first.
