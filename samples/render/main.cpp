@@ -6,7 +6,7 @@
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--renderer auto|mesh|indirect]
 //                   [--aa auto|shading|mask|analytic]
 //                   [--compositing srgb|linear] [--darken on|off] [--barycentrics auto|on|off] [--frames N] [--stats]
-//                   [--compare-freetype] [--outline WIDTH_PX[:RRGGBBAA]] [--shadow DX,DY[:RRGGBBAA]]
+//                   [--compare-freetype] [--outline WIDTH_PX[:RRGGBBAA]] [--shadow DX,DY[,BLUR][:RRGGBBAA]]
 //                   [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
@@ -61,6 +61,7 @@ struct Args {
   float outlinePx = 0, outlineColor[4] = {1, 1, 1, 1};
   bool shadow = false;
   float shadowPx[2] = {0, 0}, shadowColor[4] = {0, 0, 0, 0.5f};
+  float shadowBlurPx = 0;  // CSS text-shadow's blur radius (2 sigma)
 };
 
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
@@ -119,8 +120,11 @@ constexpr const char* kUsage =
     "  --outline WIDTH_PX[:RRGGBBAA]\n"
     "                              an outline WIDTH_PX wide (every edge of the glyphs moved out by it, in steps\n"
     "                              of 1/256 em, at most 1/4 em) under the text, in the colour (default ffffffff)\n"
-    "  --shadow DX,DY[:RRGGBBAA]   a hard shadow of the text (and its outline) moved by DX, DY px (y down),\n"
-    "                              under it, in the colour (default 00000080)\n"
+    "  --shadow DX,DY[,BLUR][:RRGGBBAA]\n"
+    "                              a shadow of the text (and its outline) moved by DX, DY px (y down), under\n"
+    "                              it, in the colour (default 00000080); BLUR: CSS text-shadow's blur radius\n"
+    "                              in px, a Gaussian of standard deviation BLUR / 2, at most 64 (default 0,\n"
+    "                              hard); a blurred shadow draws with --aa analytic (auto takes it)\n"
     "                              --outline and --shadow draw through the text system (one draw); --font\n"
     "                              only, --path mesh, not with --svg, --darken or --compare-freetype\n"
     "  --validation                the Vulkan validation layer on\n"
@@ -165,11 +169,17 @@ void parseOutline(Args& a, const std::string& v) {
 void parseShadow(Args& a, const std::string& v) {
   const std::string offset = splitColor("--shadow", v, a.shadowColor);
   const size_t comma = offset.find(',');
-  if (comma == std::string::npos) usage("--shadow wants DX,DY[:RRGGBBAA], got '" + v + "'");
-  if (offset.find(',', comma + 1) != std::string::npos)
-    usage("--shadow wants DX,DY[:RRGGBBAA] (no blur radius: soft shadows are not drawn), got '" + v + "'");
+  if (comma == std::string::npos) usage("--shadow wants DX,DY[,BLUR][:RRGGBBAA], got '" + v + "'");
+  const size_t blur = offset.find(',', comma + 1);
+  if (blur != std::string::npos && offset.find(',', blur + 1) != std::string::npos)
+    usage("--shadow wants DX,DY[,BLUR][:RRGGBBAA] (at most three numbers), got '" + v + "'");
   a.shadowPx[0] = parseFloat("--shadow", offset.substr(0, comma));
-  a.shadowPx[1] = parseFloat("--shadow", offset.substr(comma + 1));
+  a.shadowPx[1] = parseFloat("--shadow", offset.substr(comma + 1, blur - comma - 1));
+  if (blur != std::string::npos) {
+    a.shadowBlurPx = parseFloat("--shadow", offset.substr(blur + 1));
+    if (!(a.shadowBlurPx >= 0 && a.shadowBlurPx <= kMaxShadowBlurPx))
+      usage("--shadow wants a blur radius within [0, 64] px, got '" + offset.substr(blur + 1) + "'");
+  }
   a.shadow = true;
 }
 
@@ -252,6 +262,8 @@ Args parse(int argc, char** argv) {
   if ((a.outlinePx > 0 || a.shadow) &&
       (a.font.empty() || !a.svg.empty() || a.vertexPath || a.darken || a.compareFreetype))
     usage("--outline and --shadow want --font, --path mesh, and no --svg, --darken or --compare-freetype");
+  if (a.shadowBlurPx > 0 && a.aa != "auto" && a.aa != "analytic")
+    usage("--shadow with a blur radius draws with --aa analytic (or auto), not --aa " + a.aa);
   if (a.outlinePx > 0 && a.outlinePx / a.size > kEffectMaxGrowthEm)
     usage("--outline is at most 1/4 em (" + std::to_string(a.size * kEffectMaxGrowthEm) + " px at --size)");
   if (a.markup && (a.outlinePx > 0 || a.shadow))
@@ -280,7 +292,7 @@ int renderWithEffects(const Args& args) {
     destroyContext(c);
     return code;
   };
-  const float margin = 16 + args.outlinePx;
+  const float margin = 16 + args.outlinePx + 2.25f * args.shadowBlurPx;  // a blur reaches 4.5 sigma
   TextItem t;
   t.sizePx = float(args.size);
   std::copy(args.color, args.color + 4, t.color);
@@ -293,6 +305,7 @@ int renderWithEffects(const Args& args) {
     t.effects.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
     t.effects.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
     std::copy(args.shadowColor, args.shadowColor + 4, t.effects.shadowColor);
+    t.effects.shadowBlurPx = args.shadowBlurPx;
   }
   RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa),
                       args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
@@ -352,7 +365,8 @@ TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTa
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.compositing = args.compositing;
-  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
+  // A blurred shadow is drawn by analytic coverage only (meshtext/text_effects.h).
+  pd.antiAliasing = args.aa == "auto"       ? (args.shadowBlurPx > 0 ? AntiAliasing::Analytic : AntiAliasing::Auto)
                     : args.aa == "mask"     ? AntiAliasing::SampleMask
                     : args.aa == "analytic" ? AntiAliasing::Analytic
                                             : AntiAliasing::SampleShading;

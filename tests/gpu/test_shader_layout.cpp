@@ -66,7 +66,7 @@ TEST(ShaderLayout, MeshShaderTablesMatchTheSharedHeader) {
                  {"flags", offsetof(gpu::GpuRun, flags)},
                  {"depth", offsetof(gpu::GpuRun, depth)},
                  {"pad0", offsetof(gpu::GpuRun, pad0)},
-                 {"pad1", offsetof(gpu::GpuRun, pad1)}});
+                 {"blurSigma", offsetof(gpu::GpuRun, blurSigma)}});
   expectStride(j, "GlyphletRef", sizeof(gpu::GpuGlyphlet));
   expectStride(j, "RunRef", sizeof(gpu::GpuRun));
 }

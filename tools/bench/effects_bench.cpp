@@ -8,10 +8,12 @@
 //   ring     the same outline under a translucent fill (alpha 0.8): rings, grown minus fill
 //   shadow   a hard shadow moved by (1/16, 1/16) em
 //   both     shadow and outline
+//   softR    the shadow blurred, CSS blur radius R px (soft2, soft8): analytic pipelines only
 // Per effect and N: the median GPU time of the text draw (timestamps around it), the median CPU
 // time of prepareText, runs and glyphlets launched, and the ratio to none.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -50,9 +52,10 @@ void makeItems(const std::string& effect, uint64_t n, float sizePx, uint32_t hei
       t.effects.outlineColor[0] = 1;
     }
     if (effect == "ring") t.color[3] = 0.8f;
-    if (effect == "shadow" || effect == "both") {
+    if (effect == "shadow" || effect == "both" || softBlurPx(effect) >= 0) {
       t.effects.shadowColor[3] = 0.6f;
       t.effects.shadowOffsetEm[0] = t.effects.shadowOffsetEm[1] = 1.0f / 16;
+      t.effects.shadowBlurPx = std::max(0.0f, softBlurPx(effect));
     }
     items.push_back(t);
   }
@@ -96,6 +99,13 @@ EffectResult measure(Context& ctx, TextSystem& sys, RenderTarget& target, const 
 }
 
 }  // namespace
+
+float softBlurPx(const std::string& effect) {
+  if (effect.size() < 5 || effect.compare(0, 4, "soft") != 0) return -1;
+  char* end = nullptr;
+  const float r = std::strtof(effect.c_str() + 4, &end);
+  return *end == 0 && r >= 0 && r <= kMaxShadowBlurPx ? r : -1;
+}
 
 int effectsBench(Context& ctx, const EffectsBenchOptions& o) {
   RenderTargetDesc rd{o.width, o.height, VkSampleCountFlagBits(o.msaa), VK_FORMAT_R8G8B8A8_UNORM};

@@ -11,7 +11,7 @@
 namespace meshtext {
 
 struct EffectsBenchOptions {
-  std::vector<std::string> effects;  // none, outline, ring, shadow, both
+  std::vector<std::string> effects;  // none, outline, ring, shadow, both, softR
   std::vector<uint64_t> n;           // characters per frame
   std::string font;
   float sizePx = 16;
@@ -21,5 +21,7 @@ struct EffectsBenchOptions {
 };
 // Prints a table on stdout (progress on stderr); 1 on a font or target error.
 int effectsBench(Context& ctx, const EffectsBenchOptions& options);
+// The blur radius (px) of effect "softR", -1 for any other name or a radius outside [0, 64].
+float softBlurPx(const std::string& effect);
 
 }  // namespace meshtext

@@ -82,7 +82,7 @@ constexpr const char* kUsage =
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
     "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
-    "       [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both]\n"
+    "       [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas; (e) the text pipeline by --renderer (the text system's choice\n"
@@ -136,7 +136,8 @@ constexpr const char* kUsage =
     "                            N characters as HUD Text of 64 characters a line at the first of --sizes\n"
     "                            (--n, --frames, --warmup, --msaa, --aa, --font, --width/--height apply); E of\n"
     "                            none (plain), outline (1/16 em, opaque fill), ring (the same, fill at alpha 0.8),\n"
-    "                            shadow (hard, (1/16, 1/16) em), both (shadow and outline); GPU ms of the draw,\n"
+    "                            shadow (hard, (1/16, 1/16) em), both (shadow and outline), softR (the shadow\n"
+    "                            blurred, CSS blur radius R px, e.g. soft4; analytic --aa only); GPU ms of the draw,\n"
     "                            CPU ms of prepareText and the ratio to none\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
@@ -258,8 +259,9 @@ Args parse(int argc, char** argv) {
       for (size_t start = 0; start <= v.size();) {
         const size_t comma = std::min(v.find(',', start), v.size());
         const std::string e = v.substr(start, comma - start);
-        if (e != "none" && e != "outline" && e != "ring" && e != "shadow" && e != "both")
-          usage("--effects wants none, outline, ring, shadow or both, got '" + e + "'");
+        if (e != "none" && e != "outline" && e != "ring" && e != "shadow" && e != "both" && softBlurPx(e) < 0)
+          usage("--effects wants none, outline, ring, shadow, both or softR (R a blur radius in [0, 64] px), got '" +
+                e + "'");
         a.effects.push_back(e);
         start = comma + 1;
       }

@@ -92,15 +92,66 @@ float curveCoverage(vec2 a, vec2 c, vec2 b) {
   return sum;
 }
 
+// ---- Blurred coverage (soft shadows): the Gaussian-weighted area of the fill, in the pixel
+// frame (pixels, centre at 0). The pixel's own box filter convolved with the Gaussian of sigma
+// s is taken as the Gaussian of sigma sqrt(s^2 + 1/12) (the same variance; the box adds no
+// more than 1e-3 of the edge's contrast beyond it at s >= 1/2). The Gaussian is separable:
+//   ∫∫ inside(x, y) g(x) g(y) dx dy = ∫ g(y) Σ_crossings dir · Φ(x_c(y)) dy,
+// since along a row the fill-on-the-left boundary crossing at x_c going up (dir +1) puts the
+// fill left of x_c (Green's theorem again, clamp(x + 1/2) replaced by the normal CDF Φ). The
+// y integral is the mean over kBlurRows rows at the normal quantiles (k + 1/2) / kBlurRows
+// (each row the same share of g's mass), the x integral exact at each crossing: each row costs
+// one root and one Φ per curve it crosses, and a horizontal edge is placed to 1/32 of g's mass.
+const uint kBlurRows = 16u;
+const float kBlurRowZ[16] = float[](-1.8627319, -1.3180109, -1.0099902, -0.7764218, -0.5791322, -0.4022501,
+                                    -0.2372021, -0.0784124, 0.0784124, 0.2372021, 0.4022501, 0.5791322,
+                                    0.7764218, 1.0099902, 1.3180109, 1.8627319);
+
+// The standard normal CDF; erfc by Abramowitz & Stegun 7.1.26 (absolute error below 1.5e-7).
+float normalCdf(float x) {
+  float z = abs(x) * 0.70710678;
+  float t = 1.0 / (1.0 + 0.3275911 * z);
+  float tail = 0.5 * t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) *
+               exp(-z * z);
+  return x >= 0.0 ? 1.0 - tail : tail;
+}
+
+// The first row at or above y (in sigmas): rows k with z_k < y are those with
+// (k + 1/2) / kBlurRows < Φ(y).
+uint blurRowAt(float y) { return uint(clamp(ceil(float(kBlurRows) * normalCdf(y) - 0.5), 0.0, float(kBlurRows))); }
+
+// A piece monotone in y, in sigmas: its rows' crossings, each its direction times Φ(x).
+// Rows [k0, k1) are those with lo <= z_k < hi, so a row through a shared end point is counted
+// by one of the two pieces that meet there (or by both, cancelling, at a y extremum).
+float blurMonotone(vec2 a, vec2 c, vec2 b) {
+  float dir = b.y > a.y ? 1.0 : -1.0;
+  uint k0 = blurRowAt(min(a.y, b.y)), k1 = blurRowAt(max(a.y, b.y));
+  if (k0 >= k1) return 0.0;
+  if (min(a.x, min(c.x, b.x)) >= 4.5) return dir * float(k1 - k0);  // wholly right: Φ = 1
+  float sum = 0.0;
+  for (uint k = k0; k < k1; ++k) sum += normalCdf(quadAt(a, c, b, monotoneRoot(a.y, c.y, b.y, kBlurRowZ[k])).x);
+  return dir * sum;
+}
+
+// One curve's blurred contribution times kBlurRows (in sigmas): cut at its y extremum.
+float blurCurve(vec2 a, vec2 c, vec2 b) {
+  if (max(a.x, max(b.x, c.x)) <= -4.5) return 0.0;  // wholly left: Φ < 4e-6
+  float ty = extremum(a.y, c.y, b.y);
+  if (ty >= 1.0) return blurMonotone(a, c, b);
+  vec2 m = quadAt(a, c, b, ty);
+  return blurMonotone(a, pieceControl(a, c, b, 0.0, ty), m) + blurMonotone(m, pieceControl(a, c, b, ty, 1.0), b);
+}
+
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
-// position's change per pixel in x and y, by the glyph of entry e.
+// position's change per pixel in x and y, by the glyph of entry e; blurred by a Gaussian of
+// `sigma` pixels where sigma > 0 (the fill's Gaussian-weighted area, above).
 //
 // The row integral may look right or left: clamp(x + 1/2) = 1 - clamp(1/2 - x), and over the
 // closed boundary the clamped changes of y sum to 0, so the area is also minus the sum of the
 // mirrored curves' contributions. A pixel in the right half of the glyph looks right, one in
 // the left half left: the band lists (each stored in both orders) end at the first curve
 // wholly behind it, so a pixel reads about the curves between it and the nearer side.
-float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
+float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
   if (e.bandCount == 0u) return 0.0;
   float det = dpx.x * dpy.y - dpx.y * dpy.x;
   if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
@@ -114,7 +165,10 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
   if (mirror) Ji = mat2(-Ji[0][0], Ji[0][1], -Ji[1][0], Ji[1][1]);  // q.x negated
   // The local y range the pixel's row reaches the way it looks: the footprint, swept along
   // the ray until it leaves the glyph's bounds.
-  float rx = 0.5 * (abs(dpx.x) + abs(dpy.x)), ry = 0.5 * (abs(dpx.y) + abs(dpy.y));
+  // A blurred pixel reads as far as its Gaussian reaches; its frame is then in sigmas.
+  float reach = 0.5 + blurReachPx(sigma);
+  if (sigma > 0.0) Ji *= inversesqrt(sigma * sigma + 1.0 / 12.0);
+  float rx = reach * (abs(dpx.x) + abs(dpy.x)), ry = reach * (abs(dpx.y) + abs(dpy.y));
   float y0 = p.y - ry, y1 = p.y + ry;
   if (ray.y != 0.0) {
     float t = ray.x > 0.0 ? (bounds.z - (p.x - rx)) / ray.x : ray.x < 0.0 ? ((p.x + rx) - bounds.x) / -ray.x : 1e30;
@@ -143,9 +197,11 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy) {
       float ahead = lookRight ? max(c.a.x, max(c.b.x, c.c.x)) : -min(c.a.x, min(c.b.x, c.c.x));
       if (alongX && ahead <= behind) break;
       if (max(c.firstBand, first) != band) continue;  // read in an earlier band of this pixel
-      sum += curveCoverage(Ji * (c.a - p), Ji * (c.c - p), Ji * (c.b - p));
+      vec2 qa = Ji * (c.a - p), qc = Ji * (c.c - p), qb = Ji * (c.b - p);
+      sum += sigma > 0.0 ? blurCurve(qa, qc, qb) : curveCoverage(qa, qc, qb);
     }
   }
+  if (sigma > 0.0) sum /= float(kBlurRows);
   // The orientation's sign (det), negated once more where the frame is mirrored.
   return clamp((det < 0.0) != mirror ? -sum : sum, 0.0, 1.0);
 }

@@ -13,9 +13,10 @@ layout(constant_id = 0) const uint kSamples = 1u;
 // How far a corner of the quad moves out (glyph-local units, per axis) so that the quad holds
 // every pixel whose box the glyph reaches: at 1 sample the pixel's centre (half the local
 // extent of a pixel's box at that corner, from the inverse Jacobian of pixel position by local
-// position), with MSAA all its samples (the whole extent); 20% more for the Jacobian's change
-// across the quad under perspective; at most `size`.
-vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size) {
+// position), with MSAA all its samples (the whole extent), a blurred run's glyph `blurPx`
+// pixels more (blurReachPx); 20% more for the Jacobian's change across the quad under
+// perspective; at most `size` times 1 + blurPx.
+vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size, float blurPx) {
   vec4 c = transform * vec4(place.xy + local * place.z, 0.0, 1.0);
   if (c.w <= 0.0) return vec2(0.0);  // behind the eye: the rasterizer clips the quad there
   vec4 dx = transform[0] * place.z, dy = transform[1] * place.z;
@@ -23,13 +24,16 @@ vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size) {
   vec2 jx = h * (dx.xy * c.w - c.xy * dx.w), jy = h * (dy.xy * c.w - c.xy * dy.w);  // pixels per local unit
   float det = abs(jx.x * jy.y - jx.y * jy.x);
   // The inverse's columns are (jy.y, -jx.y) / det and (-jy.x, jx.x) / det: local per pixel.
-  vec2 reach = (kSamples == 1u ? 0.6 : 1.2) * (abs(vec2(jy.y, jx.y)) + abs(vec2(jy.x, jx.x)));
+  float px = (kSamples == 1u ? 0.5 : 1.0) + blurPx;
+  vec2 reach = 1.2 * px * (abs(vec2(jy.y, jx.y)) + abs(vec2(jy.x, jx.x)));
+  size *= 1.0 + blurPx;
   return all(lessThan(reach, vec2(det * size))) ? reach / det : vec2(size);
 }
 
 // Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
 // glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds
-// their coverage to this glyph's (text_analytic.frag.glsl).
+// their coverage to this glyph's (text_analytic.frag.glsl). None for a blurred run, whose
+// fragments look for their neighbours themselves (MT_BLUR_NEIGHBOURS).
 // Without a depth attachment nothing stops the later glyph's quad from adding the same sum
 // again, so each glyph then carries only its own coverage (specialization constant 5, false:
 // touching glyphs blend as 1 - (1 - a)(1 - b), as they do in most renderers).
@@ -38,8 +42,9 @@ layout(constant_id = 5) const bool kSumNeighbours = true;
 uint reachingNeighbours(uint index, GpuCharacter c, GpuGlyphEntry e) {
   if (!kSumNeighbours) return 0u;
   GpuRun run = RunRef(pc.runs).r[c.run];
+  if (run.blurSigma > 0.0) return 0u;
   vec2 reach = 2.0 * pixelReach(run.transform, vec4(c.pen, e.invUnitsPerEm, 0.0), e.bounds.xy,
-                                max(e.bounds.z - e.bounds.x, e.bounds.w - e.bounds.y)) * e.invUnitsPerEm;
+                                max(e.bounds.z - e.bounds.x, e.bounds.w - e.bounds.y), 0.0) * e.invUnitsPerEm;
   vec4 box = vec4(c.pen, c.pen) + e.bounds * e.invUnitsPerEm + vec4(-reach, reach);  // run space, em
   uint mask = 0u;
   for (uint j = 1u; j <= MT_ANALYTIC_NEIGHBOURS && index + j < pc.characterCount; ++j) {

@@ -108,6 +108,9 @@ void main() {
     itemRun[k] = c.run;
     bool clipped = (RunRef(pc.runs).r[c.run].flags & MT_RUN_CLIP) != 0u;
     itemWord[k] = (clipped ? MT_PRIM_CLIP : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
+#ifdef MT_ANALYTIC
+    if (RunRef(pc.runs).r[c.run].blurSigma > 0.0) itemWord[k] |= MT_PRIM_BLUR;
+#endif
     itemPlacement[k] = vec4(c.pen, e.invUnitsPerEm, 0.0);
   }
   barrier();
@@ -134,7 +137,7 @@ void main() {
     GpuRun run = runs.r[itemRun[k]];
     vec2 side = vec2((i & 1u) != 0u ? 1.0 : -1.0, (i & 2u) != 0u ? 1.0 : -1.0);
     vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-    local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y));
+    local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
     vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;

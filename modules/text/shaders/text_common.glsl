@@ -31,8 +31,14 @@ struct TextPayload {
   uint segmentMask[MT_TASK_WORKGROUP_SIZE];
 };
 
+// How far a blurred run's glyph reaches beyond its outline, pixels: 4.5 of the Gaussian's
+// sigma widened by the pixel's box (analytic_coverage.glsl), where the normal CDF is
+// within 4e-6 of 0 and 1; 0 for a sharp run.
+float blurReachPx(float sigma) { return sigma > 0.0 ? 4.5 * sqrt(sigma * sigma + 1.0 / 12.0) : 0.0; }
+
 // True when the glyph's bounds, placed by the run, lie wholly outside one plane of the view
-// volume (x, y in [-w, w]) or of the run's clip rectangle. Homogeneous half-space tests, so
+// volume (x, y in [-w, w]) or of the run's clip rectangle, both widened by a blurred run's
+// reach. Homogeneous half-space tests, so
 // correct under perspective as long as the bounds are tested as a convex quad.
 bool culled(GpuCharacter c, GpuGlyphEntry e, GpuRun run) {
   vec4 b = e.bounds * e.invUnitsPerEm;
@@ -48,6 +54,9 @@ bool culled(GpuCharacter c, GpuGlyphEntry e, GpuRun run) {
     x0 = vec4(max(-1.0, ndc.x)); y0 = vec4(max(-1.0, ndc.y));
     x1 = vec4(min(1.0, ndc.z));  y1 = vec4(min(1.0, ndc.w));
   }
+  // A blurred glyph reaches its reach beyond its bounds, in pixels on screen.
+  vec2 m = 2.0 * blurReachPx(run.blurSigma) / pc.viewport;
+  x0 -= m.x, x1 += m.x, y0 -= m.y, y1 += m.y;
   vec4 px = vec4(p[0].x, p[1].x, p[2].x, p[3].x), py = vec4(p[0].y, p[1].y, p[2].y, p[3].y);
   vec4 pw = vec4(p[0].w, p[1].w, p[2].w, p[3].w);
   return all(lessThan(px - x0 * pw, vec4(0.0))) || all(greaterThan(px - x1 * pw, vec4(0.0))) ||

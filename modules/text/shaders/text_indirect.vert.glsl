@@ -54,7 +54,8 @@ void main() {
   vec4 b = e.bounds, place = vec4(c.pen, e.invUnitsPerEm, 0.0);
   vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
   vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-  local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y));
+  local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+  if (run.blurSigma > 0.0) outWord |= MT_PRIM_BLUR;
   outLocal = local;
   outCharacter = index | ((vertex / 6u) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
 #else

@@ -37,6 +37,8 @@
 // triangle type, bit 2 set when the run has a clip rectangle (the fragment shader reads it
 // from the run table), bits 3-31 the run index.
 #define MT_PRIM_CLIP 4u
+// Analytic anti-aliasing only (where bits 0-1 are 0): the run is blurred (GpuRun::blurSigma).
+#define MT_PRIM_BLUR 1u
 #define MT_PRIM_RUN_SHIFT 3
 #define MT_MAX_RUNS (1u << (32 - MT_PRIM_RUN_SHIFT))
 
@@ -47,6 +49,9 @@
 #define MT_ANALYTIC_NEIGHBOURS 4u
 #define MT_ANALYTIC_NEIGHBOUR_SHIFT 28
 #define MT_ANALYTIC_MAX_CHARACTERS (1u << MT_ANALYTIC_NEIGHBOUR_SHIFT)
+// A blurred run's fragment finds the characters that reach it itself: the next
+// MT_BLUR_NEIGHBOURS characters of its run (its footprint spans more than 4).
+#define MT_BLUR_NEIGHBOURS 16u
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -125,7 +130,9 @@ MT_STRUCT(GpuRun) {
   uint flags;      // MT_RUN_* bits
   float depth;     // NDC depth of the whole run (its slice; strict LESS: first write wins)
   uint pad0;
-  uint pad1;
+  // A soft shadow's blur: the Gaussian's sigma in framebuffer pixels (CSS blur radius / 2),
+  // drawn by analytic coverage (analytic_coverage.glsl); 0: the run's glyphs are sharp.
+  float blurSigma;
 };
 #define MT_RUN_WORLD 1u                 // a world label (else HUD); informational for the shaders
 #define MT_RUN_DEPTH_FROM_TRANSFORM 2u  // depth from the transform, not the constant slice

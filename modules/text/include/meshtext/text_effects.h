@@ -8,8 +8,9 @@
 //
 // Lengths are in em of the component's size (pixels per em for Text and constant-size labels,
 // metres per em otherwise), so an effect scales with the text and works under perspective.
-// A component with outline, shadow or faux bold is drawn without stem darkening. Not drawn:
-// soft (blurred) shadows; colour (COLR) glyphs show their base glyph's outline.
+// A shadow's blur is in pixels on screen (CSS text-shadow's blur radius), also for world labels.
+// A component with outline, shadow or faux bold is drawn without stem darkening. Colour (COLR)
+// glyphs show their base glyph's outline.
 #pragma once
 
 #include <cmath>
@@ -39,6 +40,11 @@ struct TextEffects {
   // shadowColor[3] = 0: none.
   float shadowOffsetEm[2] = {0.05f, 0.05f};
   float shadowColor[4] = {0, 0, 0, 0};  // sRGB, straight alpha
+  // Soft shadow: CSS text-shadow's blur radius, pixels on screen (under perspective too): the
+  // shadow's coverage is that of the hard shadow convolved with a Gaussian of standard
+  // deviation shadowBlurPx / 2. 0: hard-edged. At most kMaxShadowBlurPx. Blurred shadows are
+  // drawn by analytic coverage: pipelines with AntiAliasing::Analytic (at any sample count).
+  float shadowBlurPx = 0;
   // Faux bold: the glyphs grown by this strength on every side (the fill of a family without
   // a bold face), advances unchanged. 0: none.
   float boldEm = 0;
@@ -46,6 +52,9 @@ struct TextEffects {
   // degrees; advances and line positions unchanged, the ink leans right for slant > 0. 0: none.
   float slant = 0;
 };
+
+// The largest shadow blur radius, px (a blurred glyph's pixels grow with its square).
+constexpr float kMaxShadowBlurPx = 64;
 
 inline bool hasOutline(const TextEffects& fx) { return effectSteps(fx.outlineEm) > 0; }
 inline bool hasShadow(const TextEffects& fx) { return fx.shadowColor[3] > 0; }

@@ -29,7 +29,8 @@
 // docs/PERFORMANCE.md ("Text effects").
 //
 // The shadow is a run of the same glyphs (the grown ones when outlined) moved by its offset in
-// the run transform; slant is a shear in every run's transform.
+// the run transform, its blur in the run (GpuRun::blurSigma, drawn by the analytic fragment
+// shader); slant is a shear in every run's transform.
 #include <algorithm>
 #include <cstring>
 
@@ -278,7 +279,10 @@ gpu::GpuRun effectRun(const gpu::GpuRun& fill, const TextEffects& fx, EffectPass
   m = m * local;
   std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
   if (pass == EffectPass::Outline) run.color = premultipliedColor(fx.outlineColor, fade, linear);
-  if (pass == EffectPass::Shadow) run.color = premultipliedColor(fx.shadowColor, fade, linear);
+  if (pass == EffectPass::Shadow) {
+    run.color = premultipliedColor(fx.shadowColor, fade, linear);
+    run.blurSigma = fx.shadowBlurPx / 2;  // CSS: the blur radius is twice the standard deviation
+  }
   return run;
 }
 
