@@ -82,7 +82,8 @@ constexpr const char* kUsage =
     "                              &lt; &gt; &amp;: meshtext/rich_text.h), drawn through the text system with --font\n"
     "                              as a family (a variable font's wght axis for <b>, ital or slnt for <i>); bad\n"
     "                              markup is listed with its byte offset, drawn as text, and exits 3; with\n"
-    "                              --font, --size, --width/--height, --msaa, --color, --aa, --compositing, --stats\n"
+    "                              --font, --size, --width/--height, --msaa, --color, --aa, --compositing, --stats,\n"
+    "                              --outline, --shadow (drawn on every span)\n"
     "  --svg FILE                  an SVG drawing fitted to the canvas by its viewport (xMidYMid meet), drawn\n"
     "                              under the text; --path mesh only; unsupported features are listed and skipped\n"
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
@@ -126,7 +127,8 @@ constexpr const char* kUsage =
     "                              in px, a Gaussian of standard deviation BLUR / 2, at most 64 (default 0,\n"
     "                              hard); a blurred shadow draws with --aa analytic (auto takes it)\n"
     "                              --outline and --shadow draw through the text system (one draw); --font\n"
-    "                              only, --path mesh, not with --svg, --darken or --compare-freetype\n"
+    "                              only, --path mesh, not with --svg, --darken or --compare-freetype; with\n"
+    "                              --markup too\n"
     "  --validation                the Vulkan validation layer on\n"
     "  -o OUT.png                  the PNG to write (required)\n"
     "  -h, --help                  print this help and exit\n"
@@ -266,8 +268,6 @@ Args parse(int argc, char** argv) {
     usage("--shadow with a blur radius draws with --aa analytic (or auto), not --aa " + a.aa);
   if (a.outlinePx > 0 && a.outlinePx / a.size > kEffectMaxGrowthEm)
     usage("--outline is at most 1/4 em (" + std::to_string(a.size * kEffectMaxGrowthEm) + " px at --size)");
-  if (a.markup && (a.outlinePx > 0 || a.shadow))
-    usage("--markup does not take --outline or --shadow: effects are not drawn on rich text yet");
   return a;
 }
 
@@ -282,6 +282,24 @@ auto openContext(const Args& args) {
   return ctx;
 }
 
+// The effects of --outline / --shadow in em of the text's size, and where the text starts so
+// that the margin fits the outline and the shadow's blur (4.5 sigma); the margin, the canvas
+// wider and taller by the shadow's offset.
+float effectsOf(const Args& args, TextEffects& fx, float originPx[2]) {
+  const float margin = 16 + args.outlinePx + 2.25f * args.shadowBlurPx;
+  originPx[0] = margin + std::max(0.0f, -args.shadowPx[0]);
+  originPx[1] = margin + std::max(0.0f, -args.shadowPx[1]);
+  fx.outlineEm = float(args.outlinePx / args.size);
+  std::copy(args.outlineColor, args.outlineColor + 4, fx.outlineColor);
+  if (args.shadow) {
+    fx.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
+    fx.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
+    std::copy(args.shadowColor, args.shadowColor + 4, fx.shadowColor);
+    fx.shadowBlurPx = args.shadowBlurPx;
+  }
+  return margin;
+}
+
 // --outline / --shadow: the text as a TextItem with its effects, drawn by a text system in one
 // draw on white; the canvas fits the text, the outline and the shadow plus 16 px margins.
 int renderWithEffects(const Args& args) {
@@ -292,21 +310,11 @@ int renderWithEffects(const Args& args) {
     destroyContext(c);
     return code;
   };
-  const float margin = 16 + args.outlinePx + 2.25f * args.shadowBlurPx;  // a blur reaches 4.5 sigma
   TextItem t;
   t.sizePx = float(args.size);
   std::copy(args.color, args.color + 4, t.color);
   t.utf8 = args.text;
-  t.positionPx[0] = margin + std::max(0.0f, -args.shadowPx[0]);
-  t.positionPx[1] = margin + std::max(0.0f, -args.shadowPx[1]);
-  t.effects.outlineEm = float(args.outlinePx / args.size);
-  std::copy(args.outlineColor, args.outlineColor + 4, t.effects.outlineColor);
-  if (args.shadow) {
-    t.effects.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
-    t.effects.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
-    std::copy(args.shadowColor, args.shadowColor + 4, t.effects.shadowColor);
-    t.effects.shadowBlurPx = args.shadowBlurPx;
-  }
+  const float margin = effectsOf(args, t.effects, t.positionPx);
   RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa),
                       args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
   Expected<TextSystemPtr> sys = createTextSystem(c, pipelineDesc(args, c, rd));
@@ -389,6 +397,8 @@ int main(int argc, char** argv) {
     m.compositing = args.compositing;
     m.stats = args.stats;
     m.validation = args.validation;
+    m.marginPx = effectsOf(args, m.effects, m.originPx) +
+                 std::max(std::abs(args.shadowPx[0]), std::abs(args.shadowPx[1])) / 2;
     return renderMarkup(m);
   }
   if (args.outlinePx > 0 || args.shadow) return renderWithEffects(args);

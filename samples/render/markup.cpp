@@ -67,11 +67,13 @@ int renderMarkup(const MarkupRender& args) {
   item.spans = text.spans;
   item.font = family->regular;
   item.sizePx = float(args.size);
-  item.positionPx[0] = item.positionPx[1] = 16;
+  item.positionPx[0] = args.originPx[0], item.positionPx[1] = args.originPx[1];
+  item.effects = args.effects;
   std::copy(args.color, args.color + 4, item.color);
   const TextLayout& layout = measureRichText(system, item, item.utf8, item.spans);
-  const uint32_t width = args.width ? args.width : uint32_t(std::ceil(32 + layout.width * args.size));
-  const uint32_t height = args.height ? args.height : uint32_t(std::ceil(32 + layout.height * args.size));
+  const uint32_t width = args.width ? args.width : uint32_t(std::ceil(2 * args.marginPx + layout.width * args.size));
+  const uint32_t height =
+      args.height ? args.height : uint32_t(std::ceil(2 * args.marginPx + layout.height * args.size));
 
   auto target = createRenderTarget(c, RenderTargetDesc{width, height, pd.samples, format, pd.depthFormat});
   if (!target) return fail(target.error());

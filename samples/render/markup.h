@@ -5,6 +5,7 @@
 #include <string>
 
 #include "meshtext/renderer.h"
+#include "meshtext/text_effects.h"
 
 namespace meshtext {
 
@@ -17,6 +18,10 @@ struct MarkupRender {
   AntiAliasing antiAliasing = AntiAliasing::Auto;
   Compositing compositing = Compositing::Srgb;
   bool stats = false, validation = false;
+  // --outline / --shadow: the text's effects, drawn on every span; the margin around the text
+  // (px) and where the text starts in it, both fitting the outline and the shadow.
+  TextEffects effects;
+  float marginPx = 16, originPx[2] = {16, 16};
 };
 // 0 done, 1 a device, font or PNG error, 3 bad markup, bad spans or invalid UTF-8 (the image is
 // still written, the bad markup drawn as text).

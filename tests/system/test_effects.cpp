@@ -632,5 +632,149 @@ TEST_F(EffectsTest, BadValuesAreReported) {
   }
 }
 
+// ---- Rich text ---------------------------------------------------------------------------------
+//
+// Spans of several colours, sizes and fonts, a faux bold span and a faux italic one, against
+// FreeType: each glyph of the rich layout (measureRichText) at its pen, its size and in its
+// span's font, emboldened by FT_Outline_EmboldenXY in em of its own size (so that the outline
+// is as wide on every span) and sheared (x += slant y about its baseline) for faux italic.
+
+// `o` sheared about y = 0: x += slant * y for every point (an affine map: exact for curves).
+Outline sheared(const Outline& o, double slant) {
+  Outline r = o;
+  for (Contour& c : r.contours)
+    for (Segment& seg : c.segments)
+      for (Vec2& p : seg.p) p.x += slant * p.y;
+  return r;
+}
+
+class RichEffectsTest : public EffectsTest {
+ protected:
+  void makeRich(AntiAliasing aa, VkSampleCountFlagBits samples) {
+    make(aa, samples);
+    Expected<FontId> f = addSystemFont(*sys, fonts::kDejaVuSerif);
+    ASSERT_TRUE(f) << f.error();
+    serif = *f;
+  }
+  // "Ham" plain, "burg" yellow at 1.25 x, "efo" magenta in the serif, "ns" faux bold, "tiv"
+  // faux italic (every colour's red 1, so the red channel is the coverage of all of it).
+  TextItem richItem(const float color[4]) {
+    TextItem t = item(color);
+    spans.assign(4, TextSpan{});
+    spans[0] = {.begin = 3, .end = 7, .sizeScale = 1.25f, .hasColor = true, .color = {1, 1, 0, color[3]}};
+    spans[1] = {.begin = 7, .end = 10, .font = serif, .hasColor = true, .color = {1, 0, 1, color[3]}};
+    spans[2] = {.begin = 10, .end = 12, .fauxBold = true};
+    spans[3] = {.begin = 12, .end = 15, .fauxItalic = true};
+    t.spans = spans;
+    return t;
+  }
+  // FreeType's coverage of the rich layout of `t`, each glyph grown by `growthEm` (em of the
+  // item's size) besides its span's faux bold, moved by (dxEm, dyEm) of the item's size.
+  CoverageImage richReference(const TextItem& t, double growthEm, double dxEm = 0, double dyEm = 0) {
+    const TextLayout& layout = measureRichText(*sys, t, t.utf8, t.spans);
+    const gpu::GpuRun& fill = frameRuns(*sys).back();
+    const double ox = (fill.transform.m[12] + 1) * kW / 2, oy = (fill.transform.m[13] + 1) * kH / 2;
+    std::vector<Outline> outlines(layout.glyphs.size());
+    std::vector<OutlinePlacement> placed;
+    for (size_t i = 0; i < layout.glyphs.size(); ++i) {
+      const GlyphPlacement& g = layout.glyphs[i];
+      EXPECT_EQ(g.font, 0u);  // no fallback glyphs in this string
+      const TextSpan* span = g.span < t.spans.size() ? &t.spans[g.span] : nullptr;
+      FreetypeFont& face = g.chain == 1 ? ftSerif : ft;
+      const double upem = face.unitsPerEm();
+      const uint32_t steps = effectSteps((t.effects.boldEm + (span && span->fauxBold ? kFauxBoldEm : 0)) / g.scale) +
+                             effectSteps(growthEm / g.scale);
+      const double strength = 2 * steps * kEffectStepEm * upem;
+      Pair pair;
+      if (!freetypePair(face, g.glyphId, strength, pair)) continue;
+      outlines[i] = steps ? moved(pair.after, -strength / 2, -strength / 2) : pair.before;
+      if (span && span->fauxItalic) {
+        if (steps) outlines[i] = sheared(outlines[i], kFauxItalicSlant);
+        else if (!freetypeSheared(face, g.glyphId, kFauxItalicSlant, outlines[i])) continue;
+      }
+      placed.push_back({&outlines[i], glyphPlacement(kSize * g.scale / upem, ox + kSize * (g.x + dxEm),
+                                                     oy - kSize * (g.y - dyEm))});
+    }
+    Expected<CoverageImage> cov = areaCoverage(placed, kW, kH);
+    EXPECT_TRUE(cov) << cov.error();
+    return cov ? *cov : CoverageImage{};
+  }
+  FontId serif;
+  std::vector<TextSpan> spans;
+  FreetypeFont ftSerif{fonts::kDejaVuSerif};
+};
+
+// The span flags drawn: the faux bold span's glyphs grown by kFauxBoldEm (FreeType's
+// emboldening), the faux italic span's sheared about the baseline (FT_Outline_Transform), the
+// other spans as they are; one run per span.
+TEST_F(RichEffectsTest, FauxBoldAndItalicSpansMatchFreetype) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    const TextItem t = richItem(kWhite);
+    const auto img = draw(t);
+    EXPECT_EQ(frameRuns(*sys).size(), 5u);
+    const std::string name = std::string("rich_faux_") + m.name;
+    expectWithin(compare(channel(img, 0), richReference(t, 0), name), m, name);
+    EXPECT_TRUE(textDiagnostics(*sys).empty());
+  }
+}
+
+// An outline on rich text: every span's glyphs grown by the same width in pixels (on top of a
+// faux bold span's growth), the union of all of them in the red channel.
+TEST_F(RichEffectsTest, OutlineMatchesFreetypeEmbolden) {
+  for (const Mode& m : kModes) {
+    const std::string name = std::string("rich_outline_") + m.name;
+    makeRich(m.aa, m.samples);
+    TextItem t = richItem(kWhite);
+    t.effects.outlineEm = 1.0f / 16;
+    std::fill(t.effects.outlineColor, t.effects.outlineColor + 4, 1.0f);  // white: red 1, as the fills'
+    const auto img = draw(t);
+    EXPECT_EQ(frameRuns(*sys).size(), 10u);  // outline and fill of each span's run
+    expectWithin(compare(channel(img, 0), richReference(t, 1.0 / 16), name), m, name);
+  }
+}
+
+// A hard shadow on rich text: every span's shadow at the same offset (em of the item's size),
+// the fill over it: green the fill alone, red the fill over the shadow.
+TEST_F(RichEffectsTest, HardShadowIsTheTextAtItsOffset) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    TextItem t = richItem(kWhite);
+    spans[1].color[1] = 1;  // green in every span: the fill's coverage
+    const float red[4] = {1, 0, 0, 1};
+    std::copy(red, red + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.075f;
+    const auto img = draw(t);
+    EXPECT_EQ(frameRuns(*sys).size(), 10u);
+    const CoverageImage fill = richReference(t, 0), shadow = richReference(t, 0, 0.1, 0.075);
+    CoverageImage over = fill;
+    for (size_t i = 0; i < over.coverage.size(); ++i)
+      over.coverage[i] = fill.coverage[i] + (1 - fill.coverage[i]) * shadow.coverage[i];
+    const std::string name = std::string("rich_shadow_") + m.name;
+    expectWithin(compare(channel(img, 1), fill, name + "_fill"), m, name + " fill");
+    expectWithin(compare(channel(img, 0), over, name + "_over"), m, name + " over");
+  }
+}
+
+// A soft shadow on rich text with a transparent fill: the Gaussian (sigma = blur / 2) of the
+// exact coverage of every span's glyphs at the offset.
+TEST_F(RichEffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
+  const float clear[4] = {1, 1, 1, 0};
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    makeRich(AntiAliasing::Analytic, samples);
+    TextItem t = richItem(clear);
+    std::copy(kWhite, kWhite + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.1f;
+    t.effects.shadowBlurPx = 4;
+    const auto ours = channel(draw(t), 0);
+    const std::vector<double> ref = gaussianBlur(richReference(t, 0, 0.1, 0.1), 2);
+    const std::string name = "rich_soft_" + std::to_string(samples) + "x";
+    const SoftError e = softError(ours, ref, kW, kH, name);
+    ASSERT_GT(e.pixels, 1000u) << name;
+    EXPECT_LE(e.mean, 0.02) << name;
+    EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+  }
+}
+
 }  // namespace
 }  // namespace meshtext::test

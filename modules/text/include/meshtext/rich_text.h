@@ -60,9 +60,10 @@ struct TextSpan {
   ArtId icon;
   float iconEm = 1;
   // Bold or italic was asked for (markup's <b>, <i>) but the font family has no such face: the
-  // glyphs are drawn with the family's regular face. Text effects (meshtext/text_effects.h)
-  // draw these as faux bold (emboldened outlines) and faux slant (a shear in the run transform);
-  // without them the span draws upright and regular.
+  // glyphs are drawn with the family's regular face, faux bold (its glyphs grown by
+  // kFauxBoldEm on every side, meshtext/text_effects.h) and faux italic (a shear of
+  // kFauxItalicSlant in the span's run transform, each glyph about its own baseline), added
+  // to the component's own TextEffects::boldEm and slant.
   bool fauxBold = false, fauxItalic = false;
 };
 

@@ -53,6 +53,13 @@ struct TextEffects {
   float slant = 0;
 };
 
+// Rich text spans asking for a bold or italic face the family lacks (TextSpan::fauxBold,
+// fauxItalic; markup's <b>, <i>) are drawn with their glyphs grown by kFauxBoldEm on every side
+// (FreeType's FT_GlyphSlot_Embolden strength, em / 24 in all) and sheared by kFauxItalicSlant
+// (about 12 degrees, as FT_GlyphSlot_Oblique), added to the component's own boldEm and slant.
+constexpr float kFauxBoldEm = 1.0f / 48;
+constexpr float kFauxItalicSlant = 0.2126f;
+
 // The largest shadow blur radius, px (a blurred glyph's pixels grow with its square).
 constexpr float kMaxShadowBlurPx = 64;
 

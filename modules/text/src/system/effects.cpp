@@ -54,12 +54,14 @@ FontSlot& grownSlot(TextSystem& sys, uint32_t font, uint32_t steps) {
   return it->second;
 }
 
-// The system font of the layout's font chain (its font, then the fallbacks) that holds
-// global glyph index `global`, and the glyph's id in it.
-bool chainFont(const TextSystem& sys, const CachedLayout& cl, uint32_t global, uint32_t& font, uint32_t& id) {
-  const SystemFont& main = *sys.fonts[cl.font.index];
+// The system font of the glyph's font chain (the layout's font, or for rich text its span's
+// chain; then their fallbacks) that holds global glyph index `global`, and the glyph's id in it.
+bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlacement& g, uint32_t global,
+               uint32_t& font, uint32_t& id) {
+  const uint32_t first = cl.rich && g.chain < cl.chainFonts.size() ? cl.chainFonts[g.chain] : cl.font.index;
+  const SystemFont& main = *sys.fonts[first];
   for (size_t k = 0; k <= main.fallbacks.size(); ++k) {
-    const uint32_t f = k == 0 ? cl.font.index : main.fallbacks[k - 1].index;
+    const uint32_t f = k == 0 ? first : main.fallbacks[k - 1].index;
     if (k > 0 && (!main.fallbacks[k - 1].valid() || f >= sys.fonts.size())) continue;
     const FontSlot& s = sys.fonts[f]->slot;
     if (global >= s.base && global - s.base < s.state.size()) {
@@ -69,6 +71,10 @@ bool chainFont(const TextSystem& sys, const CachedLayout& cl, uint32_t global, u
   }
   return false;
 }
+
+// A glyph's pen in its run's space: layout em over the glyph's scale (1 but in rich text,
+// whose runs are in em of their own size, span_runs.cpp).
+gpu::vec2 penOf(const GlyphPlacement& g) { return {float(g.x / g.scale), float(g.y / g.scale)}; }
 
 bool settled(uint8_t state) { return state != kGlyphNotBuilt && state != kGlyphWaiting; }
 
@@ -83,13 +89,13 @@ void grownCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t first, ui
     const GlyphPlacement& g = cl.layout.glyphs[i];
     uint32_t global = cl.globalGlyphs[i], font = 0, id = 0;
     bool ok = true;
-    if (chainFont(sys, cl, global, font, id)) {
+    if (chainFont(sys, cl, g, global, font, id)) {
       FontSlot& slot = steps ? grownSlot(sys, font, steps) : sys.fonts[font]->slot;
       if (steps) requestGlyphs(sys, slot, std::span(&id, 1));
       global = slot.base + id;
       ok = settled(slot.state[id]);
     }
-    out.push_back({{float(g.x), float(g.y)}, global, 0});
+    out.push_back({penOf(g), global, 0});
     ready.push_back(ok);
   }
 }
@@ -198,7 +204,7 @@ uint64_t appendCachedCharacters(TextSystem& sys, const CachedLayout& cl, const E
   for (size_t b = 0; b * key.count < e.glyphs.size(); ++b)
     for (uint32_t i = 0; i < key.count; ++i) {
       const GlyphPlacement& g = cl.layout.glyphs[key.first + i];
-      sys.characters.push_back({{float(g.x), float(g.y)}, e.glyphs[b * key.count + i], firstRun + uint32_t(b)});
+      sys.characters.push_back({penOf(g), e.glyphs[b * key.count + i], firstRun + uint32_t(b)});
     }
   return e.glyphlets;
 }

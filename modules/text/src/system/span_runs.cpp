@@ -1,7 +1,8 @@
 // Rich text in the text system (meshtext/rich_text.h, docs/DESIGN.md §2 "Rich text"): an item's
 // spans and paragraph style -> one layoutRichParagraphs per (string, font, wrap, alignment,
-// spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour or
-// size along the layout (glyphs of a run in run space em of their own size: pen / scale), one per
+// spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour,
+// size, faux bold or faux italic along the layout (glyphs of a run in run space em of their own
+// size: pen / scale; with text effects its shadow, outline and fill runs, effects.cpp), one per
 // shape of an inline icon, one per decoration rectangle (a unit square glyph scaled by the run).
 // Every run of an item shares its placement (HUD pixels or the label's world plane) and its depth
 // slice, each run a step nearer than the one before within it (RichRun::layer): an icon's shapes
@@ -199,6 +200,55 @@ void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, uin
   }
 }
 
+// Glyphs of one run (one scale, colour, faux bold and faux italic), from `first` on.
+struct GlyphSegment {
+  bool open = false;
+  uint32_t first = 0;
+  double scale = 1;
+  const float* color = nullptr;  // the span's, else the item's
+  float alpha = 1;               // the fill's alpha
+  bool fauxBold = false, fauxItalic = false;
+};
+
+// The segment [seg.first, end) as its runs: the fill run, or with effects (the item's, or the
+// span's faux bold) the shadow, outline and fill runs of appendEffectCharacters. Lengths in em of
+// the item's size are in em of the run's size over its scale: an outline is as wide at every
+// size. Slanted runs' pens lean each glyph about its own baseline (effects.cpp, slantPens).
+void appendGlyphSegment(TextSystem& sys, const CachedLayout& cl, const GlyphSegment& seg, uint32_t end,
+                        const TextEffects& fx, uint32_t firstRun, std::vector<RichRun>& out) {
+  RichRun base;
+  base.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(seg.scale), float(seg.scale), 1.0f));
+  base.hasColor = seg.color != nullptr;
+  if (seg.color) std::copy(seg.color, seg.color + 4, base.color);
+  base.slant = fx.slant + (seg.fauxItalic ? kFauxItalicSlant : 0.0f);
+  TextEffects runFx = fx;
+  runFx.outlineEm = float(fx.outlineEm / seg.scale);
+  runFx.boldEm = float((fx.boldEm + (seg.fauxBold ? kFauxBoldEm : 0.0f)) / seg.scale);
+  const size_t start = sys.characters.size();
+  const uint32_t count = end - seg.first;
+  if (!needsEffectPath(runFx)) {
+    for (uint32_t i = seg.first; i < end; ++i) {
+      const GlyphPlacement& g = cl.layout.glyphs[i];
+      sys.characters.push_back({{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i],
+                                firstRun + uint32_t(out.size())});
+    }
+    joinRunCharacters(sys, start);
+    out.push_back(base);
+  } else {
+    const RunStyle style = runStyle(runFx, seg.alpha);
+    appendEffectCharacters(sys, cl, seg.first, count, style, firstRun + uint32_t(out.size()));
+    for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline, EffectPass::Fill}) {
+      if ((pass == EffectPass::Shadow && !style.shadow) || (pass == EffectPass::Outline && !style.outlineSteps))
+        continue;
+      out.push_back(base);
+      out.back().pass = pass;
+    }
+  }
+  if (base.slant != 0)
+    for (size_t i = start; i < sys.characters.size(); ++i)
+      sys.characters[i].pen.x -= base.slant * sys.characters[i].pen.y;
+}
+
 }  // namespace
 
 bool RichInput::plain() const { return spans.empty() && sameParagraph(paragraph, ParagraphStyle{}); }
@@ -260,37 +310,34 @@ void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_v
   }
 }
 
-uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, std::vector<RichRun>& out) {
+uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, float itemAlpha, float fade,
+                        std::vector<RichRun>& out) {
   out.clear();
   const uint32_t firstRun = uint32_t(sys.runs.size());
   const size_t firstCharacter = sys.characters.size();
-  size_t runStart = firstCharacter;
-  bool glyphRun = false;  // the last run holds glyphs (not an icon's shape)
-  double scale = 0;
-  const float* color = nullptr;
+  GlyphSegment seg;
   const auto& glyphs = cl.layout.glyphs;
+  auto flush = [&](size_t end) {
+    if (seg.open) appendGlyphSegment(sys, cl, seg, uint32_t(end), fx, firstRun, out);
+    seg.open = false;
+  };
   for (size_t i = 0; i < glyphs.size(); ++i) {
     const GlyphPlacement& g = glyphs[i];
     const TextSpan* s = g.span < cl.spans.size() ? &cl.spans[g.span].span : nullptr;
     const float* c = s && s->hasColor ? s->color : nullptr;
     if (g.icon) {
+      flush(i);
       if (s && s->icon.valid()) appendIcon(sys, g, *s, firstRun, out);
-      glyphRun = false;
       continue;
     }
-    if (!glyphRun || g.scale != scale || (c != color && (!c || !color || !std::equal(c, c + 4, color)))) {
-      joinRunCharacters(sys, runStart);
-      runStart = sys.characters.size();
-      RichRun& r = out.emplace_back();
-      r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(g.scale), float(g.scale), 1.0f));
-      r.hasColor = c != nullptr;
-      if (c) std::copy(c, c + 4, r.color);
-      glyphRun = true, scale = g.scale, color = c;
+    const bool bold = s && s->fauxBold, italic = s && s->fauxItalic;
+    if (!seg.open || g.scale != seg.scale || bold != seg.fauxBold || italic != seg.fauxItalic ||
+        (c != seg.color && (!c || !seg.color || !std::equal(c, c + 4, seg.color)))) {
+      flush(i);
+      seg = {true, uint32_t(i), g.scale, c, c ? c[3] * fade : itemAlpha, bold, italic};
     }
-    sys.characters.push_back(
-        {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size() - 1)});
   }
-  joinRunCharacters(sys, runStart);
+  flush(glyphs.size());
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
   for (const DecorationRect& d : cl.decorations) {
     const uint32_t square = decorationGlyph(sys);
@@ -315,8 +362,18 @@ void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4
   std::memcpy(&m[0][0], run.transform.m, sizeof(run.transform.m));
   m = m * rich.local;
   std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
-  run.color = premultipliedColor(rich.hasColor ? rich.color : itemColor, alphaScale, linear);
+  if (rich.pass == EffectPass::Fill)
+    run.color = premultipliedColor(rich.hasColor ? rich.color : itemColor, alphaScale, linear);
   run.depth -= layerStep * float(rich.layer);  // steps are towards the near plane as stored (DepthSlices)
+}
+
+gpu::GpuRun richPassRun(const TextSystem& sys, const gpu::GpuRun& base, const RichRun& rich, const TextEffects& fx,
+                        const float itemColor[4], float fade, float layerStep, float fartherStep) {
+  TextEffects runFx = fx;
+  runFx.slant = rich.slant;  // glyph runs: the item's slant and the span's faux italic; else none
+  gpu::GpuRun run = passRun(base, runFx, rich.pass, fade, sys.linearColor, fartherStep);
+  applyRichRun(run, rich, itemColor, fade, sys.linearColor, layerStep);
+  return run;
 }
 
 float richLayerStep(const std::vector<RichRun>& runs, float step) {

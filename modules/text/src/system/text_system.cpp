@@ -470,17 +470,21 @@ void gatherWorld(TextSystem& sys, const TextFrameItems& items, const TextView& v
 // label's run turned by its RichRun; pose null: culled in this view.
 void emitRichLabel(TextSystem& sys, const LabelItem& label, uint32_t index, const CachedLayout& cl,
                    const LabelPose* pose, const ViewBasis& vb, double ax, double ay) {
-  sys.stats.glyphlets += appendRichRuns(sys, cl, sys.richRuns);
   const gpu::GpuRun base = pose ? labelRun(sys, label, *pose, vb, ax, ay) : culledRun();
-  const float step = richLayerStep(sys.richRuns, sys.depth.nearer(sys.depth.bias));
+  const float fade = pose ? pose->fade : 1.0f;
+  sys.stats.glyphlets += appendRichRuns(sys, cl, label.effects, base.color.w, fade, sys.richRuns);
+  // Effect passes a quarter of the bias apart (as plain labels'), the layers of each within it.
+  const float bias = effectRuns(label.effects) ? sys.depth.bias / 4 : sys.depth.bias;
+  const float step = richLayerStep(sys.richRuns, sys.depth.nearer(bias));
   for (const RichRun& r : sys.richRuns) {
     if (sys.views.size() > 1) {
-      sys.labelSources.push_back({uint32_t(sys.runs.size()), index, ax, ay, uint32_t(sys.labelRich.size()), step});
+      sys.labelSources.push_back(
+          {uint32_t(sys.runs.size()), index, ax, ay, uint32_t(sys.labelRich.size()), step, r.pass});
       sys.labelRich.push_back(r);
     }
-    gpu::GpuRun run = base;
-    if (pose) applyRichRun(run, r, label.color, pose->fade, sys.linearColor, step);
-    sys.runs.push_back(run);
+    sys.runs.push_back(pose ? richPassRun(sys, base, r, label.effects, label.color, fade, step,
+                                          sys.depth.nearer(sys.depth.bias / 4))
+                            : base);
   }
 }
 
@@ -624,13 +628,10 @@ void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> charac
 // snapBaseline rounds the origin only: the first baseline lies on a whole row.
 void emitRichHudText(TextSystem& sys, const TextItem& text, const CachedLayout& cl, const gpu::GpuRun& base,
                      float sliceStep) {
-  sys.stats.glyphlets += appendRichRuns(sys, cl, sys.richRuns);
+  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, sys.richRuns);
   const float step = richLayerStep(sys.richRuns, sliceStep);
-  for (const RichRun& r : sys.richRuns) {
-    gpu::GpuRun run = base;
-    applyRichRun(run, r, text.color, 1.0f, sys.linearColor, step);
-    sys.runs.push_back(run);
-  }
+  for (const RichRun& r : sys.richRuns)
+    sys.runs.push_back(richPassRun(sys, base, r, text.effects, text.color, 1.0f, step, sliceStep));
 }
 
 // One HUD text as a run at `depth` (its slice).
@@ -656,7 +657,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
                            slices.depth(slice + effectRuns(text.effects)));
   run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
   clipRun(run, text.clipPx);
-  if (cl.rich) return emitRichHudText(sys, text, cl, run, slices.step());  // effects: not on rich text yet
+  if (cl.rich) return emitRichHudText(sys, text, cl, run, slices.step());
   const size_t firstCharacter = sys.characters.size();
   sys.stats.glyphlets += appendComponentRuns(sys, cl, text.effects, run, 1.0f, text.sizePx, slices.step());
   const size_t n = cl.layout.glyphs.size();  // each run of the component: n characters

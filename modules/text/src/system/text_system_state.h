@@ -39,6 +39,10 @@ struct RichRun {
   float color[4] = {1, 1, 1, 1};
   bool hasColor = false;
   uint32_t layer = 0;  // its place among the item's runs: drawn that many layer steps nearer
+  // Text effects: which pass of the item's effects this run is (its colour and, for the
+  // shadow, its offset from the item's effects; its depth slice that many passes farther).
+  EffectPass pass = EffectPass::Fill;
+  float slant = 0;  // its shear (TextEffects::slant): glyph runs of a slanted item or faux italic span
 };
 
 // What an item gives besides its string and font: spans and paragraph style (span_runs.cpp).
@@ -386,12 +390,21 @@ void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_v
 void appendRichKey(std::string& key, const RichInput& input);
 bool sameRichInput(const CachedLayout& layout, const RichInput& input);
 // Appends a rich layout's characters, runs numbered from sys.runs.size() in the order of
-// `out` (replaced); the caller pushes one GpuRun per RichRun. Returns the glyphlets launched.
-uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, std::vector<RichRun>& out);
+// `out` (replaced); the caller pushes one GpuRun per RichRun. With effects `fx` every glyph
+// run becomes its shadow, outline and fill runs (effects.cpp), lengths in em of the item's
+// size; `itemAlpha` is the fill alpha of glyphs without a span colour, `fade` scales span
+// colours' alpha (a translucent fill gets ring outlines). Returns the glyphlets launched.
+uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha,
+                        float fade, std::vector<RichRun>& out);
 // A run of the item (its placement) turned into one of its rich runs: its local transform, its
-// colour (else the item's), times alphaScale (a label's fade), its layer's depth.
+// colour (else the item's; an effect pass keeps the effect's colour), times alphaScale (a
+// label's fade), its layer's depth.
 void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4], float alphaScale, bool linear,
                   float layerStep);
+// The item's run `base` (placement, item colour, the fill's depth) as rich run `rich`: its
+// effect pass (passRun, `fartherStep` per pass), then applyRichRun.
+gpu::GpuRun richPassRun(const TextSystem& sys, const gpu::GpuRun& base, const RichRun& rich, const TextEffects& fx,
+                        const float itemColor[4], float fade, float layerStep, float fartherStep);
 // The depth step between layers of `runs` within `step` (the item's depth slice or bias).
 float richLayerStep(const std::vector<RichRun>& runs, float step);
 // The spans' problems as the item's (field "spans").

@@ -81,11 +81,11 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
         runs[source.run] = culledRun();
         continue;
       }
-      runs[source.run] =
-          labelPassRun(sys, label, source.pass, pose.fade, labelRun(sys, label, pose, vb, source.ax, source.ay));
-      if (source.rich != UINT32_MAX)
-        applyRichRun(runs[source.run], sys.labelRich[source.rich], label.color, pose.fade, sys.linearColor,
-                     source.layerStep);
+      const gpu::GpuRun base = labelRun(sys, label, pose, vb, source.ax, source.ay);
+      runs[source.run] = source.rich == UINT32_MAX
+                             ? labelPassRun(sys, label, source.pass, pose.fade, base)
+                             : richPassRun(sys, base, sys.labelRich[source.rich], label.effects, label.color,
+                                           pose.fade, source.layerStep, sys.depth.nearer(sys.depth.bias / 4));
     }
     for (const ArtSource& source : sys.artSources)
       placeWorldArt(sys.depth, vb.viewProj * source.model, std::span(runs).subspan(source.firstRun, source.runCount));
