@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -139,6 +140,38 @@ class EffectsTest : public VulkanTest {
           return true;
         },
         dxEm, dyEm, sizePx);
+  }
+  // A label of `text` at `world`'s origin with a black outline 1/20 em wide and a red shadow.
+  LabelItem effectLabel(const char* text, const glm::mat4& world) const {
+    LabelItem label;
+    label.key = 1;
+    label.font = font;
+    label.utf8 = text;
+    label.world = &world;
+    label.effects.outlineEm = 1.0f / 20;
+    label.effects.shadowColor[0] = label.effects.shadowColor[3] = 1;
+    return label;
+  }
+  // `label` prepared in two views through the same camera: `runs` runs in each, the later
+  // view's placed again (views.cpp) as the first's, colour, depth and transform.
+  void prepareInTwoViews(const LabelItem& label, size_t runs) {
+    TextView views[2];
+    for (TextView& v : views) {
+      v.width = 320, v.height = 200;
+      v.cameraPosition = {0.0f, -3.0f, 1.0f};
+      v.view = glm::lookAt(v.cameraPosition, glm::vec3(0, 0, 0.5f), glm::vec3(0, 0, 1));
+      v.projection = glm::perspective(glm::radians(45.0f), 1.6f, 0.1f, 50.0f);
+    }
+    prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, std::span<const TextView>(views));
+    const auto first = frameRuns(*sys, 0), second = frameRuns(*sys, 1);
+    ASSERT_EQ(first.size(), runs);
+    ASSERT_EQ(second.size(), runs);
+    for (size_t r = 0; r < runs; ++r) {
+      for (int k = 0; k < 16; ++k)
+        EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
+      EXPECT_EQ(second[r].depth, first[r].depth) << r;
+      EXPECT_EQ(std::memcmp(&second[r].color, &first[r].color, sizeof(gpu::vec4)), 0) << r;
+    }
   }
   TextSystemPtr sys;
   FontId font;
@@ -525,31 +558,11 @@ TEST_F(EffectsTest, OutlinedLabelUnderPerspective) {
 TEST_F(EffectsTest, LabelEffectRunsInLaterViews) {
   make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
   const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
-  LabelItem label;
-  label.key = 1;
-  label.font = font;
-  label.utf8 = "Both";
-  label.world = &world;
-  label.effects.outlineEm = 1.0f / 20;
-  label.effects.shadowColor[0] = label.effects.shadowColor[3] = 1;
+  LabelItem label = effectLabel("Both", world);
   label.effects.slant = 0.1f;
-  TextView views[2];
-  for (TextView& v : views) {
-    v.width = 320, v.height = 200;
-    v.cameraPosition = {0.0f, -3.0f, 1.0f};
-    v.view = glm::lookAt(v.cameraPosition, glm::vec3(0, 0, 0.5f), glm::vec3(0, 0, 1));
-    v.projection = glm::perspective(glm::radians(45.0f), 1.6f, 0.1f, 50.0f);
-  }
-  prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, std::span<const TextView>(views));
-  const auto first = frameRuns(*sys, 0), second = frameRuns(*sys, 1);
+  prepareInTwoViews(label, 3);
+  const auto first = frameRuns(*sys, 0);
   ASSERT_EQ(first.size(), 3u);
-  ASSERT_EQ(second.size(), 3u);
-  for (size_t r = 0; r < 3; ++r) {
-    for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
-    EXPECT_EQ(second[r].depth, first[r].depth) << r;
-    EXPECT_EQ(second[r].color.x, first[r].color.x) << r;
-    EXPECT_EQ(second[r].color.w, first[r].color.w) << r;
-  }
   EXPECT_LT(first[1].depth, first[0].depth);  // shadow, outline, fill: each nearer
   EXPECT_LT(first[2].depth, first[1].depth);
   EXPECT_EQ(first[0].color.x, 1.0f);  // the shadow's red
@@ -774,6 +787,32 @@ TEST_F(RichEffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
     EXPECT_LE(e.mean, 0.02) << name;
     EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
   }
+}
+
+// A rich label with shadow and outline in two views: every span's run draws its shadow, outline
+// and fill passes (the effect colours, not the span's), each pass of every span farther than the
+// next pass of any span, and a later view places every run again as the first did.
+TEST_F(RichEffectsTest, RichLabelEffectRunsInLaterViews) {
+  makeRich(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
+  const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
+  LabelItem label = effectLabel("two colours", world);
+  const TextSpan labelSpans[] = {{.begin = 0, .end = 3, .hasColor = true, .color = {0, 1, 0, 1}},
+                                 {.begin = 4, .end = 11, .sizeScale = 1.5f, .fauxItalic = true}};
+  label.spans = labelSpans;
+  prepareInTwoViews(label, 9);  // "two", " ", "colours": shadow, outline, fill each
+  const auto first = frameRuns(*sys, 0);
+  ASSERT_EQ(first.size(), 9u);
+  for (size_t a = 0; a < 3; ++a) {
+    EXPECT_EQ(first[3 * a].color.x, 1.0f) << a;      // the shadow's red
+    EXPECT_EQ(first[3 * a + 1].color.y, 0.0f) << a;  // the outline's black
+    for (size_t b = 0; b < 3; ++b) {
+      EXPECT_LT(first[3 * b + 1].depth, first[3 * a].depth) << a << " " << b;
+      EXPECT_LT(first[3 * b + 2].depth, first[3 * a + 1].depth) << a << " " << b;
+    }
+  }
+  EXPECT_EQ(first[2].color.y, 1.0f);  // the first span's green fill
+  EXPECT_EQ(first[2].color.x, 0.0f);
+  EXPECT_TRUE(textDiagnostics(*sys).empty());
 }
 
 }  // namespace
