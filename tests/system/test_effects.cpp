@@ -815,5 +815,36 @@ TEST_F(RichEffectsTest, RichLabelEffectRunsInLaterViews) {
   EXPECT_TRUE(textDiagnostics(*sys).empty());
 }
 
+// A translucent outline on translucent rich text (every colour at 50%, runs of two colours,
+// sizes and fonts apart by a space): each run's outline is its rings, so no pixel gets more than
+// half of what the opaque outlined text gets there (a grown glyph under its fill: 75% inside).
+TEST_F(RichEffectsTest, TranslucentOutlineBlendsOnce) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    std::vector<uint8_t> img[2];
+    for (int translucent = 0; translucent < 2; ++translucent) {
+      const float a = translucent ? 0.5f : 1.0f, white[4] = {1, 1, 1, a};
+      TextItem t = item(white);
+      t.utf8 = "Ham burg efon";
+      spans = {{.begin = 4, .end = 8, .sizeScale = 1.25f, .hasColor = true, .color = {1, 1, 0, a}},
+               {.begin = 9, .end = 13, .font = serif, .hasColor = true, .color = {1, 0, 1, a}}};
+      t.spans = spans;
+      t.effects.outlineEm = 1.0f / 16;
+      std::fill(t.effects.outlineColor, t.effects.outlineColor + 4, a);
+      t.effects.outlineColor[0] = t.effects.outlineColor[1] = t.effects.outlineColor[2] = 1;
+      img[translucent] = channel(draw(t), 0);
+      ASSERT_EQ(frameRuns(*sys).size(), 8u);  // "Ham ", "burg", " ", "efon": outline and fill
+    }
+    int over = 0, inked = 0;
+    for (size_t i = 0; i < img[0].size(); ++i) {
+      over += img[1][i] > img[0][i] / 2 + 2;
+      inked += img[0][i] > 0;
+    }
+    std::printf("[effects rich_translucent_%s] %d of %d inked pixels above half the opaque\n", m.name, over, inked);
+    EXPECT_GT(inked, 3000) << m.name;
+    EXPECT_EQ(over, 0) << m.name;
+  }
+}
+
 }  // namespace
 }  // namespace meshtext::test
