@@ -6,7 +6,7 @@
 //                   [--msaa N] [--color RRGGBBAA] [--path mesh|vertex] [--renderer auto|mesh|indirect]
 //                   [--aa auto|shading|mask|analytic]
 //                   [--compositing srgb|linear] [--darken on|off] [--barycentrics auto|on|off] [--frames N] [--stats]
-//                   [--compare-freetype] [--outline WIDTH_PX[:RRGGBBAA]] [--shadow DX,DY[:RRGGBBAA]]
+//                   [--compare-freetype] [--outline WIDTH_PX[:RRGGBBAA]] [--shadow DX,DY[,BLUR][:RRGGBBAA]]
 //                   [--validation] -o out.png
 //   meshtext-render --svg FILE [--width W --height H] [...] -o out.png
 //   meshtext-render --help     (kUsage: every option, its value and default)
@@ -61,6 +61,7 @@ struct Args {
   float outlinePx = 0, outlineColor[4] = {1, 1, 1, 1};
   bool shadow = false;
   float shadowPx[2] = {0, 0}, shadowColor[4] = {0, 0, 0, 0.5f};
+  float shadowBlurPx = 0;  // CSS text-shadow's blur radius (2 sigma)
 };
 
 // The whole help, once: --help prints it on stdout (exit 0), a bad argument on stderr under the
@@ -81,7 +82,8 @@ constexpr const char* kUsage =
     "                              &lt; &gt; &amp;: meshtext/rich_text.h), drawn through the text system with --font\n"
     "                              as a family (a variable font's wght axis for <b>, ital or slnt for <i>); bad\n"
     "                              markup is listed with its byte offset, drawn as text, and exits 3; with\n"
-    "                              --font, --size, --width/--height, --msaa, --color, --aa, --compositing, --stats\n"
+    "                              --font, --size, --width/--height, --msaa, --color, --aa, --compositing, --stats,\n"
+    "                              --outline, --shadow (drawn on every span)\n"
     "  --svg FILE                  an SVG drawing fitted to the canvas by its viewport (xMidYMid meet), drawn\n"
     "                              under the text; --path mesh only; unsupported features are listed and skipped\n"
     "  --width W --height H        the canvas in pixels, both or neither (default: the text plus 16 px margins,\n"
@@ -119,10 +121,14 @@ constexpr const char* kUsage =
     "  --outline WIDTH_PX[:RRGGBBAA]\n"
     "                              an outline WIDTH_PX wide (every edge of the glyphs moved out by it, in steps\n"
     "                              of 1/256 em, at most 1/4 em) under the text, in the colour (default ffffffff)\n"
-    "  --shadow DX,DY[:RRGGBBAA]   a hard shadow of the text (and its outline) moved by DX, DY px (y down),\n"
-    "                              under it, in the colour (default 00000080)\n"
+    "  --shadow DX,DY[,BLUR][:RRGGBBAA]\n"
+    "                              a shadow of the text (and its outline) moved by DX, DY px (y down), under\n"
+    "                              it, in the colour (default 00000080); BLUR: CSS text-shadow's blur radius\n"
+    "                              in px, a Gaussian of standard deviation BLUR / 2, at most 64 (default 0,\n"
+    "                              hard); a blurred shadow draws with --aa analytic (auto takes it)\n"
     "                              --outline and --shadow draw through the text system (one draw); --font\n"
-    "                              only, --path mesh, not with --svg, --darken or --compare-freetype\n"
+    "                              only, --path mesh, not with --svg, --darken or --compare-freetype; with\n"
+    "                              --markup too\n"
     "  --validation                the Vulkan validation layer on\n"
     "  -o OUT.png                  the PNG to write (required)\n"
     "  -h, --help                  print this help and exit\n"
@@ -165,11 +171,17 @@ void parseOutline(Args& a, const std::string& v) {
 void parseShadow(Args& a, const std::string& v) {
   const std::string offset = splitColor("--shadow", v, a.shadowColor);
   const size_t comma = offset.find(',');
-  if (comma == std::string::npos) usage("--shadow wants DX,DY[:RRGGBBAA], got '" + v + "'");
-  if (offset.find(',', comma + 1) != std::string::npos)
-    usage("--shadow wants DX,DY[:RRGGBBAA] (no blur radius: soft shadows are not drawn), got '" + v + "'");
+  if (comma == std::string::npos) usage("--shadow wants DX,DY[,BLUR][:RRGGBBAA], got '" + v + "'");
+  const size_t blur = offset.find(',', comma + 1);
+  if (blur != std::string::npos && offset.find(',', blur + 1) != std::string::npos)
+    usage("--shadow wants DX,DY[,BLUR][:RRGGBBAA] (at most three numbers), got '" + v + "'");
   a.shadowPx[0] = parseFloat("--shadow", offset.substr(0, comma));
-  a.shadowPx[1] = parseFloat("--shadow", offset.substr(comma + 1));
+  a.shadowPx[1] = parseFloat("--shadow", offset.substr(comma + 1, blur - comma - 1));
+  if (blur != std::string::npos) {
+    a.shadowBlurPx = parseFloat("--shadow", offset.substr(blur + 1));
+    if (!(a.shadowBlurPx >= 0 && a.shadowBlurPx <= kMaxShadowBlurPx))
+      usage("--shadow wants a blur radius within [0, 64] px, got '" + offset.substr(blur + 1) + "'");
+  }
   a.shadow = true;
 }
 
@@ -252,10 +264,10 @@ Args parse(int argc, char** argv) {
   if ((a.outlinePx > 0 || a.shadow) &&
       (a.font.empty() || !a.svg.empty() || a.vertexPath || a.darken || a.compareFreetype))
     usage("--outline and --shadow want --font, --path mesh, and no --svg, --darken or --compare-freetype");
+  if (a.shadowBlurPx > 0 && a.aa != "auto" && a.aa != "analytic")
+    usage("--shadow with a blur radius draws with --aa analytic (or auto), not --aa " + a.aa);
   if (a.outlinePx > 0 && a.outlinePx / a.size > kEffectMaxGrowthEm)
     usage("--outline is at most 1/4 em (" + std::to_string(a.size * kEffectMaxGrowthEm) + " px at --size)");
-  if (a.markup && (a.outlinePx > 0 || a.shadow))
-    usage("--markup does not take --outline or --shadow: effects are not drawn on rich text yet");
   return a;
 }
 
@@ -270,6 +282,24 @@ auto openContext(const Args& args) {
   return ctx;
 }
 
+// The effects of --outline / --shadow in em of the text's size, and where the text starts so
+// that the margin fits the outline and the shadow's blur (4.5 sigma); the margin, the canvas
+// wider and taller by the shadow's offset.
+float effectsOf(const Args& args, TextEffects& fx, float originPx[2]) {
+  const float margin = 16 + args.outlinePx + 2.25f * args.shadowBlurPx;
+  originPx[0] = margin + std::max(0.0f, -args.shadowPx[0]);
+  originPx[1] = margin + std::max(0.0f, -args.shadowPx[1]);
+  fx.outlineEm = float(args.outlinePx / args.size);
+  std::copy(args.outlineColor, args.outlineColor + 4, fx.outlineColor);
+  if (args.shadow) {
+    fx.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
+    fx.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
+    std::copy(args.shadowColor, args.shadowColor + 4, fx.shadowColor);
+    fx.shadowBlurPx = args.shadowBlurPx;
+  }
+  return margin;
+}
+
 // --outline / --shadow: the text as a TextItem with its effects, drawn by a text system in one
 // draw on white; the canvas fits the text, the outline and the shadow plus 16 px margins.
 int renderWithEffects(const Args& args) {
@@ -280,20 +310,11 @@ int renderWithEffects(const Args& args) {
     destroyContext(c);
     return code;
   };
-  const float margin = 16 + args.outlinePx;
   TextItem t;
   t.sizePx = float(args.size);
   std::copy(args.color, args.color + 4, t.color);
   t.utf8 = args.text;
-  t.positionPx[0] = margin + std::max(0.0f, -args.shadowPx[0]);
-  t.positionPx[1] = margin + std::max(0.0f, -args.shadowPx[1]);
-  t.effects.outlineEm = float(args.outlinePx / args.size);
-  std::copy(args.outlineColor, args.outlineColor + 4, t.effects.outlineColor);
-  if (args.shadow) {
-    t.effects.shadowOffsetEm[0] = float(args.shadowPx[0] / args.size);
-    t.effects.shadowOffsetEm[1] = float(args.shadowPx[1] / args.size);
-    std::copy(args.shadowColor, args.shadowColor + 4, t.effects.shadowColor);
-  }
+  const float margin = effectsOf(args, t.effects, t.positionPx);
   RenderTargetDesc rd{args.width, args.height, VkSampleCountFlagBits(args.msaa),
                       args.compositing == Compositing::Srgb ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB};
   Expected<TextSystemPtr> sys = createTextSystem(c, pipelineDesc(args, c, rd));
@@ -352,7 +373,8 @@ TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTa
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.compositing = args.compositing;
-  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
+  // A blurred shadow is drawn by analytic coverage only (meshtext/text_effects.h).
+  pd.antiAliasing = args.aa == "auto"       ? (args.shadowBlurPx > 0 ? AntiAliasing::Analytic : AntiAliasing::Auto)
                     : args.aa == "mask"     ? AntiAliasing::SampleMask
                     : args.aa == "analytic" ? AntiAliasing::Analytic
                                             : AntiAliasing::SampleShading;
@@ -375,6 +397,8 @@ int main(int argc, char** argv) {
     m.compositing = args.compositing;
     m.stats = args.stats;
     m.validation = args.validation;
+    m.marginPx = effectsOf(args, m.effects, m.originPx) +
+                 std::max(std::abs(args.shadowPx[0]), std::abs(args.shadowPx[1])) / 2;
     return renderMarkup(m);
   }
   if (args.outlinePx > 0 || args.shadow) return renderWithEffects(args);
