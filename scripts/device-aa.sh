@@ -36,7 +36,8 @@ bench renderers_wrap --paths a,e --renderer indirect --n 1000,10000,100000
 bench gradients_msaa4 --gradients 1000 --n 10000 --msaa 4
 bench gradients_analytic1 --gradients 1000 --n 10000 --aa analytic --msaa 1
 for t in test_analytic test_text_quality test_text_renderer test_golden_paren test_text_system test_shader_layout \
-         test_hud test_external_vulkan test_depth_views test_renderers test_allocators; do
+         test_hud test_external_vulkan test_depth_views test_renderers test_allocators test_effects \
+         test_color_glyphs_gpu; do
   [ -x bin/$t ] || continue
   echo "== $t"
   filter=""
