@@ -557,6 +557,7 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
     if (r > fillRun) {
       rich = uint32_t(sys.labelRich.size());
       sys.labelRich.push_back(sys.color.layers[r - fillRun]);
+      sys.labelRich.back().slant = label.effects.slant;  // the fill's shear, which the layers share
     }
     sys.labelSources.push_back({uint32_t(r), index, ax, ay, rich, layerStep, pass});
   }
