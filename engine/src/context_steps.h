@@ -1,10 +1,13 @@
 // Internal (not installed): the steps createContext (context.cpp) and wrapContext
-// (external.cpp) share.
+// (external.cpp) share, and small helpers of the engine's sources.
 #pragma once
 
 #include "meshtext/engine.h"
 
 namespace meshtext::detail {
+
+// v rounded up to a multiple of a (a <= 1: v).
+inline VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return a > 1 ? (v + a - 1) / a * a : v; }
 
 template <class T>
 void loadInto(T& slot, PFN_vkVoidFunction fn) {

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <string>
 
+#include "context_steps.h"
 #include "meshtext/engine.h"
 
 namespace meshtext {
@@ -14,8 +15,6 @@ constexpr VkBufferUsageFlags kUploadUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
     VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
-
-VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
 
 void collectGpuTimes(const Context& ctx, Frame& f) {
   f.lastGpuTimes.clear();
@@ -38,10 +37,10 @@ void collectGpuTimes(const Context& ctx, Frame& f) {
 }  // namespace
 
 UploadSlice allocateUpload(const Context& ctx, UploadArena& a, VkDeviceSize size, VkDeviceSize alignment) {
-  VkDeviceSize offset = a.blocks.empty() ? 0 : alignUp(a.used, alignment);
+  VkDeviceSize offset = a.blocks.empty() ? 0 : detail::alignUp(a.used, alignment);
   if (a.blocks.empty() || offset + size > a.blocks.back().size) {
     VkDeviceSize last = a.blocks.empty() ? kInitialUploadBytes / 2 : a.blocks.back().size;
-    VkDeviceSize bytes = std::max(last * 2, alignUp(size, kInitialUploadBytes));
+    VkDeviceSize bytes = std::max(last * 2, detail::alignUp(size, kInitialUploadBytes));
     // Created before anything changes: out of memory leaves the arena and its slices as they were.
     a.blocks.push_back(createBuffer(ctx, bytes, kUploadUsage, MemoryUse::Upload,
                                     "a block of the per-frame upload arena"));

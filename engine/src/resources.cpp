@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "context_steps.h"
 #include "meshtext/engine.h"
 
 namespace meshtext {
@@ -41,8 +42,6 @@ std::string sizeText(VkDeviceSize bytes) {
   return text;
 }
 
-VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return a > 1 ? (v + a - 1) / a * a : v; }
-
 // meshtext's own allocator: one vkAllocateMemory per resource, mapped whole.
 MemoryBlock ownAllocate(const Context& ctx, const MemoryRequest& r) {
   VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
@@ -74,7 +73,7 @@ MemoryBlock allocate(const Context& ctx, MemoryRequest r) {
   if (r.mapped) {
     const VkDeviceSize atom = ctx.properties.limits.nonCoherentAtomSize;
     r.requirements.alignment = std::max(r.requirements.alignment, atom);
-    r.requirements.size = alignUp(r.requirements.size, atom);
+    r.requirements.size = detail::alignUp(r.requirements.size, atom);
   }
   MemoryBlock b = ctx.memoryAllocator ? ctx.memoryAllocator->allocate(ctx, r) : ownAllocate(ctx, r);
   const char* broken = nullptr;
@@ -150,7 +149,7 @@ VkMappedMemoryRange mappedRange(const Context& ctx, const Buffer& b, VkDeviceSiz
   const VkDeviceSize end = size == VK_WHOLE_SIZE ? limit : std::min(offset + size, limit);
   const VkDeviceSize begin = std::min(offset / atom * atom, limit);
   range.offset = b.memory.offset + begin;
-  range.size = std::min(alignUp(end, atom), limit) - begin;
+  range.size = std::min(detail::alignUp(end, atom), limit) - begin;
   return range;
 }
 

@@ -137,10 +137,11 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
   return glyphlets;
 }
 
-uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& cl, const float color[4], float fade, float step,
-                                float& layerStep) {
+uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& cl, const float color[4], float slant, float fade,
+                                float step, float& layerStep) {
   std::vector<RichRun>& layers = sys.color.layers;
   layers.assign(1, RichRun{});  // the fill run itself: layer 0, the component's colour
+  layers[0].slant = slant;      // and its shear, which the layers copy (views.cpp places them again)
   layerStep = 0;
   if (cl.colorGlyphs.empty()) return 0;
   const size_t fillFirst = sys.characters.size() - cl.layout.glyphs.size();

@@ -480,9 +480,10 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t
 // A plain component's fill run (sys.runs.back(), its characters the last layout-glyph-count
 // of sys.characters): its colour glyphs' layer runs pushed after it, each made from the fill
 // run by applyRichRun (`color` times `fade` for the text colour; layers within `step`, the
-// step of one layer in `layerStep`). sys.color.layers holds the fill (0) and the layer runs.
-uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4], float fade,
-                                float step, float& layerStep);
+// step of one layer in `layerStep`). sys.color.layers holds the fill (0) and the layer runs,
+// each with the fill's `slant` (TextEffects::slant), so later views shear them as the fill.
+uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4], float slant,
+                                float fade, float step, float& layerStep);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their
