@@ -103,7 +103,9 @@ Status addText(App& app) {
     label.utf8 = std::string(a.name);
     label.font = *bold;
     label.size = 18;  // px per em, constant on screen
-    label.offsetWorld = glm::vec3(a.topWorld.x, top + 1.5f, a.topWorld.z) - a.originWorld;
+    // 1.5 m above the top; the low fountain's label higher, clear of the Bakery's in front of it.
+    float lift = a.name == std::string_view("Fountain") ? 4.0f : 1.5f;
+    label.offsetWorld = glm::vec3(a.topWorld.x, top + lift, a.topWorld.z) - a.originWorld;
     label.color[0] = 1.0f, label.color[1] = 0.97f, label.color[2] = 0.85f, label.color[3] = 1.0f;
     label.fadeStartMeters = 80;
     label.fadeEndMeters = 110;
