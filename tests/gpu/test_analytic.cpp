@@ -410,5 +410,33 @@ TEST_F(Analytic, TranslucentRunBlendsOnce) {
   EXPECT_LE(darkest, 129);
 }
 
+// The same under perspective (a world label), in both AA paths and both renderers: the run's
+// glyphs overlap where the pens are squeezed, and only the first at a pixel may blend. (With
+// the slice written as z = d * w the depth of the corners rounds apart: 113 pixels blended
+// twice in the analytic mesh path, 10 at 4x.)
+TEST_F(Analytic, TranslucentPerspectiveRunBlendsOnce) {
+  TextScene s;
+  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSerif, "Wolf AVA fi a\xCC\x88\xCC\x81"));
+  auto guard = atScopeExit([&] { destroyTextScene(s); });
+  for (auto& c : s.text.characters) c.pen.x *= 0.75f;
+  placePerspective(s, 480, 240);
+  for (int mode = 0; mode < 4; ++mode) {
+    const AntiAliasing aa = mode % 2 == 0 ? AntiAliasing::Analytic : AntiAliasing::SampleShading;
+    SCOPED_TRACE(std::string(aa == AntiAliasing::Analytic ? "analytic" : "4x sample shading") +
+                 (mode < 2 ? ", mesh" : ", indirect"));
+    RenderOptions o;
+    o.samples = aa == AntiAliasing::Analytic ? VK_SAMPLE_COUNT_1_BIT : VK_SAMPLE_COUNT_4_BIT;
+    o.antiAliasing = aa;
+    o.renderer = mode < 2 ? Renderer::Mesh : Renderer::Indirect;
+    o.color[3] = 0.5f;
+    const auto img = renderTextScene(s, o);
+    size_t twice = 0;
+    for (uint8_t v : img) twice += v < 126;
+    const uint8_t darkest = *std::min_element(img.begin(), img.end());
+    EXPECT_EQ(twice, 0u) << "pixels blended more than once (darkest " << int(darkest) << ")";
+    EXPECT_LE(darkest, 129);
+  }
+}
+
 }  // namespace
 }  // namespace meshtext::test

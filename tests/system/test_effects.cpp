@@ -432,11 +432,9 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
 // A soft shadow of a Label3D seen at an angle under perspective, its blur in pixels on screen:
 // against the exact winding coverage of the shadow run's glyphs (16 samples) blurred on the
 // CPU by the Gaussian of sigma = blur / 2 in screen pixels; the fill is transparent.
-// Known limit (docs/DESIGN.md §5): at blur 6 px the image holds 7.7% more ink than the
-// reference, in one patch with straight edges where the quads of 'S' and 'h' overlap (the
-// difference image effects_soft_label_diff.png), as if a second fragment of the run passed the
-// run's depth test there; at blur 2 px ink is within 0.1% and the mean error 0.9%. Until that
-// is fixed the limits here are the measured ones plus a margin: mean error 2.5%, ink 10%.
+// Measured on lavapipe: mean error 0.53%, ink 1.0008. (Before the vertices of quads in front of
+// the eye were divided by w, docs/DESIGN.md §2 "Depth slices", a second fragment of the run
+// passed its depth test where the quads of 'S' and 'h' overlap: 2.07% and 7.7% more ink.)
 TEST_F(EffectsTest, SoftShadowOfALabelUnderPerspective) {
   constexpr uint32_t w = 320, h = 200;
   const char* text = "Shadow";
@@ -458,8 +456,8 @@ TEST_F(EffectsTest, SoftShadowOfALabelUnderPerspective) {
   for (size_t i = 0; i < exact.size(); ++i) hard.coverage[i] = float(255 - exact[i]) / 255.0f;
   const SoftError e = softError(img, gaussianBlur(hard, label.effects.shadowBlurPx / 2), w, h, "soft_label");
   ASSERT_GT(e.pixels, 2000u);
-  EXPECT_LE(e.mean, 0.025);
-  EXPECT_NEAR(e.inkRatio, 1.0, 0.10);
+  EXPECT_LE(e.mean, 0.01);
+  EXPECT_NEAR(e.inkRatio, 1.0, 0.02);
 }
 
 // A per-sample pipeline has no analytic quads: a blurred shadow is drawn hard, and said so once.

@@ -30,6 +30,26 @@ vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size, float blurPx
   return all(lessThan(reach, vec2(det * size))) ? reach / det : vec2(size);
 }
 
+// Corner `corner` (bit 0 right, bit 1 top) of the quad of a glyph with bounds b (font units) at
+// placement (pen.xy, invUnitsPerEm), glyph-local.
+vec2 quadCorner(GpuRun run, vec4 place, vec4 b, uint corner) {
+  vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
+  vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
+  return local + side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+}
+
+// Whether the whole quad is in front of the eye (w > 0 at its 4 corners: w is affine in the
+// position), so that slicedPosition (text_common.glsl) may divide its vertices by w.
+bool quadFrontOfEye(GpuRun run, vec4 place, vec4 b) {
+  bool front = true;
+  for (uint corner = 0u; corner < 4u; ++corner) {
+    vec2 local = quadCorner(run, place, b, corner);
+    front = front && dot(vec4(run.transform[0].w, run.transform[1].w, 0.0, run.transform[3].w),
+                         vec4(place.xy + local * place.z, 0.0, 1.0)) > 0.0;
+  }
+  return front;
+}
+
 // Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
 // glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds
 // their coverage to this glyph's (text_analytic.frag.glsl). None for a blurred run, whose

@@ -26,10 +26,10 @@
 layout(location = 0) flat in vec4 inColor;
 layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;  // MT_PRIM_* fields
 #if defined(MT_VERTEX_PATH)
-layout(location = 2) MT_SAMPLE_INPUT in vec2 inUV;  // canonical (u,v)
-layout(location = 3) MT_SAMPLE_INPUT in vec2 inLocal;  // glyph-local, font units (paint)
+layout(location = 2) MT_SAMPLE_INPUT in vec3 inUV;  // (canonical (u,v), 1) / w (slicedPosition)
+layout(location = 3) MT_SAMPLE_INPUT in vec3 inLocal;  // (glyph-local, font units; 1) / w (paint)
 #else
-layout(location = 2) MT_SAMPLE_INPUT in vec2 inLocal;  // glyph-local, font units ((u,v), paint)
+layout(location = 2) MT_SAMPLE_INPUT in vec3 inLocal;  // (glyph-local, font units; 1) / w ((u,v), paint)
 #ifndef MT_BARYCENTRIC
 layout(location = 3) perprimitiveEXT flat in vec3 inU;
 layout(location = 4) perprimitiveEXT flat in vec3 inV;
@@ -38,13 +38,18 @@ layout(location = 4) perprimitiveEXT flat in vec3 inV;
 
 layout(location = 0) out vec4 outColor;
 
+// The glyph-local position (font units): the vertex stage divided the vertex by w where it could
+// (slicedPosition), and the attribute with it.
+vec2 localPosition() { return inLocal.xy / inLocal.z; }
+
 vec2 interpolatedUV() {
 #if defined(MT_VERTEX_PATH)
-  return inUV;
+  return inUV.xy / inUV.z;
 #elif defined(MT_BARYCENTRIC)
   return uvFromBarycentrics(gl_BaryCoordEXT);
 #else
-  return vec2(dot(inU.xy, inLocal) + inU.z, dot(inV.xy, inLocal) + inV.z);
+  vec2 local = localPosition();
+  return vec2(dot(inU.xy, local) + inU.z, dot(inV.xy, local) + inV.z);
 #endif
 }
 
@@ -76,6 +81,6 @@ void main() {
   if ((inWord & MT_PRIM_PAINT) != 0u) {  // a gradient: per sample (per pixel under SampleMask)
     uint run = inWord >> MT_PRIM_RUN_SHIFT;
     bool linearize = (RunRef(pc.runs).r[run].flags & MT_RUN_LINEAR_PAINT) != 0u;
-    outColor = paintColor(RunRef(pc.runs).r[run].paint, inLocal, inColor, linearize);
+    outColor = paintColor(RunRef(pc.runs).r[run].paint, localPosition(), inColor, linearize);
   }
 }

@@ -38,11 +38,12 @@ taskPayloadSharedEXT TextPayload payload;
 layout(location = 0) flat out vec4 outColor[];                  // premultiplied linear RGBA
 layout(location = 1) perprimitiveEXT flat out uint outWord[];   // MT_PRIM_* fields
 #if defined(MT_ANALYTIC)
-layout(location = 2) out vec2 outLocal[];                            // glyph-local position, font units
+layout(location = 2) out vec3 outLocal[];  // (glyph-local position, font units; 1) / w (slicedPosition)
 layout(location = 3) perprimitiveEXT flat out uint outCharacter[];   // index into the frame's characters
 #else
-// Glyph-local position, font units: the emulated (u,v) and the paint of gradient runs.
-layout(location = 2) out vec2 outLocal[];
+// Glyph-local position, font units: the emulated (u,v) and the paint of gradient runs; as
+// (local, 1) / w where the vertex was divided by w (slicedPosition).
+layout(location = 2) out vec3 outLocal[];
 #ifndef MT_BARYCENTRIC
 layout(location = 3) perprimitiveEXT out vec3 outU[];           // u = dot(xy, local) + z
 layout(location = 4) perprimitiveEXT out vec3 outV[];           // v = dot(xy, local) + z
@@ -116,7 +117,16 @@ void main() {
 #ifdef MT_ANALYTIC
     if (RunRef(pc.runs).r[c.run].blurSigma > 0.0) itemWord[k] |= MT_PRIM_BLUR;
 #endif
-    itemPlacement[k] = vec4(c.pen, e.invUnitsPerEm, 0.0);
+    // w: 1 where the glyph's vertices are divided through by w here (slicedPosition).
+    GpuRun run = RunRef(pc.runs).r[c.run];
+#if defined(MT_ANALYTIC)
+    bool divide = quadFrontOfEye(run, vec4(c.pen, e.invUnitsPerEm, 0.0), e.bounds);
+#elif defined(MT_BARYCENTRIC)
+    bool divide = false;  // gl_BaryCoordEXT is perspective-correct by the vertices' own w
+#else
+    bool divide = frontOfEye(run.transform, vec3(c.pen, e.invUnitsPerEm), e.bounds);
+#endif
+    itemPlacement[k] = vec4(c.pen, e.invUnitsPerEm, divide ? 1.0 : 0.0);
   }
   barrier();
   if (lane == 0u) {
@@ -140,14 +150,12 @@ void main() {
     uint k = i >> 2u;
     vec4 b = itemBounds[k], place = itemPlacement[k];
     GpuRun run = runs.r[itemRun[k]];
-    vec2 side = vec2((i & 1u) != 0u ? 1.0 : -1.0, (i & 2u) != 0u ? 1.0 : -1.0);
-    vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-    local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
-    vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
-    if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
-    gl_MeshVerticesEXT[i].gl_Position = p;
+    vec2 local = quadCorner(run, place, b, i & 3u);
+    float scale;
+    gl_MeshVerticesEXT[i].gl_Position =
+        slicedPosition(run, run.transform * vec4(place.xy + local * place.z, 0.0, 1.0), place.w != 0.0, scale);
     outColor[i] = run.color;
-    outLocal[i] = local;
+    outLocal[i] = vec3(local, 1.0) * scale;
   }
   for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k = i >> 1u, v = 4u * k;
@@ -164,11 +172,11 @@ void main() {
     vec2 local = verts.v[itemVertexBase[k] + i - itemVertexStart[k]];
     vec4 place = itemPlacement[k];
     GpuRun run = runs.r[itemRun[k]];
-    vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
-    if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
-    gl_MeshVerticesEXT[i].gl_Position = p;
+    float scale;
+    gl_MeshVerticesEXT[i].gl_Position =
+        slicedPosition(run, run.transform * vec4(place.xy + local * place.z, 0.0, 1.0), place.w != 0.0, scale);
     outColor[i] = run.color;
-    outLocal[i] = local;
+    outLocal[i] = vec3(local, 1.0) * scale;
   }
   for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k;

@@ -24,7 +24,7 @@
 
 layout(location = 0) flat in vec4 inColor;
 layout(location = 1) MT_PER_PRIMITIVE flat in uint inWord;      // MT_PRIM_* fields
-layout(location = 2) in vec2 inLocal;                           // glyph-local, font units
+layout(location = 2) in vec3 inLocal;  // (glyph-local, font units; 1) / w (slicedPosition)
 layout(location = 3) MT_PER_PRIMITIVE flat in uint inCharacter;  // MT_ANALYTIC_* fields
 
 layout(location = 0) out vec4 outColor;
@@ -58,7 +58,7 @@ vec4 correctedColor(vec4 premultiplied, float coverage) {
 }
 
 void main() {
-  vec2 p = inLocal;
+  vec2 p = inLocal.xy / inLocal.z;
   vec2 dpx = dFdx(p), dpy = dFdy(p);
   CharacterRef chars = CharacterRef(pc.characters);
   EntryRef entries = EntryRef(pc.entries);

@@ -36,6 +36,33 @@ struct TextPayload {
 // within 4e-6 of 0 and 1; 0 for a sharp run.
 float blurReachPx(float sigma) { return sigma > 0.0 ? 4.5 * sqrt(sigma * sigma + 1.0 / 12.0) : 0.0; }
 
+// A glyph's vertex with its run's depth slice (docs/DESIGN.md §2 "Depth slices"). Written as
+// z = depth * w, the slice reaches the rasterizer as (depth * w) / w, an ulp apart from vertex
+// to vertex, so that where two glyphs of a run overlap under perspective the later one can be
+// nearer by an ulp and pass the LESS test the earlier one set: a translucent label would blend
+// twice there. So where the glyph lies wholly in front of the eye the vertex is divided by w
+// here (z is then exactly the slice, w = 1) and its attributes travel as (a / w, 1 / w) for the
+// fragment shader to divide (perspective-correct interpolation by hand); `scale` gets 1 / w,
+// or 1 where nothing was divided (HUD runs, w = 1: the same vertex as before).
+// `divide`: frontOfEye below (a glyph's triangles) or quadFrontOfEye (analytic_quad.glsl), the
+// same for every vertex of a primitive.
+vec4 slicedPosition(GpuRun run, vec4 p, bool divide, out float scale) {
+  scale = 1.0;
+  if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) != 0u) return p;
+  if (!divide) return vec4(p.xy, run.depth * p.w, p.w);
+  scale = 1.0 / p.w;
+  return vec4(p.xy * scale, run.depth, 1.0);
+}
+
+// Whether every point of the glyph box b (font units) at placement (pen.xy, invUnitsPerEm) is in
+// front of the eye: w > 0 at its corners (w is affine in the position, so its least value is at
+// a corner).
+bool frontOfEye(mat4 transform, vec3 place, vec4 b) {
+  vec2 lo = place.xy + b.xy * place.z, hi = place.xy + b.zw * place.z;
+  vec2 wx = transform[0].w * vec2(lo.x, hi.x), wy = transform[1].w * vec2(lo.y, hi.y);
+  return transform[3].w + min(wx.x, wx.y) + min(wy.x, wy.y) > 0.0;
+}
+
 // True when the glyph's bounds, placed by the run, lie wholly outside one plane of the view
 // volume (x, y in [-w, w]) or of the run's clip rectangle, both widened by a blurred run's
 // reach. Homogeneous half-space tests, so

@@ -21,11 +21,12 @@ layout(location = 0) flat out vec4 outColor;  // premultiplied linear RGBA
 layout(location = 1) flat out uint outWord;   // MT_PRIM_* fields
 #ifdef MT_ANALYTIC
 #include "analytic_quad.glsl"
-layout(location = 2) out vec2 outLocal;           // glyph-local position, font units
+layout(location = 2) out vec3 outLocal;           // (glyph-local position, font units; 1) / w
 layout(location = 3) flat out uint outCharacter;  // MT_ANALYTIC_* fields
 #else
-layout(location = 2) out vec2 outUV;  // canonical (u,v); text.frag.glsl declares it `sample` under SampleShading
-layout(location = 3) out vec2 outLocal;  // glyph-local position, font units (gradient runs' paint)
+// (canonical (u,v), 1) / w; text.frag.glsl declares it `sample` under SampleShading.
+layout(location = 2) out vec3 outUV;
+layout(location = 3) out vec3 outLocal;  // (glyph-local position, font units; 1) / w (gradient runs' paint)
 #endif
 
 // The glyphlet of `entry` whose triangle range holds triangle word t (ranges are consecutive).
@@ -54,22 +55,25 @@ void main() {
   uint vertex = uint(gl_VertexIndex);
   uint corner = kCorner[vertex % 6u];
   vec4 b = e.bounds, place = vec4(c.pen, e.invUnitsPerEm, 0.0);
-  vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
-  vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-  local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+  vec2 local = quadCorner(run, place, b, corner);
   if (run.blurSigma > 0.0) outWord |= MT_PRIM_BLUR;
-  outLocal = local;
   outCharacter = index | ((vertex / 6u) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
+  // The same divide for every vertex of the quad (slicedPosition, text_common.glsl).
+  bool divide = quadFrontOfEye(run, place, b);
 #else
   uint t = uint(gl_VertexIndex) / 3u, corner = uint(gl_VertexIndex) % 3u;
   uint w = TriangleRef(pc.triangles).t[t];
   GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
   vec2 local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
   outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
-  outUV = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
-  outLocal = local;
+  vec2 uv = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+  // The same divide for every vertex of the glyph (slicedPosition, text_common.glsl).
+  bool divide = frontOfEye(run.transform, vec3(c.pen, e.invUnitsPerEm), e.bounds);
 #endif
-  vec4 p = run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0);
-  if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
-  gl_Position = p;
+  float scale;
+  gl_Position = slicedPosition(run, run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0), divide, scale);
+  outLocal = vec3(local, 1.0) * scale;
+#ifndef MT_ANALYTIC
+  outUV = vec3(uv, 1.0) * scale;
+#endif
 }
