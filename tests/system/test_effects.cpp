@@ -7,6 +7,9 @@
 //    coverage of the plain glyphs, the outline's that of the grown ones (no seam at the edge);
 //  - a translucent outlined text is never brighter than the grown union blended once;
 //  - a hard shadow: FreeType's coverage of the glyphs at the offset, under the fill;
+//  - a soft shadow: that coverage convolved with a CPU Gaussian, in every anti-aliasing mode
+//    (the per-sample ones at 4x), HUD text, rich text and a label under perspective; a
+//    translucent one of overlapping glyphs blended once;
 //  - the runs, their order and depths, one draw, and bad effect values reported.
 // Images go to build/test-output/effects_*.png.
 #include <gtest/gtest.h>
@@ -214,6 +217,14 @@ struct Mode {
 const Mode kModes[] = {{"analytic", AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT, 0.01, 0.05},
                        {"msaa4", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0.09, 0.25}};
 
+// The modes that draw soft shadows, 4 samples but for the first: analytic coverage, and the two
+// per-sample modes, whose blurred runs are analytic quads too while every other run keeps its
+// Loop-Blinn triangles (the blur per sample under SampleShading, per pixel under SampleMask).
+const Mode kSoftModes[] = {{"analytic_1x", AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT, 0, 0},
+                           {"analytic_4x", AntiAliasing::Analytic, VK_SAMPLE_COUNT_4_BIT, 0, 0},
+                           {"shading_4x", AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT, 0, 0},
+                           {"mask_4x", AntiAliasing::SampleMask, VK_SAMPLE_COUNT_4_BIT, 0, 0}};
+
 void expectWithin(const EdgeError& e, const Mode& m, const std::string& name) {
   EXPECT_LE(e.maeEdge, m.maxMae) << name;
   EXPECT_LE(e.p99, m.maxP99) << name;
@@ -401,12 +412,13 @@ LabelItem planeLabel(FontId font, const char* text, const glm::mat4& world) {
 // glyphs at the offset) convolved with a Gaussian of sigma = blur / 2 (CSS text-shadow): the
 // CPU convolution above. The fill is transparent, so the image is the shadow alone (white on
 // black); the mean error over the shadow's pixels (the reference above 1/255) is at most 2%
-// of full coverage, at 3 radii, 2 sizes, 1 sample and 4 samples, both through the analytic
-// quad path.
+// of full coverage and the ink within 2%, at 3 radii, 2 sizes, in every mode of kSoftModes (the
+// per-sample ones at 4x MSAA: the same quads, the blur computed by their fragment shader), in
+// one draw and with no diagnostic.
 TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
   const float clear[4] = {1, 1, 1, 0};
-  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
-    make(AntiAliasing::Analytic, samples);
+  for (const Mode& m : kSoftModes) {
+    make(m.aa, m.samples);
     for (float sizePx : {20.0f, 40.0f})
       for (float blurPx : {2.0f, 5.0f, 12.0f}) {
         TextItem t = item(clear);
@@ -418,8 +430,10 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
         const auto ours = channel(draw(t), 0);
         ASSERT_EQ(frameRuns(*sys).size(), 2u);
         EXPECT_FLOAT_EQ(frameRuns(*sys)[0].blurSigma, blurPx / 2);
+        EXPECT_EQ(textStats(*sys).draws, 1u);
+        EXPECT_TRUE(textDiagnostics(*sys).empty()) << m.name;
         const std::vector<double> ref = gaussianBlur(plainReference(0.1, 0.1, sizePx), blurPx / 2);
-        const std::string name = "soft_" + std::to_string(samples) + "x_" + std::to_string(int(sizePx)) + "px_blur" +
+        const std::string name = std::string("soft_") + m.name + "_" + std::to_string(int(sizePx)) + "px_blur" +
                                  std::to_string(int(blurPx));
         const SoftError e = softError(ours, ref, kW, kH, name);
         ASSERT_GT(e.pixels, 1000u) << name;
@@ -436,47 +450,58 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
 // reference, in one patch with straight edges where the quads of 'S' and 'h' overlap (the
 // difference image effects_soft_label_diff.png), as if a second fragment of the run passed the
 // run's depth test there; at blur 2 px ink is within 0.1% and the mean error 0.9%. Until that
-// is fixed the limits here are the measured ones plus a margin: mean error 2.5%, ink 10%.
+// is fixed the limits here are the measured ones plus a margin: mean error 2.5%, ink 10%. The
+// per-sample modes (4x) draw the same quads with the same coverage under the same limits
+// (measured: 3.1% more ink, mean error 1.0-1.1%).
 TEST_F(EffectsTest, SoftShadowOfALabelUnderPerspective) {
-  constexpr uint32_t w = 320, h = 200;
-  const char* text = "Shadow";
-  make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
-  const glm::mat4 world(1.0f);
-  LabelItem label = planeLabel(font, text, world);
-  label.color[3] = 0;
-  std::copy(kWhite, kWhite + 4, label.effects.shadowColor);
-  label.effects.shadowBlurPx = 6;
-  TextScene s;  // the reference: the plain glyphs at the shadow run's pens
-  ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, text));
-  auto sceneGuard = atScopeExit([&] { destroyTextScene(s); });
-  const auto img = drawLabel(label, angledView(w, h));
-  ASSERT_FALSE(img.empty());
-  ASSERT_EQ(frameRuns(*sys).size(), 2u);
-  placeScene(s, frameRuns(*sys).front(), w, h);  // the shadow's run: its offset in the transform
-  const auto exact = exactSceneCoverage(s, VK_SAMPLE_COUNT_16_BIT);  // 255 = background
-  CoverageImage hard{w, h, std::vector<float>(exact.size())};
-  for (size_t i = 0; i < exact.size(); ++i) hard.coverage[i] = float(255 - exact[i]) / 255.0f;
-  const SoftError e = softError(img, gaussianBlur(hard, label.effects.shadowBlurPx / 2), w, h, "soft_label");
-  ASSERT_GT(e.pixels, 2000u);
-  EXPECT_LE(e.mean, 0.025);
-  EXPECT_NEAR(e.inkRatio, 1.0, 0.10);
+  for (const Mode& m : kSoftModes) {
+    if (m.aa == AntiAliasing::Analytic && m.samples != VK_SAMPLE_COUNT_1_BIT) continue;
+    constexpr uint32_t w = 320, h = 200;
+    const char* text = "Shadow";
+    make(m.aa, m.samples);
+    const glm::mat4 world(1.0f);
+    LabelItem label = planeLabel(font, text, world);
+    label.color[3] = 0;
+    std::copy(kWhite, kWhite + 4, label.effects.shadowColor);
+    label.effects.shadowBlurPx = 6;
+    TextScene s;  // the reference: the plain glyphs at the shadow run's pens
+    ASSERT_TRUE(loadTextScene(*ctx, s, fonts::kDejaVuSans, text));
+    auto sceneGuard = atScopeExit([&] { destroyTextScene(s); });
+    const auto img = drawLabel(label, angledView(w, h));
+    ASSERT_FALSE(img.empty());
+    ASSERT_EQ(frameRuns(*sys).size(), 2u);
+    placeScene(s, frameRuns(*sys).front(), w, h);                      // the shadow's run: its offset in the transform
+    const auto exact = exactSceneCoverage(s, VK_SAMPLE_COUNT_16_BIT);  // 255 = background
+    CoverageImage hard{w, h, std::vector<float>(exact.size())};
+    for (size_t i = 0; i < exact.size(); ++i) hard.coverage[i] = float(255 - exact[i]) / 255.0f;
+    const std::string name = std::string("soft_label_") + m.name;
+    const SoftError e = softError(img, gaussianBlur(hard, label.effects.shadowBlurPx / 2), w, h, name);
+    ASSERT_GT(e.pixels, 2000u) << name;
+    EXPECT_LE(e.mean, 0.025) << name;
+    EXPECT_NEAR(e.inkRatio, 1.0, 0.10) << name;
+    EXPECT_TRUE(textDiagnostics(*sys).empty()) << name;
+  }
 }
 
-// A per-sample pipeline has no analytic quads: a blurred shadow is drawn hard, and said so once.
-TEST_F(EffectsTest, BlurOnPerSamplePipelineIsReported) {
-  make(AntiAliasing::SampleShading, VK_SAMPLE_COUNT_4_BIT);
-  TextItem t = item(kWhite);
-  t.effects.shadowColor[3] = 1;
-  t.effects.shadowBlurPx = 4;
-  draw(t);
-  const auto d = textDiagnostics(*sys);
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].field, "effects.shadowBlurPx");
-  EXPECT_FALSE(d[0].skipped);
-  EXPECT_NE(d[0].message.find("hard-edged"), std::string::npos) << d[0].message;
-  EXPECT_EQ(frameRuns(*sys).size(), 2u);
-  draw(t);
-  EXPECT_TRUE(textDiagnostics(*sys).empty());
+// Shadow (blurred), outline and fill in every mode: three runs in one draw, no diagnostic, and the
+// fill's interior drawn over the shadow (the blurred quads take no other run's samples).
+TEST_F(EffectsTest, BlurredRunsDrawInTheOneDrawInEveryMode) {
+  for (const Mode& m : kSoftModes) {
+    make(m.aa, m.samples);
+    TextItem t = item(kWhite);
+    t.effects.shadowColor[0] = t.effects.shadowColor[3] = 1, t.effects.shadowBlurPx = 6;  // red, soft
+    t.effects.outlineEm = 1.0f / 20;
+    const auto img = draw(t);
+    EXPECT_EQ(frameRuns(*sys).size(), 3u) << m.name;
+    EXPECT_EQ(textStats(*sys).draws, 1u) << m.name;
+    EXPECT_TRUE(textDiagnostics(*sys).empty()) << m.name;
+    const CoverageImage fill = plainReference();
+    uint32_t inside = 0, off = 0;
+    for (size_t i = 0; i < fill.coverage.size(); ++i)
+      if (fill.coverage[i] >= 1) inside++, off += img[4 * i + 1] != 255;  // green: the fill alone
+    EXPECT_GT(inside, 1000u) << m.name;
+    EXPECT_EQ(off, 0u) << m.name;
+  }
 }
 
 // Shadow, outline and fill: three runs in that order, each nearer, in one draw.
@@ -765,19 +790,55 @@ TEST_F(RichEffectsTest, HardShadowIsTheTextAtItsOffset) {
 // exact coverage of every span's glyphs at the offset.
 TEST_F(RichEffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
   const float clear[4] = {1, 1, 1, 0};
-  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
-    makeRich(AntiAliasing::Analytic, samples);
+  for (const Mode& m : kSoftModes) {
+    makeRich(m.aa, m.samples);
     TextItem t = richItem(clear);
     std::copy(kWhite, kWhite + 4, t.effects.shadowColor);
     t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.1f;
     t.effects.shadowBlurPx = 4;
     const auto ours = channel(draw(t), 0);
     const std::vector<double> ref = gaussianBlur(richReference(t, 0, 0.1, 0.1), 2);
-    const std::string name = "rich_soft_" + std::to_string(samples) + "x";
+    const std::string name = std::string("rich_soft_") + m.name;
     const SoftError e = softError(ours, ref, kW, kH, name);
     ASSERT_GT(e.pixels, 1000u) << name;
     EXPECT_LE(e.mean, 0.02) << name;
     EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+  }
+}
+
+// A translucent soft shadow (white at 50% on black, the fill transparent) of text whose glyphs
+// overlap (letter spacing -0.25 em), in every mode: where several quads of the run reach a pixel
+// or a sample only the first is blended, and the glyphs it sums are join variants (disjoint;
+// made for blurred runs on per-sample pipelines too). So the opaque shadow is the Gaussian of the
+// union (FreeType's coverage of the overlapping layout; a sum of the glyphs would hold more ink):
+// mean error at most 2%, ink within 2%; and the translucent one is half of it at every pixel,
+// within 1/255 either way (blended twice it would be up to 3/4 of it).
+TEST_F(RichEffectsTest, TranslucentSoftShadowOfOverlappingGlyphsBlendsOnce) {
+  const float clear[4] = {1, 1, 1, 0};
+  for (const Mode& m : kSoftModes) {
+    make(m.aa, m.samples);
+    TextItem t = item(clear);
+    t.paragraph.letterSpacingEm = -0.25f;
+    std::copy(kWhite, kWhite + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.1f;
+    t.effects.shadowBlurPx = 5;
+    const auto opaque = channel(draw(t), 0);
+    const std::string name = std::string("soft_overlap_") + m.name;
+    const SoftError e = softError(opaque, gaussianBlur(richReference(t, 0, 0.1, 0.1), 2.5), kW, kH, name);
+    ASSERT_GT(e.pixels, 1000u) << name;
+    EXPECT_LE(e.mean, 0.02) << name;
+    EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+    t.effects.shadowColor[3] = 0.5f;
+    const auto half = channel(draw(t), 0);
+    int over = 0, under = 0;
+    for (size_t i = 0; i < half.size(); ++i) {
+      over = std::max(over, int(half[i]) - int(std::ceil(opaque[i] / 2.0)));
+      under = std::max(under, int(std::floor(opaque[i] / 2.0)) - int(half[i]));
+    }
+    std::printf("[effects %s] at 50%%: most %d/255 above half the opaque shadow, %d/255 below\n", name.c_str(), over,
+                under);
+    EXPECT_LE(over, 1) << name << ": a pixel blended twice";
+    EXPECT_LE(under, 1) << name;
   }
 }
 

@@ -1,6 +1,6 @@
 // The two renderers of the text system (renderer.h, Renderer) draw the same frames:
 //  - the same scenes (HUD text with a clip rectangle, translucent runs over each other with
-//    overlapping kerned glyphs, layers; world labels in perspective, billboarded and in their
+//    overlapping kerned glyphs, layers, soft shadows; world labels in perspective, billboarded and in their
 //    plane, depth-tested against the engine's depth; a second view of another size) drawn by
 //    Renderer::Mesh and Renderer::Indirect, in every anti-aliasing mode lavapipe offers
 //    (Analytic at 1 sample; SampleShading, SampleMask and Analytic at 4), recorded the engine's
@@ -83,13 +83,17 @@ struct Scene {
   }
 };
 
-// HUD: translucent kerned text over opaque blocks (overlapping glyphs of one run blend once),
-// a clipped line, a small line, a later layer over an earlier one.
+// HUD: translucent kerned text over opaque blocks (overlapping glyphs of one run blend once)
+// with a translucent soft shadow, a clipped line with a soft shadow (blurred runs are quads in
+// every mode), a small line, a later layer over an earlier one.
 void buildHud(Scene& s) {
   s.hud("\xE2\x96\x88\xE2\x96\x88\xE2\x96\x88", 6, 4, 24, 0.2f, 1.0f);
-  s.hud("WAVE AVAW", 10, 10, 22, 1.0f, 0.6f);
+  Text& wave = s.hud("WAVE AVAW", 10, 10, 22, 1.0f, 0.6f);
+  wave.effects.shadowColor[2] = 1, wave.effects.shadowColor[3] = 0.7f;  // a translucent soft shadow
+  wave.effects.shadowBlurPx = 4;
   Text& clipped = s.hud("clipped line", 4, 38, 18, 0.5f, 1.0f);
   clipped.clipPx = ClipRectPx{20, 40, 90, 52};
+  clipped.effects.shadowColor[3] = 1, clipped.effects.shadowBlurPx = 3;  // clipped, soft
   s.hud("small 9px text", 100, 44, 9, 0.9f, 1.0f);
   Text& top = s.hud("layer", 96, 4, 20, 0.1f, 0.7f);
   top.layer = 1;

@@ -206,4 +206,42 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
   return clamp((det < 0.0) != mirror ? -sum : sum, 0.0, 1.0);
 }
 
+// Whether a pixel sums the run's later characters (analytic_quad.glsl: false without a depth
+// attachment, which would let their own fragments add them again). Specialization constant 5.
+layout(constant_id = 5) const bool kSumNeighbours = true;
+
+// The coverage (0..1) at the pixel (or sample) whose centre is at glyph-local p of character
+// `index`, dpx and dpy its change per pixel, blurred by `sigma` pixels where sigma > 0: its
+// glyph's, plus that of each character index + j of `neighbours` (bit j - 1) that is in the
+// same run and whose bounds, widened by the pixel's (and the blur's) reach, hold the pixel.
+// The first fragment of a run at a pixel, the only one its depth slice lets through, so
+// carries all of them (text_analytic.frag.glsl, and text.frag.glsl for blurred quads).
+float runCoverage(uint index, uint neighbours, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
+  CharacterRef chars = CharacterRef(pc.characters);
+  EntryRef entries = EntryRef(pc.entries);
+  GpuCharacter ch = chars.c[index];
+  GpuGlyphEntry e = entries.e[ch.glyph];
+  float coverage = glyphCoverage(e, p, dpx, dpy, sigma);
+  vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
+  float reachPx = 0.5 + blurReachPx(sigma);
+  for (; neighbours != 0u; neighbours &= neighbours - 1u) {
+    uint j = index + 1u + uint(findLSB(neighbours));
+    if (j >= pc.characterCount) break;
+    GpuCharacter cj = chars.c[j];
+    if (cj.run != ch.run) break;
+    GpuGlyphEntry ej = entries.e[cj.glyph];
+    float s = e.invUnitsPerEm / ej.invUnitsPerEm;
+    vec2 pj = (em - cj.pen) / ej.invUnitsPerEm;
+    vec4 b = ej.bounds;
+    vec2 reach = reachPx * s * (abs(dpx) + abs(dpy));
+    if (any(lessThan(pj + reach, b.xy)) || any(greaterThan(pj - reach, b.zw))) continue;
+    coverage += glyphCoverage(ej, pj, dpx * s, dpy * s, sigma);
+  }
+  return min(coverage, 1.0);
+}
+
+// A blurred run's neighbours: its fragment looks at the next MT_BLUR_NEIGHBOURS characters
+// (where it may sum them at all).
+uint blurNeighbours() { return kSumNeighbours ? (1u << MT_BLUR_NEIGHBOURS) - 1u : 0u; }
+
 #endif

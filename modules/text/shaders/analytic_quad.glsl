@@ -1,7 +1,8 @@
-// The quad of a glyph under analytic anti-aliasing (docs/DESIGN.md §1 "Analytic"): how far
-// its corners move out, and which of the next characters of its run reach it. Shared by the
-// mesh shader (text.mesh.glsl), the indirect renderer's culling pass (text_cull.comp.glsl) and
-// its vertex shader (text_indirect.vert.glsl), so both renderers emit the same quads. Needs
+// The quad of a glyph under analytic anti-aliasing (docs/DESIGN.md §1 "Analytic"), and of a
+// blurred run's glyph in every mode (§2 "Soft shadow"): how far its corners move out, and which
+// of the next characters of its run reach it. Shared by the mesh shader (text.mesh.glsl), the
+// indirect renderer's culling pass (text_cull.comp.glsl) and its vertex shader
+// (text_indirect.vert.glsl), so both renderers emit the same quads. Needs
 // the buffer references of text_common.glsl and a push block `pc` with characters, runs,
 // entries, characterCount and viewport.
 #ifndef MESHTEXT_ANALYTIC_QUAD_GLSL
@@ -29,6 +30,18 @@ vec2 pixelReach(mat4 transform, vec4 place, vec2 local, float size, float blurPx
   size *= 1.0 + blurPx;
   return all(lessThan(reach, vec2(det * size))) ? reach / det : vec2(size);
 }
+
+// Glyph-local position (font units) of corner `corner` (bit 0 right, bit 1 top) of the quad of
+// a glyph of bounds `b` placed by `place` (pen.xy, invUnitsPerEm) in `run`: the bounds' corner
+// moved out by pixelReach.
+vec2 quadCorner(GpuRun run, vec4 place, vec4 b, uint corner) {
+  vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
+  vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
+  return local + side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+}
+
+// Triangle t (0 or 1) of the quad whose corners are vertices v .. v + 3: (0, 1, 3), (0, 3, 2).
+uvec3 quadTriangle(uint v, uint t) { return t == 0u ? uvec3(v, v + 1u, v + 3u) : uvec3(v, v + 3u, v + 2u); }
 
 // Bit j - 1 set for each of the next MT_ANALYTIC_NEIGHBOURS characters j of the same run whose
 // glyph's bounds, widened by a pixel's reach, meet this glyph's: the fragment shader adds

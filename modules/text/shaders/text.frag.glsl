@@ -4,6 +4,10 @@
 // per-primitive matrix; both paths share the vertices and must give the same image.
 // MT_VERTEX_PATH: after the indirect renderer's vertex shader (text_indirect.vert.glsl), whose
 // (u,v) is interpolated from the corners and whose per-primitive word is a flat vertex output.
+// A blurred run's quad (type MT_PRIM_BLUR_QUAD, soft shadows: docs/DESIGN.md §2) instead scales
+// the colour by the run's blurred coverage at the interpolated position (the pixel centre under
+// SampleMask, which then writes every covered sample; this invocation's sample under
+// SampleShading), summed over the next characters of the run as the analytic shader does.
 #version 460
 #ifdef MT_VERTEX_PATH
 #define MT_PER_PRIMITIVE
@@ -20,6 +24,7 @@
 #include "meshtext/gpu_types.h"
 #include "text_common.glsl"
 #include "curve_test.glsl"
+#include "analytic_coverage.glsl"
 #include "paint.glsl"
 
 // Layout of text.mesh.glsl's outputs (why so few: see there).
@@ -48,15 +53,25 @@ vec2 interpolatedUV() {
 #endif
 }
 
+// The blurred coverage of a quad of character `index` (the word's bits 4-31) at glyph-local p.
+float blurredCoverage(uint index, vec2 p, vec2 dpx, vec2 dpy) {
+  float sigma = RunRef(pc.runs).r[CharacterRef(pc.characters).c[index].run].blurSigma;
+  return runCoverage(index, blurNeighbours(), p, dpx, dpy, sigma);
+}
+
 void main() {
   const uint type = inWord & 3u;
+  const bool blurred = type == MT_PRIM_BLUR_QUAD;
+  // The run: the word's, or for a blurred quad the character's.
+  const uint run = blurred ? CharacterRef(pc.characters).c[inWord >> MT_PRIM_RUN_SHIFT].run : inWord >> MT_PRIM_RUN_SHIFT;
   const bool clipped = (inWord & MT_PRIM_CLIP) != 0u;
   vec4 clip = vec4(0.0);
-  if (clipped) clip = RunRef(pc.runs).r[inWord >> MT_PRIM_RUN_SHIFT].clip;  // pixels (x0, y0, x1, y1)
+  if (clipped) clip = RunRef(pc.runs).r[run].clip;  // pixels (x0, y0, x1, y1)
   vec2 uv = interpolatedUV();
+  vec2 dpx = dFdx(inLocal), dpy = dFdy(inLocal);  // before any discard, as every derivative
 #ifdef MT_SAMPLE_MASK
   vec2 dx = dFdx(uv), dy = dFdy(uv);  // before any discard: helpers still run here
-  uint mask = curveSampleMask(type, uv, dx, dy);
+  uint mask = blurred ? (1u << kSamples) - 1u : curveSampleMask(type, uv, dx, dy);
   if (clipped) {
     for (uint i = 0u; i < kSamples; ++i) {
       vec2 p = gl_FragCoord.xy + sampleOffset(i);
@@ -69,13 +84,19 @@ void main() {
 #ifdef MT_BARYCENTRIC
   uv = uvAtThisSample(uv);
 #endif
-  if (!curveKeeps(type, uv)) discard;
+  if (!blurred && !curveKeeps(type, uv)) discard;
   if (clipped && (any(lessThan(gl_FragCoord.xy, clip.xy)) || any(greaterThanEqual(gl_FragCoord.xy, clip.zw)))) discard;
 #endif
   outColor = inColor;
   if ((inWord & MT_PRIM_PAINT) != 0u) {  // a gradient: per sample (per pixel under SampleMask)
-    uint run = inWord >> MT_PRIM_RUN_SHIFT;
     bool linearize = (RunRef(pc.runs).r[run].flags & MT_RUN_LINEAR_PAINT) != 0u;
     outColor = paintColor(RunRef(pc.runs).r[run].paint, inLocal, inColor, linearize);
+  }
+  if (blurred) {
+    // Zero coverage writes neither colour nor depth: a later quad of the run may still add
+    // its glyphs there (none of them reached this quad's sum).
+    float coverage = blurredCoverage(inWord >> MT_PRIM_RUN_SHIFT, inLocal, dpx, dpy);
+    if (coverage <= 0.0) discard;
+    outColor *= coverage;
   }
 }

@@ -6,6 +6,9 @@
 // MT_ANALYTIC (analytic anti-aliasing, docs/DESIGN.md §1): instead of its triangles, each
 // character is one quad, its bounds widened by a pixel in screen space, whose fragments
 // integrate the glyph's coverage (text_analytic.frag.glsl).
+// Without it (the per-sample modes) a character of a blurred run (soft shadow) is the same quad,
+// its per-primitive word of type MT_PRIM_BLUR_QUAD holding the character's index, and
+// text.frag.glsl computes its blurred coverage; every other character is its triangles.
 #version 460
 #extension GL_EXT_mesh_shader : require
 #extension GL_EXT_buffer_reference : require
@@ -58,12 +61,12 @@ shared uint itemTriangleBase[MT_TASK_WORKGROUP_SIZE];
 shared uint itemRun[MT_TASK_WORKGROUP_SIZE];
 shared uint itemWord[MT_TASK_WORKGROUP_SIZE];  // the per-primitive word without the type
 shared vec4 itemPlacement[MT_TASK_WORKGROUP_SIZE];  // pen.xy, invUnitsPerEm
+shared vec4 itemBounds[MT_TASK_WORKGROUP_SIZE];     // the glyph's bounds, font units (quads)
 #ifdef MT_ANALYTIC
-shared vec4 itemBounds[MT_TASK_WORKGROUP_SIZE];     // the glyph's bounds, font units
 shared uint itemCharacter[MT_TASK_WORKGROUP_SIZE];  // MT_ANALYTIC_* fields
+#endif
 
 #include "analytic_quad.glsl"
-#endif
 
 // Largest item k in [0, n) with start[k] <= i.
 #define FIND_ITEM(start, i, n, k)          \
@@ -96,26 +99,31 @@ void main() {
     uint k = bitCount(mask & ((1u << lane) - 1u));
     GpuCharacter c = CharacterRef(pc.characters).c[payload.firstCharacter + lane];
     GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
-#ifdef MT_ANALYTIC
-    itemVertexStart[k + 1u] = 4u;
-    itemTriangleStart[k + 1u] = 2u;
-    itemBounds[k] = e.bounds;
+    GpuRun run = RunRef(pc.runs).r[c.run];
     uint index = payload.firstCharacter + lane;
-    itemCharacter[k] = index | (reachingNeighbours(index, c, e) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
-#else
-    GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.firstGlyphlet + glyphletInGlyph];
-    itemVertexStart[k + 1u] = g.vertexCount;  // counts first; summed below
-    itemTriangleStart[k + 1u] = g.triangleCount;
-    itemVertexBase[k] = g.vertexBase;
-    itemTriangleBase[k] = g.triangleBase;
-#endif
-    itemRun[k] = c.run;
-    bool clipped = (RunRef(pc.runs).r[c.run].flags & MT_RUN_CLIP) != 0u;
-    bool painted = RunRef(pc.runs).r[c.run].paint != 0u;
+    bool clipped = (run.flags & MT_RUN_CLIP) != 0u;
+    bool painted = run.paint != 0u;
     itemWord[k] = (clipped ? MT_PRIM_CLIP : 0u) | (painted ? MT_PRIM_PAINT : 0u) | (c.run << MT_PRIM_RUN_SHIFT);
 #ifdef MT_ANALYTIC
-    if (RunRef(pc.runs).r[c.run].blurSigma > 0.0) itemWord[k] |= MT_PRIM_BLUR;
+    const bool quad = true;
+    itemCharacter[k] = index | (reachingNeighbours(index, c, e) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
+    if (run.blurSigma > 0.0) itemWord[k] |= MT_PRIM_BLUR;
+#else
+    const bool quad = blurQuad(run, index);  // as the task shader decided
+    if (quad) itemWord[k] = (itemWord[k] & (MT_PRIM_CLIP | MT_PRIM_PAINT)) | MT_PRIM_BLUR_QUAD | (index << MT_PRIM_RUN_SHIFT);
 #endif
+    if (quad) {
+      itemVertexStart[k + 1u] = 4u;
+      itemTriangleStart[k + 1u] = 2u;
+      itemBounds[k] = e.bounds;
+    } else {
+      GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.firstGlyphlet + glyphletInGlyph];
+      itemVertexStart[k + 1u] = g.vertexCount;  // counts first; summed below
+      itemTriangleStart[k + 1u] = g.triangleCount;
+      itemVertexBase[k] = g.vertexBase;
+      itemTriangleBase[k] = g.triangleBase;
+    }
+    itemRun[k] = c.run;
     itemPlacement[k] = vec4(c.pen, e.invUnitsPerEm, 0.0);
   }
   barrier();
@@ -138,11 +146,9 @@ void main() {
   for (uint i = lane; i < vertexCount; i += MT_MESH_WORKGROUP_SIZE) {
     // Corner i & 3 of character i / 4's quad: bit 0 right, bit 1 top.
     uint k = i >> 2u;
-    vec4 b = itemBounds[k], place = itemPlacement[k];
+    vec4 place = itemPlacement[k];
     GpuRun run = runs.r[itemRun[k]];
-    vec2 side = vec2((i & 1u) != 0u ? 1.0 : -1.0, (i & 2u) != 0u ? 1.0 : -1.0);
-    vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-    local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+    vec2 local = quadCorner(run, place, itemBounds[k], i & 3u);
     vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;
@@ -150,8 +156,8 @@ void main() {
     outLocal[i] = local;
   }
   for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
-    uint k = i >> 1u, v = 4u * k;
-    gl_PrimitiveTriangleIndicesEXT[i] = (i & 1u) == 0u ? uvec3(v, v + 1u, v + 3u) : uvec3(v, v + 3u, v + 2u);
+    uint k = i >> 1u;
+    gl_PrimitiveTriangleIndicesEXT[i] = quadTriangle(4u * k, i & 1u);
     outWord[i] = itemWord[k];
     outCharacter[i] = itemCharacter[k];
   }
@@ -161,9 +167,10 @@ void main() {
   for (uint i = lane; i < vertexCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k;
     FIND_ITEM(itemVertexStart, i, items, k)
-    vec2 local = verts.v[itemVertexBase[k] + i - itemVertexStart[k]];
     vec4 place = itemPlacement[k];
     GpuRun run = runs.r[itemRun[k]];
+    vec2 local = (itemWord[k] & 3u) == MT_PRIM_BLUR_QUAD ? quadCorner(run, place, itemBounds[k], i - itemVertexStart[k])
+                                                         : verts.v[itemVertexBase[k] + i - itemVertexStart[k]];
     vec4 p = run.transform * vec4(place.xy + local * place.z, 0.0, 1.0);
     if ((run.flags & MT_RUN_DEPTH_FROM_TRANSFORM) == 0u) p.z = run.depth * p.w;
     gl_MeshVerticesEXT[i].gl_Position = p;
@@ -173,6 +180,15 @@ void main() {
   for (uint i = lane; i < triangleCount; i += MT_MESH_WORKGROUP_SIZE) {
     uint k;
     FIND_ITEM(itemTriangleStart, i, items, k)
+    if ((itemWord[k] & 3u) == MT_PRIM_BLUR_QUAD) {  // no (u,v): text.frag.glsl reads neither
+      gl_PrimitiveTriangleIndicesEXT[i] = quadTriangle(itemVertexStart[k], i - itemTriangleStart[k]);
+      outWord[i] = itemWord[k];
+#ifndef MT_BARYCENTRIC
+      outU[i] = vec3(0.0);
+      outV[i] = vec3(0.0);
+#endif
+      continue;
+    }
     uint w = TriangleRef(pc.triangles).t[itemTriangleBase[k] + i - itemTriangleStart[k]];
     uvec3 idx = uvec3(bitfieldExtract(w, 0, 8), bitfieldExtract(w, 8, 8), bitfieldExtract(w, 16, 8));
     uint type = bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);

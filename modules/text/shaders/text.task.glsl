@@ -5,7 +5,8 @@
 //    glyphs while their vertices and triangles fit one workgroup's outputs (a Latin glyphlet
 //    of DejaVu Sans has 27 vertices and 31 triangles on average, against the 64 / 124
 //    every workgroup reserves): a "pack";
-//  - a glyph of several glyphlets (CJK, large vector art) gets one workgroup per glyphlet.
+//  - a glyph of several glyphlets (CJK, large vector art) gets one workgroup per glyphlet;
+//  - a glyph of a blurred run (soft shadow) is one quad, packed like a one-glyphlet glyph.
 // Packs and many-glyphlet characters are the workgroup's segments, in character order (mesh
 // output keeps task, mesh workgroup and primitive order, so characters keep theirs).
 #version 460
@@ -19,7 +20,8 @@
 layout(local_size_x = MT_TASK_WORKGROUP_SIZE) in;
 // false: every glyphlet in a workgroup of its own (meshtext-bench --pack off measures both).
 layout(constant_id = 1) const bool kPack = true;
-// Analytic anti-aliasing: every visible character is one quad of 4 vertices and 2 triangles.
+// Analytic anti-aliasing: every visible character is one quad of 4 vertices and 2 triangles
+// (in the per-sample modes only those of blurred runs: blurQuad).
 layout(constant_id = 3) const bool kAnalytic = false;
 
 taskPayloadSharedEXT TextPayload payload;
@@ -34,9 +36,11 @@ void main() {
   if (index < pc.characterCount) {
     GpuCharacter c = CharacterRef(pc.characters).c[index];
     GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
-    if (e.glyphletCount != 0u && !culled(c, e, RunRef(pc.runs).r[c.run])) {
-      count = kAnalytic ? 1u : e.glyphletCount;
-      size = kAnalytic ? (4u | (2u << 8)) : e.firstGlyphletSize;
+    GpuRun run = RunRef(pc.runs).r[c.run];
+    if (e.glyphletCount != 0u && !culled(c, e, run)) {
+      bool quad = kAnalytic || blurQuad(run, index);
+      count = quad ? 1u : e.glyphletCount;
+      size = quad ? (4u | (2u << 8)) : e.firstGlyphletSize;
     }
   }
   counts[gl_LocalInvocationIndex] = count;

@@ -29,10 +29,6 @@ layout(location = 3) MT_PER_PRIMITIVE flat in uint inCharacter;  // MT_ANALYTIC_
 
 layout(location = 0) out vec4 outColor;
 
-// Whether a pixel sums the run's later characters (analytic_quad.glsl: false without a depth
-// attachment, which would let their own fragments add them again).
-layout(constant_id = 5) const bool kSumNeighbours = true;
-
 // Depth test and write before shading: the run's first quad at a pixel takes it (and sums the
 // later characters that reach it, below), so the other quads of the run there are rejected
 // without running this shader; a pixel of zero coverage writes no colour but keeps the slice.
@@ -60,33 +56,16 @@ vec4 correctedColor(vec4 premultiplied, float coverage) {
 void main() {
   vec2 p = inLocal;
   vec2 dpx = dFdx(p), dpy = dFdy(p);
-  CharacterRef chars = CharacterRef(pc.characters);
-  EntryRef entries = EntryRef(pc.entries);
   uint index = bitfieldExtract(inCharacter, 0, MT_ANALYTIC_NEIGHBOUR_SHIFT);
   uint neighbours = inCharacter >> MT_ANALYTIC_NEIGHBOUR_SHIFT;
-  GpuCharacter ch = chars.c[index];
-  GpuGlyphEntry e = entries.e[ch.glyph];
   // A blurred run (soft shadow): each glyph's Gaussian-weighted area, summed over the next
   // MT_BLUR_NEIGHBOURS characters of the run whose reach meets the pixel.
-  float sigma = (inWord & MT_PRIM_BLUR) != 0u ? RunRef(pc.runs).r[ch.run].blurSigma : 0.0;
-  if (sigma > 0.0 && kSumNeighbours) neighbours = (1u << MT_BLUR_NEIGHBOURS) - 1u;
-  float coverage = glyphCoverage(e, p, dpx, dpy, sigma);
-  vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
-  float reachPx = 0.5 + blurReachPx(sigma);
-  for (; neighbours != 0u; neighbours &= neighbours - 1u) {
-    uint j = index + 1u + uint(findLSB(neighbours));
-    if (j >= pc.characterCount) break;
-    GpuCharacter cj = chars.c[j];
-    if (cj.run != ch.run) break;
-    GpuGlyphEntry ej = entries.e[cj.glyph];
-    float s = e.invUnitsPerEm / ej.invUnitsPerEm;
-    vec2 pj = (em - cj.pen) / ej.invUnitsPerEm;
-    vec4 b = ej.bounds;
-    vec2 reach = reachPx * s * (abs(dpx) + abs(dpy));
-    if (any(lessThan(pj + reach, b.xy)) || any(greaterThan(pj - reach, b.zw))) continue;
-    coverage += glyphCoverage(ej, pj, dpx * s, dpy * s, sigma);
+  float sigma = 0.0;
+  if ((inWord & MT_PRIM_BLUR) != 0u) {
+    sigma = RunRef(pc.runs).r[inWord >> MT_PRIM_RUN_SHIFT].blurSigma;
+    neighbours = blurNeighbours();
   }
-  coverage = min(coverage, 1.0);
+  float coverage = runCoverage(index, neighbours, p, dpx, dpy, sigma);
   if ((inWord & MT_PRIM_CLIP) != 0u) {
     vec4 clip = RunRef(pc.runs).r[inWord >> MT_PRIM_RUN_SHIFT].clip;  // pixels (x0, y0, x1, y1)
     vec2 lo = max(gl_FragCoord.xy - 0.5, clip.xy), hi = min(gl_FragCoord.xy + 0.5, clip.zw);

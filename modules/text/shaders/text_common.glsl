@@ -36,6 +36,11 @@ struct TextPayload {
 // within 4e-6 of 0 and 1; 0 for a sharp run.
 float blurReachPx(float sigma) { return sigma > 0.0 ? 4.5 * sqrt(sigma * sigma + 1.0 / 12.0) : 0.0; }
 
+// Per-sample pipelines: whether character `index` of `run` is drawn as a blurred quad
+// (MT_PRIM_BLUR_QUAD), whose per-primitive word holds its index; past the word's range a
+// blurred run's glyph keeps its triangles (drawn hard: docs/DESIGN.md §7).
+bool blurQuad(GpuRun run, uint index) { return run.blurSigma > 0.0 && index < MT_ANALYTIC_MAX_CHARACTERS; }
+
 // True when the glyph's bounds, placed by the run, lie wholly outside one plane of the view
 // volume (x, y in [-w, w]) or of the run's clip rectangle, both widened by a blurred run's
 // reach. Homogeneous half-space tests, so

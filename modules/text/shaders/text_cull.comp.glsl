@@ -49,11 +49,12 @@ GpuDrawCommand characterCommand(uint index) {
   GpuDrawCommand d = GpuDrawCommand(0u, 0u, 0u, index);
   GpuCharacter c = CharacterRef(pc.characters).c[index];
   GpuGlyphEntry e = EntryRef(pc.entries).e[c.glyph];
-  if (e.glyphletCount == 0u || culled(c, e, RunRef(pc.runs).r[c.run])) return d;
+  GpuRun run = RunRef(pc.runs).r[c.run];
+  if (e.glyphletCount == 0u || culled(c, e, run)) return d;
   d.instanceCount = 1u;
-  if (kAnalytic) {
+  if (kAnalytic || blurQuad(run, index)) {  // a blurred run's glyph is a quad in every mode
     d.vertexCount = 6u;
-    d.firstVertex = 6u * reachingNeighbours(index, c, e);
+    d.firstVertex = kAnalytic ? 6u * reachingNeighbours(index, c, e) : 0u;
     return d;
   }
   // A glyph's glyphlets have consecutive triangle ranges (glyph_tables.cpp appends them in order).

@@ -8,6 +8,9 @@
 //    and the word the type, the same on all three corners (flat, from the provoking vertex).
 //  - MT_ANALYTIC: six vertices, the two triangles of text.mesh.glsl's quad, corners moved out
 //    by pixelReach; firstVertex / 6 is the neighbour bits of the culling pass.
+//  - a blurred run's character without MT_ANALYTIC (soft shadows in the per-sample modes): the
+//    same six vertices, its word of type MT_PRIM_BLUR_QUAD holding the character's index, as
+//    text.mesh.glsl emits it.
 // Outputs are text.mesh.glsl's with the per-primitive words flat per vertex, read by
 // text.frag.glsl / text_analytic.frag.glsl compiled with MT_VERTEX_PATH.
 #version 460
@@ -19,8 +22,8 @@
 
 layout(location = 0) flat out vec4 outColor;  // premultiplied linear RGBA
 layout(location = 1) flat out uint outWord;   // MT_PRIM_* fields
-#ifdef MT_ANALYTIC
 #include "analytic_quad.glsl"
+#ifdef MT_ANALYTIC
 layout(location = 2) out vec2 outLocal;           // glyph-local position, font units
 layout(location = 3) flat out uint outCharacter;  // MT_ANALYTIC_* fields
 #else
@@ -48,25 +51,29 @@ void main() {
   outWord = ((run.flags & MT_RUN_CLIP) != 0u ? MT_PRIM_CLIP : 0u) | (run.paint != 0u ? MT_PRIM_PAINT : 0u) |
             (c.run << MT_PRIM_RUN_SHIFT);
   outColor = run.color;
-#ifdef MT_ANALYTIC
-  // Corner of the quad: bit 0 right, bit 1 top; triangles (0, 1, 3) and (0, 3, 2) as the mesh's.
-  const uint kCorner[6] = uint[](0u, 1u, 3u, 0u, 3u, 2u);
+  // A quad's corner (text.mesh.glsl's two triangles, quadTriangle): bit 0 right, bit 1 top.
   uint vertex = uint(gl_VertexIndex);
-  uint corner = kCorner[vertex % 6u];
-  vec4 b = e.bounds, place = vec4(c.pen, e.invUnitsPerEm, 0.0);
-  vec2 side = vec2((corner & 1u) != 0u ? 1.0 : -1.0, (corner & 2u) != 0u ? 1.0 : -1.0);
-  vec2 local = vec2(side.x > 0.0 ? b.z : b.x, side.y > 0.0 ? b.w : b.y);
-  local += side * pixelReach(run.transform, place, local, max(b.z - b.x, b.w - b.y), blurReachPx(run.blurSigma));
+  uint quadCornerIndex = quadTriangle(0u, (vertex % 6u) / 3u)[vertex % 3u];
+  vec4 place = vec4(c.pen, e.invUnitsPerEm, 0.0);
+#ifdef MT_ANALYTIC
+  vec2 local = quadCorner(run, place, e.bounds, quadCornerIndex);
   if (run.blurSigma > 0.0) outWord |= MT_PRIM_BLUR;
   outLocal = local;
   outCharacter = index | ((vertex / 6u) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
 #else
-  uint t = uint(gl_VertexIndex) / 3u, corner = uint(gl_VertexIndex) % 3u;
-  uint w = TriangleRef(pc.triangles).t[t];
-  GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
-  vec2 local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
-  outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
-  outUV = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+  vec2 local;
+  if (blurQuad(run, index)) {
+    local = quadCorner(run, place, e.bounds, quadCornerIndex);
+    outWord = (outWord & (MT_PRIM_CLIP | MT_PRIM_PAINT)) | MT_PRIM_BLUR_QUAD | (index << MT_PRIM_RUN_SHIFT);
+    outUV = vec2(0.0);
+  } else {
+    uint t = vertex / 3u, corner = vertex % 3u;
+    uint w = TriangleRef(pc.triangles).t[t];
+    GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
+    local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
+    outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
+    outUV = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+  }
   outLocal = local;
 #endif
   vec4 p = run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0);

@@ -41,6 +41,10 @@
 #define MT_PRIM_PAINT 8u
 // Analytic anti-aliasing only (where bits 0-1 are 0): the run is blurred (GpuRun::blurSigma).
 #define MT_PRIM_BLUR 1u
+// Per-sample pipelines: type 3 (no triangle has it) marks a blurred run's quad, whose fragment
+// shader computes the blurred coverage (docs/DESIGN.md §2 "Soft shadow"); its bits 4-31 are
+// then the character's index in the frame (the run is the character's), not the run's.
+#define MT_PRIM_BLUR_QUAD 3u
 #define MT_PRIM_RUN_SHIFT 4
 #define MT_MAX_RUNS (1u << (32 - MT_PRIM_RUN_SHIFT))
 

@@ -250,9 +250,11 @@ TextDrawCommands recordTextCulling(const Context& ctx, VkCommandBuffer cmd, cons
 // pass (recordTextSystem): every character with a glyph drawn (the rasterizer and the fragment
 // shader's clip test leave out what the culling pass would have), the full list, no count.
 // Analytic: every later character of the run among the next MT_ANALYTIC_NEIGHBOURS is named a
-// neighbour (the fragment shader tests each against the pixel, so the image is the same).
+// neighbour (the fragment shader tests each against the pixel, so the image is the same). A
+// character of a blurred run of `runs` (GpuRun::blurSigma > 0) is its quad in every mode.
 TextDrawCommands writeTextDrawCommands(const Context& ctx, const FrameUpload& upload, const TextPipeline& pipeline,
-                                       const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters);
+                                       const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                                       std::span<const gpu::GpuRun> runs);
 // Inside rendering: binds the pipeline, pushes TextPush and records exactly one draw,
 // vkCmdDrawIndirectCount or vkCmdDrawIndirect (none for no characters). At most
 // maxDrawIndirectCount characters (else a programming error, as recordText's limits).

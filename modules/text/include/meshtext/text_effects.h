@@ -42,8 +42,8 @@ struct TextEffects {
   float shadowColor[4] = {0, 0, 0, 0};  // sRGB, straight alpha
   // Soft shadow: CSS text-shadow's blur radius, pixels on screen (under perspective too): the
   // shadow's coverage is that of the hard shadow convolved with a Gaussian of standard
-  // deviation shadowBlurPx / 2. 0: hard-edged. At most kMaxShadowBlurPx. Blurred shadows are
-  // drawn by analytic coverage: pipelines with AntiAliasing::Analytic (at any sample count).
+  // deviation shadowBlurPx / 2. 0: hard-edged. At most kMaxShadowBlurPx. Drawn soft in every
+  // anti-aliasing mode and by both renderers, in the frame's one draw (docs/DESIGN.md §2).
   float shadowBlurPx = 0;
   // Faux bold: the glyphs grown by this strength on every side (the fill of a family without
   // a bold face), advances unchanged. 0: none.

@@ -137,7 +137,8 @@ TextDrawCommands recordTextCulling(const Context& ctx, VkCommandBuffer cmd, cons
 }
 
 TextDrawCommands writeTextDrawCommands(const Context& ctx, const FrameUpload& upload, const TextPipeline& pipeline,
-                                       const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters) {
+                                       const GlyphTables& tables, std::span<const gpu::GpuCharacter> characters,
+                                       std::span<const gpu::GpuRun> runs) {
   TextDrawCommands out;
   out.maxDraws = uint32_t(characters.size());
   if (characters.empty()) return out;
@@ -149,7 +150,12 @@ TextDrawCommands writeTextDrawCommands(const Context& ctx, const FrameUpload& up
   for (uint32_t i = 0; i < n; ++i) {
     const gpu::GpuGlyphEntry& e = tables.entries[characters[i].glyph];
     gpu::GpuDrawCommand d{0, 0, 0, i};
-    if (e.glyphletCount != 0 && analytic) {
+    // A blurred run's quad (text_indirect.vert.glsl blurQuad), no neighbour bits.
+    const bool blurred = characters[i].run < runs.size() && runs[characters[i].run].blurSigma > 0 &&
+                         i < MT_ANALYTIC_MAX_CHARACTERS;
+    if (e.glyphletCount != 0 && blurred && !analytic) {
+      d = {6, 1, 0, i};
+    } else if (e.glyphletCount != 0 && analytic) {
       uint32_t mask = 0;
       for (uint32_t j = 1; sumNeighbours && j <= MT_ANALYTIC_NEIGHBOURS && i + j < n; ++j) {
         if (characters[i + j].run != characters[i].run) break;

@@ -29,8 +29,8 @@
 // docs/PERFORMANCE.md ("Text effects").
 //
 // The shadow is a run of the same glyphs (the grown ones when outlined) moved by its offset in
-// the run transform, its blur in the run (GpuRun::blurSigma, drawn by the analytic fragment
-// shader); slant is a shear in every run's transform.
+// the run transform, its blur in the run (GpuRun::blurSigma: quads whose fragments compute the
+// blurred coverage, in every anti-aliasing mode); slant is a shear in every run's transform.
 #include <algorithm>
 #include <cstring>
 
@@ -169,11 +169,12 @@ uint32_t ringGlyph(TextSystem& sys, size_t i) {
   return index;
 }
 
-// Appends `chars` as a run's characters, with join variants (analytic pipelines).
-void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars) {
+// Appends `chars` as a run's characters, with join variants (analytic pipelines; any pipeline
+// with `always`).
+void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars, bool always = false) {
   const size_t first = sys.characters.size();
   sys.characters.insert(sys.characters.end(), chars.begin(), chars.end());
-  joinRunCharacters(sys, first);
+  joinRunCharacters(sys, first, always);
 }
 
 }  // namespace
@@ -183,6 +184,7 @@ RunStyle runStyle(const TextEffects& fx, float fillAlpha) {
   s.boldSteps = effectSteps(fx.boldEm);
   s.outlineSteps = effectSteps(fx.outlineEm);
   s.shadow = hasShadow(fx);
+  s.softShadow = s.shadow && fx.shadowBlurPx > 0;
   s.ringOutline = s.outlineSteps > 0 && fillAlpha < 1;
   return s;
 }
@@ -222,12 +224,13 @@ uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_
     fx.runs.clear();  // layouts were evicted: keys may name freed ones
     fx.runsGeneration = sys.cacheGeneration;
   }
-  const EffectKey key{&cl,
-                      first,
-                      count,
-                      style.boldSteps,
-                      style.outlineSteps,
-                      uint8_t(uint8_t(style.shadow) | uint8_t(style.ringOutline) << 1)};
+  const EffectKey key{
+      &cl,
+      first,
+      count,
+      style.boldSteps,
+      style.outlineSteps,
+      uint8_t(uint8_t(style.shadow) | uint8_t(style.ringOutline) << 1 | uint8_t(style.softShadow) << 2)};
   if (auto it = fx.runs.find(key); it != fx.runs.end())
     return appendCachedCharacters(sys, cl, key, it->second, firstRun);
   const size_t begin = sys.characters.size();
@@ -247,12 +250,15 @@ uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_
   }
   if (style.shadow) {
     // The shadow of the outlined shape is the grown union: the outline block when it holds
-    // the grown glyphs, else the grown (or the fill's) glyphs joined again.
-    if (style.outlineSteps && !style.ringOutline) {
+    // the grown glyphs (joined, on analytic pipelines), else the grown (or the fill's) glyphs
+    // joined again. A blurred shadow is joined on every pipeline: its fragments sum the run's
+    // glyphs (docs/DESIGN.md §2 "Soft shadow"), which must then be disjoint.
+    const bool analytic = sys.pipeline.desc.antiAliasing == AntiAliasing::Analytic;
+    if (style.outlineSteps && !style.ringOutline && (analytic || !style.softShadow)) {
       const size_t from = begin + count;
       sys.characters.insert(sys.characters.end(), sys.characters.begin() + from, sys.characters.begin() + from + count);
     } else {
-      appendJoined(sys, style.outlineSteps ? fx.grown : fx.fill);
+      appendJoined(sys, style.outlineSteps ? fx.grown : fx.fill, style.softShadow);
     }
     blocks++;
   }

@@ -58,6 +58,7 @@ struct RunStyle {
   uint32_t boldSteps = 0;     // faux bold: effectSteps(boldEm)
   uint32_t outlineSteps = 0;  // outline: effectSteps(outlineEm), grown by boldSteps + outlineSteps; 0: none
   bool shadow = false;
+  bool softShadow = false;   // the shadow is blurred: drawn as quads whose fragments sum its glyphs
   bool ringOutline = false;  // the fill is translucent: the outline run draws grown minus fill
 };
 RunStyle runStyle(const TextEffects& fx, float fillAlpha);

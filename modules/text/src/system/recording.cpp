@@ -36,7 +36,8 @@ void recordCommands(const Context& ctx, VkCommandBuffer cmd, const FrameUpload& 
     const TextView& view = sys.views[v];
     a.commands.push_back(cmd ? recordTextCulling(ctx, cmd, upload, sys.pipeline, sys.gpu, a.characters, n, a.runs[v],
                                                  view.width, view.height)
-                             : writeTextDrawCommands(ctx, upload, sys.pipeline, sys.tables, sys.characters));
+                             : writeTextDrawCommands(ctx, upload, sys.pipeline, sys.tables, sys.characters,
+                                                     frameRuns(sys, uint32_t(v))));
   }
 }
 

@@ -208,8 +208,9 @@ const ArtSlot* artFor(const TextSystem& sys, ArtId id) {
 
 }  // namespace
 
-void joinRunCharacters(TextSystem& sys, size_t first) {
-  if (sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic || sys.characters.size() - first < 2) return;
+void joinRunCharacters(TextSystem& sys, size_t first, bool always) {
+  if ((!always && sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic) || sys.characters.size() - first < 2)
+    return;
   applyJoinVariants(sys.tables, sys.joins, std::span(sys.characters).subspan(first));
 }
 

@@ -486,9 +486,10 @@ uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, con
                                 float fade, float step, float& layerStep);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
-// With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their
+// With an analytic pipeline, or on any pipeline with `always` (a blurred run: its quads sum
+// their glyphs in every mode), the characters [first, end) of sys.characters (one run) get their
 // join variants (meshtext/glyph_tables.h); otherwise nothing happens.
-void joinRunCharacters(TextSystem& sys, size_t first);
+void joinRunCharacters(TextSystem& sys, size_t first, bool always = false);
 
 // ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
 // Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on

@@ -84,8 +84,8 @@ void clip(const std::optional<ClipRectPx>& rect, std::vector<InputProblem>& out)
 
 // Text effects (meshtext/text_effects.h): finite colours and offsets, growths in
 // [0, kEffectMaxGrowthEm] together, a slant within [-1, 1] (45 degrees), a shadow blur within
-// [0, kMaxShadowBlurPx]; a blur on a per-sample pipeline is drawn hard-edged, and said so.
-void effects(const TextSystem& sys, const TextEffects& fx, std::vector<InputProblem>& out) {
+// [0, kMaxShadowBlurPx].
+void effects(const TextEffects& fx, std::vector<InputProblem>& out) {
   finite(kOutlineColor, fx.outlineColor, out);
   finite(kShadowColor, fx.shadowColor, out);
   finite(kShadowOffset, fx.shadowOffsetEm, out);
@@ -102,10 +102,6 @@ void effects(const TextSystem& sys, const TextEffects& fx, std::vector<InputProb
   if (!(fx.shadowBlurPx >= 0 && fx.shadowBlurPx <= kMaxShadowBlurPx))
     out.push_back({"effects.shadowBlurPx", floatText(fx.shadowBlurPx),
                    "must be within [0, " + floatText(kMaxShadowBlurPx) + "] px"});
-  else if (fx.shadowBlurPx > 0 && hasShadow(fx) && sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic)
-    out.push_back({"effects.shadowBlurPx", floatText(fx.shadowBlurPx),
-                   "is drawn by analytic anti-aliasing only (this system's pipeline tests samples)", false, UINT32_MAX,
-                   "the shadow is drawn hard-edged"});
 }
 
 // A world component's entity must have a Transform (an item its world matrix): it places the
@@ -187,7 +183,7 @@ bool checkText(const TextSystem& sys, const TextItem& text, std::vector<InputPro
     out.push_back({"wrapWidthPx", floatText(text.wrapWidthPx), "must be finite and not negative (0: no wrapping)"});
   clip(text.clipPx, out);
   paragraph(text.paragraph, out);
-  effects(sys, text.effects, out);
+  effects(text.effects, out);
   return drawable(out, first);
 }
 
@@ -201,7 +197,7 @@ bool checkLabel(const TextSystem& sys, const LabelItem& label, std::vector<Input
   notNan("fadeStartMeters", label.fadeStartMeters, out);
   notNan("fadeEndMeters", label.fadeEndMeters, out);
   paragraph(label.paragraph, out);
-  effects(sys, label.effects, out);
+  effects(label.effects, out);
   return drawable(out, first);
 }
 
