@@ -158,18 +158,24 @@ add_test(NAME render_effects
                  --color ffffffff --outline 3:202020ff --shadow 4,3:00000080 --stats --validation
                  -o ${CMAKE_BINARY_DIR}/test-output/render_effects.png)
 set_tests_properties(render_effects PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 runs=3 characters=18 ")
-# A blurred shadow (CSS blur radius 6 px) draws in the same one draw; a fourth number and a
-# blur with a per-sample mode are refused with what to do (exit 2).
+# A blurred shadow (CSS blur radius 6 px) draws in the same one draw; a fourth number is refused
+# with what to do (exit 2). On a 4x target the default --aa takes a per-sample mode, which draws
+# the blur soft too: one draw, no diagnostic on stderr, exit 0.
 add_test(NAME render_shadow_blur
          COMMAND meshtext-render --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 40 --text Effects
                  --color ffffffff --outline 3:202020ff --shadow 4,3,6:00000080 --stats --validation
                  -o ${CMAKE_BINARY_DIR}/test-output/render_shadow_blur.png)
 set_tests_properties(render_shadow_blur PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION "^draws=1 runs=3 characters=18 ")
 add_test(NAME render_shadow_blur_refused
-         COMMAND sh -c "out=$(\"$0\" --font x.ttf --size 20 --text a --shadow 1,1,4,2 -o x.png 2>&1); rc=$?; echo \"$out\" | head -n 1; \"$0\" --font x.ttf --size 20 --text a --shadow 1,1,4 --aa mask -o x.png 2>&1 | head -n 1; echo exit=$rc"
+         COMMAND sh -c "out=$(\"$0\" --font x.ttf --size 20 --text a --shadow 1,1,4,2 -o x.png 2>&1); rc=$?; echo \"$out\" | head -n 1; echo exit=$rc"
                  $<TARGET_FILE:meshtext-render>)
 set_tests_properties(render_shadow_blur_refused PROPERTIES LABELS cpu PASS_REGULAR_EXPRESSION
-  "--shadow wants DX,DY.,BLUR...RRGGBBAA. .at most three numbers., got '1,1,4,2'\nmeshtext-render: --shadow with a blur radius draws with --aa analytic .or auto., not --aa mask\nexit=2")
+  "--shadow wants DX,DY.,BLUR...RRGGBBAA. .at most three numbers., got '1,1,4,2'\nexit=2")
+add_test(NAME render_shadow_blur_msaa
+         COMMAND sh -c "\"$0\" --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --size 40 --text Hi --shadow 4,4,6 --msaa 4 --stats --validation -o \"$1\" >\"$1.out\" 2>\"$1.err\"; rc=$?; cat \"$1.out\"; echo \"stderr=[$(cat \"$1.err\")] exit=$rc\""
+                 $<TARGET_FILE:meshtext-render> ${CMAKE_BINARY_DIR}/test-output/render_shadow_blur_msaa.png)
+set_tests_properties(render_shadow_blur_msaa PROPERTIES LABELS gpu PASS_REGULAR_EXPRESSION
+  "^draws=1 runs=2 characters=4 glyphlets=[0-9]+ aa=(shading|mask)\nstderr=\\[\\] exit=0")
 # meshtext-render --svg: one draw for a drawing and a string; a malformed file names its line
 # and fails; invalid values and bad path data are warnings on stderr, and the file is drawn
 # (exit 0: the sh wrapper prints exit=0 only then).

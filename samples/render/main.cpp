@@ -112,7 +112,8 @@ constexpr const char* kUsage =
     "                              offered (default auto)\n"
     "  --frames N                  render N frames, --stats gives the median times (default 1)\n"
     "  --stats                     print draws=D characters=C glyphlets=G gpu_ms=X cpu_record_ms=Y renderer=R\n"
-    "                              on stdout (R: mesh, indirect or vertex)\n"
+    "                              on stdout (R: mesh, indirect or vertex); with --outline or --shadow\n"
+    "                              draws=D runs=N characters=C glyphlets=G aa=A (A: the mode taken)\n"
     "  --compare-freetype          also render the text with FreeType (exact area, unhinted, the same glyph\n"
     "                              positions and colours) to OUT-freetype.png and print mae_edge=E p99=P max=M\n"
     "                              ink_ratio=R edge_pixels=N: this image against it on the edge pixels; the\n"
@@ -125,7 +126,7 @@ constexpr const char* kUsage =
     "                              a shadow of the text (and its outline) moved by DX, DY px (y down), under\n"
     "                              it, in the colour (default 00000080); BLUR: CSS text-shadow's blur radius\n"
     "                              in px, a Gaussian of standard deviation BLUR / 2, at most 64 (default 0,\n"
-    "                              hard); a blurred shadow draws with --aa analytic (auto takes it)\n"
+    "                              hard); soft in every --aa mode\n"
     "                              --outline and --shadow draw through the text system (one draw); --font\n"
     "                              only, --path mesh, not with --svg, --darken or --compare-freetype; with\n"
     "                              --markup too\n"
@@ -264,14 +265,17 @@ Args parse(int argc, char** argv) {
   if ((a.outlinePx > 0 || a.shadow) &&
       (a.font.empty() || !a.svg.empty() || a.vertexPath || a.darken || a.compareFreetype))
     usage("--outline and --shadow want --font, --path mesh, and no --svg, --darken or --compare-freetype");
-  if (a.shadowBlurPx > 0 && a.aa != "auto" && a.aa != "analytic")
-    usage("--shadow with a blur radius draws with --aa analytic (or auto), not --aa " + a.aa);
   if (a.outlinePx > 0 && a.outlinePx / a.size > kEffectMaxGrowthEm)
     usage("--outline is at most 1/4 em (" + std::to_string(a.size * kEffectMaxGrowthEm) + " px at --size)");
   return a;
 }
 
 TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTargetDesc& rd);
+
+// --aa's name of a resolved anti-aliasing mode.
+const char* aaName(AntiAliasing aa) {
+  return aa == AntiAliasing::Analytic ? "analytic" : aa == AntiAliasing::SampleMask ? "mask" : "shading";
+}
 
 // The device context (the validation layer with --validation); an error is printed.
 auto openContext(const Args& args) {
@@ -354,8 +358,8 @@ int renderWithEffects(const Args& args) {
       waitFrames(c, ring);
       const TextStats& st = textStats(**sys);
       if (args.stats)
-        std::printf("draws=%u runs=%u characters=%u glyphlets=%llu\n", st.draws, st.runs, st.characters,
-                    (unsigned long long)st.glyphlets);
+        std::printf("draws=%u runs=%u characters=%u glyphlets=%llu aa=%s\n", st.draws, st.runs, st.characters,
+                    (unsigned long long)st.glyphlets, aaName(textPipeline(**sys).desc.antiAliasing));
       const Status written = writePng(args.output, ImageRGBA8{rd.width, rd.height, readPixels(c, *target)});
       if (!written) std::fprintf(stderr, "meshtext-render: %s\n", written.error().c_str());
       code = written ? 0 : 1;
@@ -373,8 +377,7 @@ TextPipelineDesc pipelineDesc(const Args& args, const Context& c, const RenderTa
   pd.depthFormat = rd.depthFormat;
   pd.samples = rd.samples;
   pd.compositing = args.compositing;
-  // A blurred shadow is drawn by analytic coverage only (meshtext/text_effects.h).
-  pd.antiAliasing = args.aa == "auto"       ? (args.shadowBlurPx > 0 ? AntiAliasing::Analytic : AntiAliasing::Auto)
+  pd.antiAliasing = args.aa == "auto"       ? AntiAliasing::Auto
                     : args.aa == "mask"     ? AntiAliasing::SampleMask
                     : args.aa == "analytic" ? AntiAliasing::Analytic
                                             : AntiAliasing::SampleShading;
