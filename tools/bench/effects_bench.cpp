@@ -8,13 +8,13 @@
 //   ring     the same outline under a translucent fill (alpha 0.8): rings, grown minus fill
 //   shadow   a hard shadow moved by (1/16, 1/16) em
 //   both     shadow and outline
-//   softR    the shadow blurred, CSS blur radius R px (soft2, soft8): analytic pipelines only
+//   softR    the shadow blurred, CSS blur radius R px (soft2, soft8): quads in every mode
 // Per effect and N: the median GPU time of the text draw (timestamps around it), the median CPU
 // time of prepareText, runs and glyphlets launched, and the ratio to none.
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 

@@ -139,7 +139,7 @@ constexpr const char* kUsage =
     "                            (--n, --frames, --warmup, --msaa, --aa, --font, --width/--height apply); E of\n"
     "                            none (plain), outline (1/16 em, opaque fill), ring (the same, fill at alpha 0.8),\n"
     "                            shadow (hard, (1/16, 1/16) em), both (shadow and outline), softR (the shadow\n"
-    "                            blurred, CSS blur radius R px, e.g. soft4; analytic --aa only); GPU ms of the draw,\n"
+    "                            blurred, CSS blur radius R px, e.g. soft4; every --aa); GPU ms of the draw,\n"
     "                            CPU ms of prepareText and the ratio to none\n"
     "  --gradients M             instead of the paths: M icons with gradient fills and a gradient stroke (32 px)\n"
     "                            beside the first of --n characters (as --effects none) in the text system's one\n"
@@ -534,6 +534,15 @@ double drawGpuMs(const std::vector<GpuRegionTime>& times) {
   return ms;
 }
 
+// The text system's anti-aliasing for --aa (--effects, --gradients): auto leaves it to
+// defaultAntiAliasing.
+AntiAliasing systemAntiAliasing(const std::string& aa) {
+  return aa == "analytic"  ? AntiAliasing::Analytic
+         : aa == "mask"    ? AntiAliasing::SampleMask
+         : aa == "shading" ? AntiAliasing::SampleShading
+                           : AntiAliasing::Auto;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -567,10 +576,7 @@ int main(int argc, char** argv) {
     go.font = args.font, go.characters = args.n.at(0), go.icons = args.gradientIcons, go.sizePx = args.sizes.at(0);
     go.width = args.width, go.height = args.height, go.msaa = args.msaa, go.frames = args.frames;
     go.warmup = args.warmup;
-    go.antiAliasing = args.aa == "analytic"  ? AntiAliasing::Analytic
-                      : args.aa == "mask"    ? AntiAliasing::SampleMask
-                      : args.aa == "shading" ? AntiAliasing::SampleShading
-                                             : AntiAliasing::Auto;
+    go.antiAliasing = systemAntiAliasing(args.aa);
     const int code = gradientBench(ctx, go);
     const bool messages = ctx.validation && ctx.validation->count > 0;
     destroyShapingFont(*shaping);
@@ -578,11 +584,8 @@ int main(int argc, char** argv) {
     return code ? code : messages ? 1 : 0;
   }
   if (!args.effects.empty()) {
-    const EffectsBenchOptions eo{args.effects, args.n,
-                                 args.font,    args.sizes.at(0),
-                                 args.width,   args.height,
-                                 args.msaa,    args.frames,
-                                 args.warmup,  args.aa == "analytic" ? AntiAliasing::Analytic : AntiAliasing::Auto};
+    const EffectsBenchOptions eo{args.effects, args.n,    args.font,   args.sizes.at(0), args.width,
+                                 args.height,  args.msaa, args.frames, args.warmup,      systemAntiAliasing(args.aa)};
     const int code = effectsBench(ctx, eo);
     const bool messages = ctx.validation && ctx.validation->count > 0;
     destroyShapingFont(*shaping);
