@@ -812,7 +812,8 @@ TEST_F(RichEffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
 // made for blurred runs on per-sample pipelines too). So the opaque shadow is the Gaussian of the
 // union (FreeType's coverage of the overlapping layout; a sum of the glyphs would hold more ink):
 // mean error at most 2%, ink within 2%; and the translucent one is half of it at every pixel,
-// within 1/255 either way (blended twice it would be up to 3/4 of it).
+// within 1/255 either way (blended twice it would be up to 3/4 of it), and nowhere more than
+// 8/255 below half the reference.
 TEST_F(RichEffectsTest, TranslucentSoftShadowOfOverlappingGlyphsBlendsOnce) {
   const float clear[4] = {1, 1, 1, 0};
   for (const Mode& m : kSoftModes) {
@@ -824,21 +825,26 @@ TEST_F(RichEffectsTest, TranslucentSoftShadowOfOverlappingGlyphsBlendsOnce) {
     t.effects.shadowBlurPx = 5;
     const auto opaque = channel(draw(t), 0);
     const std::string name = std::string("soft_overlap_") + m.name;
-    const SoftError e = softError(opaque, gaussianBlur(richReference(t, 0, 0.1, 0.1), 2.5), kW, kH, name);
+    const std::vector<double> ref = gaussianBlur(richReference(t, 0, 0.1, 0.1), 2.5);
+    const SoftError e = softError(opaque, ref, kW, kH, name);
     ASSERT_GT(e.pixels, 1000u) << name;
     EXPECT_LE(e.mean, 0.02) << name;
     EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
     t.effects.shadowColor[3] = 0.5f;
     const auto half = channel(draw(t), 0);
     int over = 0, under = 0;
+    double belowRef = 0;  // the most the translucent shadow falls short of half the reference
     for (size_t i = 0; i < half.size(); ++i) {
       over = std::max(over, int(half[i]) - int(std::ceil(opaque[i] / 2.0)));
       under = std::max(under, int(std::floor(opaque[i] / 2.0)) - int(half[i]));
+      belowRef = std::max(belowRef, 127.5 * ref[i] - half[i]);
     }
-    std::printf("[effects %s] at 50%%: most %d/255 above half the opaque shadow, %d/255 below\n", name.c_str(), over,
-                under);
+    std::printf("[effects %s] at 50%%: most %d/255 above half the opaque shadow, %d/255 below; at most %.1f/255 "
+                "below half the reference\n",
+                name.c_str(), over, under, belowRef);
     EXPECT_LE(over, 1) << name << ": a pixel blended twice";
     EXPECT_LE(under, 1) << name;
+    EXPECT_LE(belowRef, 8.0) << name;  // the opaque shadow's largest error is 5.9% (15/255)
   }
 }
 
