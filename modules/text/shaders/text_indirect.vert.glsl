@@ -8,6 +8,9 @@
 //    and the word the type, the same on all three corners (flat, from the provoking vertex).
 //  - MT_ANALYTIC: six vertices, the two triangles of text.mesh.glsl's quad, corners moved out
 //    by pixelReach; firstVertex / 6 is the neighbour bits of the culling pass.
+//  - a blurred run's character without MT_ANALYTIC (soft shadows in the per-sample modes): the
+//    same six vertices, its word of type MT_PRIM_BLUR_QUAD holding the character's index, as
+//    text.mesh.glsl emits it.
 // Outputs are text.mesh.glsl's with the per-primitive words flat per vertex, read by
 // text.frag.glsl / text_analytic.frag.glsl compiled with MT_VERTEX_PATH.
 #version 460
@@ -19,8 +22,8 @@
 
 layout(location = 0) flat out vec4 outColor;  // premultiplied linear RGBA
 layout(location = 1) flat out uint outWord;   // MT_PRIM_* fields
-#ifdef MT_ANALYTIC
 #include "analytic_quad.glsl"
+#ifdef MT_ANALYTIC
 layout(location = 2) out vec3 outLocal;           // (glyph-local position, font units; 1) / w
 layout(location = 3) flat out uint outCharacter;  // MT_ANALYTIC_* fields
 #else
@@ -49,26 +52,32 @@ void main() {
   outWord = ((run.flags & MT_RUN_CLIP) != 0u ? MT_PRIM_CLIP : 0u) | (run.paint != 0u ? MT_PRIM_PAINT : 0u) |
             (c.run << MT_PRIM_RUN_SHIFT);
   outColor = run.color;
-#ifdef MT_ANALYTIC
-  // Corner of the quad: bit 0 right, bit 1 top; triangles (0, 1, 3) and (0, 3, 2) as the mesh's.
-  const uint kCorner[6] = uint[](0u, 1u, 3u, 0u, 3u, 2u);
+  // A quad's corner (text.mesh.glsl's two triangles, quadTriangle): bit 0 right, bit 1 top.
   uint vertex = uint(gl_VertexIndex);
-  uint corner = kCorner[vertex % 6u];
-  vec4 b = e.bounds, place = vec4(c.pen, e.invUnitsPerEm, 0.0);
-  vec2 local = quadCorner(run, place, b, corner);
+  uint quadCornerIndex = quadTriangle(0u, (vertex % 6u) / 3u)[vertex % 3u];
+  vec4 place = vec4(c.pen, e.invUnitsPerEm, 0.0);
+#ifdef MT_ANALYTIC
+  vec2 local = quadCorner(run, place, e.bounds, quadCornerIndex);
   if (run.blurSigma > 0.0) outWord |= MT_PRIM_BLUR;
   outCharacter = index | ((vertex / 6u) << MT_ANALYTIC_NEIGHBOUR_SHIFT);
   // The same divide for every vertex of the quad (slicedPosition, text_common.glsl).
-  bool divide = quadFrontOfEye(run, place, b);
+  bool divide = quadFrontOfEye(run, place, e.bounds);
 #else
-  uint t = uint(gl_VertexIndex) / 3u, corner = uint(gl_VertexIndex) % 3u;
-  uint w = TriangleRef(pc.triangles).t[t];
-  GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
-  vec2 local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
-  outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
-  vec2 uv = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
-  // The same divide for every vertex of the glyph (slicedPosition, text_common.glsl).
-  bool divide = frontOfEye(run.transform, vec3(c.pen, e.invUnitsPerEm), e.bounds);
+  vec2 local, uv = vec2(0.0);
+  bool divide;  // the same for every vertex of the quad or glyph (slicedPosition, text_common.glsl)
+  if (blurQuad(run, index)) {
+    local = quadCorner(run, place, e.bounds, quadCornerIndex);
+    outWord = (outWord & (MT_PRIM_CLIP | MT_PRIM_PAINT)) | MT_PRIM_BLUR_QUAD | (index << MT_PRIM_RUN_SHIFT);
+    divide = quadFrontOfEye(run, place, e.bounds);
+  } else {
+    uint t = vertex / 3u, corner = vertex % 3u;
+    uint w = TriangleRef(pc.triangles).t[t];
+    GpuGlyphlet g = GlyphletRef(pc.glyphlets).g[e.glyphletCount == 1u ? e.firstGlyphlet : glyphletOf(e, t)];
+    local = VertexRef(pc.vertices).v[g.vertexBase + bitfieldExtract(w, int(8u * corner), 8)];
+    outWord |= bitfieldExtract(w, MT_TRI_TYPE_SHIFT, MT_TRI_TYPE_BITS);
+    uv = corner == 0u ? vec2(0.0) : corner == 1u ? vec2(0.5, 0.0) : vec2(1.0);
+    divide = frontOfEye(run.transform, vec3(c.pen, e.invUnitsPerEm), e.bounds);
+  }
 #endif
   float scale;
   gl_Position = slicedPosition(run, run.transform * vec4(c.pen + local * e.invUnitsPerEm, 0.0, 1.0), divide, scale);
