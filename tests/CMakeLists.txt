@@ -150,6 +150,9 @@ meshtext_test(test_svg_clip SOURCES vector/test_svg_clip.cpp LABELS cpu sanitize
 meshtext_test(test_svg_gradients SOURCES vector/test_svg_gradients.cpp LABELS gpu sanitize-ci)
 # Real icons: a fixed sample of breeze-icon-theme (tests/data/breeze-sample.txt) against rsvg-convert.
 meshtext_test(test_svg_breeze SOURCES vector/test_svg_breeze.cpp LABELS gpu)
+# The meshtext-render tests, to the endif() below (the samples are optional:
+# MESHTEXT_BUILD_SAMPLES); not indented, so that the block reads as before.
+if(TARGET meshtext-render)
 # meshtext-render --outline / --shadow: shadow, outline and fill, 3 runs of 6 glyphs ("ff" is a
 # ligature) in one
 # draw; a blur radius is refused with what to do (exit 2).
@@ -248,6 +251,7 @@ foreach(darken off on)
 endforeach()
 set_tests_properties(render_darken_off_10px PROPERTIES PASS_REGULAR_EXPRESSION " ink_ratio=(0\\.99|1\\.00)[0-9]* ")
 set_tests_properties(render_darken_on_10px PROPERTIES PASS_REGULAR_EXPRESSION " ink_ratio=1\\.3[6-8][0-9]* ")
+endif()  # TARGET meshtext-render
 
 # Whole fonts through meshtext-glyphcheck (label `fonts`, part of the default run): every
 # glyph built and checked against its outline (CJK: 3,500 glyphs of 65,535 in four ranges,
