@@ -79,6 +79,7 @@ gtest_discover_tests(test_baked DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu,sani
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
+target_link_libraries(test_effects PRIVATE Freetype::Freetype)
 meshtext_test(test_color_glyphs_gpu SOURCES system/test_color_glyphs.cpp LABELS gpu)
 meshtext_test(test_renderers SOURCES system/test_renderers.cpp LABELS gpu)
 # Not in sanitize-ci: alloc_count.cpp replaces operator new and delete, which ASan's own

@@ -11,6 +11,10 @@
 // Images go to build/test-output/effects_*.png.
 #include <gtest/gtest.h>
 
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_TRUETYPE_TABLES_H
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -168,8 +172,7 @@ class EffectsTest : public VulkanTest {
     ASSERT_EQ(first.size(), runs);
     ASSERT_EQ(second.size(), runs);
     for (size_t r = 0; r < runs; ++r) {
-      for (int k = 0; k < 16; ++k)
-        EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
+      for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
       EXPECT_EQ(second[r].depth, first[r].depth) << r;
       EXPECT_EQ(std::memcmp(&second[r].color, &first[r].color, sizeof(gpu::vec4)), 0) << r;
     }
@@ -218,6 +221,24 @@ void expectWithin(const EdgeError& e, const Mode& m, const std::string& name) {
   EXPECT_LE(e.maeEdge, m.maxMae) << name;
   EXPECT_LE(e.p99, m.maxP99) << name;
   EXPECT_NEAR(e.inkRatio, 1.0, 0.01) << name;
+}
+
+// The hard shadow the shadow tests draw: opaque red, moved by (0.1, 0.075) em.
+void redShadow(TextEffects& fx) {
+  const float red[4] = {1, 0, 0, 1};
+  std::copy(red, red + 4, fx.shadowColor);
+  fx.shadowOffsetEm[0] = 0.1f, fx.shadowOffsetEm[1] = 0.075f;
+}
+
+// A fill over its shadow, both white-on-black channels of `img`: green the fill alone (`fill`),
+// red the fill over the shadow (fill + (1 - fill) shadow), each against its coverage.
+void expectFillOverShadow(const std::vector<uint8_t>& img, const CoverageImage& fill, const CoverageImage& shadow,
+                          const Mode& m, const std::string& name) {
+  CoverageImage over = fill;
+  for (size_t i = 0; i < over.coverage.size(); ++i)
+    over.coverage[i] = fill.coverage[i] + (1 - fill.coverage[i]) * shadow.coverage[i];
+  expectWithin(compare(channel(img, 1), fill, name + "_fill"), m, name + " fill");
+  expectWithin(compare(channel(img, 0), over, name + "_over"), m, name + " over");
 }
 
 // The outlined text in one colour is the grown glyphs' union: FreeType's emboldening.
@@ -316,20 +337,11 @@ TEST_F(EffectsTest, HardShadowIsTheTextAtItsOffset) {
   for (const Mode& m : kModes) {
     make(m.aa, m.samples);
     TextItem t = item(kWhite);
-    const float red[4] = {1, 0, 0, 1};
-    std::copy(red, red + 4, t.effects.shadowColor);
-    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.075f;
+    redShadow(t.effects);
     const auto img = draw(t);
     ASSERT_EQ(frameRuns(*sys).size(), 2u);
     const CoverageImage fill = plainReference(), shadow = plainReference(0.1, 0.075);
-    CoverageImage over = fill;
-    for (size_t i = 0; i < over.coverage.size(); ++i)
-      over.coverage[i] = fill.coverage[i] + (1 - fill.coverage[i]) * shadow.coverage[i];
-    const std::string name = std::string("shadow_") + m.name;
-    const EdgeError f = compare(channel(img, 1), fill, name + "_fill");
-    const EdgeError s = compare(channel(img, 0), over, name + "_over");
-    expectWithin(f, m, name + " fill");
-    expectWithin(s, m, name + " over");
+    expectFillOverShadow(img, fill, shadow, m, std::string("shadow_") + m.name);
   }
 }
 
@@ -377,9 +389,17 @@ SoftError softError(const std::vector<uint8_t>& ours, const std::vector<double>&
   writeGray(outputDir() + "/effects_" + name + "_ours.png", ours, w, h);
   writeGray(outputDir() + "/effects_" + name + "_reference.png", refImage, w, h);
   writeGray(outputDir() + "/effects_" + name + "_diff.png", diff, w, h);
-  std::printf("[effects %s] %u shadow pixels: mean error %.3f%%, most %.1f%%, ink ratio %.4f\n", name.c_str(),
-              e.pixels, 100 * e.mean, 100 * e.most, e.inkRatio);
+  std::printf("[effects %s] %u shadow pixels: mean error %.3f%%, most %.1f%%, ink ratio %.4f\n", name.c_str(), e.pixels,
+              100 * e.mean, 100 * e.most, e.inkRatio);
   return e;
+}
+
+// A soft shadow of at least 1000 pixels (kW x kH) within 2% mean error of its reference, its ink within 2%.
+void expectSoftShadow(const std::vector<uint8_t>& ours, const std::vector<double>& ref, const std::string& name) {
+  const SoftError e = softError(ours, ref, kW, kH, name);
+  EXPECT_GT(e.pixels, 1000u) << name;
+  EXPECT_LE(e.mean, 0.02) << name;
+  EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
 }
 
 // A label in the world's XY plane at `world`'s origin, 0.5 m per em, centred, and the oblique
@@ -421,10 +441,7 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
         const std::vector<double> ref = gaussianBlur(plainReference(0.1, 0.1, sizePx), blurPx / 2);
         const std::string name = "soft_" + std::to_string(samples) + "x_" + std::to_string(int(sizePx)) + "px_blur" +
                                  std::to_string(int(blurPx));
-        const SoftError e = softError(ours, ref, kW, kH, name);
-        ASSERT_GT(e.pixels, 1000u) << name;
-        EXPECT_LE(e.mean, 0.02) << name;
-        EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+        expectSoftShadow(ours, ref, name);
       }
   }
 }
@@ -452,7 +469,7 @@ TEST_F(EffectsTest, SoftShadowOfALabelUnderPerspective) {
   const auto img = drawLabel(label, angledView(w, h));
   ASSERT_FALSE(img.empty());
   ASSERT_EQ(frameRuns(*sys).size(), 2u);
-  placeScene(s, frameRuns(*sys).front(), w, h);  // the shadow's run: its offset in the transform
+  placeScene(s, frameRuns(*sys).front(), w, h);                      // the shadow's run: its offset in the transform
   const auto exact = exactSceneCoverage(s, VK_SAMPLE_COUNT_16_BIT);  // 255 = background
   CoverageImage hard{w, h, std::vector<float>(exact.size())};
   for (size_t i = 0; i < exact.size(); ++i) hard.coverage[i] = float(255 - exact[i]) / 255.0f;
@@ -653,8 +670,57 @@ Outline sheared(const Outline& o, double slant) {
   return r;
 }
 
+// An axis-aligned rectangle in pixels, y down.
+struct PixelRect {
+  double x0, y0, x1, y1;
+};
+double overlap(double a0, double a1, double b0, double b1) {
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+double overlapArea(const PixelRect& a, const PixelRect& b) {
+  return overlap(a.x0, a.x1, b.x0, b.x1) * overlap(a.y0, a.y1, b.y0, b.y1);
+}
+// The exact box-filter coverage of the union of `rects` (no three of them overlapping): per pixel
+// the rectangles' areas in it minus the pairwise overlaps' (inclusion-exclusion).
+CoverageImage rectCoverage(std::span<const PixelRect> rects, uint32_t w, uint32_t h) {
+  CoverageImage c{w, h, std::vector<float>(size_t(w) * h, 0.0f)};
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      const PixelRect px{double(x), double(y), x + 1.0, y + 1.0};
+      double area = 0;
+      for (size_t i = 0; i < rects.size(); ++i) {
+        area += overlapArea(rects[i], px);
+        for (size_t j = i + 1; j < rects.size(); ++j) {
+          const PixelRect both{std::max(rects[i].x0, rects[j].x0), std::max(rects[i].y0, rects[j].y0),
+                               std::min(rects[i].x1, rects[j].x1), std::min(rects[i].y1, rects[j].y1)};
+          if (both.x0 < both.x1 && both.y0 < both.y1) area -= overlapArea(both, px);
+        }
+      }
+      c.coverage[size_t(y) * w + x] = float(area);
+    }
+  return c;
+}
+// A rectangle as an outline in pixels (for areaCoverage with the identity placement).
+Outline rectOutline(const PixelRect& r) {
+  Outline o;
+  Contour& c = o.contours.emplace_back();
+  const Vec2 p[4] = {{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}};
+  for (int k = 0; k < 4; ++k) c.segments.push_back({Segment::Line, {p[k], p[(k + 1) % 4]}});
+  return o;
+}
+
+const char* kSpaces = "          ";  // ten spaces: a decoration with no glyph ink
+
 class RichEffectsTest : public EffectsTest {
  protected:
+  // kSpaces underlined in `color`: the image is the line's alone.
+  TextItem underlinedSpaces(const float color[4]) {
+    TextItem t = item(color);
+    t.utf8 = kSpaces;
+    spans = {{.begin = 0, .end = 10, .decorations = kUnderline}};
+    t.spans = spans;
+    return t;
+  }
   void makeRich(AntiAliasing aa, VkSampleCountFlagBits samples) {
     make(aa, samples);
     Expected<FontId> f = addSystemFont(*sys, fonts::kDejaVuSerif);
@@ -675,10 +741,12 @@ class RichEffectsTest : public EffectsTest {
   }
   // FreeType's coverage of the rich layout of `t`, each glyph grown by `growthEm` (em of the
   // item's size) besides its span's faux bold, moved by (dxEm, dyEm) of the item's size.
-  CoverageImage richReference(const TextItem& t, double growthEm, double dxEm = 0, double dyEm = 0) {
+  // `extra`: more outlines (pixels) in the union; `originRun`: a glyph run without offset (the
+  // last run by default) whose transform gives the item's origin.
+  CoverageImage richReference(const TextItem& t, double growthEm, double dxEm = 0, double dyEm = 0,
+                              std::span<const OutlinePlacement> extra = {}, int originRun = -1) {
     const TextLayout& layout = measureRichText(*sys, t, t.utf8, t.spans);
-    const gpu::GpuRun& fill = frameRuns(*sys).back();
-    const double ox = (fill.transform.m[12] + 1) * kW / 2, oy = (fill.transform.m[13] + 1) * kH / 2;
+    const auto [ox, oy] = origin(originRun);
     std::vector<Outline> outlines(layout.glyphs.size());
     std::vector<OutlinePlacement> placed;
     for (size_t i = 0; i < layout.glyphs.size(); ++i) {
@@ -697,12 +765,37 @@ class RichEffectsTest : public EffectsTest {
         if (steps) outlines[i] = sheared(outlines[i], kFauxItalicSlant);
         else if (!freetypeSheared(face, g.glyphId, kFauxItalicSlant, outlines[i])) continue;
       }
-      placed.push_back({&outlines[i], glyphPlacement(kSize * g.scale / upem, ox + kSize * (g.x + dxEm),
-                                                     oy - kSize * (g.y - dyEm))});
+      placed.push_back({&outlines[i],
+                        glyphPlacement(kSize * g.scale / upem, ox + kSize * (g.x + dxEm), oy - kSize * (g.y - dyEm))});
     }
+    placed.insert(placed.end(), extra.begin(), extra.end());
     Expected<CoverageImage> cov = areaCoverage(placed, kW, kH);
     EXPECT_TRUE(cov) << cov.error();
     return cov ? *cov : CoverageImage{};
+  }
+  // The item's origin in pixels: the translation of frame run `run` (-1: the last), a glyph run.
+  std::pair<double, double> origin(int run) {
+    const auto runs = frameRuns(*sys);
+    const gpu::GpuRun& r = runs[run < 0 ? runs.size() - 1 : size_t(run)];
+    return {(r.transform.m[12] + 1) * kW / 2, (r.transform.m[13] + 1) * kH / 2};
+  }
+  // The underline of t's bytes [begin, end) (one line, DejaVu Sans at scale 1) from FreeType's post
+  // table (its top and thickness) and the layout's advances, grown by `growthEm` on every side and
+  // moved by (dxEm, dyEm) (y down), pixels; the origin from frame run `originRun`.
+  PixelRect underline(const TextItem& t, uint32_t begin, uint32_t end, double growthEm, int originRun, double dxEm = 0,
+                      double dyEm = 0) {
+    const auto* post = static_cast<const TT_Postscript*>(FT_Get_Sfnt_Table(ft.face, FT_SFNT_POST));
+    EXPECT_NE(post, nullptr);
+    const double upem = ft.unitsPerEm();
+    const double top = post->underlinePosition / upem;
+    const double bottom = top - std::max<int>(1, post->underlineThickness) / upem;
+    const TextLayout& layout = measureRichText(*sys, t, t.utf8, t.spans);
+    double x0 = INFINITY, x1 = -INFINITY;
+    for (const GlyphPlacement& g : layout.glyphs)
+      if (g.byte >= begin && g.byte < end) x0 = std::min(x0, g.x), x1 = std::max(x1, g.x + g.advance);
+    const auto [ox, oy] = origin(originRun);
+    return {ox + kSize * (x0 - growthEm + dxEm), oy - kSize * (top + growthEm - dyEm),
+            ox + kSize * (x1 + growthEm + dxEm), oy - kSize * (bottom - growthEm - dyEm)};
   }
   FontId serif;
   std::vector<TextSpan> spans;
@@ -746,18 +839,11 @@ TEST_F(RichEffectsTest, HardShadowIsTheTextAtItsOffset) {
     makeRich(m.aa, m.samples);
     TextItem t = richItem(kWhite);
     spans[1].color[1] = 1;  // green in every span: the fill's coverage
-    const float red[4] = {1, 0, 0, 1};
-    std::copy(red, red + 4, t.effects.shadowColor);
-    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.075f;
+    redShadow(t.effects);
     const auto img = draw(t);
     EXPECT_EQ(frameRuns(*sys).size(), 10u);
     const CoverageImage fill = richReference(t, 0), shadow = richReference(t, 0, 0.1, 0.075);
-    CoverageImage over = fill;
-    for (size_t i = 0; i < over.coverage.size(); ++i)
-      over.coverage[i] = fill.coverage[i] + (1 - fill.coverage[i]) * shadow.coverage[i];
-    const std::string name = std::string("rich_shadow_") + m.name;
-    expectWithin(compare(channel(img, 1), fill, name + "_fill"), m, name + " fill");
-    expectWithin(compare(channel(img, 0), over, name + "_over"), m, name + " over");
+    expectFillOverShadow(img, fill, shadow, m, std::string("rich_shadow_") + m.name);
   }
 }
 
@@ -774,10 +860,7 @@ TEST_F(RichEffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
     const auto ours = channel(draw(t), 0);
     const std::vector<double> ref = gaussianBlur(richReference(t, 0, 0.1, 0.1), 2);
     const std::string name = "rich_soft_" + std::to_string(samples) + "x";
-    const SoftError e = softError(ours, ref, kW, kH, name);
-    ASSERT_GT(e.pixels, 1000u) << name;
-    EXPECT_LE(e.mean, 0.02) << name;
-    EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+    expectSoftShadow(ours, ref, name);
   }
 }
 
@@ -835,6 +918,145 @@ TEST_F(RichEffectsTest, TranslucentOutlineBlendsOnce) {
     std::printf("[effects rich_translucent_%s] %d of %d inked pixels above half the opaque\n", m.name, over, inked);
     EXPECT_GT(inked, 3000) << m.name;
     EXPECT_EQ(over, 0) << m.name;
+  }
+}
+
+// ---- Decorations ------------------------------------------------------------------------------
+//
+// An underline under text effects: its rectangle (FreeType's post table, the layout's advances)
+// grown by the outline width on every side, exact analytically; a string of spaces has no ink, so
+// the image is the decoration alone.
+
+// Outline: the rectangle grown by w, in the outline's colour, under the fill.
+TEST_F(RichEffectsTest, DecorationOutlineIsTheGrownRectangle) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    TextItem t = underlinedSpaces(kWhite);
+    t.effects.outlineEm = 1.0f / 16;
+    const float red[4] = {1, 0, 0, 1};
+    std::copy(red, red + 4, t.effects.outlineColor);
+    const auto img = draw(t);
+    ASSERT_EQ(frameRuns(*sys).size(), 4u);  // the line's outline; the spaces' outline and fill; the line
+    EXPECT_EQ(textStats(*sys).draws, 1u);
+    const PixelRect fill = underline(t, 0, 10, 0, 2), grown = underline(t, 0, 10, 1.0 / 16, 2);
+    const std::string name = std::string("deco_outline_") + m.name;
+    expectWithin(compare(channel(img, 1), rectCoverage(std::span(&fill, 1), kW, kH), name + "_fill"), m, name);
+    expectWithin(compare(channel(img, 0), rectCoverage(std::span(&grown, 1), kW, kH), name + "_grown"), m, name);
+  }
+}
+
+// Fill and outline at 50%: the outline is a ring (the grown rectangle minus the line), so no
+// pixel gets more than half of what the opaque image gets there, and the line's and the ring's
+// inside pixels are 50% (a grown rectangle under the fill would give 75%); where the line's edge
+// cuts a pixel the fill is blended over the ring (the seam of two coverages, printed).
+TEST_F(RichEffectsTest, TranslucentDecorationOutlineBlendsOnce) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    std::vector<uint8_t> img[2];
+    PixelRect grown{};
+    for (int translucent = 0; translucent < 2; ++translucent) {
+      const float a = translucent ? 0.5f : 1.0f, white[4] = {1, 1, 1, a};
+      TextItem t = underlinedSpaces(white);
+      t.effects.outlineEm = 1.0f / 16;
+      std::copy(white, white + 4, t.effects.outlineColor);
+      img[translucent] = channel(draw(t), 0);
+      ASSERT_EQ(frameRuns(*sys).size(), translucent ? 7u : 4u) << m.name;  // the ring: 4 rectangles
+      if (!translucent) grown = underline(t, 0, 10, 1.0 / 16, 2);
+    }
+    const PixelRect line{grown.x0 + kSize / 16, grown.y0 + kSize / 16, grown.x1 - kSize / 16, grown.y1 - kSize / 16};
+    const CoverageImage ref = rectCoverage(std::span(&grown, 1), kW, kH);
+    int over = 0, inside = 0, off = 0, seam = 0;
+    for (size_t i = 0; i < img[0].size(); ++i) {
+      over = std::max(over, int(img[1][i]) - int(std::ceil(img[0][i] / 2.0)));
+      if (ref.coverage[i] < 1) continue;
+      // Pixels the line's edges (or the ring pieces' edges, on their lines) cut: the fill blended
+      // over the ring, or two pieces one over another (lighter than the union, never darker).
+      const double x = double(i % kW), y = double(i / kW);
+      auto cuts = [](double e, double p) { return e > p && e < p + 1; };
+      if (cuts(line.x0, x) || cuts(line.x1, x) || cuts(line.y0, y) || cuts(line.y1, y))
+        seam = std::max(seam, 128 - int(img[1][i]));
+      else inside++, off += std::abs(int(img[1][i]) - 128) > 2;
+    }
+    std::printf("[effects deco_translucent_%s] most above half the opaque %d/255; %d of %d inside pixels off; "
+                "the line's edge pixels at most %d/255 below 50%%\n",
+                m.name, over, off, inside, seam);
+    writeGray(outputDir() + "/effects_deco_translucent_" + m.name + ".png", img[1], kW, kH);
+    EXPECT_LE(over, 1) << m.name;
+    EXPECT_GT(inside, 300) << m.name;
+    EXPECT_EQ(off, 0) << m.name;
+  }
+}
+
+// A hard shadow under a white line: green the line, red the line over its shadow (the rectangle
+// at the offset), one draw.
+TEST_F(RichEffectsTest, DecorationShadowIsTheRectangleAtItsOffset) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    TextItem t = underlinedSpaces(kWhite);
+    redShadow(t.effects);
+    const auto img = draw(t);
+    ASSERT_EQ(frameRuns(*sys).size(), 4u);  // the line's shadow, the spaces' shadow and fill, the line
+    EXPECT_EQ(textStats(*sys).draws, 1u);
+    const PixelRect line = underline(t, 0, 10, 0, 2), moved = underline(t, 0, 10, 0, 2, 0.1, 0.075);
+    const CoverageImage fill = rectCoverage(std::span(&line, 1), kW, kH);
+    const CoverageImage shadow = rectCoverage(std::span(&moved, 1), kW, kH);
+    expectFillOverShadow(img, fill, shadow, m, std::string("deco_shadow_") + m.name);
+  }
+}
+
+// A soft shadow of an outlined line with transparent fill and outline: the CPU Gaussian (sigma =
+// blur / 2) of the exact coverage of the grown rectangle at the offset, 1 and 4 samples.
+TEST_F(RichEffectsTest, DecorationSoftShadowIsTheGaussianOfTheGrownRectangle) {
+  const float clear[4] = {1, 1, 1, 0};
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    makeRich(AntiAliasing::Analytic, samples);
+    TextItem t = underlinedSpaces(clear);
+    t.effects.outlineEm = 1.0f / 16;
+    std::copy(clear, clear + 4, t.effects.outlineColor);
+    std::copy(kWhite, kWhite + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.1f;
+    t.effects.shadowBlurPx = 4;
+    const auto ours = channel(draw(t), 0);
+    const auto runs = frameRuns(*sys);
+    EXPECT_FLOAT_EQ(runs[0].blurSigma, 2.0f);  // the line's shadow
+    ASSERT_EQ(runs.size(), 9u);  // the line's shadow and ring (4); the spaces' shadow, outline and fill; the line
+    const PixelRect grown = underline(t, 0, 10, 1.0 / 16, 7, 0.1, 0.1);
+    const std::vector<double> ref = gaussianBlur(rectCoverage(std::span(&grown, 1), kW, kH), 2);
+    const std::string name = "deco_soft_" + std::to_string(samples) + "x";
+    expectSoftShadow(ours, ref, name);
+  }
+}
+
+// Underlined text with an outline in the fill's colour: the union of the grown glyphs (FreeType's
+// emboldening) and the grown line; a skip-ink underline's pieces are outlined one by one (each
+// outline run the piece's fill run grown by w on every side).
+TEST_F(RichEffectsTest, OutlinedUnderlinedTextIsTheGrownUnion) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    TextItem t = item(kWhite);
+    spans = {{.begin = 0, .end = 15, .decorations = kUnderline}};
+    t.spans = spans;
+    t.effects.outlineEm = 1.0f / 16;
+    std::copy(kWhite, kWhite + 4, t.effects.outlineColor);
+    const auto img = draw(t);
+    ASSERT_EQ(frameRuns(*sys).size(), 4u);
+    const Outline line = rectOutline(underline(t, 0, 15, 1.0 / 16, 2));
+    const OutlinePlacement extra{&line, {}};
+    const std::string name = std::string("deco_union_") + m.name;
+    expectWithin(compare(channel(img, 0), richReference(t, 1.0 / 16, 0, 0, std::span(&extra, 1), 2), name), m, name);
+    spans[0].skipInk = true;
+    draw(t);
+    const auto runs = frameRuns(*sys);
+    const size_t pieces = (runs.size() - 2) / 2;  // per piece outline and fill; the glyphs' outline and fill
+    ASSERT_GE(pieces, 2u) << m.name;              // 'g' cuts the line
+    for (size_t k = 0; k < pieces; ++k) {
+      const gpu::GpuRun &o = runs[k], &f = runs[pieces + 2 + k];
+      const double w = kSize / 16 * 2.0 / kW, h = kSize / 16 * 2.0 / kH;  // NDC
+      EXPECT_NEAR(o.transform.m[12], f.transform.m[12] - w, 1e-5) << k;   // x0 - w
+      EXPECT_NEAR(o.transform.m[0], f.transform.m[0] + 2 * w, 1e-5) << k;
+      EXPECT_NEAR(std::abs(o.transform.m[5]), std::abs(f.transform.m[5]) + 2 * h, 1e-5) << k;
+      EXPECT_GT(o.depth, f.depth) << k;  // under the fill
+    }
   }
 }
 

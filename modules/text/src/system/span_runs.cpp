@@ -3,7 +3,8 @@
 // spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour,
 // size, faux bold or faux italic along the layout (glyphs of a run in run space em of their own
 // size: pen / scale; with text effects its shadow, outline and fill runs, effects.cpp), one per
-// shape of an inline icon, one per decoration rectangle (a unit square glyph scaled by the run).
+// shape of an inline icon, one per decoration rectangle (a unit square glyph scaled by the run;
+// with text effects also its shadow and outline runs, before the glyphs).
 // Every run of an item shares its placement (HUD pixels or the label's world plane) and its depth
 // slice, each run a step nearer than the one before within it (RichRun::layer): an icon's shapes
 // blend in document order, decorations over the glyphs, and where glyphs of two runs share a
@@ -182,6 +183,74 @@ uint32_t decorationGlyph(TextSystem& sys) {
   return sys.decorationSquare.base;
 }
 
+// ---- Decorations' effects --------------------------------------------------------------------
+//
+// A decoration is a rectangle (a run of the unit square scaled to it); with text effects it gets
+// the glyphs' passes, as CSS draws text-shadow and text-stroke for text-decoration:
+//
+//   shadow: the rectangle grown by the        outline: opaque fill   translucent fill: the ring
+//   outline width (the outlined shape),       +--------------+       +--------------+  top
+//   moved by the offset (blurred when soft)   | +----------+ |       +-+----------+-+
+//                                             | |   fill   | |       | |   fill   | |  sides
+//                                             | +----------+ |       +-+----------+-+
+//                                             +--------------+       +--------------+  bottom
+//
+// Each piece of a skip-ink underline is a rectangle of its own, so its outline follows the
+// pieces. The ring is four disjoint rectangles (their runs blended one over another at shared
+// edge pixels, as a glyph's ring and fill). Shadow and outline runs are drawn before the item's
+// glyphs, in the farthest layers of their passes' slices (glyph shadows and outlines blend over
+// them; a glyph's shadow is kept out where the line's outline lies, as under a glyph's outline),
+// the fills after the glyphs, over them as without effects.
+
+// The outline's width in layout em (the glyphs' quantised growth at scale 1), 0 without one.
+double decorationOutlineEm(const TextEffects& fx) { return effectSteps(fx.outlineEm) * kEffectStepEm; }
+
+// A run of the unit square scaled to [x0, x1] x [y0, y1] (layout em) for `pass`, with its character.
+RichRun& pushRectangle(TextSystem& sys, double x0, double y0, double x1, double y1, EffectPass pass, uint32_t firstRun,
+                       std::vector<RichRun>& out) {
+  const uint32_t square = decorationGlyph(sys);
+  RichRun& r = out.emplace_back();
+  r.local = glm::translate(glm::mat4(1.0f), glm::vec3(float(x0), float(y0), 0.0f));
+  r.local = glm::scale(r.local, glm::vec3(float(x1 - x0), float(y1 - y0), 1.0f));
+  r.pass = pass;
+  r.layer = uint32_t(out.size() - 1);
+  sys.characters.push_back({{0, 0}, square, firstRun + uint32_t(out.size() - 1)});
+  return r;
+}
+
+// The decorations' shadow runs, then their outline runs (all of them before the glyphs: a fill
+// quad drawn earlier would keep a farther run out of the pixels its quad reaches).
+void appendDecorationEffects(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, float itemAlpha,
+                             float fade, uint32_t firstRun, std::vector<RichRun>& out) {
+  const double w = decorationOutlineEm(fx);
+  if (hasShadow(fx))
+    for (const DecorationRect& d : cl.decorations)
+      pushRectangle(sys, d.x0 - w, d.y0 - w, d.x1 + w, d.y1 + w, EffectPass::Shadow, firstRun, out);
+  if (w <= 0) return;
+  for (const DecorationRect& d : cl.decorations) {
+    const TextSpan& s = cl.spans[d.span].span;
+    const float alpha = s.hasColor ? s.color[3] * fade : itemAlpha;
+    if (alpha >= 1) {
+      pushRectangle(sys, d.x0 - w, d.y0 - w, d.x1 + w, d.y1 + w, EffectPass::Outline, firstRun, out);
+      continue;
+    }
+    pushRectangle(sys, d.x0 - w, d.y1, d.x1 + w, d.y1 + w, EffectPass::Outline, firstRun, out);  // top
+    pushRectangle(sys, d.x0 - w, d.y0 - w, d.x1 + w, d.y0, EffectPass::Outline, firstRun, out);  // bottom
+    pushRectangle(sys, d.x0 - w, d.y0, d.x0, d.y1, EffectPass::Outline, firstRun, out);          // left
+    pushRectangle(sys, d.x1, d.y0, d.x1 + w, d.y1, EffectPass::Outline, firstRun, out);          // right
+  }
+}
+
+// The decorations' fill runs, over the glyphs.
+void appendDecorations(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& out) {
+  for (const DecorationRect& d : cl.decorations) {
+    const TextSpan& s = cl.spans[d.span].span;
+    RichRun& r = pushRectangle(sys, d.x0, d.y0, d.x1, d.y1, EffectPass::Fill, firstRun, out);
+    r.hasColor = s.hasColor;
+    std::copy(s.color, s.color + 4, r.color);
+  }
+}
+
 // The shapes of an icon glyph, a run each, layered in document order above the text.
 void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, uint32_t firstRun,
                 std::vector<RichRun>& out) {
@@ -230,8 +299,8 @@ void appendGlyphSegment(TextSystem& sys, const CachedLayout& cl, const GlyphSegm
   if (!needsEffectPath(runFx)) {
     for (uint32_t i = seg.first; i < end; ++i) {
       const GlyphPlacement& g = cl.layout.glyphs[i];
-      sys.characters.push_back({{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i],
-                                firstRun + uint32_t(out.size())});
+      sys.characters.push_back(
+          {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size())});
     }
     joinRunCharacters(sys, start);
     out.push_back(base);
@@ -323,6 +392,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   out.clear();
   const uint32_t firstRun = uint32_t(sys.runs.size());
   const size_t firstCharacter = sys.characters.size();
+  appendDecorationEffects(sys, cl, fx, itemAlpha, fade, firstRun, out);  // under the item's glyphs
   GlyphSegment seg;
   uint32_t nextColor = 0;  // the next of cl.colorGlyphs (ascending by layout glyph)
   const auto& glyphs = cl.layout.glyphs;
@@ -348,17 +418,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   }
   flush(glyphs.size());
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
-  for (const DecorationRect& d : cl.decorations) {
-    const uint32_t square = decorationGlyph(sys);
-    RichRun& r = out.emplace_back();
-    r.local = glm::translate(glm::mat4(1.0f), glm::vec3(float(d.x0), float(d.y0), 0.0f));
-    r.local = glm::scale(r.local, glm::vec3(float(d.x1 - d.x0), float(d.y1 - d.y0), 1.0f));
-    const TextSpan& s = cl.spans[d.span].span;
-    r.hasColor = s.hasColor;
-    std::copy(s.color, s.color + 4, r.color);
-    r.layer = uint32_t(out.size() - 1);
-    sys.characters.push_back({{0, 0}, square, firstRun + uint32_t(out.size() - 1)});
-  }
+  appendDecorations(sys, cl, firstRun, out);
   appendColorLayers(sys, cl, firstRun, out);  // colour glyphs' layers: runs after the item's own
   uint64_t glyphlets = 0;
   for (size_t i = firstCharacter; i < sys.characters.size(); ++i)
