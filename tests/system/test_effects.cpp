@@ -1060,5 +1060,77 @@ TEST_F(RichEffectsTest, OutlinedUnderlinedTextIsTheGrownUnion) {
   }
 }
 
+// ---- Inline icons -----------------------------------------------------------------------------
+//
+// An icon of two overlapping squares (viewBox 20 x 10: [0, 10] and [5, 20], 1 em tall, so 2 em
+// wide), its shapes transparent (the span's alpha 0): the image is its shadow alone, white at 50%.
+// The shadow is the union of the squares at the offset, blended once where they overlap: half the
+// exact area of the two rectangles (inclusion-exclusion), the overlap's inside at 50%, not 75%.
+
+class IconEffectsTest : public RichEffectsTest {
+ protected:
+  TextItem iconItem() {
+    const char* svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 20 10'><path d='M0 0H10V10H0Z'/>"
+                      "<path d='M5 0H20V10H5Z' fill='#ff8000'/></svg>";
+    auto drawing = parseSvg(svg, "squares.svg");
+    EXPECT_TRUE(drawing) << drawing.error();
+    const ArtId icon = addSystemArt(*sys, *drawing, "squares.svg");
+    TextItem t = item(kWhite);
+    t.utf8 = "\xEF\xBF\xBC";  // U+FFFC
+    spans = {{.begin = 0, .end = 3, .hasColor = true, .color = {1, 1, 1, 0}, .icon = icon}};
+    t.spans = spans;
+    const float shadow[4] = {1, 1, 1, 0.5f};
+    std::copy(shadow, shadow + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.075f;
+    return t;
+  }
+  // Half the exact coverage of the squares at the shadow's offset (pixels; the origin from run 1,
+  // the first shape's run).
+  CoverageImage iconShadow(const TextItem& t) {
+    const TextLayout& layout = measureRichText(*sys, t, t.utf8, t.spans);
+    EXPECT_EQ(layout.glyphs.size(), 1u);
+    const auto [ox, oy] = origin(1);
+    const double x = ox + kSize * (layout.glyphs[0].x + 0.1), bottom = oy + kSize * 0.075;
+    const PixelRect squares[2] = {{x, bottom - kSize, x + kSize, bottom},
+                                  {x + kSize / 2, bottom - kSize, x + 2 * kSize, bottom}};
+    CoverageImage c = rectCoverage(squares, kW, kH);
+    for (float& v : c.coverage) v *= 0.5f;
+    return c;
+  }
+};
+
+TEST_F(IconEffectsTest, ShadowIsTheSilhouetteBlendedOnce) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    const TextItem t = iconItem();
+    const auto img = channel(draw(t), 0);
+    ASSERT_EQ(frameRuns(*sys).size(), 3u);  // the shadow, the two squares
+    EXPECT_EQ(textStats(*sys).draws, 1u);
+    const CoverageImage ref = iconShadow(t);
+    const std::string name = std::string("icon_shadow_") + m.name;
+    int inside = 0, off = 0;
+    for (size_t i = 0; i < img.size(); ++i)
+      if (ref.coverage[i] >= 0.5f) inside++, off += std::abs(int(img[i]) - 128) > 2;
+    EXPECT_GT(inside, 2000) << name;
+    EXPECT_EQ(off, 0) << name << ": pixels blended twice";
+    const EdgeError e = compare(img, ref, name);
+    EXPECT_LE(e.maeEdge, m.maxMae) << name;
+    EXPECT_NEAR(e.inkRatio, 1.0, 0.01) << name;
+  }
+}
+
+// Blurred: the CPU Gaussian (sigma = blur / 2) of the union's exact coverage at 50%, 1 and 4
+// samples (join variants make the squares disjoint, so the blurred sum is the union's).
+TEST_F(IconEffectsTest, SoftShadowIsTheGaussianOfTheSilhouette) {
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    makeRich(AntiAliasing::Analytic, samples);
+    TextItem t = iconItem();
+    t.effects.shadowBlurPx = 4;
+    const auto ours = channel(draw(t), 0);
+    EXPECT_FLOAT_EQ(frameRuns(*sys)[0].blurSigma, 2.0f);
+    expectSoftShadow(ours, gaussianBlur(iconShadow(t), 2), "icon_soft_" + std::to_string(samples) + "x");
+  }
+}
+
 }  // namespace
 }  // namespace meshtext::test

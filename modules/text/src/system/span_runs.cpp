@@ -251,14 +251,27 @@ void appendDecorations(TextSystem& sys, const CachedLayout& cl, uint32_t firstRu
   }
 }
 
-// The shapes of an icon glyph, a run each, layered in document order above the text.
-void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, uint32_t firstRun,
+// The shapes of an icon glyph, a run each, layered in document order above the text. With a
+// shadow, first the icon's silhouette: all its shapes in one shadow run (no paint), joined on
+// analytic pipelines (join variants: disjoint, so their sum is the union's coverage, blurred or
+// not) and blended once where they overlap (the run's depth test). Icons get no outline (CSS's
+// text stroke does not stroke images either).
+void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, const TextEffects& fx, uint32_t firstRun,
                 std::vector<RichRun>& out) {
   const ArtSlot& art = sys.arts[s.icon.index];
   const std::array<double, 4>& vb = art.viewBox;
   if (!(vb[3] > 0)) return;
   const double u = s.iconEm * g.scale / vb[3];  // layout em per user unit
   const gpu::vec2 pen{float(g.x / u - vb[0]), float(g.y / u + vb[1] + vb[3])};
+  if (hasShadow(fx)) {
+    RichRun& r = out.emplace_back();
+    r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(u), float(u), 1.0f));
+    r.pass = EffectPass::Shadow;
+    const size_t start = sys.characters.size();
+    for (uint32_t k = 0; k < art.colors.size(); ++k)
+      if (art.glyphlets[k] != 0) sys.characters.push_back({pen, art.base + k, firstRun + uint32_t(out.size() - 1)});
+    joinRunCharacters(sys, start);
+  }
   for (uint32_t k = 0; k < art.colors.size(); ++k) {
     if (art.glyphlets[k] == 0) continue;
     RichRun& r = out.emplace_back();
@@ -406,7 +419,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
     const float* c = s && s->hasColor ? s->color : nullptr;
     if (g.icon) {
       flush(i);
-      if (s && s->icon.valid()) appendIcon(sys, g, *s, firstRun, out);
+      if (s && s->icon.valid()) appendIcon(sys, g, *s, fx, firstRun, out);
       continue;
     }
     const bool bold = s && s->fauxBold, italic = s && s->fauxItalic;
