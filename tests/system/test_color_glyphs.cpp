@@ -10,7 +10,9 @@
 //  - a Label3D under perspective against the exact winding test of each layer's outline
 //    through the inverse of the label's run transform, composited the same way;
 //  - bad COLR data: reported through addSystemFont's warnings, the glyphs drawn from their
-//    outlines, nothing lost.
+//    outlines, nothing lost;
+//  - text effects: the shadow is the union of the layers (blended once), the outline their
+//    union grown by FreeType's emboldening, under the layers.
 // Images go to build/test-output/color_*.png.
 #include <gtest/gtest.h>
 
@@ -24,6 +26,7 @@
 #include "meshtext/text.h"
 #include "support/angled_view.h"
 #include "support/fonts.h"
+#include "support/freetype_embolden.h"
 #include "support/text_scene.h"
 #include "support/vk_test.h"
 
@@ -95,6 +98,14 @@ class ColorGlyphsTest : public VulkanTest {
     auto guard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
     return drawTextSystem(*ctx, *sys, view, *target);
   }
+  // kString at kSize px in the colour font, at (12, 12), in `color`.
+  TextItem hudItem(const float color[4]) const {
+    TextItem t;
+    t.key = 1, t.font = font, t.sizePx = kSize, t.utf8 = kString;
+    t.positionPx[0] = 12, t.positionPx[1] = 12;
+    std::copy(color, color + 4, t.color);
+    return t;
+  }
   const ColrGlyphSpec* spec(uint32_t glyph) const {
     for (const ColrGlyphSpec& g : colr.spec.glyphs)
       if (g.baseGlyph == glyph) return &g;
@@ -156,10 +167,7 @@ TEST_F(ColorGlyphsTest, HudTextMatchesLayersComposited) {
   const float color[4] = {1, 1, 1, 0.6f};  // translucent: the 0xFFFF layers blend over the others
   for (const Mode& m : kModes) {
     make(m);
-    TextItem t;
-    t.key = 1, t.font = font, t.sizePx = kSize, t.utf8 = kString;
-    t.positionPx[0] = 12, t.positionPx[1] = 12;
-    std::copy(color, color + 4, t.color);
+    const TextItem t = hudItem(color);
     TextView view;
     view.width = w, view.height = h;
     const std::vector<uint8_t> ours = draw(TextFrameItems{.texts = std::span(&t, 1)}, view);
@@ -205,6 +213,90 @@ TEST_F(ColorGlyphsTest, HudTextMatchesLayersComposited) {
                   formatEdgeError(*e).c_str());
       EXPECT_LE(e->maeEdge, m.maxMae) << m.name << " channel " << ch;
       EXPECT_LE(e->p99, m.maxP99) << m.name << " channel " << ch;
+      EXPECT_NEAR(e->inkRatio, 1.0, m.maxInk) << m.name << " channel " << ch;
+    }
+  }
+}
+
+// The union of every layer of the colour glyphs and of the plain glyphs of `layout` (FreeType's
+// area coverage), each grown by `growthEm` (FT_Outline_EmboldenXY, centred) and moved by
+// (dxEm, dyEm) (y down), the origin at pixel (ox, oy).
+CoverageImage unionCoverage(FreetypeFont& face, const std::vector<Pass>& passes, const TextLayout& layout, double ox,
+                            double oy, double growthEm, double dxEm, double dyEm, uint32_t w, uint32_t h) {
+  const double upem = face.unitsPerEm(), strength = 2 * growthEm * upem;
+  std::vector<Outline> outlines;
+  std::vector<std::pair<size_t, uint32_t>> at;  // (outline, layout glyph)
+  for (const Pass& p : passes)
+    for (size_t k = 0; k < p.glyphs.size(); ++k) {
+      Pair pair;
+      if (!freetypePair(face, p.glyphs[k], strength, pair)) continue;
+      Outline o = growthEm > 0 ? pair.after : pair.before;
+      for (Contour& c : o.contours)
+        for (Segment& seg : c.segments)
+          for (Vec2& q : seg.p) q.x -= growthEm > 0 ? strength / 2 : 0, q.y -= growthEm > 0 ? strength / 2 : 0;
+      outlines.push_back(std::move(o));
+      at.push_back({outlines.size() - 1, p.positions[k]});
+    }
+  std::vector<OutlinePlacement> placed;
+  for (auto [o, i] : at) {
+    const GlyphPlacement& g = layout.glyphs[i];
+    placed.push_back({&outlines[o],
+                      glyphPlacement(kSize / upem, ox + kSize * (g.x + dxEm), oy - kSize * (g.y - dyEm))});
+  }
+  Expected<CoverageImage> cov = areaCoverage(placed, w, h);
+  EXPECT_TRUE(cov) << cov.error();
+  return cov ? *cov : CoverageImage{};
+}
+
+// A HUD text of colour and plain glyphs with a hard shadow in translucent white and an opaque
+// grey outline: against the shadow colour blended once over the union of every glyph's layers at
+// the offset, the outline colour over their union grown by FreeType's emboldening, then each
+// layer composited in order (the text opaque white). Inside the shadow and away from everything
+// else a pixel is the shadow blended once (128), not once per layer.
+TEST_F(ColorGlyphsTest, ShadowAndOutlineAreTheLayersUnion) {
+  constexpr uint32_t w = 300, h = 90;
+  const float white[4] = {1, 1, 1, 1};
+  FreetypeFont face(path.c_str());
+  for (const Mode& m : kModes) {
+    make(m);
+    TextItem t = hudItem(white);
+    t.effects.outlineEm = 1.0f / 32;
+    const float grey[4] = {0.5f, 0.5f, 0.5f, 1}, shadow[4] = {1, 1, 1, 0.5f};
+    std::copy(grey, grey + 4, t.effects.outlineColor);
+    std::copy(shadow, shadow + 4, t.effects.shadowColor);
+    t.effects.shadowOffsetEm[0] = 0.25f, t.effects.shadowOffsetEm[1] = 0.2f;
+    TextView view;
+    view.width = w, view.height = h;
+    const std::vector<uint8_t> ours = draw(TextFrameItems{.texts = std::span(&t, 1)}, view);
+    EXPECT_EQ(textStats(*sys).draws, 1u);
+    // The text's shadow, outline and fill, the layers' shadow and outline, 7 layer runs.
+    ASSERT_EQ(frameRuns(*sys).size(), 12u);
+    const TextLayout& layout = measureText(*sys, font, kString, kSize);
+    const gpu::GpuRun& fill = frameRuns(*sys)[2];
+    const double ox = (fill.transform.m[12] + 1) * w / 2, oy = (fill.transform.m[13] + 1) * h / 2;
+    const std::vector<Pass> layers = passes(layout, white);
+    std::vector<float> rgb(3 * w * h, 0.0f);
+    const CoverageImage shadowCov = unionCoverage(face, layers, layout, ox, oy, 1.0 / 32, 0.25, 0.2, w, h);
+    const CoverageImage grown = unionCoverage(face, layers, layout, ox, oy, 1.0 / 32, 0, 0, w, h);
+    compositeOver(rgb, shadowCov, {1, 1, 1, 0.5f});
+    compositeOver(rgb, grown, {0.5f, 0.5f, 0.5f, 1});
+    for (const Pass& p : layers) compositeOver(rgb, unionCoverage(face, {p}, layout, ox, oy, 0, 0, 0, w, h), p.color);
+    std::vector<uint8_t> ref(4 * w * h, 255);
+    for (size_t i = 0; i < size_t(w) * h; ++i)
+      for (int ch = 0; ch < 3; ++ch) ref[4 * i + ch] = uint8_t(std::lround(std::clamp(rgb[3 * i + ch], 0.0f, 255.0f)));
+    writeRgb(std::string("color_effects_") + m.name + "_ours.png", ours, w, h);
+    writeRgb(std::string("color_effects_") + m.name + "_reference.png", ref, w, h);
+    int once = 0, off = 0;
+    for (size_t i = 0; i < size_t(w) * h; ++i)
+      if (shadowCov.coverage[i] >= 1 && grown.coverage[i] <= 0) once++, off += std::abs(int(ours[4 * i]) - 128) > 2;
+    EXPECT_GT(once, 500) << m.name;
+    EXPECT_EQ(off, 0) << m.name << ": shadow pixels blended twice";
+    for (int ch = 0; ch < 3; ++ch) {
+      const std::vector<uint8_t> a = channelOf(ours, ch), b = channelOf(ref, ch);
+      Expected<EdgeError> e = edgeError({a, w, h, 1}, {b, w, h, 1}, TextColors{{255, 0, 0, 0}, {0, 0, 0, 0}});
+      ASSERT_TRUE(e) << e.error();
+      std::printf("[color effects %s] channel %d vs FreeType: %s\n", m.name, ch, formatEdgeError(*e).c_str());
+      EXPECT_LE(e->maeEdge, m.maxMae) << m.name << " channel " << ch;
       EXPECT_NEAR(e->inkRatio, 1.0, m.maxInk) << m.name << " channel " << ch;
     }
   }
@@ -324,19 +416,21 @@ TEST_F(ColorGlyphsTest, LabelLayerRunsInLaterViews) {
   const TextView views[2] = {angledView(320, 200), angledView(320, 200)};
   prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, std::span<const TextView>(views));
   const auto first = frameRuns(*sys, 0), second = frameRuns(*sys, 1);
-  ASSERT_EQ(first.size(), 9u);  // outline, fill, 7 layer runs
+  ASSERT_EQ(first.size(), 10u);  // outline, fill, the layers' outline, 7 layer runs
   ASSERT_EQ(second.size(), first.size());
   for (size_t r = 0; r < first.size(); ++r) {
     for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(second[r].transform.m[k], first[r].transform.m[k]) << r << " " << k;
     EXPECT_EQ(second[r].depth, first[r].depth) << r;
     EXPECT_EQ(second[r].color.x, first[r].color.x) << r;
     EXPECT_EQ(second[r].color.w, first[r].color.w) << r;
-    if (r > 0) {
+    if (r > 3) {
       EXPECT_LE(first[r].depth, first[r - 1].depth) << r;
     }
   }
-  EXPECT_LT(first[2].depth, first[1].depth);  // the first layer nearer than the fill
-  for (int k = 0; k < 16; ++k) EXPECT_EQ(first[2].transform.m[k], first[1].transform.m[k]) << "the fill's slant";
+  EXPECT_GT(first[2].depth, first[0].depth);      // the layers' outline under the label's outline run
+  EXPECT_EQ(first[2].color.x, first[0].color.x);  // in the outline's colour
+  EXPECT_LT(first[3].depth, first[1].depth);      // the first layer nearer than the fill
+  for (int k = 0; k < 16; ++k) EXPECT_EQ(first[3].transform.m[k], first[1].transform.m[k]) << "the fill's slant";
 }
 
 // Rich text: a colour glyph in a coloured span takes the span's colour for its 0xFFFF layers and

@@ -10,7 +10,8 @@
 // metres per em otherwise), so an effect scales with the text and works under perspective.
 // A shadow's blur is in pixels on screen (CSS text-shadow's blur radius), also for world labels.
 // A component with outline, shadow or faux bold is drawn without stem darkening. Colour (COLR)
-// glyphs show their base glyph's outline.
+// glyphs cast the shadow of their layers' union and are outlined by it, grown; rich text's
+// underlines and strikethroughs get both (the line grown), inline icons the shadow only.
 #pragma once
 
 #include <cmath>

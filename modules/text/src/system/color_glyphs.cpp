@@ -43,6 +43,50 @@ uint32_t layerRun(ColorScratch& c, uint32_t layer, uint16_t colorIndex, uint32_t
   return uint32_t(c.runs.size() - 1);
 }
 
+// The scale of a source run (run space em of its span's size per layout em).
+float runScale(const RichRun& r) { return r.local[0][0]; }
+
+// With text effects, the colour glyphs' shadow and outline: per source run a shadow run and an
+// outline run (RichRun::pass, so they lie in those passes' slices), of every layer glyph of its
+// colour glyphs, grown by the outline width (in em of the run's size, as its glyphs are) when
+// outlined, joined on analytic pipelines: the union of the layers, blended once (the run's
+// depth test). Their characters go before all of the item's and their runs half a layer step
+// farther than its other runs of the pass (RichRun::underPass): drawn after a fill, a shadow was
+// kept out of the pixels the fill's analytic quad had reached at its nearer depth (measured: the
+// heart's shadow lost a triangle under the next glyph's quad), and drawn nearer than the glyphs'
+// own shadow, it would keep that one out where its quad reaches.
+//
+//   colour glyph:  layers 0..n-1        shadow run: layers' union       outline run: the grown
+//                  in palette colours   (grown when outlined), offset   union, under the layers
+void appendColorEffects(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& runs,
+                        const TextEffects& fx) {
+  ColorScratch& c = sys.color;
+  const uint32_t sources = uint32_t(runs.size());
+  for (uint32_t source = 0; source < sources; ++source) {
+    if (std::none_of(c.placed.begin(), c.placed.end(), [&](const ColorPlacement& p) { return p.sourceRun == source; }))
+      continue;
+    const uint32_t steps = effectSteps(fx.outlineEm / runScale(runs[source]));
+    for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline}) {
+      if ((pass == EffectPass::Shadow && !hasShadow(fx)) || (pass == EffectPass::Outline && steps == 0)) continue;
+      RichRun r = runs[source];
+      r.pass = pass;
+      r.layer = 0;
+      r.underPass = true;
+      r.hasColor = false;
+      const uint32_t run = firstRun + uint32_t(runs.size());
+      runs.push_back(r);
+      const size_t start = sys.characters.size();
+      for (const ColorPlacement& p : c.placed) {
+        if (p.sourceRun != source) continue;
+        const ColorGlyphRef& ref = cl.colorGlyphs[p.ref];
+        for (const ColorLayer& l : sys.fonts[ref.font]->colors.layersOf(ref.id))
+          sys.characters.push_back({p.pen, grownGlyph(sys, ref.font, l.glyph, steps), run});
+      }
+      joinRunCharacters(sys, start);
+    }
+  }
+}
+
 }  // namespace
 
 void findColorGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::vector<uint32_t>>& chainIds) {
@@ -68,13 +112,19 @@ void placeColorGlyph(TextSystem& sys, uint32_t ref, gpu::vec2 pen, uint32_t sour
   sys.color.placed.push_back({pen, ref, sourceRun});
 }
 
-uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& runs) {
+uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& runs,
+                           const TextEffects& fx, size_t insertAt) {
   ColorScratch& c = sys.color;
   if (c.placed.empty()) return 0;
   c.runs.clear();
   c.pending.clear();
   uint32_t baseLayer = 0;
   for (const RichRun& r : runs) baseLayer = std::max(baseLayer, r.layer + 1);
+  const size_t effectCharacters = sys.characters.size();
+  if (effectRuns(fx)) {
+    appendColorEffects(sys, cl, firstRun, runs, fx);
+    std::rotate(sys.characters.begin() + insertAt, sys.characters.begin() + effectCharacters, sys.characters.end());
+  }
   for (const ColorPlacement& p : c.placed) {
     const ColorGlyphRef& ref = cl.colorGlyphs[p.ref];
     const SystemFont& f = *sys.fonts[ref.font];
@@ -129,6 +179,9 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
     sys.characters.push_back(c.sorted[i]);
   }
   joinRunCharacters(sys, runStart);
+  const size_t effectCount = sys.characters.size() - effectCharacters - c.sorted.size();
+  for (size_t i = insertAt; i < insertAt + effectCount; ++i)
+    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   for (size_t i = sys.characters.size() - c.sorted.size(); i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   sys.stats.colorGlyphs += uint32_t(c.placed.size());
@@ -137,22 +190,23 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
   return glyphlets;
 }
 
-uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& cl, const float color[4], float slant, float fade,
-                                float step, float& layerStep) {
+uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& cl, const float color[4], const TextEffects& fx,
+                                float fade, float step, float& layerStep) {
   std::vector<RichRun>& layers = sys.color.layers;
   layers.assign(1, RichRun{});  // the fill run itself: layer 0, the component's colour
-  layers[0].slant = slant;      // and its shear, which the layers copy (views.cpp places them again)
+  layers[0].slant = fx.slant;   // and its shear, which the layers copy (views.cpp places them again)
   layerStep = 0;
   if (cl.colorGlyphs.empty()) return 0;
   const size_t fillFirst = sys.characters.size() - cl.layout.glyphs.size();
+  const size_t itemFirst = sys.characters.size() - (1 + effectRuns(fx)) * cl.layout.glyphs.size();
   for (uint32_t r = 0; r < cl.colorGlyphs.size(); ++r)
     placeColorGlyph(sys, r, sys.characters[fillFirst + cl.colorGlyphs[r].glyph].pen, 0);
   const uint32_t fillRun = uint32_t(sys.runs.size() - 1);
-  const uint64_t glyphlets = appendColorLayers(sys, cl, fillRun, layers);
+  const uint64_t glyphlets = appendColorLayers(sys, cl, fillRun, layers, fx, itemFirst);
   layerStep = richLayerStep(layers, step);
-  const gpu::GpuRun fill = sys.runs[fillRun];
   for (size_t k = 1; k < layers.size(); ++k) {
-    gpu::GpuRun run = fill;
+    // A shadow or outline run over the component's run of that pass (its colour, offset, slice).
+    gpu::GpuRun run = sys.runs[fillRun - passesAfter(fx, layers[k].pass)];
     applyRichRun(run, layers[k], color, fade, sys.linearColor, layerStep);
     sys.runs.push_back(run);
   }

@@ -178,6 +178,13 @@ void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars) 
 
 }  // namespace
 
+uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps) {
+  if (steps == 0) return sys.fonts[font]->slot.base + id;
+  FontSlot& slot = grownSlot(sys, font, steps);
+  if (!settled(slot.state[id])) requestGlyphs(sys, slot, std::span(&id, 1));
+  return slot.base + id;
+}
+
 RunStyle runStyle(const TextEffects& fx, float fillAlpha) {
   RunStyle s;
   s.boldSteps = effectSteps(fx.boldEm);

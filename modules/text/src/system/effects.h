@@ -62,6 +62,10 @@ struct RunStyle {
 };
 RunStyle runStyle(const TextEffects& fx, float fillAlpha);
 
+// The global index of glyph `id` of system font `font` grown by `steps` (0: the font's own),
+// asked for (built on first use through the glyph budget; empty until then).
+uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps);
+
 // Appends the characters of `layout`'s glyphs [first, first + count) as the runs of `style`,
 // in draw order (shadow, outline, fill; effectRuns + 1 of them), the shadow's as run
 // `firstRun`, the fill's last; each run's characters are `count`, in layout order. The caller

@@ -432,7 +432,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   flush(glyphs.size());
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
   appendDecorations(sys, cl, firstRun, out);
-  appendColorLayers(sys, cl, firstRun, out);  // colour glyphs' layers: runs after the item's own
+  appendColorLayers(sys, cl, firstRun, out, fx, firstCharacter);  // colour glyphs' layers: runs after the item's own
   uint64_t glyphlets = 0;
   for (size_t i = firstCharacter; i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
@@ -447,7 +447,8 @@ void applyRichRun(gpu::GpuRun& run, const RichRun& rich, const float itemColor[4
   std::memcpy(run.transform.m, &m[0][0], sizeof(run.transform.m));
   if (rich.pass == EffectPass::Fill)
     run.color = premultipliedColor(rich.hasColor ? rich.color : itemColor, alphaScale, linear);
-  run.depth -= layerStep * float(rich.layer);  // steps are towards the near plane as stored (DepthSlices)
+  // Steps are towards the near plane as stored (DepthSlices); an underPass run half a step farther.
+  run.depth -= layerStep * (float(rich.layer) - (rich.underPass ? 0.5f : 0.0f));
   paintRun(run, rich.paint, linear);
 }
 

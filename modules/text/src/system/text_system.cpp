@@ -548,7 +548,8 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   const size_t fillRun = sys.runs.size() - 1;
   float layerStep = 0;
   sys.stats.glyphlets +=
-      appendPlainColorLayers(sys, cl, label.color, label.effects.slant, pose.fade, sys.depth.nearer(sys.depth.bias),
+      appendPlainColorLayers(sys, cl, label.color, label.effects, pose.fade,
+                             sys.depth.nearer(effectRuns(label.effects) ? sys.depth.bias / 4 : sys.depth.bias),
                              layerStep);
   for (size_t r = firstRun; r < sys.runs.size(); ++r) {
     if (!here) sys.runs[r] = culledRun();
@@ -716,7 +717,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   for (size_t c = firstCharacter; text.snapBaseline && c < sys.characters.size(); c += n)
     snapBaselines(cl.layout, std::span(sys.characters).subspan(c, n), originY, text.sizePx);
   float layerStep;  // colour glyphs' layers: runs after the fill, within its slice
-  sys.stats.glyphlets += appendPlainColorLayers(sys, cl, text.color, text.effects.slant, 1.0f, slices.step(), layerStep);
+  sys.stats.glyphlets += appendPlainColorLayers(sys, cl, text.color, text.effects, 1.0f, slices.step(), layerStep);
 }
 
 // HUD art and text in draw order, every run a depth slice of its own, each later one nearer.

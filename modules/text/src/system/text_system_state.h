@@ -52,6 +52,9 @@ struct RichRun {
   // shadow, its offset from the item's effects; its depth slice that many passes farther).
   EffectPass pass = EffectPass::Fill;
   float slant = 0;  // its shear (TextEffects::slant): glyph runs of a slanted item or faux italic span
+  // Drawn under every other run of its pass, half a layer step farther than layer 0: colour
+  // glyphs' shadow and outline runs, whose characters come first (color_glyphs.cpp).
+  bool underPass = false;
 };
 
 // What an item gives besides its string and font: spans and paragraph style (span_runs.cpp).
@@ -447,8 +450,8 @@ bool sameRichInput(const CachedLayout& layout, const RichInput& input);
 // run becomes its shadow, outline and fill runs (effects.cpp), lengths in em of the item's
 // size; `itemAlpha` is the fill alpha of glyphs without a span colour, `fade` scales span
 // colours' alpha (a translucent fill gets ring outlines). Returns the glyphlets launched.
-uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha,
-                        float fade, std::vector<RichRun>& out);
+uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha, float fade,
+                        std::vector<RichRun>& out);
 // A run of the item (its placement) turned into one of its rich runs: its local transform, its
 // colour (else the item's; an effect pass keeps the effect's colour), times alphaScale (a
 // label's fade), its layer's depth.
@@ -475,15 +478,20 @@ void placeColorGlyph(TextSystem& sys, uint32_t ref, gpu::vec2 pen, uint32_t sour
 // RichRuns, run firstRun + k in sys.runs (pushed by the caller); the layer runs are appended to
 // `runs` (one per layer index, colour and source run, layer numbers after the largest of
 // `runs`) with their characters (join variants on analytic pipelines), and the caller pushes a
-// GpuRun for each. Returns the glyphlets their characters launch.
-uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t firstRun, std::vector<RichRun>& runs);
+// GpuRun for each. With effects `fx` (em of the item's size), first a shadow and an outline run
+// per source run (RichRun::pass and underPass; the union of its colour glyphs' layers, grown
+// when outlined), their characters moved to `insertAt` (the item's first character).
+// Returns the glyphlets their characters launch.
+uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t firstRun, std::vector<RichRun>& runs,
+                           const TextEffects& fx, size_t insertAt);
 // A plain component's fill run (sys.runs.back(), its characters the last layout-glyph-count
 // of sys.characters): its colour glyphs' layer runs pushed after it, each made from the fill
 // run by applyRichRun (`color` times `fade` for the text colour; layers within `step`, the
-// step of one layer in `layerStep`). sys.color.layers holds the fill (0) and the layer runs,
-// each with the fill's `slant` (TextEffects::slant), so later views shear them as the fill.
-uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4], float slant,
-                                float fade, float step, float& layerStep);
+// step of one layer in `layerStep`); the shadow and outline runs of its effects `fx` from the
+// component's run of that pass. sys.color.layers holds the fill (0) and the layer runs, each
+// with the fill's slant (TextEffects::slant), so later views shear them as the fill.
+uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4],
+                                const TextEffects& fx, float fade, float step, float& layerStep);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, the characters [first, end) of sys.characters (one run) get their
