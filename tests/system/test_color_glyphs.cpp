@@ -461,6 +461,32 @@ TEST_F(ColorGlyphsTest, RichTextLayersTakeTheSpanColourAndSize) {
   EXPECT_LT(runs[2].depth, runs[1].depth);
 }
 
+// Rich text with a shadow: the colour glyph's shadow run takes its span's run (scale, offset), lies
+// farther than every glyph shadow of the item and its characters come first (drawn under them).
+TEST_F(ColorGlyphsTest, RichTextLayersCastTheShadowFirst) {
+  make(kModes[0]);
+  TextItem t;
+  t.key = 1, t.font = font, t.sizePx = 32, t.utf8 = "xA";
+  t.positionPx[0] = 12, t.positionPx[1] = 12;
+  TextSpan span{.begin = 1, .end = 2, .sizeScale = 1.5f, .hasColor = true, .color = {0, 1, 0, 1}};
+  t.spans = std::span(&span, 1);
+  t.effects.shadowColor[3] = 1;
+  TextView view;
+  view.width = 160, view.height = 80;
+  ASSERT_FALSE(draw(TextFrameItems{.texts = std::span(&t, 1)}, view).empty());
+  const auto runs = frameRuns(*sys);
+  ASSERT_EQ(runs.size(), 7u);  // "x" and "A": shadow and fill each; the layers' shadow; 2 layers
+  EXPECT_EQ(textStats(*sys).draws, 1u);
+  EXPECT_GT(runs[4].depth, runs[0].depth);
+  EXPECT_GT(runs[4].depth, runs[2].depth);
+  EXPECT_EQ(runs[4].color.x, runs[2].color.x);  // the shadow's colour
+  for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(runs[4].transform.m[k], runs[2].transform.m[k]) << k;
+  const auto chars = frameCharacters(*sys);
+  ASSERT_GE(chars.size(), 2u);
+  EXPECT_EQ(chars[0].run, 4u);  // layer 0 and layer 1 of 'A', in the layers' shadow, first
+  EXPECT_EQ(chars[1].run, 4u);
+}
+
 // Under a glyph budget the layer glyphs wait like any glyph: frames draw what is built (a
 // colour glyph never shows another glyph), and once none waits the image is the one drawn
 // without a budget.
