@@ -134,6 +134,8 @@ if(TARGET meshtext-scene-labels)
   set_tests_properties(scene_labels_darken_changes_the_image PROPERTIES LABELS gpu)
 endif()
 meshtext_test(test_glyphs SOURCES glyph/test_glyphs.cpp LABELS cpu sanitize-ci)
+# The analytic cell grid against the exact winding test of the glyphs' boundaries.
+meshtext_test(test_cell_grid SOURCES glyph/test_cell_grid.cpp LABELS cpu)
 # Emboldening and stem darkening against FreeType's FT_Outline_EmboldenXY.
 meshtext_test(test_embolden SOURCES glyph/test_embolden.cpp LABELS cpu)
 # COLRv0 colour glyphs read back from a colour font the test writes (FreeType reads it too).

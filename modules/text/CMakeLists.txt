@@ -31,6 +31,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/vector/drawing.cpp
   # gpu/: glyph tables (CPU and GPU), the mesh-shader pipeline, the indirect vertex path
   src/gpu/glyph_tables.cpp
+  src/gpu/cell_grid.cpp
   src/gpu/glyph_cache.cpp
   src/gpu/joins.cpp
   src/gpu/baked_glyphs.cpp

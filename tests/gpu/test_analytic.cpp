@@ -297,6 +297,53 @@ TEST_F(Analytic, InteriorPixelsAreExactlyFull) {
   EXPECT_EQ(notFull, 0u);
 }
 
+// The cell grid's fast path (full or empty cells take 1 or 0 without walking curves) changes
+// no pixel: the same scenes with it and without (TextPipelineDesc::analyticCellGrid), byte for
+// byte, for TrueType, CFF and Arabic (join variants) text at sizes where cells span pixels,
+// turned at random, on both renderers and in perspective.
+TEST_F(Analytic, CellGridChangesNoPixel) {
+  std::mt19937 rng(29);
+  uint64_t compared = 0, inked = 0;
+  auto expectSame = [&](TextScene& s, RenderOptions o, const std::string& what) {
+    o.cellGrid = true;
+    const auto fast = renderTextScene(s, o);
+    o.cellGrid = false;
+    const auto walked = renderTextScene(s, o);
+    ASSERT_EQ(fast.size(), walked.size()) << what;
+    uint32_t differ = 0;
+    for (size_t i = 0; i < fast.size(); ++i) differ += fast[i] != walked[i];
+    compared += fast.size();
+    inked += std::count(walked.begin(), walked.end(), uint8_t(0));
+    EXPECT_EQ(differ, 0u) << what;
+  };
+  for (const FontCase& fc : kFontCases) {
+    if (fc.font != fonts::kDejaVuSans && fc.font != fonts::kSourceSans3 && fc.font != fonts::kNotoSansArabic) continue;
+    TextScene s;
+    ASSERT_TRUE(loadTextScene(*ctx, s, fc.font, fc.text)) << fc.font;
+    auto guard = atScopeExit([&] { destroyTextScene(s); });
+    RenderOptions o;
+    o.samples = VK_SAMPLE_COUNT_1_BIT;
+    o.antiAliasing = AntiAliasing::Analytic;
+    for (double size : {24.0, 64.0, 150.0}) {
+      placeHud(s, size);
+      expectSame(s, o, std::string(fc.name) + " " + std::to_string(int(size)) + "px");
+    }
+    std::uniform_real_distribution<double> unit(0, 1);
+    const double size = 40 + 80 * unit(rng);
+    placeHud(s, size);
+    rotateHud(s, size, unit(rng), unit(rng), 360 * unit(rng));
+    expectSame(s, o, std::string(fc.name) + " turned");
+    o.renderer = Renderer::Indirect;
+    expectSame(s, o, std::string(fc.name) + " turned, indirect renderer");
+    o.renderer = Renderer::Mesh;
+    placePerspective(s, 480, 200);
+    expectSame(s, o, std::string(fc.name) + " perspective");
+  }
+  std::printf("[analytic cell grid] %llu pixels compared, %llu of them full\n", (unsigned long long)compared,
+              (unsigned long long)inked);
+  EXPECT_GT(inked, 20000u);  // full pixels, where the grid can apply
+}
+
 // No pixel gets two fragments from one glyph: each glyph alone, at 50% alpha, without a depth
 // attachment (so nothing but the rasterizer stands between a second fragment and the blend), at
 // random offsets, scales and rotations: every pixel is background or blended once.

@@ -82,7 +82,7 @@ TEST(ShaderLayout, TaskShaderTablesAndPushConstantsMatchTheSharedHeader) {
                  {"firstBand", offsetof(gpu::GpuGlyphEntry, firstBand)},
                  {"bandCount", offsetof(gpu::GpuGlyphEntry, bandCount)},
                  {"bandScale", offsetof(gpu::GpuGlyphEntry, bandScale)},
-                 {"pad0", offsetof(gpu::GpuGlyphEntry, pad0)}});
+                 {"cellGrid", offsetof(gpu::GpuGlyphEntry, cellGrid)}});
   expectMembers(j, "GpuCharacter",
                 {{"pen", offsetof(gpu::GpuCharacter, pen)},
                  {"glyph", offsetof(gpu::GpuCharacter, glyph)},

@@ -159,6 +159,7 @@ std::vector<uint8_t> renderText(Context& ctx, const GpuGlyphTables& gpu, const B
   pd.path = o.path;
   pd.antiAliasing = o.antiAliasing;
   pd.packGlyphlets = o.packGlyphlets;
+  pd.analyticCellGrid = o.cellGrid;
   pd.compositing = o.compositing;
   pd.renderer = o.renderer;
   std::vector<gpu::GpuRun> runs(sceneRuns.begin(), sceneRuns.end());

@@ -14,7 +14,7 @@
 //   meshtext-bench [--quick] [--paths a,b,c,d,e] [--renderer auto|mesh|indirect] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
-//                  [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation] [--json PATH]
+//                  [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
@@ -69,6 +69,7 @@ struct Args {
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
+  bool cells = true;                            // (a) analytic: the cell grid's fast path (--cells)
   bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
@@ -83,8 +84,8 @@ constexpr const char* kUsage =
     "       [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
-    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
-    "       [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
+    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V]\n"
+    "       [--validation] [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas; (e) the text pipeline by --renderer (the text system's choice\n"
@@ -129,6 +130,9 @@ constexpr const char* kUsage =
     "                            (default auto)\n"
     "  --pack on|off             (a): several one-glyphlet characters per mesh workgroup, or one glyphlet each\n"
     "                            (default on)\n"
+    "  --cells on|off            (a) with --aa analytic: pixels in cells of a glyph wholly inside or outside it\n"
+    "                            take coverage 1 or 0 without walking its curves, or every pixel walks them\n"
+    "                            (the same image) (default on)\n"
     "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
     "                            amount for their size, as the text system's setStemDarkening does (world\n"
     "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
@@ -251,10 +255,10 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
-    } else if (f == "--darken") {
+    } else if (f == "--darken" || f == "--cells") {
       const std::string v = value();
-      if (v != "on" && v != "off") usage("--darken is on or off, got '" + v + "'");
-      a.darken = v == "on";
+      if (v != "on" && v != "off") usage(f + " is on or off, got '" + v + "'");
+      (f == "--cells" ? a.cells : a.darken) = v == "on";
     } else if (f == "--views") a.views = parseUint(f, value(), 1, 64);
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
@@ -656,6 +660,7 @@ int main(int argc, char** argv) {
   bool meshBarycentrics = false;
   TextPipelineDesc meshDesc = pd;
   meshDesc.packGlyphlets = args.pack;
+  meshDesc.analyticCellGrid = args.cells;
   meshDesc.renderer = Renderer::Mesh;
   if (args.aa == "analytic") meshDesc.antiAliasing = AntiAliasing::Analytic;
   // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
@@ -706,12 +711,13 @@ int main(int argc, char** argv) {
   const VkDeviceSize targetBytes = target->color.bytes + target->resolve.bytes + target->depth.bytes;
   std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux (target %.1f MiB), scene %s, >= %u frames and >= %.0f ms "
               "(at most %u frames) after %u warm-up, 2 in flight, (a) AA %s, (b)-(c) AA %s, (a) (u,v) from %s, "
-              "glyphlets %s%s\n",
+              "glyphlets %s%s%s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa,
               double(targetBytes) / (1 << 20), args.scene.c_str(), args.frames, args.minMs, kMaxFrames, args.warmup,
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
-              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "");
+              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "",
+              args.cells ? "" : ", (a) no cell grid");
   if (args.paths.find('e') != std::string::npos)
     std::printf("(e) the text pipeline, --renderer %s: %s%s\n", rendererName(args.renderer),
                 rendererName(chosen.desc.renderer),
@@ -970,6 +976,7 @@ int main(int argc, char** argv) {
                      {"scene", args.scene},
                      {"target_bytes", targetBytes},
                      {"mesh_pack_glyphlets", args.pack},
+                     {"mesh_cell_grid", args.cells},
                      {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},

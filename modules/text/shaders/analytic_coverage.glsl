@@ -142,6 +142,37 @@ float blurCurve(vec2 a, vec2 c, vec2 b) {
   return blurMonotone(a, pieceControl(a, c, b, 0.0, ty), m) + blurMonotone(m, pieceControl(a, c, b, ty, 1.0), b);
 }
 
+// ---- Cells wholly inside or outside (docs/DESIGN.md §1): the glyph's MT_CELL_GRID rows of
+// 2-bit cells follow its bands in the band table (GpuGlyphEntry::cellGrid), two rows a GpuBand.
+// Specialization constant 6: false walks every pixel's curves (the fast path's exactness test).
+layout(constant_id = 6) const bool kCellGrid = true;
+
+// MT_CELL_FULL where every cell that the box p ± r (glyph-local) meets is full, MT_CELL_EMPTY
+// where every one is empty; else, or where the box leaves the grid or spans more than 4 rows
+// (a glyph of a few pixels, cheap to walk), MT_CELL_PARTIAL.
+uint footprintCells(GpuGlyphEntry e, vec2 p, vec2 r) {
+  vec4 b = e.bounds;
+  vec2 scale = float(MT_CELL_GRID) / (b.zw - b.xy);
+  vec2 lo = (p - r - b.xy) * scale, hi = (p + r - b.xy) * scale;
+  if (!(all(greaterThanEqual(lo, vec2(0.0))) && all(lessThan(hi, vec2(float(MT_CELL_GRID)))))) return MT_CELL_PARTIAL;
+  uvec2 c0 = uvec2(lo), c1 = uvec2(hi);
+  if (c1.y - c0.y >= 4u) return MT_CELL_PARTIAL;
+  int count = int(2u * (c1.x - c0.x + 1u));
+  uint mask = count >= 32 ? 0xffffffffu : (1u << count) - 1u;
+  BandRef bands = BandRef(pc.bands);
+  uint grid = e.firstBand + e.bandCount, cls = MT_CELL_PARTIAL, want = 0u;
+  for (uint j = c0.y; j <= c1.y; ++j) {
+    GpuBand pair = bands.b[grid + j / 2u];
+    uint cells = bitfieldExtract((j & 1u) == 0u ? pair.firstCurve : pair.curveCount, int(2u * c0.x), count);
+    if (j == c0.y) {
+      cls = cells & 3u;
+      want = (cls == MT_CELL_FULL ? 0xaaaaaaaau : 0x55555555u) & mask;
+    }
+    if (cls == MT_CELL_PARTIAL || cells != want) return MT_CELL_PARTIAL;
+  }
+  return cls;
+}
+
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
 // position's change per pixel in x and y, by the glyph of entry e; blurred by a Gaussian of
 // `sigma` pixels where sigma > 0 (the fill's Gaussian-weighted area, above).
@@ -155,6 +186,12 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
   if (e.bandCount == 0u) return 0.0;
   float det = dpx.x * dpy.y - dpx.y * dpy.x;
   if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
+  // A footprint (the box around the pixel's parallelogram) in full or empty cells: 1 or 0
+  // without reading a curve. Not for a blurred pixel, whose Gaussian reaches farther.
+  if (kCellGrid && sigma == 0.0 && e.cellGrid != 0u) {
+    uint cells = footprintCells(e, p, 0.5 * (abs(dpx) + abs(dpy)));
+    if (cells != MT_CELL_PARTIAL) return cells == MT_CELL_FULL ? 1.0 : 0.0;
+  }
   vec4 bounds = e.bounds;
   // Looking along +local x or -local x: the pixel frame's x is mirrored where +q.x would point
   // the other way, so that "right" in the frame is the way the pixel looks.

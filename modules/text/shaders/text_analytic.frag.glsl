@@ -73,6 +73,8 @@ void main() {
   float coverage = glyphCoverage(e, p, dpx, dpy, sigma);
   vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
   float reachPx = 0.5 + blurReachPx(sigma);
+  // A full pixel stays full: the later characters only add to it, and the sum is clamped.
+  if (coverage >= 1.0) neighbours = 0u;
   for (; neighbours != 0u; neighbours &= neighbours - 1u) {
     uint j = index + 1u + uint(findLSB(neighbours));
     if (j >= pc.characterCount) break;

@@ -3,6 +3,7 @@
 // They become bytes only when uploaded (meshtext/renderer.h, syncGlyphTables).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -73,6 +74,21 @@ void setGlyphEntry(GlyphTables& tables, uint32_t globalIndex, const gpu::GpuGlyp
 // glyphCount, and glyphs without glyphlets are empty entries). Returns the font base: global
 // glyph index = base + glyph id.
 uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, uint32_t glyphCount, double unitsPerEm);
+
+// ---- Cells wholly inside or outside (gpu/cell_grid.cpp, docs/DESIGN.md §1) -----------------
+
+// The MT_CELL_GRID rows of a glyph's cell grid over `bounds` (cell i of a row at bits 2i):
+// MT_CELL_PARTIAL where some curve's control box meets the cell (widened by 1/1000 of a cell),
+// else MT_CELL_FULL or MT_CELL_EMPTY by the boundary's winding number at the cell's centre
+// (above 0: full). Every cell partial where the bounds are empty or a coordinate not finite.
+// appendGlyphData stores it after the glyph's bands (GpuGlyphEntry::cellGrid) unless every cell
+// is partial.
+std::array<uint32_t, MT_CELL_GRID> classifyCells(std::span<const BoundaryCurve> boundary, gpu::vec4 bounds);
+// The GpuBand records an entry's cell grid takes after its bands (MT_CELL_GRID / 2, or 0).
+inline uint32_t cellGridBands(const gpu::GpuGlyphEntry& e) { return e.cellGrid != 0 ? MT_CELL_GRID / 2 : 0; }
+// Cell (i, j) (column, row from bounds.x, bounds.y) of entry `globalIndex` as the tables hold
+// it; MT_CELL_PARTIAL for an entry without a grid.
+uint32_t glyphCell(const GlyphTables& tables, uint32_t globalIndex, uint32_t i, uint32_t j);
 
 // ---- Glyphs built on first use (gpu/glyph_cache.cpp) ----------------------------------------
 

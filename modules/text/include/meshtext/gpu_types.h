@@ -54,6 +54,15 @@
 // A blurred run's fragment finds the characters that reach it itself: the next
 // MT_BLUR_NEIGHBOURS characters of its run (its footprint spans more than 4).
 #define MT_BLUR_NEIGHBOURS 16u
+// ---- Coarse cell grid of analytic anti-aliasing (docs/DESIGN.md §1 "Cells wholly inside or
+// outside"): MT_CELL_GRID x MT_CELL_GRID cells of equal size over a glyph's bounds, 2 bits
+// each, one uint per row (cell i of a row at bits 2i, 2i + 1). A cell no curve's control
+// box meets is empty or full (its centre's winding number decides); every other is partial.
+// 0 is partial, so a zero word walks the curves.
+#define MT_CELL_GRID 16u
+#define MT_CELL_PARTIAL 0u
+#define MT_CELL_EMPTY 1u
+#define MT_CELL_FULL 2u
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -96,7 +105,9 @@ MT_STRUCT(GpuGlyphEntry) {
   uint firstBand;   // into the band table
   uint bandCount;   // 0: no boundary curves (empty glyph)
   float bandScale;  // bands per font unit
-  uint pad0;
+  // 1: the glyph's cell grid (MT_CELL_GRID uints, one a row from bounds.y) follows its bands
+  // in the band table, as MT_CELL_GRID / 2 GpuBand records; 0: none (every pixel walks curves).
+  uint cellGrid;
 };
 
 // Analytic anti-aliasing: one horizontal band of a glyph, the curves that reach into it.

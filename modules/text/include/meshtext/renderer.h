@@ -162,6 +162,10 @@ struct TextPipelineDesc {
   // triangles fit its outputs (text.task.glsl); false gives every glyphlet its own (the
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).
   bool packGlyphlets = true;
+  // Analytic: a pixel whose footprint lies in cells of its glyph wholly inside or outside it
+  // (MT_CELL_GRID) takes 1 or 0 without walking curves; false walks every pixel's curves (the
+  // same image: the fast path's test; meshtext-bench --cells off measures the difference).
+  bool analyticCellGrid = true;
   Compositing compositing = Compositing::Srgb;
   // Resolved by createTextPipeline (defaultRenderer); TextPipeline::desc holds the choice.
   Renderer renderer = Renderer::Auto;

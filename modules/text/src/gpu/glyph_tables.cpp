@@ -3,6 +3,7 @@
 // glyphlets, vertices and triangle words after everything already there, with glyphlet bases
 // made absolute, so elements once uploaded never change and an upload copies only what is new.
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 #include "meshtext/glyph_tables.h"
@@ -71,6 +72,10 @@ void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry&
                      [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return left(x) < left(y); });
     tables.curves.insert(tables.curves.end(), list.begin(), list.end());
   }
+  const std::array<uint32_t, MT_CELL_GRID> rows = classifyCells(g.boundary, e.bounds);
+  if (std::all_of(rows.begin(), rows.end(), [](uint32_t r) { return r == 0; })) return;  // all partial
+  for (uint32_t r = 0; r < MT_CELL_GRID; r += 2) tables.bands.push_back({rows[r], rows[r + 1]});
+  e.cellGrid = 1;
 }
 
 }  // namespace
@@ -140,7 +145,7 @@ size_t glyphDataBytes(const GlyphTables& t, uint32_t globalIndex) {
   const gpu::GpuGlyphEntry& e = t.entries[globalIndex];
   const GlyphSpans s = glyphSpans(t, e);
   return e.glyphletCount * sizeof(gpu::GpuGlyphlet) + (s.vertex1 - s.vertex0) * sizeof(gpu::vec2) +
-         (s.triangle1 - s.triangle0) * sizeof(uint32_t) + e.bandCount * sizeof(gpu::GpuBand) +
+         (s.triangle1 - s.triangle0) * sizeof(uint32_t) + (e.bandCount + cellGridBands(e)) * sizeof(gpu::GpuBand) +
          (s.curve1 - s.curve0) * sizeof(gpu::GpuCurve);
 }
 
@@ -158,7 +163,7 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
     gpu::GpuGlyphEntry& e = n.entries[i];
     if (evict[i]) {
       e.glyphletCount = e.firstGlyphlet = e.firstGlyphletSize = 0;
-      e.bandCount = e.firstBand = 0;
+      e.bandCount = e.firstBand = e.cellGrid = 0;
       continue;
     }
     if (e.glyphletCount == 0 && e.bandCount == 0) continue;
@@ -185,6 +190,8 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
       band.firstCurve += curveShift;
       n.bands.push_back(band);
     }
+    const uint32_t gridBegin = e.firstBand + e.bandCount;  // the cell grid's rows, copied as they are
+    n.bands.insert(n.bands.end(), t.bands.begin() + gridBegin, t.bands.begin() + gridBegin + cellGridBands(e));
     moved.emplace(key, std::pair{firstGlyphlet, firstBand});
     e.firstGlyphlet = firstGlyphlet, e.firstBand = firstBand;
   }

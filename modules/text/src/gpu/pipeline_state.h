@@ -38,7 +38,8 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
 
 // The specialization constants of the text shaders (both renderers): 1 packing (task), 3
 // analytic (task, culling pass), 4 coverage correction (analytic fragment), 5 summing touching
-// glyphs (mesh, culling pass), after textPipelineState's 0 (samples).
+// glyphs (mesh, culling pass), 6 the cell grid's fast path (analytic fragment), after
+// textPipelineState's 0 (samples).
 inline void specializeText(PipelineDesc& pd, const TextPipelineDesc& desc) {
   auto specialize = [&](uint32_t id, VkBool32 value) {
     pd.specialization.push_back({id, uint32_t(pd.specializationData.size()), sizeof(VkBool32)});
@@ -50,6 +51,7 @@ inline void specializeText(PipelineDesc& pd, const TextPipelineDesc& desc) {
   specialize(3, desc.antiAliasing == AntiAliasing::Analytic);
   specialize(4, desc.compositing == Compositing::Srgb && blendsInLinearLight(desc.colorFormat));
   specialize(5, desc.depthFormat != VK_FORMAT_UNDEFINED);
+  specialize(6, desc.analyticCellGrid);
 }
 
 // The push constants of both renderers' draws (TextPush; taskGroupsX is the mesh path's).
