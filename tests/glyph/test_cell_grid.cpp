@@ -46,7 +46,8 @@ struct CellCounts {
 void checkCells(const GlyphTables& tables, uint32_t index, std::mt19937& rng, CellCounts& n, const std::string& what) {
   const gpu::GpuGlyphEntry& e = tables.entries[index];
   const Outline o = boundaryOutline(tables, index);
-  const double w = (double(e.bounds.z) - e.bounds.x) / MT_CELL_GRID, h = (double(e.bounds.w) - e.bounds.y) / MT_CELL_GRID;
+  const double w = (double(e.bounds.z) - e.bounds.x) / MT_CELL_GRID,
+               h = (double(e.bounds.w) - e.bounds.y) / MT_CELL_GRID;
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (uint32_t j = 0; j < MT_CELL_GRID; ++j)
     for (uint32_t i = 0; i < MT_CELL_GRID; ++i) {
@@ -88,7 +89,8 @@ TEST(CellGrid, FullAndEmptyCellsAgreeWithTheExactWindingTest) {
     buildGlyphs(tables, slot, ids, &errors);
     EXPECT_TRUE(errors.empty()) << c.font << ": " << errors.front().message;
     CellCounts n;
-    for (uint32_t id : ids) checkCells(tables, slot.base + id, rng, n, std::string(c.font) + " glyph " + std::to_string(id));
+    for (uint32_t id : ids)
+      checkCells(tables, slot.base + id, rng, n, std::string(c.font) + " glyph " + std::to_string(id));
     std::printf("%s: %llu full, %llu empty, %llu partial cells\n", c.font, (unsigned long long)n.full,
                 (unsigned long long)n.empty, (unsigned long long)n.partial);
     EXPECT_GT(n.full, 0u) << c.font;  // the fast path has something to do
@@ -124,7 +126,8 @@ TEST(CellGrid, KeptByCompactionAndBakedFiles) {
 
   // A baked file stores the boundary, not the grid: loading derives the same grid.
   const uint32_t one[] = {b};
-  Expected<BakedGlyphs> baked = readBakedGlyphs(writeBakedGlyphs(bakeGlyphs(slot.font, slot.options, one, nullptr)), "B.mtglyphs");
+  Expected<BakedGlyphs> baked =
+      readBakedGlyphs(writeBakedGlyphs(bakeGlyphs(slot.font, slot.options, one, nullptr)), "B.mtglyphs");
   ASSERT_TRUE(baked.ok()) << baked.error();
   Expected<Font> again = loadFont(fonts::kDejaVuSans);
   ASSERT_TRUE(again.ok()) << again.error();

@@ -36,6 +36,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "analytic_census.h"
 #include "baselines.h"
 #include "chart.h"
 #include "effects_bench.h"
@@ -307,6 +308,22 @@ struct Corpus {
   std::vector<gpu::GpuCharacter> characters;
   std::vector<uint32_t> glyphIds;
 };
+
+// The analytic mode's work for the frame, counted on the CPU (analytic_census.h), on stderr.
+void printCensus(const GlyphTables& tables, const Scene& scene, const Args& args, uint64_t n) {
+  const bench::AnalyticCensus c =
+      bench::analyticCensus(tables, scene.characters, scene.runs, args.width, args.height, args.cells);
+  const double f = double(std::max<uint64_t>(c.fragments, 1));
+  std::fprintf(stderr,
+               "[a %llu] analytic census (CPU, HUD runs; cell grid %s): %.2f fragments per pixel, %.2f curves read "
+               "per fragment, %.2f neighbour walks per fragment, cell grid settles %.1f%% (full %.1f%%, empty "
+               "%.1f%%), 4x4 blocks where nothing walks %.1f%% of %llu; %llu characters not axis-aligned\n",
+               (unsigned long long)n, args.cells ? "on" : "off", f / double(c.pixels), double(c.curves) / f,
+               double(c.neighbourWalks) / f, 100.0 * double(c.settledFull + c.settledEmpty) / f,
+               100.0 * double(c.settledFull) / f, 100.0 * double(c.settledEmpty) / f,
+               100.0 * double(c.settledBlocks) / double(std::max<uint64_t>(c.blocks, 1)), (unsigned long long)c.blocks,
+               (unsigned long long)c.skipped);
+}
 
 // maxLines: stop after that many lines; overdraw false: stop at the bottom of the canvas.
 Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& sizes, uint32_t width, uint32_t height,
@@ -759,6 +776,7 @@ int main(int argc, char** argv) {
                    (unsigned long long)expectedGlyphlets(tables, scene.characters),
                    (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
                    (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
+      if (args.aa == "analytic") printCensus(tables, scene, args, n);
     }
     for (char p : args.paths) {
       Result r;

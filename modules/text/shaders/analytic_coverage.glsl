@@ -147,30 +147,31 @@ float blurCurve(vec2 a, vec2 c, vec2 b) {
 // Specialization constant 6: false walks every pixel's curves (the fast path's exactness test).
 layout(constant_id = 6) const bool kCellGrid = true;
 
+// The 2-bit cells [c0, c1] of grid row j.
+uint cellRow(uint grid, uint j, uint c0, uint c1) {
+  GpuBand pair = BandRef(pc.bands).b[grid + j / 2u];
+  return bitfieldExtract((j & 1u) == 0u ? pair.firstCurve : pair.curveCount, int(2u * c0), int(2u * (c1 - c0 + 1u)));
+}
+
 // MT_CELL_FULL where every cell that the box p ± r (glyph-local) meets is full, MT_CELL_EMPTY
-// where every one is empty; else, or where the box leaves the grid or spans more than 4 rows
-// (a glyph of a few pixels, cheap to walk), MT_CELL_PARTIAL.
+// where every one is empty, the box's part outside the bounds (no curve, no fill there) counted
+// empty; else MT_CELL_PARTIAL, and also where the box is wider or taller than a cell (small
+// glyphs: few cells would settle, and the test would cost every pixel), so it meets at most
+// 2 x 2 cells.
 uint footprintCells(GpuGlyphEntry e, vec2 p, vec2 r) {
   vec4 b = e.bounds;
   vec2 scale = float(MT_CELL_GRID) / (b.zw - b.xy);
   vec2 lo = (p - r - b.xy) * scale, hi = (p + r - b.xy) * scale;
-  if (!(all(greaterThanEqual(lo, vec2(0.0))) && all(lessThan(hi, vec2(float(MT_CELL_GRID)))))) return MT_CELL_PARTIAL;
-  uvec2 c0 = uvec2(lo), c1 = uvec2(hi);
-  if (c1.y - c0.y >= 4u) return MT_CELL_PARTIAL;
-  int count = int(2u * (c1.x - c0.x + 1u));
-  uint mask = count >= 32 ? 0xffffffffu : (1u << count) - 1u;
-  BandRef bands = BandRef(pc.bands);
-  uint grid = e.firstBand + e.bandCount, cls = MT_CELL_PARTIAL, want = 0u;
-  for (uint j = c0.y; j <= c1.y; ++j) {
-    GpuBand pair = bands.b[grid + j / 2u];
-    uint cells = bitfieldExtract((j & 1u) == 0u ? pair.firstCurve : pair.curveCount, int(2u * c0.x), count);
-    if (j == c0.y) {
-      cls = cells & 3u;
-      want = (cls == MT_CELL_FULL ? 0xaaaaaaaau : 0x55555555u) & mask;
-    }
-    if (cls == MT_CELL_PARTIAL || cells != want) return MT_CELL_PARTIAL;
-  }
-  return cls;
+  if (!all(lessThanEqual(hi - lo, vec2(1.0)))) return MT_CELL_PARTIAL;  // NaN too
+  if (any(lessThan(hi, vec2(0.0))) || any(greaterThanEqual(lo, vec2(float(MT_CELL_GRID))))) return MT_CELL_EMPTY;
+  bool inside = all(greaterThanEqual(lo, vec2(0.0))) && all(lessThan(hi, vec2(float(MT_CELL_GRID))));
+  uvec2 c0 = uvec2(max(lo, vec2(0.0))), c1 = uvec2(min(hi, vec2(float(MT_CELL_GRID) - 0.5)));
+  uint grid = e.firstBand + e.bandCount;
+  uint row = cellRow(grid, c0.y, c0.x, c1.x), cls = row & 3u;
+  uint want = (cls == MT_CELL_FULL ? 0xaaaaaaaau : 0x55555555u) & ((c1.x > c0.x ? 16u : 4u) - 1u);
+  if (cls == MT_CELL_PARTIAL || row != want || (c1.y != c0.y && cellRow(grid, c1.y, c0.x, c1.x) != want))
+    return MT_CELL_PARTIAL;
+  return inside || cls == MT_CELL_EMPTY ? cls : MT_CELL_PARTIAL;
 }
 
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local

@@ -29,7 +29,8 @@ int monotoneCrossing(const BoundaryCurve& q, double t0, double t1, double px, do
   double lo = t0, hi = t1;  // bisection: y(lo) on the side of py that y0 is on
   for (int i = 0; i < 64 && lo < hi; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if ((quadratic(q.a.y, q.c.y, q.b.y, mid) < py) == (dir > 0)) lo = mid; else hi = mid;
+    if ((quadratic(q.a.y, q.c.y, q.b.y, mid) < py) == (dir > 0)) lo = mid;
+    else hi = mid;
   }
   return quadratic(q.a.x, q.c.x, q.b.x, 0.5 * (lo + hi)) > px ? dir : 0;
 }
@@ -84,8 +85,8 @@ std::array<uint32_t, MT_CELL_GRID> classifyCells(std::span<const BoundaryCurve> 
     const int j0 = cell((ly - y0) / h - 1e-3), j1 = cell((hy - y0) / h + 1e-3);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
-        partial[j][i] = partial[j][i] || hullMeetsBox(q, x0 + i * w - mx, y0 + j * h - my, x0 + (i + 1) * w + mx,
-                                                      y0 + (j + 1) * h + my);
+        partial[j][i] = partial[j][i] ||
+                        hullMeetsBox(q, x0 + i * w - mx, y0 + j * h - my, x0 + (i + 1) * w + mx, y0 + (j + 1) * h + my);
   }
   for (uint32_t j = 0; j < MT_CELL_GRID; ++j)
     for (uint32_t i = 0; i < MT_CELL_GRID; ++i) {
