@@ -67,7 +67,7 @@ struct RenderOptions {
   AntiAliasing antiAliasing = AntiAliasing::SampleShading;
   bool vertexBaseline = false;
   bool packGlyphlets = true;      // TextPipelineDesc::packGlyphlets
-  bool cellGrid = true;           // TextPipelineDesc::analyticCellGrid (analytic: the fast path)
+  bool cellGrid = false;          // TextPipelineDesc::analyticCellGrid (analytic: the fast path)
   float shiftX = 0, shiftY = 0;   // whole image shifted by this many pixels (sub-pixel sampling)
   float color[4] = {0, 0, 0, 1};  // premultiplied linear
   bool depth = true;              // false: no depth attachment (every fragment blends)

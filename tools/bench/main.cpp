@@ -70,7 +70,7 @@ struct Args {
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
-  bool cells = true;                            // (a) analytic: the cell grid's fast path (--cells)
+  bool cells = false;                           // (a) analytic: the cell grid's fast path (--cells)
   bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
@@ -133,7 +133,7 @@ constexpr const char* kUsage =
     "                            (default on)\n"
     "  --cells on|off            (a) with --aa analytic: pixels in cells of a glyph wholly inside or outside it\n"
     "                            take coverage 1 or 0 without walking its curves, or every pixel walks them\n"
-    "                            (the same image) (default on)\n"
+    "                            (the same image) (default off, as TextPipelineDesc::analyticCellGrid)\n"
     "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
     "                            amount for their size, as the text system's setStemDarkening does (world\n"
     "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
@@ -734,7 +734,7 @@ int main(int argc, char** argv) {
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
               args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "",
-              args.cells ? "" : ", (a) no cell grid");
+              args.cells ? ", (a) cell grid" : "");
   if (args.paths.find('e') != std::string::npos)
     std::printf("(e) the text pipeline, --renderer %s: %s%s\n", rendererName(args.renderer),
                 rendererName(chosen.desc.renderer),

@@ -144,8 +144,9 @@ float blurCurve(vec2 a, vec2 c, vec2 b) {
 
 // ---- Cells wholly inside or outside (docs/DESIGN.md §1): the glyph's MT_CELL_GRID rows of
 // 2-bit cells follow its bands in the band table (GpuGlyphEntry::cellGrid), two rows a GpuBand.
-// Specialization constant 6: false walks every pixel's curves (the fast path's exactness test).
-layout(constant_id = 6) const bool kCellGrid = true;
+// Specialization constant 6 (TextPipelineDesc::analyticCellGrid, off by default: slower on
+// lavapipe): false walks every pixel's curves; the images are the same.
+layout(constant_id = 6) const bool kCellGrid = false;
 
 // The 2-bit cells [c0, c1] of grid row j.
 uint cellRow(uint grid, uint j, uint c0, uint c1) {

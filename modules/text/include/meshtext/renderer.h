@@ -163,9 +163,10 @@ struct TextPipelineDesc {
   // paths draw the same triangles; meshtext-bench --pack off measures the difference).
   bool packGlyphlets = true;
   // Analytic: a pixel whose footprint lies in cells of its glyph wholly inside or outside it
-  // (MT_CELL_GRID) takes 1 or 0 without walking curves; false walks every pixel's curves (the
-  // same image: the fast path's test; meshtext-bench --cells off measures the difference).
-  bool analyticCellGrid = true;
+  // (MT_CELL_GRID) takes 1 or 0 without walking curves; false walks every pixel's curves. The
+  // same image either way. Off by default: on lavapipe the test costs more than it saves (4-6%,
+  // docs/PERFORMANCE.md "Anti-aliasing modes"); meshtext-bench --cells on|off measures it.
+  bool analyticCellGrid = false;
   Compositing compositing = Compositing::Srgb;
   // Resolved by createTextPipeline (defaultRenderer); TextPipeline::desc holds the choice.
   Renderer renderer = Renderer::Auto;
