@@ -14,7 +14,7 @@
 //   meshtext-bench [--quick] [--paths a,b,c,d,e] [--renderer auto|mesh|indirect] [--n 1000,10000,...] [--sizes 8,12,...]
 //                  [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H]
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
-//                  [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation] [--json PATH]
+//                  [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
@@ -36,6 +36,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "analytic_census.h"
 #include "baselines.h"
 #include "chart.h"
 #include "effects_bench.h"
@@ -69,6 +70,7 @@ struct Args {
   Compositing compositing = Compositing::Srgb;  // srgb: UNORM target; linear: sRGB target
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
+  bool cells = false;                           // (a) analytic: the cell grid's fast path (--cells)
   bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
@@ -83,8 +85,8 @@ constexpr const char* kUsage =
     "       [--sizes 8,12,...]\n"
     "       [--frames F] [--min-ms T] [--warmup W] [--b-max-n N] [--width W --height H] [--msaa S]\n"
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
-    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--views V] [--validation]\n"
-    "       [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
+    "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V]\n"
+    "       [--validation] [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas; (e) the text pipeline by --renderer (the text system's choice\n"
@@ -129,6 +131,9 @@ constexpr const char* kUsage =
     "                            (default auto)\n"
     "  --pack on|off             (a): several one-glyphlet characters per mesh workgroup, or one glyphlet each\n"
     "                            (default on)\n"
+    "  --cells on|off            (a) with --aa analytic: pixels in cells of a glyph wholly inside or outside it\n"
+    "                            take coverage 1 or 0 without walking its curves, or every pixel walks them\n"
+    "                            (the same image) (default off, as TextPipelineDesc::analyticCellGrid)\n"
     "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
     "                            amount for their size, as the text system's setStemDarkening does (world\n"
     "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
@@ -251,10 +256,10 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
-    } else if (f == "--darken") {
+    } else if (f == "--darken" || f == "--cells") {
       const std::string v = value();
-      if (v != "on" && v != "off") usage("--darken is on or off, got '" + v + "'");
-      a.darken = v == "on";
+      if (v != "on" && v != "off") usage(f + " is on or off, got '" + v + "'");
+      (f == "--cells" ? a.cells : a.darken) = v == "on";
     } else if (f == "--views") a.views = parseUint(f, value(), 1, 64);
     else if (f == "--validation") a.validation = true;
     else if (f == "--json") a.json = value();
@@ -303,6 +308,22 @@ struct Corpus {
   std::vector<gpu::GpuCharacter> characters;
   std::vector<uint32_t> glyphIds;
 };
+
+// The analytic mode's work for the frame, counted on the CPU (analytic_census.h), on stderr.
+void printCensus(const GlyphTables& tables, const Scene& scene, const Args& args, uint64_t n) {
+  const bench::AnalyticCensus c =
+      bench::analyticCensus(tables, scene.characters, scene.runs, args.width, args.height, args.cells);
+  const double f = double(std::max<uint64_t>(c.fragments, 1));
+  std::fprintf(stderr,
+               "[a %llu] analytic census (CPU, HUD runs; cell grid %s): %.2f fragments per pixel, %.2f curves read "
+               "per fragment, %.2f neighbour walks per fragment, cell grid settles %.1f%% (full %.1f%%, empty "
+               "%.1f%%), 4x4 blocks where nothing walks %.1f%% of %llu; %llu characters not axis-aligned\n",
+               (unsigned long long)n, args.cells ? "on" : "off", f / double(c.pixels), double(c.curves) / f,
+               double(c.neighbourWalks) / f, 100.0 * double(c.settledFull + c.settledEmpty) / f,
+               100.0 * double(c.settledFull) / f, 100.0 * double(c.settledEmpty) / f,
+               100.0 * double(c.settledBlocks) / double(std::max<uint64_t>(c.blocks, 1)), (unsigned long long)c.blocks,
+               (unsigned long long)c.skipped);
+}
 
 // maxLines: stop after that many lines; overdraw false: stop at the bottom of the canvas.
 Scene buildScene(const Corpus& corpus, uint64_t n, const std::vector<float>& sizes, uint32_t width, uint32_t height,
@@ -659,6 +680,7 @@ int main(int argc, char** argv) {
   bool meshBarycentrics = false;
   TextPipelineDesc meshDesc = pd;
   meshDesc.packGlyphlets = args.pack;
+  meshDesc.analyticCellGrid = args.cells;
   meshDesc.renderer = Renderer::Mesh;
   if (args.aa == "analytic") meshDesc.antiAliasing = AntiAliasing::Analytic;
   // Both barycentric paths give the same image (tests/test_text_quality.cpp); auto takes the
@@ -709,12 +731,13 @@ int main(int argc, char** argv) {
   const VkDeviceSize targetBytes = target->color.bytes + target->resolve.bytes + target->depth.bytes;
   std::printf("meshtext-bench on %s (%s), %ux%u, MSAA %ux (target %.1f MiB), scene %s, >= %u frames and >= %.0f ms "
               "(at most %u frames) after %u warm-up, 2 in flight, (a) AA %s, (b)-(c) AA %s, (a) (u,v) from %s, "
-              "glyphlets %s%s\n",
+              "glyphlets %s%s%s\n",
               ctx.properties.deviceName, ctx.driverName.c_str(), args.width, args.height, args.msaa,
               double(targetBytes) / (1 << 20), args.scene.c_str(), args.frames, args.minMs, kMaxFrames, args.warmup,
               meshAa, sampleMask ? "sample mask" : "sample shading",
               meshBarycentrics ? "VK_KHR_fragment_shader_barycentric" : "the per-primitive matrix",
-              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "");
+              args.pack ? "packed" : "one per mesh workgroup", args.darken ? ", (a) stem darkening" : "",
+              args.cells ? ", (a) cell grid" : "");
   if (args.paths.find('e') != std::string::npos)
     std::printf("(e) the text pipeline, --renderer %s: %s%s\n", rendererName(args.renderer),
                 rendererName(chosen.desc.renderer),
@@ -756,6 +779,7 @@ int main(int argc, char** argv) {
                    (unsigned long long)expectedGlyphlets(tables, scene.characters),
                    (unsigned long long)expectedMeshWorkgroups(tables, scene.characters, args.pack, drawn),
                    (unsigned long long)expectedTriangles(tables, scene.characters, drawn));
+      if (args.aa == "analytic") printCensus(tables, scene, args, n);
     }
     for (char p : args.paths) {
       Result r;
@@ -973,6 +997,7 @@ int main(int argc, char** argv) {
                      {"scene", args.scene},
                      {"target_bytes", targetBytes},
                      {"mesh_pack_glyphlets", args.pack},
+                     {"mesh_cell_grid", args.cells},
                      {"mesh_barycentrics", meshBarycentrics ? "extension" : "emulated"},
                      {"font", args.font},
                      {"sizes_px", args.sizes},

@@ -142,6 +142,39 @@ float blurCurve(vec2 a, vec2 c, vec2 b) {
   return blurMonotone(a, pieceControl(a, c, b, 0.0, ty), m) + blurMonotone(m, pieceControl(a, c, b, ty, 1.0), b);
 }
 
+// ---- Cells wholly inside or outside (docs/DESIGN.md §1): the glyph's MT_CELL_GRID rows of
+// 2-bit cells follow its bands in the band table (GpuGlyphEntry::cellGrid), two rows a GpuBand.
+// Specialization constant 6 (TextPipelineDesc::analyticCellGrid, off by default: slower on
+// lavapipe): false walks every pixel's curves; the images are the same.
+layout(constant_id = 6) const bool kCellGrid = false;
+
+// The 2-bit cells [c0, c1] of grid row j.
+uint cellRow(uint grid, uint j, uint c0, uint c1) {
+  GpuBand pair = BandRef(pc.bands).b[grid + j / 2u];
+  return bitfieldExtract((j & 1u) == 0u ? pair.firstCurve : pair.curveCount, int(2u * c0), int(2u * (c1 - c0 + 1u)));
+}
+
+// MT_CELL_FULL where every cell that the box p ± r (glyph-local) meets is full, MT_CELL_EMPTY
+// where every one is empty, the box's part outside the bounds (no curve, no fill there) counted
+// empty; else MT_CELL_PARTIAL, and also where the box is wider or taller than a cell (small
+// glyphs: few cells would settle, and the test would cost every pixel), so it meets at most
+// 2 x 2 cells.
+uint footprintCells(GpuGlyphEntry e, vec2 p, vec2 r) {
+  vec4 b = e.bounds;
+  vec2 scale = float(MT_CELL_GRID) / (b.zw - b.xy);
+  vec2 lo = (p - r - b.xy) * scale, hi = (p + r - b.xy) * scale;
+  if (!all(lessThanEqual(hi - lo, vec2(1.0)))) return MT_CELL_PARTIAL;  // NaN too
+  if (any(lessThan(hi, vec2(0.0))) || any(greaterThanEqual(lo, vec2(float(MT_CELL_GRID))))) return MT_CELL_EMPTY;
+  bool inside = all(greaterThanEqual(lo, vec2(0.0))) && all(lessThan(hi, vec2(float(MT_CELL_GRID))));
+  uvec2 c0 = uvec2(max(lo, vec2(0.0))), c1 = uvec2(min(hi, vec2(float(MT_CELL_GRID) - 0.5)));
+  uint grid = e.firstBand + e.bandCount;
+  uint row = cellRow(grid, c0.y, c0.x, c1.x), cls = row & 3u;
+  uint want = (cls == MT_CELL_FULL ? 0xaaaaaaaau : 0x55555555u) & ((c1.x > c0.x ? 16u : 4u) - 1u);
+  if (cls == MT_CELL_PARTIAL || row != want || (c1.y != c0.y && cellRow(grid, c1.y, c0.x, c1.x) != want))
+    return MT_CELL_PARTIAL;
+  return inside || cls == MT_CELL_EMPTY ? cls : MT_CELL_PARTIAL;
+}
+
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
 // position's change per pixel in x and y, by the glyph of entry e; blurred by a Gaussian of
 // `sigma` pixels where sigma > 0 (the fill's Gaussian-weighted area, above).
@@ -155,6 +188,12 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
   if (e.bandCount == 0u) return 0.0;
   float det = dpx.x * dpy.y - dpx.y * dpy.x;
   if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
+  // A footprint (the box around the pixel's parallelogram) in full or empty cells: 1 or 0
+  // without reading a curve. Not for a blurred pixel, whose Gaussian reaches farther.
+  if (kCellGrid && sigma == 0.0 && e.cellGrid != 0u) {
+    uint cells = footprintCells(e, p, 0.5 * (abs(dpx) + abs(dpy)));
+    if (cells != MT_CELL_PARTIAL) return cells == MT_CELL_FULL ? 1.0 : 0.0;
+  }
   vec4 bounds = e.bounds;
   // Looking along +local x or -local x: the pixel frame's x is mirrored where +q.x would point
   // the other way, so that "right" in the frame is the way the pixel looks.
@@ -224,6 +263,8 @@ float runCoverage(uint index, uint neighbours, vec2 p, vec2 dpx, vec2 dpy, float
   float coverage = glyphCoverage(e, p, dpx, dpy, sigma);
   vec2 em = ch.pen + p * e.invUnitsPerEm;  // run space
   float reachPx = 0.5 + blurReachPx(sigma);
+  // A full pixel stays full: the later characters only add to it, and the sum is clamped.
+  if (coverage >= 1.0) neighbours = 0u;
   for (; neighbours != 0u; neighbours &= neighbours - 1u) {
     uint j = index + 1u + uint(findLSB(neighbours));
     if (j >= pc.characterCount) break;
