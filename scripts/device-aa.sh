@@ -4,7 +4,7 @@
 # (a) in every mode (4x and 8x MSAA with the device's default mode, analytic at 1x and at 4x),
 # the text pipeline through the indirect renderer (e) at 4x and the atlas (d) at 1x, on the page
 # scene at 1920x1080 and 3840x2160, the labels scene and the wrap scene, and the gradient scene
-# (--gradients) at 4x and at 1x analytic; then the analytic tests
+# (--gradients) at 4x and at 1x analytic, analytic 1x with the cell grid (--cells on); then the analytic tests
 # (but the FreeType comparisons), the renderer suites, the HUD tests, the external-Vulkan and
 # depth-convention tests and the mesh-against-indirect renderer tests. Logs go to
 # $MESHTEXT_TEST_OUTPUT; results.tgz holds them all.
@@ -26,6 +26,7 @@ for scene in "page --width 1920 --height 1080 --sizes 16" "page --width 3840 --h
   bench "${tag}_msaa8" --paths a --scene $scene --msaa 8
   bench "${tag}_analytic1" --paths a --scene $scene --aa analytic --msaa 1
   bench "${tag}_analytic4" --paths a --scene $scene --aa analytic --msaa 4
+  bench "${tag}_analytic1_cells" --paths a --scene $scene --aa analytic --msaa 1 --cells on
   bench "${tag}_atlas1" --paths d --scene $scene --msaa 1
   bench "${tag}_indirect4" --paths e --renderer indirect --scene $scene --msaa 4
 done
