@@ -10,7 +10,10 @@
 # $MESHTEXT_TEST_OUTPUT; results.tgz holds them all.
 set -u
 final=${MESHTEXT_TEST_OUTPUT:-/tmp}
-out=$(mktemp -d)
+# Logs go straight under the output folder, so that what a run cut short by its time limit
+# had written still comes back.
+out=$final/aa
+mkdir -p "$out"
 export MESHTEXT_TEST_OUTPUT=$out
 bench() {  # name, then meshtext-bench arguments
   local name=$1
@@ -46,8 +49,8 @@ for t in test_analytic test_text_quality test_text_renderer test_golden_paren te
   # The FreeType comparisons check the same GPU images as the rest, against a CPU reference
   # that takes minutes: lavapipe runs them.
   [ $t = test_analytic ] && filter="--gtest_filter=-*FreeType*"
-  bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
+  timeout 120 bin/$t $filter > "$out/$t.log" 2>&1; echo "exit=$?"
   grep -E '^\[analytic|FAILED|PASSED' "$out/$t.log" | head -80
 done
-tar -C "$out" -czf "$final/results.tgz" .
+tar -C "$out" -czf "$final/results.tgz" . && rm -rf "$out"
 echo "results: $final/results.tgz"
