@@ -19,11 +19,12 @@ test: build
 	ctest --preset default
 
 # The whole suite built with ASan + UBSan (clang, build-asan/). SANITIZE_TESTS: a ctest -L
-# label expression to run a subset (e.g. SANITIZE_TESTS=sanitize-ci, what CI runs).
+# label expression to run a subset (e.g. SANITIZE_TESTS=sanitize-ci, what CI runs; that one
+# builds only its own test programs, the target meshtext-sanitize-ci).
 SANITIZE_TESTS ?=
 sanitize: setup
 	cmake --preset sanitize
-	cmake --build --preset sanitize
+	cmake --build --preset sanitize $(if $(filter sanitize-ci,$(SANITIZE_TESTS)),--target meshtext-sanitize-ci)
 	ctest --preset sanitize $(if $(SANITIZE_TESTS),-L '$(SANITIZE_TESTS)')
 
 # Each libFuzzer target for FUZZ_SECONDS on one core (build-fuzz/; tests/fuzz/run.sh).

@@ -14,9 +14,15 @@ target_compile_definitions(meshtext_test_support PRIVATE
 # fuzzing": the glyph builder, shaping and layout, SVG import, GPU tests, the fuzz replays).
 include(GoogleTest)
 # CASES: one ctest per listed gtest case instead of discovery.
+# The programs of the tests labelled sanitize-ci: `make sanitize SANITIZE_TESTS=sanitize-ci`
+# (what CI runs) builds only these in build-asan/, not the whole tree.
+add_custom_target(meshtext-sanitize-ci)
 function(meshtext_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LABELS;CASES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if("sanitize-ci" IN_LIST T_LABELS)
+    add_dependencies(meshtext-sanitize-ci ${name})
+  endif()
   target_link_libraries(${name} PRIVATE meshtext_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MESHTEXT_SPIRV_DIR="${CMAKE_BINARY_DIR}/spirv"
@@ -76,6 +82,7 @@ target_include_directories(test_baked PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_baked PRIVATE meshtext::text GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_baked PRIVATE MESHTEXT_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
 gtest_discover_tests(test_baked DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu,sanitize-ci")
+add_dependencies(meshtext-sanitize-ci test_baked)
 meshtext_test(test_rich_text SOURCES system/test_rich_text.cpp LABELS gpu sanitize-ci)
 target_link_libraries(test_rich_text PRIVATE Freetype::Freetype)
 meshtext_test(test_effects SOURCES system/test_effects.cpp LABELS gpu)
