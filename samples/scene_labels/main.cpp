@@ -302,7 +302,7 @@ constexpr const char* kUsage =
     "                      (sRGB target; with --capture only) (default srgb)\n"
     "  --darken on|off     stem darkening of HUD text and screen-sized labels, FreeType's CFF curve (default off)\n"
     "  --renderer R        the text's renderer: mesh (mesh shaders), indirect (a culling compute pass and one\n"
-    "                      indirect draw) or auto (indirect without mesh shaders, else mesh);\n"
+    "                      indirect draw) or auto (indirect without mesh shaders or on CPU devices, else mesh);\n"
     "                      the one taken is printed on stdout (default auto)\n"
     "  --validation        the Vulkan validation layer on; any message makes the exit code 3\n"
     "  --device NAME       part of the Vulkan device's name (default: $MESHTEXT_DEVICE, else the first discrete\n"

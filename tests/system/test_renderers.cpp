@@ -217,9 +217,13 @@ void expectAlike(const Pixels& mesh, const Pixels& indirect, const Mode& mode, c
   }
 }
 
-TEST_F(RenderersTest, AutoPicksIndirectWithoutMeshShadersAndMeshElsewhere) {
-  const Renderer expected = !ctx->features.meshShader && ctx->features.multiDrawIndirect ? Renderer::Indirect
-                                                                                         : Renderer::Mesh;
+// The documented rule (renderer.h): Indirect without mesh shaders and on CPU devices (lavapipe
+// here: the faster one there), Mesh on GPUs with mesh shaders and where the device cannot draw
+// indirect.
+TEST_F(RenderersTest, AutoPicksIndirectWithoutMeshShadersOrOnCpusAndMeshElsewhere) {
+  const bool cpu = ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  const Renderer expected =
+      (!ctx->features.meshShader || cpu) && ctx->features.multiDrawIndirect ? Renderer::Indirect : Renderer::Mesh;
   EXPECT_EQ(defaultRenderer(*ctx), expected);
   EXPECT_EQ(defaultRenderer(*ctx, Renderer::Mesh), Renderer::Mesh);
   Expected<TextSystemPtr> created = createTextSystem(*ctx, TextPipelineDesc{});

@@ -99,7 +99,7 @@ constexpr const char* kUsage =
     "  --paths a,b,c,d,e         the paths to run, letters of a-e, commas optional (default a,b,c,d,e)\n"
     "  --renderer auto|mesh|indirect\n"
     "                            (e): the text pipeline's renderer; auto: the text system's choice for the\n"
-    "                            device (indirect without mesh shaders, else mesh); its gpu\n"
+    "                            device (indirect without mesh shaders or on CPU devices, else mesh); its gpu\n"
     "                            ms includes the culling pass (default auto)\n"
     "  --n N,N,...               characters per frame, each in [1, 1e8] (default 1000,10000,100000,1000000)\n"
     "  --sizes PX,PX,...         px per em, each in [1, 1024], cycled line by line; (d) has bitmaps at these\n"

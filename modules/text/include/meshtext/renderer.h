@@ -109,7 +109,7 @@ inline bool linearRunColors(Compositing compositing, VkFormat colorFormat) {
 // glyph tables and per-frame characters and runs, and give the same image (tests compare them
 // on lavapipe: tests/system/test_renderers.cpp).
 enum class Renderer : uint8_t {
-  // Mesh where the device has VK_EXT_mesh_shader, Indirect otherwise
+  // Mesh on GPUs with VK_EXT_mesh_shader, Indirect on the others and on CPU devices
   // (defaultRenderer below).
   Auto,
   // One vkCmdDrawMeshTasksEXT: the task shader culls and packs, the mesh shader emits triangles.
@@ -122,10 +122,10 @@ enum class Renderer : uint8_t {
   Indirect,
 };
 // Renderer::Auto on this device: Indirect when the context has no mesh shaders
-// (DeviceFeatures::meshShader), else Mesh, also on CPU devices: on lavapipe the indirect
-// renderer measured 0.66-1.09x the mesh path's frame time (docs/PERFORMANCE.md "Renderers"),
-// no clear win; Mesh on a context without multiDrawIndirect (the indirect renderer needs it).
-// A renderer other than Auto is returned as it is.
+// (DeviceFeatures::meshShader) or is a CPU device (VK_PHYSICAL_DEVICE_TYPE_CPU: on lavapipe
+// the indirect renderer measured 0.64-0.94x the mesh path's GPU time, docs/PERFORMANCE.md
+// "Renderers"), else Mesh; Mesh on a context without multiDrawIndirect (the indirect renderer
+// needs it). A renderer other than Auto is returned as it is.
 Renderer defaultRenderer(const Context& ctx, Renderer requested = Renderer::Auto);
 const char* rendererName(Renderer renderer);  // "auto", "mesh", "indirect"
 // "auto", "mesh" or "indirect" (the tools' --renderer); false for anything else.

@@ -71,7 +71,10 @@ AntiAliasing defaultAntiAliasing(const Context& ctx, const TextPipelineDesc& des
 Renderer defaultRenderer(const Context& ctx, Renderer requested) {
   if (requested != Renderer::Auto) return requested;
   if (!ctx.features.multiDrawIndirect) return Renderer::Mesh;  // the only one the device can draw
-  return ctx.features.meshShader ? Renderer::Mesh : Renderer::Indirect;
+  if (!ctx.features.meshShader) return Renderer::Indirect;
+  // CPU devices: the indirect renderer measured 0.64-0.94x the mesh path's GPU time on lavapipe
+  // in every scene and mode (docs/PERFORMANCE.md "Renderers").
+  return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? Renderer::Indirect : Renderer::Mesh;
 }
 
 const char* rendererName(Renderer r) {
