@@ -927,9 +927,10 @@ TEST_F(RichEffectsTest, TranslucentSoftShadowOfOverlappingGlyphsBlendsOnce) {
   }
 }
 
-// A rich label with shadow and outline in two views: every span's run draws its shadow, outline
-// and fill passes (the effect colours, not the span's), each pass of every span farther than the
-// next pass of any span, and a later view places every run again as the first did.
+// A rich label with shadow and outline in two views: "two" green and " " in the label's colour
+// (a colour change) share one shadow and one outline run, "colours" (1.5 x, faux italic) has its
+// own; every shadow run lies farther than every outline run, every outline run farther than every
+// fill, and a later view places every run again as the first did.
 TEST_F(RichEffectsTest, RichLabelEffectRunsInLaterViews) {
   makeRich(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);
   const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
@@ -937,19 +938,22 @@ TEST_F(RichEffectsTest, RichLabelEffectRunsInLaterViews) {
   const TextSpan labelSpans[] = {{.begin = 0, .end = 3, .hasColor = true, .color = {0, 1, 0, 1}},
                                  {.begin = 4, .end = 11, .sizeScale = 1.5f, .fauxItalic = true}};
   label.spans = labelSpans;
-  prepareInTwoViews(label, 9);  // "two", " ", "colours": shadow, outline, fill each
+  // "two" + " ": shadow, outline, the green fill and the label's; "colours": shadow, outline, fill.
+  prepareInTwoViews(label, 7);
   const auto first = frameRuns(*sys, 0);
-  ASSERT_EQ(first.size(), 9u);
-  for (size_t a = 0; a < 3; ++a) {
-    EXPECT_EQ(first[3 * a].color.x, 1.0f) << a;      // the shadow's red
-    EXPECT_EQ(first[3 * a + 1].color.y, 0.0f) << a;  // the outline's black
-    for (size_t b = 0; b < 3; ++b) {
-      EXPECT_LT(first[3 * b + 1].depth, first[3 * a].depth) << a << " " << b;
-      EXPECT_LT(first[3 * b + 2].depth, first[3 * a + 1].depth) << a << " " << b;
-    }
+  ASSERT_EQ(first.size(), 7u);
+  const size_t shadows[] = {0, 4}, outlines[] = {1, 5}, fills[] = {2, 3, 6};
+  for (size_t a : shadows) {
+    EXPECT_EQ(first[a].color.x, 1.0f) << a;  // the shadow's red
+    for (size_t b : outlines) EXPECT_LT(first[b].depth, first[a].depth) << a << " " << b;
+  }
+  for (size_t a : outlines) {
+    EXPECT_EQ(first[a].color.y, 0.0f) << a;  // the outline's black
+    for (size_t b : fills) EXPECT_LT(first[b].depth, first[a].depth) << a << " " << b;
   }
   EXPECT_EQ(first[2].color.y, 1.0f);  // the first span's green fill
   EXPECT_EQ(first[2].color.x, 0.0f);
+  EXPECT_EQ(first[3].color.x, 1.0f);  // the space in the label's white
   EXPECT_TRUE(textDiagnostics(*sys).empty());
 }
 
@@ -971,7 +975,7 @@ TEST_F(RichEffectsTest, TranslucentOutlineBlendsOnce) {
       std::fill(t.effects.outlineColor, t.effects.outlineColor + 4, a);
       t.effects.outlineColor[0] = t.effects.outlineColor[1] = t.effects.outlineColor[2] = 1;
       img[translucent] = channel(draw(t), 0);
-      ASSERT_EQ(frameRuns(*sys).size(), 8u);  // "Ham ", "burg", " ", "efon": outline and fill
+      ASSERT_EQ(frameRuns(*sys).size(), 7u);  // "Ham ", "burg": outline and fill; " efon": outline, 2 fills
     }
     int over = 0, inked = 0;
     for (size_t i = 0; i < img[0].size(); ++i) {
@@ -981,6 +985,55 @@ TEST_F(RichEffectsTest, TranslucentOutlineBlendsOnce) {
     std::printf("[effects rich_translucent_%s] %d of %d inked pixels above half the opaque\n", m.name, over, inked);
     EXPECT_GT(inked, 3000) << m.name;
     EXPECT_EQ(over, 0) << m.name;
+  }
+}
+
+// A colour change is not an effect boundary: "Hamburgefonstiv" with "burg" and "tiv" in spans of
+// the item's own colour (fill runs of their own) draws as the plain text, outline and shadow
+// included, opaque and at 50%, with the shadow moved back over the previous glyphs: the spans
+// share one shadow and one outline run (joined across the change: blended once where the
+// neighbours' effects overlap, rings cut by the fills of either span), drawn before every fill
+// (else the earlier fill's analytic quads keep the later shadow out of their pixels). Only the
+// fill's own seam may differ: where two glyphs of different runs share an edge pixel they are
+// blended one over the other instead of summed (at most c a b).
+TEST_F(RichEffectsTest, ColourChangeDrawsEffectsAsThePlainText) {
+  for (const Mode& m : kModes) {
+    makeRich(m.aa, m.samples);
+    for (const float a : {1.0f, 0.5f}) {
+      const float white[4] = {1, 1, 1, a};
+      TextItem plain = item(white);
+      plain.paragraph.letterSpacingEm = -0.06f;  // the outlines of neighbours overlap
+      plain.effects.outlineEm = 1.0f / 12;
+      const float outline[4] = {1, 0, 0, a}, shadow[4] = {0, 0.5f, 1, a};
+      std::copy(outline, outline + 4, plain.effects.outlineColor);
+      std::copy(shadow, shadow + 4, plain.effects.shadowColor);
+      plain.effects.shadowOffsetEm[0] = -0.14f, plain.effects.shadowOffsetEm[1] = 0.06f;
+      const auto want = draw(plain);
+      ASSERT_EQ(frameRuns(*sys).size(), 3u);
+      TextItem rich = plain;
+      spans = {{.begin = 3, .end = 7, .hasColor = true, .color = {1, 1, 1, a}},
+               {.begin = 12, .end = 15, .hasColor = true, .color = {1, 1, 1, a}}};
+      rich.spans = spans;
+      const auto got = draw(rich);
+      ASSERT_EQ(frameRuns(*sys).size(), 6u);  // shadow, outline, fills of "Ham", "burg", "efons", "tiv"
+      int most = 0, off = 0, inked = 0;
+      for (size_t i = 0; i < want.size(); ++i) {
+        const int d = std::abs(int(got[i]) - int(want[i]));
+        most = std::max(most, d);
+        off += d > 2;
+        inked += i % 4 != 3 && want[i] > 0;
+      }
+      const std::string name = std::string("rich_colour_change_") + m.name + (a < 1 ? "_50" : "");
+      std::printf("[effects %s] %d of %d inked channels more than 2/255 off the plain text, most %d/255\n",
+                  name.c_str(), off, inked, most);
+      EXPECT_GT(inked, 3000) << name;
+      EXPECT_LE(off, inked / 500) << name;
+      EXPECT_LE(most, 16) << name;
+      if (off > inked / 500) {
+        (void)writePng(outputDir() + "/effects_" + name + "_plain.png", ImageRGBA8{kW, kH, want});
+        (void)writePng(outputDir() + "/effects_" + name + "_rich.png", ImageRGBA8{kW, kH, got});
+      }
+    }
   }
 }
 

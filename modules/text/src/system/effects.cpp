@@ -177,6 +177,18 @@ void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars, 
   joinRunCharacters(sys, first, always);
 }
 
+// appendJoined of each piece of `chars` between `breaks` (offsets, ascending) on its own.
+void appendJoinedPieces(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars,
+                        std::span<const uint32_t> breaks) {
+  size_t from = 0;
+  for (size_t k = 0; k <= breaks.size(); ++k) {
+    const size_t to = k < breaks.size() ? breaks[k] : chars.size(), start = sys.characters.size();
+    sys.characters.insert(sys.characters.end(), chars.begin() + from, chars.begin() + to);
+    joinRunCharacters(sys, start);
+    from = to;
+  }
+}
+
 }  // namespace
 
 uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps) {
@@ -225,7 +237,7 @@ bool allSettled(const std::vector<uint8_t>& ready) {
 }  // namespace
 
 uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t first, uint32_t count,
-                                const RunStyle& style, uint32_t firstRun) {
+                                const RunStyle& style, uint32_t firstRun, std::span<const uint32_t> fillBreaks) {
   EffectState& fx = sys.effects;
   if (fx.runsGeneration != sys.cacheGeneration) {
     fx.runs.clear();  // layouts were evicted: keys may name freed ones
@@ -245,7 +257,7 @@ uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_
   if (style.outlineSteps)
     grownCharacters(sys, cl, first, count, style.boldSteps + style.outlineSteps, fx.grown, fx.grownReady);
   // Blocks in the order they are made (fill, outline, shadow), reversed below into draw order.
-  appendJoined(sys, fx.fill);
+  appendJoinedPieces(sys, fx.fill, fillBreaks);
   size_t blocks = 1;
   if (style.outlineSteps) {
     if (style.ringOutline) {

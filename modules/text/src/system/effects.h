@@ -70,9 +70,14 @@ uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps)
 // Appends the characters of `layout`'s glyphs [first, first + count) as the runs of `style`,
 // in draw order (shadow, outline, fill; effectRuns + 1 of them), the shadow's as run
 // `firstRun`, the fill's last; each run's characters are `count`, in layout order. The caller
-// pushes the runs (effectRun). Returns the glyphlets they launch.
+// pushes the runs (effectRun). `fillBreaks`: offsets in (0, count), ascending, where the caller
+// gives the fill's characters to another run (rich text: a colour change within one shadow and
+// outline run); join variants then join the fill within each piece only, while the shadow and
+// the outline stay one run over the whole range. The breaks of a range are its layout's (span
+// colours are part of the layout's key), so the range's cached glyphs stay valid. Returns the
+// glyphlets they launch.
 uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& layout, uint32_t first, uint32_t count,
-                                const RunStyle& style, uint32_t firstRun);
+                                const RunStyle& style, uint32_t firstRun, std::span<const uint32_t> fillBreaks = {});
 
 // The run of `pass` made from the component's own run `fill` (colour, transform, depth as
 // the component draws without effects): the pass's colour (alpha times `fade`), the slant and,

@@ -2,9 +2,11 @@
 // spans and paragraph style -> one layoutRichParagraphs per (string, font, wrap, alignment,
 // spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour,
 // size, faux bold or faux italic along the layout (glyphs of a run in run space em of their own
-// size: pen / scale; with text effects its shadow, outline and fill runs, effects.cpp), one per
-// shape of an inline icon, one per decoration rectangle (a unit square glyph scaled by the run;
-// with text effects also its shadow and outline runs, before the glyphs).
+// size: pen / scale; with text effects one shadow and one outline run per group of runs apart in
+// colour only, and their fill runs, effects.cpp), one per shape of an inline icon, one per
+// decoration rectangle (a unit square glyph scaled by the run; with text effects also its shadow
+// and outline runs, before the glyphs). With effects the item's characters are drawn in pass
+// order: every shadow run's, every outline run's, then the fills'.
 // Every run of an item shares its placement (HUD pixels or the label's world plane) and its depth
 // slice, each run a step nearer than the one before within it (RichRun::layer): an icon's shapes
 // blend in document order, decorations over the glyphs, and where glyphs of two runs share a
@@ -283,34 +285,50 @@ void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, con
   }
 }
 
-// Glyphs of one run (one scale, colour, faux bold and faux italic), from `first` on.
-struct GlyphSegment {
-  bool open = false;
-  uint32_t first = 0;
-  double scale = 1;
-  const float* color = nullptr;  // the span's, else the item's
-  float alpha = 1;               // the fill's alpha
-  bool fauxBold = false, fauxItalic = false;
-};
+// The run of a segment without its pass: its scale, colour and slant.
+RichRun segmentRun(const RichSegment& seg, const TextEffects& fx) {
+  RichRun r;
+  r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(seg.scale), float(seg.scale), 1.0f));
+  r.hasColor = seg.color != nullptr;
+  if (seg.color) std::copy(seg.color, seg.color + 4, r.color);
+  r.slant = fx.slant + (seg.fauxItalic ? kFauxItalicSlant : 0.0f);
+  return r;
+}
 
-// The segment [seg.first, end) as its runs: the fill run, or with effects (the item's, or the
-// span's faux bold) the shadow, outline and fill runs of appendEffectCharacters. Lengths in em of
-// the item's size are in em of the run's size over its scale: an outline is as wide at every
-// size. Slanted runs' pens lean each glyph about its own baseline (effects.cpp, slantPens).
-void appendGlyphSegment(TextSystem& sys, const CachedLayout& cl, const GlyphSegment& seg, uint32_t end,
-                        const TextEffects& fx, uint32_t firstRun, uint32_t& nextColor, std::vector<RichRun>& out) {
-  RichRun base;
-  base.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(seg.scale), float(seg.scale), 1.0f));
-  base.hasColor = seg.color != nullptr;
-  if (seg.color) std::copy(seg.color, seg.color + 4, base.color);
-  base.slant = fx.slant + (seg.fauxItalic ? kFauxItalicSlant : 0.0f);
+// The item's effects in em of a segment's size over its scale (an outline is as wide at every
+// size), with the segment's faux bold.
+TextEffects segmentEffects(const RichSegment& seg, const TextEffects& fx) {
   TextEffects runFx = fx;
   runFx.outlineEm = float(fx.outlineEm / seg.scale);
   runFx.boldEm = float((fx.boldEm + (seg.fauxBold ? kFauxBoldEm : 0.0f)) / seg.scale);
+  return runFx;
+}
+
+// Whether `next` draws its effects in the runs of `group`'s: the same run transform, growth and
+// ring (fill alpha below 1 or not): a colour change only. Without effects every segment is a
+// group of its own.
+bool sharesEffects(const std::vector<RichSegment>& group, const RichSegment& next, const TextEffects& fx) {
+  if (group.empty() || !needsEffectPath(segmentEffects(next, fx))) return false;
+  const RichSegment& g = group.back();
+  return g.end == next.first && g.scale == next.scale && g.fauxBold == next.fauxBold &&
+         g.fauxItalic == next.fauxItalic && (g.alpha < 1) == (next.alpha < 1);
+}
+
+// A group of segments (sharesEffects) as its runs: each segment's fill run, or with effects (the
+// item's, or the span's faux bold) one shadow and one outline run of the whole group
+// (appendEffectCharacters: joined over it, so they blend once across a colour change and a ring
+// is cut by the fills of either colour) and the fill runs of its segments. Slanted runs' pens
+// lean each glyph about its own baseline (effects.cpp, slantPens).
+void appendGlyphGroup(TextSystem& sys, const CachedLayout& cl, const std::vector<RichSegment>& group,
+                      const TextEffects& fx, uint32_t firstRun, uint32_t& nextColor, std::vector<RichRun>& out) {
+  const RichSegment& head = group.front();
+  const TextEffects runFx = segmentEffects(head, fx);
+  const RichRun base = segmentRun(head, fx);
   const size_t start = sys.characters.size();
-  const uint32_t count = end - seg.first;
+  const uint32_t first = head.first, count = group.back().end - first;
+  uint32_t fillStart = uint32_t(out.size());  // segment k's fill: run fillStart + k of `out`
   if (!needsEffectPath(runFx)) {
-    for (uint32_t i = seg.first; i < end; ++i) {
+    for (uint32_t i = first; i < first + count; ++i) {
       const GlyphPlacement& g = cl.layout.glyphs[i];
       sys.characters.push_back(
           {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size())});
@@ -318,25 +336,48 @@ void appendGlyphSegment(TextSystem& sys, const CachedLayout& cl, const GlyphSegm
     joinRunCharacters(sys, start);
     out.push_back(base);
   } else {
-    const RunStyle style = runStyle(runFx, seg.alpha);
-    appendEffectCharacters(sys, cl, seg.first, count, style, firstRun + uint32_t(out.size()));
-    for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline, EffectPass::Fill}) {
+    std::vector<uint32_t>& breaks = sys.richBreaks;
+    breaks.clear();
+    for (size_t k = 1; k < group.size(); ++k) breaks.push_back(group[k].first - first);
+    const RunStyle style = runStyle(runFx, head.alpha);
+    appendEffectCharacters(sys, cl, first, count, style, firstRun + uint32_t(out.size()), breaks);
+    for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline}) {
       if ((pass == EffectPass::Shadow && !style.shadow) || (pass == EffectPass::Outline && !style.outlineSteps))
         continue;
       out.push_back(base);
       out.back().pass = pass;
     }
+    // The fill block (the last `count` characters) to each segment's run.
+    fillStart = uint32_t(out.size());
+    gpu::GpuCharacter* fill = sys.characters.data() + sys.characters.size() - count;
+    for (const RichSegment& seg : group) {
+      for (uint32_t i = seg.first; i < seg.end; ++i) fill[i - first].run = firstRun + uint32_t(out.size());
+      out.push_back(segmentRun(seg, fx));
+    }
   }
   if (base.slant != 0)
     for (size_t i = start; i < sys.characters.size(); ++i)
       sys.characters[i].pen.x -= base.slant * sys.characters[i].pen.y;
-  // The segment's colour glyphs: their layers over the fill run (pushed last), at the same pens.
-  const uint32_t fillRun = uint32_t(out.size() - 1);
-  for (; nextColor < cl.colorGlyphs.size() && cl.colorGlyphs[nextColor].glyph < end; ++nextColor) {
-    const GlyphPlacement& g = cl.layout.glyphs[cl.colorGlyphs[nextColor].glyph];
-    const float y = float(g.y / g.scale);
-    placeColorGlyph(sys, nextColor, {float(g.x / g.scale) - base.slant * y, y}, fillRun);
-  }
+  // Each segment's colour glyphs: their layers over its fill run, at the same pens.
+  for (size_t k = 0; k < group.size(); ++k)
+    for (; nextColor < cl.colorGlyphs.size() && cl.colorGlyphs[nextColor].glyph < group[k].end; ++nextColor) {
+      const GlyphPlacement& g = cl.layout.glyphs[cl.colorGlyphs[nextColor].glyph];
+      const float y = float(g.y / g.scale);
+      placeColorGlyph(sys, nextColor, {float(g.x / g.scale) - base.slant * y, y}, fillStart + uint32_t(k));
+    }
+}
+
+// The item's characters from `first` on in draw order by pass: every shadow run's, then every
+// outline run's, then the fills' (stable: each run's characters stay together and in order). A
+// shadow or outline drawn after another run's fill would be kept out of the pixels that fill's
+// analytic quads reached at their nearer depth (early fragment tests).
+void orderByPass(TextSystem& sys, size_t first, uint32_t firstRun, const std::vector<RichRun>& runs) {
+  std::vector<gpu::GpuCharacter>& scratch = sys.richOrder;
+  scratch.assign(sys.characters.begin() + first, sys.characters.end());
+  size_t at = first;
+  for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline, EffectPass::Fill})
+    for (const gpu::GpuCharacter& c : scratch)
+      if (runs[c.run - firstRun].pass == pass) sys.characters[at++] = c;
 }
 
 }  // namespace
@@ -406,33 +447,48 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   const uint32_t firstRun = uint32_t(sys.runs.size());
   const size_t firstCharacter = sys.characters.size();
   appendDecorationEffects(sys, cl, fx, itemAlpha, fade, firstRun, out);  // under the item's glyphs
-  GlyphSegment seg;
+  // The segments that draw their effects as one (sharesEffects), flushed when the next cannot.
+  std::vector<RichSegment>& group = sys.richGroup;
+  group.clear();
+  bool open = false;
+  RichSegment seg;
   uint32_t nextColor = 0;  // the next of cl.colorGlyphs (ascending by layout glyph)
   const auto& glyphs = cl.layout.glyphs;
-  auto flush = [&](size_t end) {
-    if (seg.open) appendGlyphSegment(sys, cl, seg, uint32_t(end), fx, firstRun, nextColor, out);
-    seg.open = false;
+  auto flushGroup = [&] {
+    if (!group.empty()) appendGlyphGroup(sys, cl, group, fx, firstRun, nextColor, out);
+    group.clear();
+  };
+  auto closeSegment = [&](size_t end) {
+    if (!open) return;
+    open = false;
+    seg.end = uint32_t(end);
+    if (!sharesEffects(group, seg, fx)) flushGroup();
+    group.push_back(seg);
   };
   for (size_t i = 0; i < glyphs.size(); ++i) {
     const GlyphPlacement& g = glyphs[i];
     const TextSpan* s = g.span < cl.spans.size() ? &cl.spans[g.span].span : nullptr;
     const float* c = s && s->hasColor ? s->color : nullptr;
     if (g.icon) {
-      flush(i);
+      closeSegment(i);
+      flushGroup();
       if (s && s->icon.valid()) appendIcon(sys, g, *s, fx, firstRun, out);
       continue;
     }
     const bool bold = s && s->fauxBold, italic = s && s->fauxItalic;
-    if (!seg.open || g.scale != seg.scale || bold != seg.fauxBold || italic != seg.fauxItalic ||
+    if (!open || g.scale != seg.scale || bold != seg.fauxBold || italic != seg.fauxItalic ||
         (c != seg.color && (!c || !seg.color || !std::equal(c, c + 4, seg.color)))) {
-      flush(i);
-      seg = {true, uint32_t(i), g.scale, c, c ? c[3] * fade : itemAlpha, bold, italic};
+      closeSegment(i);
+      seg = {uint32_t(i), uint32_t(i), g.scale, c, c ? c[3] * fade : itemAlpha, bold, italic};
+      open = true;
     }
   }
-  flush(glyphs.size());
+  closeSegment(glyphs.size());
+  flushGroup();
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
   appendDecorations(sys, cl, firstRun, out);
   appendColorLayers(sys, cl, firstRun, out, fx, firstCharacter);  // colour glyphs' layers: runs after the item's own
+  if (effectRuns(fx)) orderByPass(sys, firstCharacter, firstRun, out);
   uint64_t glyphlets = 0;
   for (size_t i = firstCharacter; i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;

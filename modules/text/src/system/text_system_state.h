@@ -57,6 +57,16 @@ struct RichRun {
   bool underPass = false;
 };
 
+// Glyphs of one rich run (one scale, colour, faux bold and faux italic): layout glyphs
+// [first, end) (span_runs.cpp).
+struct RichSegment {
+  uint32_t first = 0, end = 0;
+  double scale = 1;
+  const float* color = nullptr;  // the span's, else the item's
+  float alpha = 1;               // the fill's alpha
+  bool fauxBold = false, fauxItalic = false;
+};
+
 // What an item gives besides its string and font: spans and paragraph style (span_runs.cpp).
 struct RichInput {
   std::span<const TextSpan> spans;
@@ -370,6 +380,9 @@ struct TextSystem {
   std::unique_ptr<GlyphWorker> worker;  // TextSystemOptions::glyphWorker
   JoinVariants joins;                   // analytic pipelines: glyphs that overlap in a run
   std::vector<RichRun> richRuns;        // one rich item's runs, reused
+  std::vector<RichSegment> richGroup;   // segments sharing their effect runs (span_runs.cpp), reused
+  std::vector<uint32_t> richBreaks;     // where a group's fill changes run, reused
+  std::vector<gpu::GpuCharacter> richOrder;  // a rich item's characters while ordered by pass
   std::vector<RichRun> labelRich;       // rich labels' runs of this frame (later views)
   ArtSlot decorationSquare;             // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
