@@ -287,8 +287,8 @@ TEST_F(RichTextTest, UnderlineSkipsDescenders) {
   EXPECT_GE(gap, 3u);  // both sides of the stem, about one thickness (2 px) each
   EXPECT_EQ(outside, 0u);
   if (outside || gap < 3) {
-    writePng(outputDir() + "/rich_underline_solid.png", ImageRGBA8{kW, kH, solid});
-    writePng(outputDir() + "/rich_underline_skipink.png", ImageRGBA8{kW, kH, skipped});
+    EXPECT_TRUE(writePng(outputDir() + "/rich_underline_solid.png", ImageRGBA8{kW, kH, solid}));
+    EXPECT_TRUE(writePng(outputDir() + "/rich_underline_skipink.png", ImageRGBA8{kW, kH, skipped}));
   }
 }
 
