@@ -28,5 +28,6 @@ meshtext_shader(TARGET meshtext_bench_paths SOURCE ${bench_shaders}/atlas.vert.g
 meshtext_shader(TARGET meshtext_bench_paths SOURCE ${bench_shaders}/atlas.frag.glsl INCLUDES ${text_shaders})
 
 # The four-path frame benchmark (docs/PERFORMANCE.md).
-add_executable(meshtext-bench bench/main.cpp bench/analytic_census.cpp bench/chart.cpp bench/effects_bench.cpp bench/gradient_bench.cpp)
+add_executable(meshtext-bench bench/main.cpp bench/analytic_census.cpp bench/chart.cpp bench/colr_bench.cpp bench/effects_bench.cpp
+               bench/gradient_bench.cpp)
 target_link_libraries(meshtext-bench PRIVATE meshtext_bench_paths meshtext::reference)

@@ -10,6 +10,8 @@
 //    culling pass's dispatches.
 //  - meshtext-bench --quick: its JSON has every path and N with sane values and the draw
 //    counts above.
+//  - meshtext-bench --colr: plain and colour rows for every effect, the colour font's layers
+//    launched on top of the plain glyphs; bad values exit 2.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -17,7 +19,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <string>
+
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -382,6 +387,64 @@ TEST(PerfBench, MinimumTimeMeasuresMoreFrames) {
   // may take 150 ms a frame and measure only the two.)
   if (frames > 2) EXPECT_LT(span - r.at("wall_frame_ms").at("max").get<double>(), 300.0);
   EXPECT_LE(frames - 1, span / r.at("wall_frame_ms").at("min").get<double>() + 1);
+}
+
+// --colr at 200 characters on a small canvas in both anti-aliasing families: per effect a plain
+// row and a colour row, the colour glyphs' layers launched on top of the glyphs (each colour glyph
+// adds a disc and a dot of at least one glyphlet each), the ratio the two rows' GPU times.
+TEST(PerfBench, ColrRunsColourAndPlainRows) {
+  const char* bench = std::getenv("MESHTEXT_BENCH");
+  const std::string exe = bench ? bench : MESHTEXT_BENCH_EXE;
+  for (const char* mode : {"--msaa 4", "--msaa 1 --aa analytic"}) {
+    SCOPED_TRACE(mode);
+    const std::string json = outputDir() + "/bench_colr.json", txt = outputDir() + "/bench_colr.txt";
+    std::remove(json.c_str());
+    const std::string cmd = exe + " --colr --effects none,outline --n 200 --width 320 --height 180 --frames 2 " +
+                            "--warmup 2 --validation " + mode + " --json " + json + " > " + txt + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (output in bench_colr.txt)";
+    std::ifstream in(json);
+    ASSERT_TRUE(in) << json;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("validation_messages").get<int>(), 0);
+    const nlohmann::json& rows = j.at("results");
+    ASSERT_EQ(rows.size(), 4u);  // (none, outline) x (plain, colr), plain first
+    for (size_t i = 0; i < rows.size(); i += 2) {
+      const nlohmann::json &plain = rows[i], &colr = rows[i + 1];
+      SCOPED_TRACE(plain.at("effect").get<std::string>());
+      EXPECT_EQ(plain.at("font"), "plain");
+      EXPECT_EQ(colr.at("font"), "colr");
+      EXPECT_EQ(plain.at("effect"), colr.at("effect"));
+      EXPECT_EQ(plain.at("n").get<uint64_t>(), 200u);
+      EXPECT_EQ(plain.at("color_glyphs").get<uint32_t>(), 0u);
+      const uint64_t colourGlyphs = colr.at("color_glyphs");
+      EXPECT_GT(colourGlyphs, 100u);  // 200 characters of the line, about one in six a space
+      EXPECT_LT(colourGlyphs, 200u);
+      EXPECT_GE(colr.at("glyphlets").get<uint64_t>(), plain.at("glyphlets").get<uint64_t>() + 2 * colourGlyphs);
+      EXPECT_GT(colr.at("runs").get<uint32_t>(), plain.at("runs").get<uint32_t>());
+      EXPECT_GT(colr.at("color_layer_runs").get<uint32_t>(), 0u);
+      for (const nlohmann::json* r : {&plain, &colr}) {
+        const double median = r->at("gpu_ms").at("median");
+        EXPECT_GT(median, 0);
+        EXPECT_LE(r->at("gpu_ms").at("p10").get<double>(), median);
+        EXPECT_GE(r->at("gpu_ms").at("p90").get<double>(), median);
+        EXPECT_GE(r->at("cpu_ms").get<double>(), 0);
+      }
+      EXPECT_DOUBLE_EQ(plain.at("gpu_ratio_to_plain").get<double>(), 1.0);
+      EXPECT_NEAR(colr.at("gpu_ratio_to_plain").get<double>(),
+                  colr.at("gpu_ms").at("median").get<double>() / plain.at("gpu_ms").at("median").get<double>(), 1e-9);
+    }
+    // The table: a row per font and effect.
+    std::ifstream table(txt);
+    const std::string out((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+    for (const char* row : {"\nplain  none ", "\ncolr   none ", "\nplain  outline ", "\ncolr   outline "})
+      EXPECT_NE(out.find(row), std::string::npos) << row << " in\n" << out;
+  }
+  // Bad values: exit 2 with the problem named.
+  for (const char* bad : {"--colr --effects glow", "--colr --gradients 10", "--colr --msaa 3"}) {
+    const std::string cmd = exe + " " + bad + " > /dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << bad << ": status " << status;
+  }
 }
 
 }  // namespace

@@ -25,12 +25,11 @@ namespace meshtext {
 
 namespace {
 
-constexpr const char* kLine = "The quick brown fox jumps over the lazy dog; sphinx of black quartz";
-
-double median(std::vector<double> v) {
+// The q-quantile of v (the element at q of the sorted values; 0.5: the upper median), -1 when empty.
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return -1;
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
 }
 
 }  // namespace
@@ -39,7 +38,7 @@ double median(std::vector<double> v) {
 void makeEffectItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
                      std::vector<TextItem>& items) {
   items.clear();
-  const std::string_view line(kLine, 64);
+  const std::string_view line = kBenchLine.substr(0, 64);
   const uint32_t rows = std::max(1u, uint32_t((height - 32) / (sizePx * 1.2f)));
   for (uint64_t i = 0; i * 64 < n; ++i) {
     TextItem t;
@@ -87,10 +86,16 @@ SystemBenchResult measureTextSystem(Context& ctx, TextSystem& sys, RenderTarget&
     cpu.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   destroyFrameRing(ctx, ring);
-  r.gpuMs = median(gpu);
-  r.cpuMs = median(cpu);
-  r.runs = textStats(sys).runs;
-  r.glyphlets = textStats(sys).glyphlets;
+  r.gpuMs = quantile(gpu, 0.5);
+  r.gpuP10 = quantile(gpu, 0.1);
+  r.gpuP90 = quantile(gpu, 0.9);
+  r.cpuMs = quantile(cpu, 0.5);
+  const TextStats stats = textStats(sys);
+  r.runs = stats.runs;
+  r.glyphlets = stats.glyphlets;
+  r.colorGlyphs = stats.colorGlyphs;
+  r.colorLayerRuns = stats.colorLayerRuns;
+  r.glyphsWaiting = stats.glyphsWaiting;
   return r;
 }
 
@@ -109,9 +114,15 @@ bool openBenchTarget(Context& ctx, uint32_t width, uint32_t height, uint32_t msa
   return true;
 }
 
-TextSystemPtr openBenchSystem(Context& ctx, const TextPipelineDesc& pipeline, const std::string& path, FontId& font) {
+TextSystemPtr openBenchSystem(Context& ctx, const TextPipelineDesc& pipeline, const std::string& path, FontId& font,
+                              const std::vector<uint8_t>* bytes) {
   Expected<TextSystemPtr> sys = createTextSystem(ctx, pipeline);
-  Expected<FontId> f = sys ? addSystemFont(**sys, path) : Expected<FontId>(Error{sys.error()});
+  std::vector<std::string> warnings;
+  Expected<FontId> f = !sys    ? Expected<FontId>(Error{sys.error()})
+                       : bytes ? addSystemFontFromMemory(**sys, *bytes, path, {}, {}, &warnings)
+                               : addSystemFont(**sys, path);
+  for (const std::string& w : warnings) std::fprintf(stderr, "meshtext-bench: %s\n", w.c_str());
+  if (f && !warnings.empty()) f = Error{path + ": the colour glyphs above cannot be drawn in colour"};
   if (!f) {
     std::fprintf(stderr, "meshtext-bench: %s\n", f.error().c_str());
     if (sys) destroyTextSystem(ctx, **sys);

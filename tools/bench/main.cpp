@@ -16,6 +16,7 @@
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
 //                  [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
+//   meshtext-bench --effects E,E,... | --gradients M | --colr [--effects E,E,...]  (the text-system benchmarks)
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
 // Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
@@ -39,6 +40,7 @@
 #include "analytic_census.h"
 #include "baselines.h"
 #include "chart.h"
+#include "colr_bench.h"
 #include "effects_bench.h"
 #include "gradient_bench.h"
 #include "meshtext/reference.h"
@@ -76,6 +78,7 @@ struct Args {
   std::string json, chart, command;
   std::vector<std::string> effects;  // --effects: the text-effects benchmark instead (effects_bench.cpp)
   uint32_t gradientIcons = 0;        // --gradients M: the gradient benchmark instead (gradient_bench.cpp)
+  bool colr = false;                 // --colr: the colour-glyph benchmark instead (colr_bench.cpp)
 };
 
 // The whole help, once: --help (or no arguments) prints it on stdout (exit 0), a bad argument on
@@ -87,6 +90,7 @@ constexpr const char* kUsage =
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
     "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V]\n"
     "       [--validation] [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
+    "       [--gradients M] [--colr]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
     "textured quads from a FreeType coverage atlas; (e) the text pipeline by --renderer (the text system's choice\n"
@@ -150,6 +154,14 @@ constexpr const char* kUsage =
     "                            beside the first of --n characters (as --effects none) in the text system's one\n"
     "                            draw, against the same scene with solid colours; GPU ms of the draw, CPU ms of\n"
     "                            prepareText and the ratio to the solid scene\n"
+    "  --colr                    instead of the paths: the --effects scene in a colour font made at start from\n"
+    "                            --font (COLR v0 and CPAL added: every character of its line but the space a\n"
+    "                            colour glyph of 3 overlapping layers, a disc, the glyph and a dot) against the\n"
+    "                            same components in --font, alternately, each in a text system of its own; with\n"
+    "                            --effects, each effect in both fonts (default none); --n, --frames, --warmup,\n"
+    "                            --msaa, --aa, --width/--height and --json apply; GPU ms of the draw (median,\n"
+    "                            p10..p90), CPU ms of prepareText, runs, glyphlets, colour glyphs and the ratio\n"
+    "                            colour / plain\n"
     "  --validation              the Vulkan validation layer on; any message makes the exit code 1\n"
     "  --json PATH               write the results, settings and device as JSON\n"
     "  --chart PATH              write a PNG chart: frame and CPU time against N, per path\n"
@@ -277,10 +289,13 @@ Args parse(int argc, char** argv) {
         start = comma + 1;
       }
     } else if (f == "--gradients") a.gradientIcons = parseUint(f, value(), 1, 1000000);
+    else if (f == "--colr") a.colr = true;
     else usage("unknown argument '" + f + "'");
   }
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8) usage("--msaa is 1, 2, 4 or 8");
   if (a.darken && a.paths != "a") usage("--darken on applies to path (a) only: add --paths a");
+  if (a.colr && a.gradientIcons > 0) usage("--colr and --gradients are two benchmarks: give one of them");
+  if (a.colr && a.views > 1) usage("--views applies to path (a), not to --colr");
   return a;
 }
 
@@ -599,6 +614,17 @@ int main(int argc, char** argv) {
     go.warmup = args.warmup;
     go.antiAliasing = systemAntiAliasing(args.aa);
     const int code = gradientBench(ctx, go);
+    const bool messages = ctx.validation && ctx.validation->count > 0;
+    destroyShapingFont(*shaping);
+    destroyContext(ctx);
+    return code ? code : messages ? 1 : 0;
+  }
+  if (args.colr) {
+    const ColrBenchOptions co{{args.effects, args.n, args.font, args.sizes.at(0), args.width, args.height, args.msaa,
+                               args.frames, args.warmup, systemAntiAliasing(args.aa)},
+                              args.json,
+                              args.command};
+    const int code = colrBench(ctx, co);
     const bool messages = ctx.validation && ctx.validation->count > 0;
     destroyShapingFont(*shaping);
     destroyContext(ctx);
