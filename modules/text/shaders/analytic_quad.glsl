@@ -41,8 +41,11 @@ vec2 quadCorner(GpuRun run, vec4 place, vec4 b, uint corner) {
 }
 
 // Whether the whole quad is in front of the eye (w > 0 at its 4 corners: w is affine in the
-// position), so that slicedPosition (text_common.glsl) may divide its vertices by w.
+// position), so that slicedPosition (text_common.glsl) may divide its vertices by w. Where w
+// does not depend on the position (HUD runs, affine transforms) it is transform[3].w at every
+// corner, and the corners are not worked out.
 bool quadFrontOfEye(GpuRun run, vec4 place, vec4 b) {
+  if (run.transform[0].w == 0.0 && run.transform[1].w == 0.0) return run.transform[3].w > 0.0;
   bool front = true;
   for (uint corner = 0u; corner < 4u; ++corner) {
     vec2 local = quadCorner(run, place, b, corner);
