@@ -84,15 +84,13 @@ MemoryBlock allocate(const Context& ctx, MemoryRequest r) {
   else if (r.mapped && !b.mapped) broken = "an unmapped block for a mapped request";
   if (broken) {
     if (b.memory && ctx.memoryAllocator) ctx.memoryAllocator->free(ctx, b);
-    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "the memory allocator returned " + std::string(broken) +
-                                                         " for " + r.purpose + " (" +
-                                                         sizeText(r.requirements.size) + ")");
+    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "the memory allocator returned " + std::string(broken) + " for " +
+                                                         r.purpose + " (" + sizeText(r.requirements.size) + ")");
   }
   if (detail::MemoryCounters* c = ctx.memoryCounters.get()) {
     const uint64_t live = c->liveBytes += b.size;
     uint64_t peak = c->peakBytes.load();
-    while (live > peak && !c->peakBytes.compare_exchange_weak(peak, live)) {
-    }
+    while (live > peak && !c->peakBytes.compare_exchange_weak(peak, live)) {}
     ++c->allocations;
   }
   return b;

@@ -72,8 +72,8 @@ int renderMarkup(const MarkupRender& args) {
   std::copy(args.color, args.color + 4, item.color);
   const TextLayout& layout = measureRichText(system, item, item.utf8, item.spans);
   const uint32_t width = args.width ? args.width : uint32_t(std::ceil(2 * args.marginPx + layout.width * args.size));
-  const uint32_t height =
-      args.height ? args.height : uint32_t(std::ceil(2 * args.marginPx + layout.height * args.size));
+  const uint32_t height = args.height ? args.height
+                                      : uint32_t(std::ceil(2 * args.marginPx + layout.height * args.size));
 
   auto target = createRenderTarget(c, RenderTargetDesc{width, height, pd.samples, format, pd.depthFormat});
   if (!target) return fail(target.error());

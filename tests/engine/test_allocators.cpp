@@ -230,7 +230,7 @@ TEST_F(AllocatorsTest, PipelineCacheFillsSavesAndRestarts) {
   EXPECT_EQ(renderHello(*ctx, desc), first);
 
   struct Bad {
-    size_t at;        // byte changed (or the length kept, for truncation)
+    size_t at;  // byte changed (or the length kept, for truncation)
     bool truncate;
     const char* why;  // in the reason
   };

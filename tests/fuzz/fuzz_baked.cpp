@@ -38,7 +38,8 @@ std::vector<uint8_t> withChecksums(std::span<const uint8_t> in) {
   if (b.size() < kTable + kBakedSections * kEntry) return b;
   for (size_t i = 0; i < kBakedSections; ++i) {
     const size_t e = kTable + i * kEntry;
-    const uint64_t count = uint64_t(b[e + 4]) | uint64_t(b[e + 5]) << 8 | uint64_t(b[e + 6]) << 16 | uint64_t(b[e + 7]) << 24;
+    const uint64_t count = uint64_t(b[e + 4]) | uint64_t(b[e + 5]) << 8 | uint64_t(b[e + 6]) << 16 |
+                           uint64_t(b[e + 7]) << 24;
     const uint64_t offset = get64(b, e + 8), size = count * kRecord[i];
     if (offset <= b.size() && size <= b.size() - offset) put64(b, e + 16, fnv1a64(std::span(b).subspan(offset, size)));
   }
@@ -71,6 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!baked) return 0;
   GlyphTables tables;
   FontSlot slot = addFont(tables, *font);
-  if (installBakedGlyphs(tables, slot, *baked) != baked->glyphs.size()) fuzz::bug("an accepted glyph was not installed");
+  if (installBakedGlyphs(tables, slot, *baked) != baked->glyphs.size())
+    fuzz::bug("an accepted glyph was not installed");
   return 0;
 }

@@ -29,8 +29,8 @@ class ChunkAllocator : public MemoryAllocator {
       throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "the test's allocator is out of memory");
     }
     const uint32_t type = findMemoryType(ctx, r.requirements.memoryTypeBits, r.required, r.preferred);
-    const VkDeviceSize align = std::max<VkDeviceSize>(
-        {r.requirements.alignment, ctx.properties.limits.bufferImageGranularity, 1});
+    const VkDeviceSize align =
+        std::max<VkDeviceSize>({r.requirements.alignment, ctx.properties.limits.bufferImageGranularity, 1});
     for (size_t i = 0; i < chunks.size(); ++i) {
       Chunk& c = chunks[i];
       const VkDeviceSize at = (c.used + align - 1) / align * align;

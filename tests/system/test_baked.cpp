@@ -133,7 +133,8 @@ TEST_F(BakedFormatTest, AnotherInstanceIsAnotherFont) {
   Expected<Font> regular = loadFont(fonts::kInterVariable);
   Expected<Font> bold = loadFont(fonts::kInterVariable, FontOptions{0, "wght=700"});
   ASSERT_TRUE(regular && bold);
-  const std::vector<uint8_t> file = writeBakedGlyphs(bakeGlyphs(*bold, systemOptions(*bold), mappedGlyphs(*bold, "a"), nullptr));
+  const std::vector<uint8_t> file =
+      writeBakedGlyphs(bakeGlyphs(*bold, systemOptions(*bold), mappedGlyphs(*bold, "a"), nullptr));
   EXPECT_TRUE(readBakedGlyphs(file, kName, &*bold));
   Expected<BakedGlyphs> r = readBakedGlyphs(file, kName, &*regular);
   ASSERT_FALSE(r);
@@ -222,7 +223,8 @@ TEST_F(BakedDrawTest, BakedGlyphsDrawTheBuiltImage) {
   const std::string path = outputDir() + "/baked_scene.mtglyphs";
   {
     const std::vector<uint8_t> file = writeBakedGlyphs(bakeGlyphs(slot.font, slot.options, ids, nullptr));
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
   }
   TextSystem* loaded = newSystem(bakedFont);
   ASSERT_TRUE(loaded);
@@ -272,7 +274,8 @@ TEST_F(BakedDrawTest, BakedFileFromTheEnvironment) {
   EXPECT_TRUE(glyphBuildErrors(*sys).empty()) << glyphBuildErrors(*sys)[0].message;
   EXPECT_GT(inked(image), 500u);
   if (const char* out = std::getenv("MESHTEXT_BAKED_IMAGE_OUT"))
-    std::ofstream(out, std::ios::binary).write(reinterpret_cast<const char*>(image.data()), std::streamsize(image.size()));
+    std::ofstream(out, std::ios::binary)
+        .write(reinterpret_cast<const char*>(image.data()), std::streamsize(image.size()));
   if (const char* ref = std::getenv("MESHTEXT_BAKED_IMAGE")) {
     EXPECT_EQ(image, readAll(ref)) << "not the image of " << ref;
     if (image != readAll(ref)) (void)writePng(outputDir() + "/baked_environment.png", ImageRGBA8{kW, kH, image});

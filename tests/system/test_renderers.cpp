@@ -222,8 +222,8 @@ void expectAlike(const Pixels& mesh, const Pixels& indirect, const Mode& mode, c
 // indirect.
 TEST_F(RenderersTest, AutoPicksIndirectWithoutMeshShadersOrOnCpusAndMeshElsewhere) {
   const bool cpu = ctx->properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  const Renderer expected =
-      (!ctx->features.meshShader || cpu) && ctx->features.multiDrawIndirect ? Renderer::Indirect : Renderer::Mesh;
+  const Renderer expected = (!ctx->features.meshShader || cpu) && ctx->features.multiDrawIndirect ? Renderer::Indirect
+                                                                                                  : Renderer::Mesh;
   EXPECT_EQ(defaultRenderer(*ctx), expected);
   EXPECT_EQ(defaultRenderer(*ctx, Renderer::Mesh), Renderer::Mesh);
   Expected<TextSystemPtr> created = createTextSystem(*ctx, TextPipelineDesc{});

@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
   for (uint32_t id = 0; a.all && id < font->glyphCount; ++id) ids.push_back(id);
   for (char32_t c : codepoints) ids.push_back(glyphForCodepoint(*font, c));
   for (const std::string& t : a.texts)
-    if (Status s = textGlyphs(*font, a, t, ids); !s) return std::fprintf(stderr, "meshtext-bake: %s\n", s.error().c_str()), 1;
+    if (Status s = textGlyphs(*font, a, t, ids); !s)
+      return std::fprintf(stderr, "meshtext-bake: %s\n", s.error().c_str()), 1;
   MeshOptions options;
   options.tolerance = curveToleranceUnits(font->unitsPerEm);
   std::vector<GlyphBuildError> errors;

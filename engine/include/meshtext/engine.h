@@ -81,10 +81,10 @@ struct MemoryRequest {
   VkMemoryRequirements requirements{};
   VkMemoryPropertyFlags required = 0;   // the memory type must have all of these
   VkMemoryPropertyFlags preferred = 0;  // and, where one has them, these
-  bool deviceAddress = false;  // the memory needs VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT
-  bool mapped = false;         // host-visible: the block comes back mapped
-  bool image = false;          // for an image (bufferImageGranularity), else a buffer
-  const char* purpose = "a buffer";  // for messages: "the glyph vertex table", ...
+  bool deviceAddress = false;           // the memory needs VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT
+  bool mapped = false;                  // host-visible: the block comes back mapped
+  bool image = false;                   // for an image (bufferImageGranularity), else a buffer
+  const char* purpose = "a buffer";     // for messages: "the glyph vertex table", ...
 };
 
 // Where a resource lives: `size` bytes at `offset` of `memory`.

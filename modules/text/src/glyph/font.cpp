@@ -39,7 +39,7 @@ struct FontFace {
   FontOptions options;  // what it was opened with
   // fontIdentity's hash of the bytes, made on first use (a CJK collection is ~20 MB).
   std::optional<uint64_t> bytesHash;
-  double scale = 1;     // FreeType coordinates -> font units
+  double scale = 1;  // FreeType coordinates -> font units
   FT_Int32 loadFlags = 0;
   ~FontFace() {
     if (face) FT_Done_Face(face);

@@ -36,7 +36,9 @@ void putDouble(std::vector<uint8_t>& out, double d) {
   std::memcpy(&v, &d, 8);
   put64(out, v);
 }
-uint32_t get32(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
+uint32_t get32(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
 uint64_t get64(const uint8_t* p) { return uint64_t(get32(p)) | uint64_t(get32(p + 4)) << 32; }
 float getFloat(const uint8_t* p) {
   const uint32_t v = get32(p);
@@ -72,8 +74,8 @@ void glyphSections(const BakedGlyphs& b, std::vector<uint8_t> (&s)[kBakedSection
   uint32_t first[4] = {0, 0, 0, 0};  // vertices, triangles, glyphlets, curves
   for (const BakedGlyph& g : b.glyphs) {
     const GlyphletMesh& m = g.mesh;
-    const uint32_t counts[4] = {uint32_t(m.vertices.size()), uint32_t(m.triangles.size()),
-                                uint32_t(m.glyphlets.size()), uint32_t(m.boundary.size())};
+    const uint32_t counts[4] = {uint32_t(m.vertices.size()), uint32_t(m.triangles.size()), uint32_t(m.glyphlets.size()),
+                                uint32_t(m.boundary.size())};
     put32(s[kGlyf], g.id);
     for (int k = 0; k < 4; ++k) put32(s[kGlyf], first[k]), put32(s[kGlyf], counts[k]), first[k] += counts[k];
     for (const gpu::vec2& v : m.vertices) putFloat(s[kVert], v.x), putFloat(s[kVert], v.y);
@@ -164,7 +166,8 @@ std::optional<Error> zeroPadding(const Reader& r, uint64_t from, uint64_t to) {
 std::optional<Error> readSection(Reader& r, int i, uint64_t& end) {
   const uint64_t at = kHeaderBytes + uint64_t(i) * kSectionEntryBytes;
   const uint8_t* e = &r.bytes[at];
-  if (std::memcmp(e, kTags[i], 4) != 0) return r.fail(at, std::string("section ") + std::to_string(i) + " is not " + kTags[i]);
+  if (std::memcmp(e, kTags[i], 4) != 0)
+    return r.fail(at, std::string("section ") + std::to_string(i) + " is not " + kTags[i]);
   const uint64_t count = get32(e + 4), offset = get64(e + 8), size = count * kRecordBytes[i];
   // Sections follow one another, each at the next multiple of 8: every byte of the file is
   // the header's, the table's, a section's or zero padding, so any change to it is seen.
@@ -210,8 +213,8 @@ std::optional<Error> checkGlyphlets(const Reader& r, const GlyphletMesh& m, uint
     const std::string which = "glyphlet " + std::to_string(k) + " of the glyph at GLYF byte " + std::to_string(at);
     if (g.vertexCount == 0 || g.vertexCount > MT_GLYPHLET_MAX_VERTICES || g.triangleCount == 0 ||
         g.triangleCount > MT_GLYPHLET_MAX_TRIANGLES)
-      return r.fail(at, which + ": " + std::to_string(g.vertexCount) + " vertices, " +
-                            std::to_string(g.triangleCount) + " triangles (1-64, 1-124)");
+      return r.fail(at, which + ": " + std::to_string(g.vertexCount) + " vertices, " + std::to_string(g.triangleCount) +
+                            " triangles (1-64, 1-124)");
     if (uint64_t(g.vertexBase) + g.vertexCount > m.vertices.size() ||
         uint64_t(g.triangleBase) + g.triangleCount > m.triangles.size())
       return r.fail(at, which + " reaches past the glyph's vertices or triangles");
@@ -239,8 +242,9 @@ std::optional<Error> readGlyph(const Reader& r, uint64_t k, BakedGlyph& g) {
     const uint64_t first = get32(p + 4 + 8 * d), count = get32(p + 8 + 8 * d);
     if (first + count > r.sections[data[d]].count)
       return r.fail(at + 4 + 8 * d, "glyph " + std::to_string(g.id) + ": its " + kTags[data[d]] + " range " +
-                                        std::to_string(first) + " + " + std::to_string(count) + " passes the section's " +
-                                        std::to_string(r.sections[data[d]].count) + " records");
+                                        std::to_string(first) + " + " + std::to_string(count) +
+                                        " passes the section's " + std::to_string(r.sections[data[d]].count) +
+                                        " records");
   }
   GlyphletMesh& m = g.mesh;
   const uint8_t* v = r.sections[kVert].data + 8 * uint64_t(get32(p + 4));
@@ -253,10 +257,12 @@ std::optional<Error> readGlyph(const Reader& r, uint64_t k, BakedGlyph& g) {
   const uint8_t* c = r.sections[kBndy].data + 24 * uint64_t(get32(p + 28));
   for (uint32_t i = 0; i < get32(p + 32); ++i) {
     const uint8_t* q = c + 24 * i;
-    m.boundary.push_back({{getFloat(q), getFloat(q + 4)}, {getFloat(q + 8), getFloat(q + 12)}, {getFloat(q + 16), getFloat(q + 20)}});
+    m.boundary.push_back(
+        {{getFloat(q), getFloat(q + 4)}, {getFloat(q + 8), getFloat(q + 12)}, {getFloat(q + 16), getFloat(q + 20)}});
   }
   for (const gpu::vec2& x : m.vertices)
-    if (!finite(x.x, x.y)) return r.fail(at, "glyph " + std::to_string(g.id) + ": a vertex is not finite or past 2^24 units");
+    if (!finite(x.x, x.y))
+      return r.fail(at, "glyph " + std::to_string(g.id) + ": a vertex is not finite or past 2^24 units");
   for (const BoundaryCurve& b : m.boundary)
     if (!finite(b.a.x, b.a.y) || !finite(b.c.x, b.c.y) || !finite(b.b.x, b.b.y))
       return r.fail(at, "glyph " + std::to_string(g.id) + ": a boundary curve is not finite or past 2^24 units");
@@ -312,7 +318,8 @@ Expected<BakedGlyphs> readBakedGlyphs(std::span<const uint8_t> bytes, const std:
   for (int i = 0; i < int(kBakedSections); ++i)
     if (std::optional<Error> e = readSection(r, i, end)) return *e;
   if (aligned8(end) != bytes.size())
-    return r.fail(end, "the last section ends at " + std::to_string(end) + ", the file at " + std::to_string(bytes.size()));
+    return r.fail(end,
+                  "the last section ends at " + std::to_string(end) + ", the file at " + std::to_string(bytes.size()));
   if (std::optional<Error> e = zeroPadding(r, end, bytes.size())) return *e;
   BakedGlyphs out;
   if (std::optional<Error> e = readFont(r, out)) return *e;
@@ -334,10 +341,8 @@ BakedGlyphs bakeGlyphs(const Font& font, const MeshOptions& options, std::span<c
   for (uint32_t id : ids) {
     if (id >= font.glyphCount) continue;
     Expected<GlyphletMesh> mesh = buildSlotGlyph(font, options, 0, id);
-    if (mesh)
-      b.glyphs.push_back({id, std::move(*mesh)});
-    else if (errors)
-      errors->push_back({id, mesh.error()});
+    if (mesh) b.glyphs.push_back({id, std::move(*mesh)});
+    else if (errors) errors->push_back({id, mesh.error()});
   }
   return b;
 }

@@ -25,7 +25,8 @@ Expected<uint32_t> loadBakedGlyphs(TextSystem& sys, FontId font, const std::stri
   } else {  // a second file for the font: its glyphs join the first's (the first's kept on a tie)
     kept.glyphs.insert(kept.glyphs.end(), std::make_move_iterator(baked->glyphs.begin()),
                        std::make_move_iterator(baked->glyphs.end()));
-    std::stable_sort(kept.glyphs.begin(), kept.glyphs.end(), [](const BakedGlyph& a, const BakedGlyph& b) { return a.id < b.id; });
+    std::stable_sort(kept.glyphs.begin(), kept.glyphs.end(),
+                     [](const BakedGlyph& a, const BakedGlyph& b) { return a.id < b.id; });
     kept.glyphs.erase(std::unique(kept.glyphs.begin(), kept.glyphs.end(),
                                   [](const BakedGlyph& a, const BakedGlyph& b) { return a.id == b.id; }),
                       kept.glyphs.end());
@@ -37,7 +38,8 @@ bool installBakedGlyph(TextSystem& sys, FontSlot& slot, uint32_t id) {
   const auto it = sys.baked.find(&slot);
   if (it == sys.baked.end()) return false;
   const std::vector<BakedGlyph>& glyphs = it->second.glyphs;
-  const auto g = std::lower_bound(glyphs.begin(), glyphs.end(), id, [](const BakedGlyph& b, uint32_t i) { return b.id < i; });
+  const auto g =
+      std::lower_bound(glyphs.begin(), glyphs.end(), id, [](const BakedGlyph& b, uint32_t i) { return b.id < i; });
   return g != glyphs.end() && g->id == id && installGlyph(sys.tables, slot, id, g->mesh, nullptr);
 }
 
