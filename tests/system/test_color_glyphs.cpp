@@ -12,12 +12,17 @@
 //  - bad COLR data: reported through addSystemFont's warnings, the glyphs drawn from their
 //    outlines, nothing lost;
 //  - text effects: the shadow is the union of the layers (blended once), the outline their
-//    union grown by FreeType's emboldening, under the layers.
+//    union grown by FreeType's emboldening, under the layers;
+//  - what the layers keep per layout (color_glyphs.cpp): one system's frames, warm and after
+//    changes of colour, effects, palette and spans, under a glyph budget and after the glyph-table
+//    budget evicted the layer glyphs, against a new system's frame for the same items.
 // Images go to build/test-output/color_*.png.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -89,14 +94,15 @@ class ColorGlyphsTest : public VulkanTest {
     EXPECT_TRUE(warnings.empty());
     font = *id;
   }
-  std::vector<uint8_t> draw(const TextFrameItems& items, const TextView& view) {
-    prepareText(*ctx, *sys, items, view);
+  std::vector<uint8_t> draw(const TextFrameItems& items, const TextView& view) { return drawOn(*sys, items, view); }
+  std::vector<uint8_t> drawOn(TextSystem& on, const TextFrameItems& items, const TextView& view) {
+    prepareText(*ctx, on, items, view);
     RenderTargetDesc rd{view.width, view.height, desc.samples, VK_FORMAT_R8G8B8A8_UNORM};
     auto target = createRenderTarget(*ctx, rd);
     EXPECT_TRUE(target) << target.error();
     if (!target) return {};
     auto guard = atScopeExit([&] { destroyRenderTarget(*ctx, *target); });
-    return drawTextSystem(*ctx, *sys, view, *target);
+    return drawTextSystem(*ctx, on, view, *target);
   }
   // kString at kSize px in the colour font, at (12, 12), in `color`.
   TextItem hudItem(const float color[4]) const {
@@ -485,6 +491,170 @@ TEST_F(ColorGlyphsTest, RichTextLayersCastTheShadowFirst) {
   ASSERT_GE(chars.size(), 2u);
   EXPECT_EQ(chars[0].run, 4u);  // layer 0 and layer 1 of 'A', in the layers' shadow, first
   EXPECT_EQ(chars[1].run, 4u);
+}
+
+// What a text system drew in a frame: the image, the runs, the characters and the glyph entry
+// each names (entry indices differ between systems that built their glyphs in another order).
+struct Frame {
+  std::vector<uint8_t> image;
+  std::vector<gpu::GpuRun> runs;
+  std::vector<gpu::GpuCharacter> characters;
+  std::vector<gpu::GpuGlyphEntry> entries;
+};
+
+// The same frame from two systems: image and runs byte for byte, characters by pen and run and
+// by what their glyph entries hold (but where their data lies in the tables).
+void expectSameFrame(const Frame& a, const Frame& b, const std::string& what) {
+  EXPECT_EQ(a.image, b.image) << what;
+  ASSERT_EQ(a.runs.size(), b.runs.size()) << what;
+  for (size_t r = 0; r < a.runs.size(); ++r)
+    EXPECT_EQ(std::memcmp(&a.runs[r], &b.runs[r], sizeof(gpu::GpuRun)), 0) << what << ": run " << r;
+  ASSERT_EQ(a.characters.size(), b.characters.size()) << what;
+  uint32_t differ = 0;
+  for (size_t i = 0; i < a.characters.size(); ++i) {
+    const gpu::GpuCharacter &ca = a.characters[i], &cb = b.characters[i];
+    const gpu::GpuGlyphEntry &ea = a.entries[i], &eb = b.entries[i];
+    const bool same = ca.pen.x == cb.pen.x && ca.pen.y == cb.pen.y && ca.run == cb.run &&
+                      ea.glyphletCount == eb.glyphletCount && ea.invUnitsPerEm == eb.invUnitsPerEm &&
+                      ea.bandCount == eb.bandCount && ea.bounds.x == eb.bounds.x && ea.bounds.y == eb.bounds.y &&
+                      ea.bounds.z == eb.bounds.z && ea.bounds.w == eb.bounds.w;
+    if (!same && differ++ < 4) ADD_FAILURE() << what << ": character " << i << " differs";
+  }
+  EXPECT_EQ(differ, 0u) << what;
+}
+
+class ColorLayersCacheTest : public ColorGlyphsTest {
+ protected:
+  // Adds the colour font in palette 1 to `to` (after `font`: the same id in every system).
+  FontId addPaletteOne(TextSystem& to) {
+    FontOptions options;
+    options.palette = 1;
+    Expected<FontId> id = addSystemFont(to, path, options);
+    EXPECT_TRUE(id) << id.error();
+    return id ? *id : FontId{};
+  }
+  Frame capture(TextSystem& on, const TextFrameItems& items, const TextView& view) {
+    Frame f;
+    f.image = drawOn(on, items, view);
+    const auto runs = frameRuns(on);
+    const auto chars = frameCharacters(on);
+    f.runs.assign(runs.begin(), runs.end());
+    f.characters.assign(chars.begin(), chars.end());
+    for (const gpu::GpuCharacter& c : chars) f.entries.push_back(glyphTables(on).entries[c.glyph]);
+    return f;
+  }
+  // The frame a new system of mode `m` (nothing cached, every glyph built at once) draws.
+  Frame coldFrame(const Mode& m, const TextFrameItems& items, const TextView& view) {
+    FontId coldPlain;
+    TextSystemPtr cold = createTestTextSystem(*ctx, coldPlain, desc);
+    if (!cold) return {};
+    auto guard = atScopeExit([&] { destroyTextSystem(*ctx, *cold); });
+    Expected<FontId> colour = addSystemFont(*cold, path);
+    EXPECT_TRUE(colour && colour->index == font.index) << m.name;
+    EXPECT_EQ(addPaletteOne(*cold).index, palette1.index) << m.name;
+    return capture(*cold, items, view);
+  }
+  FontId palette1;
+};
+
+// One system drawing colour text frame after frame, as its state changes and comes back (text
+// colour, effects, palette, spans, a label beside it): each frame is the one a new system draws
+// for the same items, so what the layers kept per layout is what they are made anew.
+TEST_F(ColorLayersCacheTest, WarmFramesMatchAColdSystem) {
+  const glm::mat4 world(1.0f);
+  const TextView view = angledView(320, 200);
+  for (const Mode& m : {kModes[0], kModes[1]}) {
+    make(m);
+    palette1 = addPaletteOne(*sys);
+    const float white[4] = {1, 1, 1, 0.6f}, teal[4] = {0.1f, 0.8f, 0.7f, 1};
+    TextItem t = hudItem(white);
+    LabelItem label;
+    label.key = 2, label.font = font, label.billboard = false, label.constantScreenSize = false;
+    label.size = 0.4f, label.utf8 = kString, label.world = &world;
+    label.effects.outlineEm = 1.0f / 20;
+    TextSpan span{.begin = 1, .end = 4, .sizeScale = 1.25f, .hasColor = true, .color = {0, 1, 0, 1}};
+    struct State {
+      const char* name;
+      std::function<void()> apply;
+    };
+    const State states[] = {
+        {"first", [] {}},
+        {"again", [] {}},
+        {"text colour", [&] { std::copy(teal, teal + 4, t.color); }},
+        {"outline and shadow", [&] { t.effects.outlineEm = 1.0f / 32, t.effects.shadowColor[3] = 0.5f; }},
+        {"effects again", [] {}},
+        {"effects off", [&] { t.effects = TextEffects{}; }},
+        {"palette 1", [&] { t.font = palette1; }},
+        {"a span", [&] { t.spans = std::span(&span, 1); }},
+        {"a span with a shadow", [&] { t.effects.shadowColor[3] = 1; }},
+        {"the span again", [] {}},
+        {"plain again", [&] { t.spans = {}, t.effects = TextEffects{}, t.font = font; }},
+    };
+    for (const State& st : states) {
+      st.apply();
+      const TextFrameItems items{.texts = std::span(&t, 1), .labels = std::span(&label, 1)};
+      const Frame warm = capture(*sys, items, view);
+      EXPECT_GT(textStats(*sys).colorGlyphs, 4u) << st.name;
+      expectSameFrame(warm, coldFrame(m, items, view), std::string(m.name) + ", " + st.name);
+    }
+  }
+}
+
+// Layers made while some of their glyphs wait for the glyph budget are not kept: once none
+// waits, the frames are a new system's.
+TEST_F(ColorLayersCacheTest, LayersMadeWhileGlyphsWaitAreNotKept) {
+  make(kModes[0]);
+  palette1 = addPaletteOne(*sys);
+  setGlyphBuildBudget(*sys, 2);
+  const float white[4] = {1, 1, 1, 1};
+  TextItem t = hudItem(white);
+  t.effects.outlineEm = 1.0f / 32;
+  TextView view;
+  view.width = 300, view.height = 80;
+  const TextFrameItems items{.texts = std::span(&t, 1)};
+  uint32_t frames = 0, waited = 0;
+  do {
+    capture(*sys, items, view);
+    waited += textStats(*sys).glyphsWaiting > 0;
+  } while (textStats(*sys).glyphsWaiting > 0 && ++frames < 40);
+  EXPECT_GT(waited, 1u);
+  EXPECT_EQ(textStats(*sys).glyphsWaiting, 0u);
+  const Frame cold = coldFrame(kModes[0], items, view);
+  expectSameFrame(capture(*sys, items, view), cold, "the frame after the last glyph was built");
+  expectSameFrame(capture(*sys, items, view), cold, "the frame after it");
+}
+
+// Under a glyph-table budget the layer glyphs of a colour text not drawn for a while are
+// dropped; drawn again, it is built again and draws as a new system does (nothing kept from
+// before the eviction names a dropped glyph).
+TEST_F(ColorLayersCacheTest, LayersDrawAfterTheirGlyphsWereEvicted) {
+  make(kModes[0]);
+  palette1 = addPaletteOne(*sys);
+  const float white[4] = {1, 1, 1, 1};
+  TextItem colour = hudItem(white);
+  colour.utf8 = "A\u2605B\u2665";  // colour glyphs only: the layout names no glyph but the empty one
+  TextView view;
+  view.width = 300, view.height = 80;
+  const TextFrameItems colourItems{.texts = std::span(&colour, 1)};
+  capture(*sys, colourItems, view);
+  capture(*sys, colourItems, view);  // kept
+  const uint32_t built = textStats(*sys).glyphsBuiltThisFrame;
+  EXPECT_EQ(built, 0u);
+  const GlyphTablesSize s = glyphTablesSize(glyphTables(*sys));
+  setGlyphTableBudget(*sys, s.entries + (s.glyphlets + s.vertices + s.triangles + s.bands + s.curves) * 2);
+  const char* words[] = {"cdefghjk", "lmnpqrst", "uvwxyzCD", "EFGHJKLM", "NPQRSTUV"};
+  uint32_t evicted = 0;
+  for (const char* w : words) {
+    TextItem other = hudItem(white);
+    other.key = 3, other.utf8 = w;
+    capture(*sys, TextFrameItems{.texts = std::span(&other, 1)}, view);
+    evicted += textStats(*sys).glyphsEvicted;
+  }
+  ASSERT_GT(evicted, 0u);
+  const Frame again = capture(*sys, colourItems, view);
+  EXPECT_GT(textStats(*sys).glyphsBuiltThisFrame, 0u) << "the layer glyphs were dropped";
+  expectSameFrame(again, coldFrame(kModes[0], colourItems, view), "drawn again after the eviction");
+  expectSameFrame(capture(*sys, colourItems, view), coldFrame(kModes[0], colourItems, view), "and the frame after");
 }
 
 // Under a glyph budget the layer glyphs wait like any glyph: frames draw what is built (a

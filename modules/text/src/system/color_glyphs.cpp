@@ -15,6 +15,16 @@
 // appended run by run in layer order: draw order is character order, and a nearer layer drawn
 // first would hide the one under it. Layer runs take their source run's transform (span scale,
 // slant) and, for palette index 0xFFFF, its colour.
+//
+// What an item's colour glyphs append (runs, characters, glyphlets) is made once and kept
+// (ColorScratch::cache), as effect runs are (EffectState::runs): keyed by the cached layout, the
+// item's run count and first layer, its effects and the pipeline's anti-aliasing, and checked
+// against the placements (pens, colour glyphs, source runs) and each source run's outline
+// growth, once every glyph it draws is settled; a warm frame copies the characters (runs
+// relative to the item's first) and makes each run again from its source run, so a change of
+// the item's colour or transform needs nothing made anew. Dropped with the layouts and whenever
+// glyphs are evicted (TextSystem::cacheGeneration); a layer glyph the glyph-table budget dropped
+// while its layout stayed is asked for again when the layers are made.
 #include <algorithm>
 
 #include "text_system_state.h"
@@ -46,6 +56,15 @@ uint32_t layerRun(ColorScratch& c, uint32_t layer, uint16_t colorIndex, uint32_t
 // The scale of a source run (run space em of its span's size per layout em).
 float runScale(const RichRun& r) { return r.local[0][0]; }
 
+// A layer glyph of a colour glyph as drawn: asked for again when the glyph-table budget dropped
+// it since its layout was made (findColorGlyphs asked for it then); `settled` cleared while it
+// is not built yet.
+uint32_t layerGlyph(TextSystem& sys, SystemFont& f, uint32_t id, bool& settled) {
+  if (f.slot.state[id] == kGlyphNotBuilt) requestGlyphs(sys, f.slot, std::span(&id, 1));
+  settled &= f.slot.state[id] != kGlyphNotBuilt && f.slot.state[id] != kGlyphWaiting;
+  return f.slot.base + id;
+}
+
 // With text effects, the colour glyphs' shadow and outline: per source run a shadow run and an
 // outline run (RichRun::pass, so they lie in those passes' slices), of every layer glyph of its
 // colour glyphs, grown by the outline width (in em of the run's size, as its glyphs are) when
@@ -58,35 +77,80 @@ float runScale(const RichRun& r) { return r.local[0][0]; }
 //
 //   colour glyph:  layers 0..n-1        shadow run: layers' union       outline run: the grown
 //                  in palette colours   (grown when outlined), offset   union, under the layers
-void appendColorEffects(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& runs,
-                        const TextEffects& fx) {
-  ColorScratch& c = sys.color;
-  const uint32_t sources = uint32_t(runs.size());
-  for (uint32_t source = 0; source < sources; ++source) {
+void makeColorEffects(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, ColorLayers& out) {
+  const ColorScratch& c = sys.color;
+  for (uint32_t source = 0; source < out.steps.size(); ++source) {
     if (std::none_of(c.placed.begin(), c.placed.end(), [&](const ColorPlacement& p) { return p.sourceRun == source; }))
       continue;
-    const uint32_t steps = effectSteps(fx.outlineEm / runScale(runs[source]));
+    const uint32_t steps = out.steps[source];
     for (EffectPass pass : {EffectPass::Shadow, EffectPass::Outline}) {
       if ((pass == EffectPass::Shadow && !hasShadow(fx)) || (pass == EffectPass::Outline && steps == 0)) continue;
-      RichRun r = runs[source];
-      r.pass = pass;
-      r.layer = 0;
-      r.underPass = true;
-      r.hasColor = false;
-      const uint32_t run = firstRun + uint32_t(runs.size());
-      runs.push_back(r);
-      const size_t start = sys.characters.size();
+      const uint32_t run = uint32_t(out.steps.size() + out.runs.size());  // relative to the item's first run
+      out.runs.push_back({source, 0, 0, kForegroundColor, pass});
+      const size_t start = out.effectCharacters.size();
       for (const ColorPlacement& p : c.placed) {
         if (p.sourceRun != source) continue;
         const ColorGlyphRef& ref = cl.colorGlyphs[p.ref];
-        for (const ColorLayer& l : sys.fonts[ref.font]->colors.layersOf(ref.id))
-          sys.characters.push_back({p.pen, grownGlyph(sys, ref.font, l.glyph, steps), run});
+        for (const ColorLayer& l : sys.fonts[ref.font]->colors.layersOf(ref.id)) {
+          bool ready = false;
+          out.effectCharacters.push_back({p.pen, grownGlyph(sys, ref.font, l.glyph, steps, &ready), run});
+          out.settled &= ready;
+        }
       }
-      joinRunCharacters(sys, start);
+      joinCharacters(sys, std::span(out.effectCharacters).subspan(start));
     }
   }
 }
 
+// The layer runs of the colour glyphs placed: per (layer index, colour, source run, font) in
+// layer order (then first use; an insertion sort, stable, of a handful of runs), their
+// characters grouped by run in that order (counting sort) and joined within each run. Scratch
+// reused.
+void makeLayerRuns(TextSystem& sys, const CachedLayout& cl, uint32_t baseLayer, ColorLayers& out) {
+  ColorScratch& c = sys.color;
+  c.runs.clear();
+  c.pending.clear();
+  for (const ColorPlacement& p : c.placed) {
+    const ColorGlyphRef& ref = cl.colorGlyphs[p.ref];
+    SystemFont& f = *sys.fonts[ref.font];
+    const std::span<const ColorLayer> layers = f.colors.layersOf(ref.id);
+    for (uint32_t k = 0; k < layers.size(); ++k) {
+      const uint32_t run = layerRun(c, k, layers[k].colorIndex, p.sourceRun, ref.font);
+      c.pending.push_back({run, {p.pen, layerGlyph(sys, f, layers[k].glyph, out.settled), 0}});
+    }
+  }
+  std::vector<uint32_t>& order = c.order;
+  std::vector<uint32_t>& start = c.rank;  // per rank: where its characters begin in layerCharacters
+  order.clear();
+  for (uint32_t k = 0; k < c.runs.size(); ++k) {
+    order.push_back(k);
+    for (size_t j = order.size() - 1; j > 0 && c.runs[order[j - 1]].layer > c.runs[k].layer; --j)
+      std::swap(order[j - 1], order[j]);
+  }
+  const uint32_t firstLayerRun = uint32_t(out.steps.size() + out.runs.size());  // relative to the item's first run
+  std::vector<uint32_t>& rankOf = c.rankOf;  // per layer run: its place in `order`
+  rankOf.assign(c.runs.size(), 0);
+  for (uint32_t k = 0; k < order.size(); ++k) rankOf[order[k]] = k;
+  start.assign(c.runs.size() + 1, 0);
+  for (const auto& [run, ch] : c.pending) start[rankOf[run] + 1]++;
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<gpu::GpuCharacter>& sorted = out.layerCharacters;
+  sorted.resize(c.pending.size());
+  for (const auto& [run, ch] : c.pending) {
+    gpu::GpuCharacter placed = ch;
+    placed.run = firstLayerRun + rankOf[run];
+    sorted[start[rankOf[run]]++] = placed;
+  }
+  for (uint32_t k : order) {
+    const ColorScratch::LayerRun& lr = c.runs[k];
+    out.runs.push_back({lr.source, baseLayer + lr.layer, lr.font, lr.colorIndex, EffectPass::Fill});
+  }
+  // Join variants within each run: the runs' characters are contiguous in rank order.
+  for (size_t k = 0; k + 1 < start.size(); ++k) {
+    const size_t from = k == 0 ? 0 : start[k - 1];
+    joinCharacters(sys, std::span(sorted).subspan(from, start[k] - from));
+  }
+}
 }  // namespace
 
 void findColorGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::vector<uint32_t>>& chainIds) {
@@ -112,82 +176,104 @@ void placeColorGlyph(TextSystem& sys, uint32_t ref, gpu::vec2 pen, uint32_t sour
   sys.color.placed.push_back({pen, ref, sourceRun});
 }
 
+size_t ColorLayersKeyHash::operator()(const ColorLayersKey& k) const {
+  uint64_t h = uint64_t(reinterpret_cast<uintptr_t>(k.layout));
+  h = hashMix(h, uint64_t(k.sources) << 32 | k.baseLayer);
+  return size_t(hashMix(h, k.flags));
+}
+
+namespace {
+
+// Per source run of the item, the outline growth of its colour glyphs' effect runs (in em of
+// the run's size, as its glyphs are); 0 for runs without colour glyphs or without effect runs.
+void sourceSteps(ColorScratch& c, const std::vector<RichRun>& runs, const TextEffects& fx) {
+  c.steps.assign(runs.size(), 0);
+  if (!effectRuns(fx)) return;
+  for (const ColorPlacement& p : c.placed)
+    if (c.steps[p.sourceRun] == 0) c.steps[p.sourceRun] = effectSteps(fx.outlineEm / runScale(runs[p.sourceRun]));
+}
+
+bool samePlacements(const std::vector<ColorPlacement>& a, const std::vector<ColorPlacement>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const ColorPlacement& p, const ColorPlacement& q) {
+    return p.pen.x == q.pen.x && p.pen.y == q.pen.y && p.ref == q.ref && p.sourceRun == q.sourceRun;
+  });
+}
+
+// The item's colour layers made anew (sys.color.made), and kept in the cache when settled.
+const ColorLayers& makeColorLayers(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx,
+                                   const ColorLayersKey& key) {
+  ColorScratch& c = sys.color;
+  ColorLayers& out = c.made;
+  out.placed = c.placed;
+  out.steps = c.steps;
+  out.runs.clear();
+  out.effectCharacters.clear();
+  out.settled = true;
+  if (effectRuns(fx)) makeColorEffects(sys, cl, fx, out);
+  makeLayerRuns(sys, cl, key.baseLayer, out);
+  out.glyphlets = 0;
+  for (const auto* chars : {&out.effectCharacters, &out.layerCharacters})
+    for (const gpu::GpuCharacter& ch : *chars) out.glyphlets += sys.tables.entries[ch.glyph].glyphletCount;
+  if (!out.settled) return out;  // a layer or grown glyph still waits: made again next frame
+  return c.cache[key] = out;
+}
+
+// The RichRun of `spec`, made from the item's source run (its transform, colour, pass).
+RichRun colorRun(const TextSystem& sys, const std::vector<RichRun>& runs, const ColorRunSpec& spec) {
+  RichRun r = runs[spec.source];
+  if (spec.pass != EffectPass::Fill) {
+    r.pass = spec.pass;
+    r.layer = 0;
+    r.underPass = true;
+    r.hasColor = false;
+    return r;
+  }
+  r.layer = spec.layer;
+  if (spec.colorIndex != kForegroundColor) {
+    const std::array<float, 4>& color = sys.fonts[spec.font]->colors.palette[spec.colorIndex];
+    std::copy(color.begin(), color.end(), r.color);
+    r.hasColor = true;
+  }
+  return r;
+}
+
+// Inserts `chars` at `at` of sys.characters, their runs moved by `firstRun`.
+void insertCharacters(TextSystem& sys, size_t at, const std::vector<gpu::GpuCharacter>& chars, uint32_t firstRun) {
+  sys.characters.insert(sys.characters.begin() + ptrdiff_t(at), chars.begin(), chars.end());
+  for (size_t i = at; i < at + chars.size(); ++i) sys.characters[i].run += firstRun;
+}
+
+}  // namespace
+
 uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& runs,
                            const TextEffects& fx, size_t insertAt) {
   ColorScratch& c = sys.color;
   if (c.placed.empty()) return 0;
-  c.runs.clear();
-  c.pending.clear();
+  if (c.cacheGeneration != sys.cacheGeneration) {
+    c.cache.clear();  // layouts or glyphs were evicted: keys may name freed layouts, characters freed entries
+    c.cacheGeneration = sys.cacheGeneration;
+  }
   uint32_t baseLayer = 0;
   for (const RichRun& r : runs) baseLayer = std::max(baseLayer, r.layer + 1);
-  const size_t effectCharacters = sys.characters.size();
-  if (effectRuns(fx)) {
-    appendColorEffects(sys, cl, firstRun, runs, fx);
-    std::rotate(sys.characters.begin() + insertAt, sys.characters.begin() + effectCharacters, sys.characters.end());
+  sourceSteps(c, runs, fx);
+  const bool analytic = sys.pipeline.desc.antiAliasing == AntiAliasing::Analytic;
+  const ColorLayersKey key{&cl, uint32_t(runs.size()), baseLayer,
+                           uint8_t(uint8_t(hasShadow(fx)) | uint8_t(effectRuns(fx) > 0) << 1 | uint8_t(analytic) << 2)};
+  auto it = c.cache.find(key);
+  const ColorLayers& made = it != c.cache.end() && it->second.steps == c.steps && samePlacements(it->second.placed, c.placed)
+                                ? it->second
+                                : makeColorLayers(sys, cl, fx, key);
+  insertCharacters(sys, insertAt, made.effectCharacters, firstRun);
+  insertCharacters(sys, sys.characters.size(), made.layerCharacters, firstRun);
+  uint32_t layerRuns = 0;
+  for (const ColorRunSpec& spec : made.runs) {
+    runs.push_back(colorRun(sys, runs, spec));
+    layerRuns += spec.pass == EffectPass::Fill;
   }
-  for (const ColorPlacement& p : c.placed) {
-    const ColorGlyphRef& ref = cl.colorGlyphs[p.ref];
-    const SystemFont& f = *sys.fonts[ref.font];
-    const std::span<const ColorLayer> layers = f.colors.layersOf(ref.id);
-    for (uint32_t k = 0; k < layers.size(); ++k) {
-      const uint32_t run = layerRun(c, k, layers[k].colorIndex, p.sourceRun, ref.font);
-      c.pending.push_back({run, {p.pen, f.slot.base + layers[k].glyph, 0}});
-    }
-  }
-  // Runs in layer order (then first use; an insertion sort, stable, of a handful of runs), and
-  // the characters grouped by run in that order (counting sort). Scratch reused: no allocation
-  // once warm.
-  std::vector<uint32_t>& order = c.order;
-  std::vector<uint32_t>& start = c.rank;  // per rank: where its characters begin in c.sorted
-  order.clear();
-  for (uint32_t k = 0; k < c.runs.size(); ++k) {
-    order.push_back(k);
-    for (size_t j = order.size() - 1; j > 0 && c.runs[order[j - 1]].layer > c.runs[k].layer; --j)
-      std::swap(order[j - 1], order[j]);
-  }
-  const uint32_t firstLayerRun = firstRun + uint32_t(runs.size());
-  std::vector<uint32_t>& rankOf = c.rankOf;  // per layer run: its place in `order`
-  rankOf.assign(c.runs.size(), 0);
-  for (uint32_t k = 0; k < order.size(); ++k) rankOf[order[k]] = k;
-  start.assign(c.runs.size() + 1, 0);
-  for (const auto& [run, ch] : c.pending) start[rankOf[run] + 1]++;
-  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  c.sorted.resize(c.pending.size());
-  for (const auto& [run, ch] : c.pending) {
-    gpu::GpuCharacter placed = ch;
-    placed.run = firstLayerRun + rankOf[run];
-    c.sorted[start[rankOf[run]]++] = placed;
-  }
-  for (uint32_t k : order) {
-    const ColorScratch::LayerRun& lr = c.runs[k];
-    RichRun r = runs[lr.source];
-    r.layer = baseLayer + lr.layer;
-    if (lr.colorIndex != kForegroundColor) {
-      const std::array<float, 4>& color = sys.fonts[lr.font]->colors.palette[lr.colorIndex];
-      std::copy(color.begin(), color.end(), r.color);
-      r.hasColor = true;
-    }
-    runs.push_back(r);
-  }
-  uint64_t glyphlets = 0;
-  size_t runStart = sys.characters.size();
-  for (size_t i = 0; i < c.sorted.size(); ++i) {
-    if (i > 0 && c.sorted[i].run != c.sorted[i - 1].run) {
-      joinRunCharacters(sys, runStart);
-      runStart = sys.characters.size();
-    }
-    sys.characters.push_back(c.sorted[i]);
-  }
-  joinRunCharacters(sys, runStart);
-  const size_t effectCount = sys.characters.size() - effectCharacters - c.sorted.size();
-  for (size_t i = insertAt; i < insertAt + effectCount; ++i)
-    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
-  for (size_t i = sys.characters.size() - c.sorted.size(); i < sys.characters.size(); ++i)
-    glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   sys.stats.colorGlyphs += uint32_t(c.placed.size());
-  sys.stats.colorLayerRuns += uint32_t(c.runs.size());
+  sys.stats.colorLayerRuns += layerRuns;
   c.placed.clear();
-  return glyphlets;
+  return made.glyphlets;
 }
 
 uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& cl, const float color[4], const TextEffects& fx,

@@ -191,10 +191,10 @@ void appendJoinedPieces(TextSystem& sys, const std::vector<gpu::GpuCharacter>& c
 
 }  // namespace
 
-uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps) {
-  if (steps == 0) return sys.fonts[font]->slot.base + id;
-  FontSlot& slot = grownSlot(sys, font, steps);
-  if (!settled(slot.state[id])) requestGlyphs(sys, slot, std::span(&id, 1));
+uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps, bool* ready) {
+  FontSlot& slot = steps == 0 ? sys.fonts[font]->slot : grownSlot(sys, font, steps);
+  if (steps != 0 && !settled(slot.state[id])) requestGlyphs(sys, slot, std::span(&id, 1));
+  if (ready) *ready = settled(slot.state[id]);
   return slot.base + id;
 }
 
@@ -210,10 +210,8 @@ RunStyle runStyle(const TextEffects& fx, float fillAlpha) {
 
 size_t EffectKeyHash::operator()(const EffectKey& k) const {
   uint64_t h = uint64_t(reinterpret_cast<uintptr_t>(k.layout));
-  for (uint64_t v :
-       {uint64_t(k.first) << 32 | k.count, uint64_t(k.boldSteps) << 32 | k.outlineSteps, uint64_t(k.flags)}) {
-    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  }
+  for (uint64_t v : {uint64_t(k.first) << 32 | k.count, uint64_t(k.boldSteps) << 32 | k.outlineSteps, uint64_t(k.flags)})
+    h = hashMix(h, v);
   return size_t(h);
 }
 

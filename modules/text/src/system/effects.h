@@ -28,6 +28,8 @@ struct EffectKey {
   uint8_t flags = 0;  // 1 shadow, 2 ring outline
   bool operator==(const EffectKey&) const = default;
 };
+// One step of the hash of a small key (a value mixed into `h`).
+inline uint64_t hashMix(uint64_t h, uint64_t v) { return h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2)); }
 struct EffectKeyHash {
   size_t operator()(const EffectKey& k) const;
 };
@@ -64,8 +66,9 @@ struct RunStyle {
 RunStyle runStyle(const TextEffects& fx, float fillAlpha);
 
 // The global index of glyph `id` of system font `font` grown by `steps` (0: the font's own),
-// asked for (built on first use through the glyph budget; empty until then).
-uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps);
+// asked for (built on first use through the glyph budget; empty until then). `ready`, when
+// given: whether that glyph is settled (built, or failed and showing .notdef).
+uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps, bool* ready = nullptr);
 
 // Appends the characters of `layout`'s glyphs [first, first + count) as the runs of `style`,
 // in draw order (shadow, outline, fill; effectRuns + 1 of them), the shadow's as run

@@ -208,10 +208,13 @@ const ArtSlot* artFor(const TextSystem& sys, ArtId id) {
 
 }  // namespace
 
+void joinCharacters(TextSystem& sys, std::span<gpu::GpuCharacter> chars, bool always) {
+  if ((!always && sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic) || chars.size() < 2) return;
+  applyJoinVariants(sys.tables, sys.joins, chars);
+}
+
 void joinRunCharacters(TextSystem& sys, size_t first, bool always) {
-  if ((!always && sys.pipeline.desc.antiAliasing != AntiAliasing::Analytic) || sys.characters.size() - first < 2)
-    return;
-  applyJoinVariants(sys.tables, sys.joins, std::span(sys.characters).subspan(first));
+  joinCharacters(sys, std::span(sys.characters).subspan(first), always);
 }
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }

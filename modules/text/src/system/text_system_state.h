@@ -257,6 +257,36 @@ struct ColorPlacement {
   uint32_t ref;        // CachedLayout::colorGlyphs index
   uint32_t sourceRun;  // the run it would have been drawn in, among the item's RichRuns
 };
+// What appendColorLayers made for one item, kept once every glyph it draws is settled (built,
+// or failed and showing .notdef) so that a warm frame copies it (color_glyphs.cpp): the runs it
+// appends, each made again from the item's source run, and their characters, with run indices
+// relative to the item's first run.
+struct ColorRunSpec {
+  uint32_t source;      // the source run among the item's RichRuns it is made from
+  uint32_t layer;       // a layer run's RichRun::layer
+  uint32_t font;        // whose palette colorIndex names
+  uint16_t colorIndex;  // a palette entry, or kForegroundColor (the source run's colour)
+  EffectPass pass;      // Fill: a layer run; Shadow, Outline: an effect run of the layers (underPass)
+};
+struct ColorLayersKey {
+  const CachedLayout* layout = nullptr;
+  uint32_t sources = 0, baseLayer = 0;  // the item's RichRuns given, and the first layer of its layer runs
+  uint8_t flags = 0;                    // 1 shadow, 2 effect runs, 4 analytic pipeline
+  bool operator==(const ColorLayersKey&) const = default;
+};
+struct ColorLayersKeyHash {
+  size_t operator()(const ColorLayersKey& k) const;
+};
+struct ColorLayers {
+  // What they were made for: the placements (pens, colour glyphs, source runs) and, with
+  // effect runs, each source run's outline growth (effectSteps of the outline in its em).
+  std::vector<ColorPlacement> placed;
+  std::vector<uint32_t> steps;
+  std::vector<ColorRunSpec> runs;                              // effect runs first, then layer runs in draw order
+  std::vector<gpu::GpuCharacter> effectCharacters, layerCharacters;  // run: relative to the item's first run
+  uint64_t glyphlets = 0;
+  bool settled = true;  // every glyph drawn is built or failed: kept in ColorScratch::cache
+};
 struct ColorScratch {
   std::vector<ColorPlacement> placed;
   struct LayerRun {
@@ -269,8 +299,13 @@ struct ColorScratch {
   std::vector<RichRun> layers;                                  // a plain item's fill and layer runs
   std::vector<uint32_t> ids;                                    // layer glyphs to build
   std::vector<uint32_t> order, rank, rankOf;                    // layer runs in draw order; counting sort
-  std::vector<gpu::GpuCharacter> sorted;                        // the layer characters grouped by run
   uint32_t emptyGlyph = UINT32_MAX;                             // the entry colour glyphs draw in their run
+  ColorLayers made;                                             // this item's, when not found in `cache`
+  std::vector<uint32_t> steps;                                  // this item's ColorLayers::steps
+  // Per layout and what else they depend on; keyed by the cached layout, so dropped when
+  // layouts are evicted and when glyphs are (TextSystem::cacheGeneration), as EffectState::runs.
+  std::unordered_map<ColorLayersKey, ColorLayers, ColorLayersKeyHash> cache;
+  uint64_t cacheGeneration = 0;  // the layout cache's generation `cache` was made in
 };
 
 // The depth values of the text system's slices in the pipeline's convention (renderer.h,
@@ -493,8 +528,9 @@ void placeColorGlyph(TextSystem& sys, uint32_t ref, gpu::vec2 pen, uint32_t sour
 // `runs`) with their characters (join variants on analytic pipelines), and the caller pushes a
 // GpuRun for each. With effects `fx` (em of the item's size), first a shadow and an outline run
 // per source run (RichRun::pass and underPass; the union of its colour glyphs' layers, grown
-// when outlined), their characters moved to `insertAt` (the item's first character).
-// Returns the glyphlets their characters launch.
+// when outlined), their characters moved to `insertAt` (the item's first character). Made once
+// every glyph they draw is settled and kept per layout (ColorScratch::cache): a warm frame copies
+// them. Returns the glyphlets their characters launch.
 uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t firstRun, std::vector<RichRun>& runs,
                            const TextEffects& fx, size_t insertAt);
 // A plain component's fill run (sys.runs.back(), its characters the last layout-glyph-count
@@ -511,6 +547,8 @@ uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, con
 // their glyphs in every mode), the characters [first, end) of sys.characters (one run) get their
 // join variants (meshtext/glyph_tables.h); otherwise nothing happens.
 void joinRunCharacters(TextSystem& sys, size_t first, bool always = false);
+// The same for the characters `chars` (one run) of any vector.
+void joinCharacters(TextSystem& sys, std::span<gpu::GpuCharacter> chars, bool always = false);
 
 // ---- Stem darkening (darkening.cpp) -----------------------------------------------------------
 // Appends a cached layout's characters as run `run`, drawn at `sizePx` px/em: with darkening on
