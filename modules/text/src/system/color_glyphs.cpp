@@ -127,7 +127,8 @@ void makeLayerRuns(TextSystem& sys, const CachedLayout& cl, uint32_t baseLayer, 
     for (size_t j = order.size() - 1; j > 0 && c.runs[order[j - 1]].layer > c.runs[k].layer; --j)
       std::swap(order[j - 1], order[j]);
   }
-  const uint32_t firstLayerRun = uint32_t(out.steps.size() + out.runs.size());  // relative to the item's first run
+  // Run indices relative to the item's first run: the layer runs after its own and the effect runs.
+  const uint32_t firstLayerRun = uint32_t(out.steps.size() + out.runs.size());
   std::vector<uint32_t>& rankOf = c.rankOf;  // per layer run: its place in `order`
   rankOf.assign(c.runs.size(), 0);
   for (uint32_t k = 0; k < order.size(); ++k) rankOf[order[k]] = k;
@@ -260,9 +261,8 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& cl, uint32_t fir
   const ColorLayersKey key{&cl, uint32_t(runs.size()), baseLayer,
                            uint8_t(uint8_t(hasShadow(fx)) | uint8_t(effectRuns(fx) > 0) << 1 | uint8_t(analytic) << 2)};
   auto it = c.cache.find(key);
-  const ColorLayers& made = it != c.cache.end() && it->second.steps == c.steps && samePlacements(it->second.placed, c.placed)
-                                ? it->second
-                                : makeColorLayers(sys, cl, fx, key);
+  const bool kept = it != c.cache.end() && it->second.steps == c.steps && samePlacements(it->second.placed, c.placed);
+  const ColorLayers& made = kept ? it->second : makeColorLayers(sys, cl, fx, key);
   insertCharacters(sys, insertAt, made.effectCharacters, firstRun);
   insertCharacters(sys, sys.characters.size(), made.layerCharacters, firstRun);
   uint32_t layerRuns = 0;

@@ -210,7 +210,8 @@ RunStyle runStyle(const TextEffects& fx, float fillAlpha) {
 
 size_t EffectKeyHash::operator()(const EffectKey& k) const {
   uint64_t h = uint64_t(reinterpret_cast<uintptr_t>(k.layout));
-  for (uint64_t v : {uint64_t(k.first) << 32 | k.count, uint64_t(k.boldSteps) << 32 | k.outlineSteps, uint64_t(k.flags)})
+  for (uint64_t v :
+       {uint64_t(k.first) << 32 | k.count, uint64_t(k.boldSteps) << 32 | k.outlineSteps, uint64_t(k.flags)})
     h = hashMix(h, v);
   return size_t(h);
 }

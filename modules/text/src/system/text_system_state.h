@@ -282,7 +282,7 @@ struct ColorLayers {
   // effect runs, each source run's outline growth (effectSteps of the outline in its em).
   std::vector<ColorPlacement> placed;
   std::vector<uint32_t> steps;
-  std::vector<ColorRunSpec> runs;                              // effect runs first, then layer runs in draw order
+  std::vector<ColorRunSpec> runs;                                    // effect runs first, then layer runs in draw order
   std::vector<gpu::GpuCharacter> effectCharacters, layerCharacters;  // run: relative to the item's first run
   uint64_t glyphlets = 0;
   bool settled = true;  // every glyph drawn is built or failed: kept in ColorScratch::cache
