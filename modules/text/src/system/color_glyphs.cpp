@@ -61,7 +61,7 @@ float runScale(const RichRun& r) { return r.local[0][0]; }
 // is not built yet.
 uint32_t layerGlyph(TextSystem& sys, SystemFont& f, uint32_t id, bool& settled) {
   if (f.slot.state[id] == kGlyphNotBuilt) requestGlyphs(sys, f.slot, std::span(&id, 1));
-  settled &= f.slot.state[id] != kGlyphNotBuilt && f.slot.state[id] != kGlyphWaiting;
+  settled &= glyphSettled(f.slot.state[id]);
   return f.slot.base + id;
 }
 
@@ -167,8 +167,7 @@ void findColorGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std
     entry.globalGlyphs[i] = emptyGlyph(sys);
     sys.color.ids.clear();
     for (const ColorLayer& l : layers)
-      if (f.slot.state[l.glyph] == kGlyphNotBuilt || f.slot.state[l.glyph] == kGlyphWaiting)
-        sys.color.ids.push_back(l.glyph);
+      if (!glyphSettled(f.slot.state[l.glyph])) sys.color.ids.push_back(l.glyph);
     if (!sys.color.ids.empty()) requestGlyphs(sys, f.slot, sys.color.ids);
   }
 }

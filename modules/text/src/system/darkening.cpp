@@ -75,9 +75,7 @@ uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float size
     const uint32_t base = sys.fonts[d.runFonts[k]]->slot.base;
     d.pending.clear();
     for (uint32_t g : cl.globalGlyphs)
-      if (fontOfGlyph(sys, g) == k &&
-          (dark->state[g - base] == kGlyphNotBuilt || dark->state[g - base] == kGlyphWaiting))
-        d.pending.push_back(g - base);
+      if (fontOfGlyph(sys, g) == k && !glyphSettled(dark->state[g - base])) d.pending.push_back(g - base);
     if (!d.pending.empty()) requestGlyphs(sys, *dark, d.pending);
   }
   uint64_t glyphlets = 0;

@@ -76,7 +76,6 @@ bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlaceme
 // whose runs are in em of their own size, span_runs.cpp).
 gpu::vec2 penOf(const GlyphPlacement& g) { return {float(g.x / g.scale), float(g.y / g.scale)}; }
 
-bool settled(uint8_t state) { return state != kGlyphNotBuilt && state != kGlyphWaiting; }
 
 // The layout's glyphs [first, first + count) as characters of run 0 from slots grown by
 // `steps` (0: the font's own glyphs), their glyphs asked for (built within the budget), and
@@ -93,7 +92,7 @@ void grownCharacters(TextSystem& sys, const CachedLayout& cl, uint32_t first, ui
       FontSlot& slot = steps ? grownSlot(sys, font, steps) : sys.fonts[font]->slot;
       if (steps) requestGlyphs(sys, slot, std::span(&id, 1));
       global = slot.base + id;
-      ok = settled(slot.state[id]);
+      ok = glyphSettled(slot.state[id]);
     }
     out.push_back({penOf(g), global, 0});
     ready.push_back(ok);
@@ -170,21 +169,14 @@ uint32_t ringGlyph(TextSystem& sys, size_t i) {
 }
 
 // Appends `chars` as a run's characters, with join variants (analytic pipelines; any pipeline
-// with `always`).
-void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars, bool always = false) {
-  const size_t first = sys.characters.size();
-  sys.characters.insert(sys.characters.end(), chars.begin(), chars.end());
-  joinRunCharacters(sys, first, always);
-}
-
-// appendJoined of each piece of `chars` between `breaks` (offsets, ascending) on its own.
-void appendJoinedPieces(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars,
-                        std::span<const uint32_t> breaks) {
+// with `always`); with `breaks` (offsets, ascending) each piece between them joined on its own.
+void appendJoined(TextSystem& sys, const std::vector<gpu::GpuCharacter>& chars, bool always = false,
+                  std::span<const uint32_t> breaks = {}) {
   size_t from = 0;
   for (size_t k = 0; k <= breaks.size(); ++k) {
     const size_t to = k < breaks.size() ? breaks[k] : chars.size(), start = sys.characters.size();
     sys.characters.insert(sys.characters.end(), chars.begin() + from, chars.begin() + to);
-    joinRunCharacters(sys, start);
+    joinRunCharacters(sys, start, always);
     from = to;
   }
 }
@@ -193,8 +185,8 @@ void appendJoinedPieces(TextSystem& sys, const std::vector<gpu::GpuCharacter>& c
 
 uint32_t grownGlyph(TextSystem& sys, uint32_t font, uint32_t id, uint32_t steps, bool* ready) {
   FontSlot& slot = steps == 0 ? sys.fonts[font]->slot : grownSlot(sys, font, steps);
-  if (steps != 0 && !settled(slot.state[id])) requestGlyphs(sys, slot, std::span(&id, 1));
-  if (ready) *ready = settled(slot.state[id]);
+  if (steps != 0 && !glyphSettled(slot.state[id])) requestGlyphs(sys, slot, std::span(&id, 1));
+  if (ready) *ready = glyphSettled(slot.state[id]);
   return slot.base + id;
 }
 
@@ -256,7 +248,7 @@ uint64_t appendEffectCharacters(TextSystem& sys, const CachedLayout& cl, uint32_
   if (style.outlineSteps)
     grownCharacters(sys, cl, first, count, style.boldSteps + style.outlineSteps, fx.grown, fx.grownReady);
   // Blocks in the order they are made (fill, outline, shadow), reversed below into draw order.
-  appendJoinedPieces(sys, fx.fill, fillBreaks);
+  appendJoined(sys, fx.fill, false, fillBreaks);
   size_t blocks = 1;
   if (style.outlineSteps) {
     if (style.ringOutline) {

@@ -16,7 +16,7 @@ bool requestGlyphs(TextSystem& sys, FontSlot& slot, std::span<const uint32_t> id
   for (uint32_t id : ids) {
     if (id >= slot.state.size()) continue;
     const uint8_t state = slot.state[id];
-    if (state != kGlyphNotBuilt && state != kGlyphWaiting) continue;
+    if (glyphSettled(state)) continue;
     if (installBakedGlyph(sys, slot, id)) continue;  // dropped by the table budget, back from its file
     if (b.left > 0) {
       b.left -= b.left != UINT32_MAX;  // no budget: nothing to count down

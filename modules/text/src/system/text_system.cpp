@@ -58,7 +58,7 @@ void layoutGlyphs(TextSystem& sys, CachedLayout& entry, const std::vector<std::v
       sys.pendingGlyphs.clear();
       for (const GlyphPlacement& g : entry.layout.glyphs)
         if (g.chain == k && g.font == c && !g.icon && g.glyphId < f.slot.state.size() &&
-            (f.slot.state[g.glyphId] == kGlyphNotBuilt || f.slot.state[g.glyphId] == kGlyphWaiting))
+            !glyphSettled(f.slot.state[g.glyphId]))
           sys.pendingGlyphs.push_back(g.glyphId);
       if (!sys.pendingGlyphs.empty()) entry.complete &= requestGlyphs(sys, f.slot, sys.pendingGlyphs);
     }
@@ -81,8 +81,7 @@ void completeLayout(TextSystem& sys, CachedLayout& cl) {
     const uint32_t g = cl.globalGlyphs[i];
     for (const auto& f : sys.fonts)
       if (g >= f->slot.base && g - f->slot.base < f->slot.state.size()) {
-        const uint8_t state = f->slot.state[g - f->slot.base];
-        if (state == kGlyphNotBuilt || state == kGlyphWaiting) return;
+        if (!glyphSettled(f->slot.state[g - f->slot.base])) return;
         break;
       }
   }

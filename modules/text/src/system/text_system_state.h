@@ -210,6 +210,8 @@ struct HudItem {
 
 // FontSlot::state of a glyph (meshtext/glyph_tables.h).
 constexpr uint8_t kGlyphNotBuilt = 0, kGlyphWaiting = 3;
+// Built, or failed and showing .notdef: neither still to build nor waiting for the budget.
+inline bool glyphSettled(uint8_t state) { return state != kGlyphNotBuilt && state != kGlyphWaiting; }
 
 // The per-frame glyph budget (glyph_budget.cpp): glyphs left to build this frame, and the
 // glyphs waiting, oldest first from `next` (slots: a system font's or a darkened one, whose
