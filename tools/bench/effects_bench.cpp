@@ -20,19 +20,9 @@
 
 #include "effects_bench.h"
 #include "meshtext/text.h"
+#include "stats.h"
 
 namespace meshtext {
-
-namespace {
-
-// The q-quantile of v (the element at q of the sorted values; 0.5: the upper median), -1 when empty.
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
-}
-
-}  // namespace
 
 // The components of one effect for n characters.
 void makeEffectItems(const std::string& effect, uint64_t n, float sizePx, uint32_t height, FontId font,
@@ -86,16 +76,16 @@ SystemBenchResult measureTextSystem(Context& ctx, TextSystem& sys, RenderTarget&
     cpu.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   destroyFrameRing(ctx, ring);
-  r.gpuMs = quantile(gpu, 0.5);
-  r.gpuP10 = quantile(gpu, 0.1);
-  r.gpuP90 = quantile(gpu, 0.9);
-  r.cpuMs = quantile(cpu, 0.5);
-  const TextStats stats = textStats(sys);
-  r.runs = stats.runs;
-  r.glyphlets = stats.glyphlets;
-  r.colorGlyphs = stats.colorGlyphs;
-  r.colorLayerRuns = stats.colorLayerRuns;
-  r.glyphsWaiting = stats.glyphsWaiting;
+  const Stats g = stats(gpu);
+  r.gpuMs = g.median, r.gpuP10 = g.p10, r.gpuP90 = g.p90;
+  if (gpu.empty()) r.gpuMs = r.gpuP10 = r.gpuP90 = -1;  // no timestamps came back
+  r.cpuMs = stats(cpu).median;
+  const TextStats ts = textStats(sys);
+  r.runs = ts.runs;
+  r.glyphlets = ts.glyphlets;
+  r.colorGlyphs = ts.colorGlyphs;
+  r.colorLayerRuns = ts.colorLayerRuns;
+  r.glyphsWaiting = ts.glyphsWaiting;
   return r;
 }
 

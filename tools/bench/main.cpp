@@ -45,6 +45,7 @@
 #include "gradient_bench.h"
 #include "meshtext/reference.h"
 #include "meshtext/text.h"
+#include "stats.h"
 
 using namespace meshtext;
 
@@ -469,18 +470,6 @@ void darkenScene(Scene& s, GlyphTables& tables, const FontSlot& plain, const std
   for (gpu::GpuCharacter& c : s.characters) c.glyph += runShift[c.run];
 }
 
-struct Stats {
-  double median = 0, p10 = 0, p90 = 0, min = 0, max = 0;
-};
-Stats stats(std::vector<double> v) {
-  Stats s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v[size_t(std::lround(q * (v.size() - 1)))]; };
-  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-  s.p10 = at(0.1), s.p90 = at(0.9), s.min = v.front(), s.max = v.back();
-  return s;
-}
 nlohmann::json toJson(const Stats& s) {
   return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}, {"min", s.min}, {"max", s.max}};
 }
