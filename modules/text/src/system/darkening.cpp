@@ -28,7 +28,10 @@ FontSlot* darkenedSlot(TextSystem& sys, uint32_t font, float sizePx) {
   return &it->second;
 }
 
-// The fonts a layout's glyphs can come from (its font and the fallbacks), with their slots.
+bool holds(const FontSlot& s, uint32_t global) { return global >= s.base && global - s.base < s.state.size(); }
+
+// The fonts a layout's glyphs can come from (its font and the fallbacks), with their slots:
+// sys.darkening.runFonts in chain order, so that their glyphs are requested in that order.
 void runFonts(TextSystem& sys, const CachedLayout& cl, float sizePx) {
   Darkening& d = sys.darkening;
   d.runFonts.clear();
@@ -39,20 +42,56 @@ void runFonts(TextSystem& sys, const CachedLayout& cl, float sizePx) {
   for (uint32_t f : d.runFonts) d.runSlots.push_back(darkenedSlot(sys, f, sizePx));
 }
 
-// Which of the run's fonts holds a global glyph index (layouts name only those fonts' glyphs).
-size_t fontOfGlyph(const TextSystem& sys, uint32_t global) {
-  const Darkening& d = sys.darkening;
-  for (size_t k = 0; k < d.runFonts.size(); ++k) {
-    const FontSlot& s = sys.fonts[d.runFonts[k]]->slot;
-    if (global >= s.base && global - s.base < s.state.size()) return k;
-  }
+// Which of the run's fonts holds a global glyph index, a system font added to them (with its
+// darkened slot at sizePx) when none does; runFonts.size() for a glyph of no system font (a
+// decoration's square, an icon's shapes).
+size_t runFontOf(TextSystem& sys, uint32_t global, float sizePx) {
+  Darkening& d = sys.darkening;
+  for (size_t k = 0; k < d.runFonts.size(); ++k)
+    if (holds(sys.fonts[d.runFonts[k]]->slot, global)) return k;
+  for (uint32_t f = 0; f < sys.fonts.size(); ++f)
+    if (holds(sys.fonts[f]->slot, global)) {
+      d.runFonts.push_back(f);
+      d.runSlots.push_back(darkenedSlot(sys, f, sizePx));
+      return d.runFonts.size() - 1;
+    }
   return d.runFonts.size();
+}
+
+// darkenRunCharacters with the run's fonts as they are in sys.darkening (runFonts, or none).
+void darkenSeeded(TextSystem& sys, size_t first, float sizePx) {
+  Darkening& d = sys.darkening;
+  for (size_t i = first; i < sys.characters.size(); ++i) {
+    uint32_t& glyph = sys.characters[i].glyph;
+    const size_t k = runFontOf(sys, glyph, sizePx);
+    if (k < d.runFonts.size() && d.runSlots[k])
+      glyph = d.runSlots[k]->base + (glyph - sys.fonts[d.runFonts[k]]->slot.base);
+  }
+  // Build what is new, one batch per darkened slot (buildGlyphs shows .notdef for failures).
+  for (FontSlot* dark : d.runSlots) {
+    if (!dark) continue;
+    d.pending.clear();
+    for (size_t i = first; i < sys.characters.size(); ++i) {
+      const uint32_t g = sys.characters[i].glyph;
+      if (holds(*dark, g) && !glyphSettled(dark->state[g - dark->base])) d.pending.push_back(g - dark->base);
+    }
+    if (!d.pending.empty()) requestGlyphs(sys, *dark, d.pending);
+  }
+  // The darkened glyphs overlap as the plain ones do: their variants, found per frame (cached).
+  joinRunCharacters(sys, first);
 }
 
 }  // namespace
 
 void setStemDarkening(TextSystem& sys, bool on) { sys.darkening.on = on; }
 bool stemDarkening(const TextSystem& sys) { return sys.darkening.on; }
+
+void darkenRunCharacters(TextSystem& sys, size_t first, float sizePx) {
+  if (!sys.darkening.on || !(sizePx > 0)) return joinRunCharacters(sys, first);
+  sys.darkening.runFonts.clear();
+  sys.darkening.runSlots.clear();
+  darkenSeeded(sys, first, sizePx);
+}
 
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float sizePx, uint32_t run) {
   const auto& glyphs = cl.layout.glyphs;
@@ -66,28 +105,11 @@ uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& cl, float size
     return cl.complete ? cl.glyphlets : glyphlets;
   }
   const size_t first = sys.characters.size();
-  Darkening& d = sys.darkening;
+  for (size_t i = 0; i < glyphs.size(); ++i)
+    sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, cl.globalGlyphs[i], run});
   runFonts(sys, cl, sizePx);
-  // Build what is new, one batch per darkened slot (buildGlyphs shows .notdef for failures).
-  for (size_t k = 0; k < d.runFonts.size(); ++k) {
-    FontSlot* dark = d.runSlots[k];
-    if (!dark) continue;
-    const uint32_t base = sys.fonts[d.runFonts[k]]->slot.base;
-    d.pending.clear();
-    for (uint32_t g : cl.globalGlyphs)
-      if (fontOfGlyph(sys, g) == k && !glyphSettled(dark->state[g - base])) d.pending.push_back(g - base);
-    if (!d.pending.empty()) requestGlyphs(sys, *dark, d.pending);
-  }
+  darkenSeeded(sys, first, sizePx);
   uint64_t glyphlets = 0;
-  for (size_t i = 0; i < glyphs.size(); ++i) {
-    uint32_t global = cl.globalGlyphs[i];
-    const size_t k = fontOfGlyph(sys, global);
-    if (k < d.runFonts.size() && d.runSlots[k])
-      global = d.runSlots[k]->base + (global - sys.fonts[d.runFonts[k]]->slot.base);
-    sys.characters.push_back({{float(glyphs[i].x), float(glyphs[i].y)}, global, run});
-  }
-  // The darkened glyphs overlap as the plain ones do: their variants, found per frame (cached).
-  joinRunCharacters(sys, first);
   for (size_t i = first; i < sys.characters.size(); ++i)
     glyphlets += sys.tables.entries[sys.characters[i].glyph].glyphletCount;
   return glyphlets;

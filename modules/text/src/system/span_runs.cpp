@@ -2,8 +2,9 @@
 // spans and paragraph style -> one layoutRichParagraphs per (string, font, wrap, alignment,
 // spans, paragraph style), cached like plain layouts -> runs: one GpuRun per change of colour,
 // size, faux bold or faux italic along the layout (glyphs of a run in run space em of their own
-// size: pen / scale; with text effects one shadow and one outline run per group of runs apart in
-// colour only, and their fill runs, effects.cpp), one per shape of an inline icon, one per
+// size: pen / scale; stem darkened at that size without effects; with text effects one shadow
+// and one outline run per group of runs apart in colour only, and their fill runs, effects.cpp),
+// one per shape of an inline icon, one per
 // decoration rectangle (a unit square glyph scaled by the run; with text effects also its shadow
 // and outline runs, before the glyphs). With effects the item's characters are drawn in pass
 // order: every shadow run's, every outline run's, then the fills'.
@@ -320,7 +321,8 @@ bool sharesEffects(const std::vector<RichSegment>& group, const RichSegment& nex
 // is cut by the fills of either colour) and the fill runs of its segments. Slanted runs' pens
 // lean each glyph about its own baseline (effects.cpp, slantPens).
 void appendGlyphGroup(TextSystem& sys, const CachedLayout& cl, const std::vector<RichSegment>& group,
-                      const TextEffects& fx, uint32_t firstRun, uint32_t& nextColor, std::vector<RichRun>& out) {
+                      const TextEffects& fx, float darkenSizePx, uint32_t firstRun, uint32_t& nextColor,
+                      std::vector<RichRun>& out) {
   const RichSegment& head = group.front();
   const TextEffects runFx = segmentEffects(head, fx);
   const RichRun base = segmentRun(head, fx);
@@ -333,7 +335,7 @@ void appendGlyphGroup(TextSystem& sys, const CachedLayout& cl, const std::vector
       sys.characters.push_back(
           {{float(g.x / g.scale), float(g.y / g.scale)}, cl.globalGlyphs[i], firstRun + uint32_t(out.size())});
     }
-    joinRunCharacters(sys, start);
+    darkenRunCharacters(sys, start, darkenSizePx * float(head.scale));
     out.push_back(base);
   } else {
     std::vector<uint32_t>& breaks = sys.richBreaks;
@@ -442,7 +444,7 @@ void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_v
 }
 
 uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, float itemAlpha, float fade,
-                        std::vector<RichRun>& out) {
+                        float darkenSizePx, std::vector<RichRun>& out) {
   out.clear();
   const uint32_t firstRun = uint32_t(sys.runs.size());
   const size_t firstCharacter = sys.characters.size();
@@ -455,7 +457,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   uint32_t nextColor = 0;  // the next of cl.colorGlyphs (ascending by layout glyph)
   const auto& glyphs = cl.layout.glyphs;
   auto flushGroup = [&] {
-    if (!group.empty()) appendGlyphGroup(sys, cl, group, fx, firstRun, nextColor, out);
+    if (!group.empty()) appendGlyphGroup(sys, cl, group, fx, darkenSizePx, firstRun, nextColor, out);
     group.clear();
   };
   auto closeSegment = [&](size_t end) {

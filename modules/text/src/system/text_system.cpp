@@ -500,7 +500,8 @@ void emitRichLabel(TextSystem& sys, const LabelItem& label, uint32_t index, cons
                    const LabelPose* pose, const ViewBasis& vb, double ax, double ay) {
   const gpu::GpuRun base = pose ? labelRun(sys, label, *pose, vb, ax, ay) : culledRun();
   const float fade = pose ? pose->fade : 1.0f;
-  sys.stats.glyphlets += appendRichRuns(sys, cl, label.effects, base.color.w, fade, sys.richRuns);
+  sys.stats.glyphlets += appendRichRuns(sys, cl, label.effects, base.color.w, fade,
+                                        label.constantScreenSize ? label.size : 0.0f, sys.richRuns);
   // Effect passes a quarter of the bias apart (as plain labels'), the layers of each within it.
   const float bias = effectRuns(label.effects) ? sys.depth.bias / 4 : sys.depth.bias;
   const float step = richLayerStep(sys.richRuns, sys.depth.nearer(bias));
@@ -684,7 +685,7 @@ void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> charac
 // snapBaseline rounds the origin only: the first baseline lies on a whole row.
 void emitRichHudText(TextSystem& sys, const TextItem& text, const CachedLayout& cl, const gpu::GpuRun& base,
                      float sliceStep) {
-  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, sys.richRuns);
+  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, text.sizePx, sys.richRuns);
   const float step = richLayerStep(sys.richRuns, sliceStep);
   for (const RichRun& r : sys.richRuns)
     sys.runs.push_back(richPassRun(sys, base, r, text.effects, text.color, 1.0f, step, sliceStep));

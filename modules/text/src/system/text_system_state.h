@@ -499,9 +499,11 @@ bool sameRichInput(const CachedLayout& layout, const RichInput& input);
 // `out` (replaced); the caller pushes one GpuRun per RichRun. With effects `fx` every glyph
 // run becomes its shadow, outline and fill runs (effects.cpp), lengths in em of the item's
 // size; `itemAlpha` is the fill alpha of glyphs without a span colour, `fade` scales span
-// colours' alpha (a translucent fill gets ring outlines). Returns the glyphlets launched.
+// colours' alpha (a translucent fill gets ring outlines). Glyph runs without effects or faux
+// bold are stem darkened (when on) at `darkenSizePx` (the item's px per em; 0: none) times their
+// span's scale. Returns the glyphlets launched.
 uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha, float fade,
-                        std::vector<RichRun>& out);
+                        float darkenSizePx, std::vector<RichRun>& out);
 // A run of the item (its placement) turned into one of its rich runs: its local transform, its
 // colour (else the item's; an effect pass keeps the effect's colour), times alphaScale (a
 // label's fade), its layer's depth.
@@ -557,6 +559,10 @@ void joinCharacters(TextSystem& sys, std::span<gpu::GpuCharacter> chars, bool al
 // and sizePx > 0, the glyphs of the darkened slots of that size (built here when new), else the
 // layout's own. Returns the glyphlets the characters launch.
 uint64_t appendRunCharacters(TextSystem& sys, const CachedLayout& layout, float sizePx, uint32_t run);
+// The characters [first, end) of sys.characters (one run) drawn at `sizePx` px/em: with
+// darkening on and sizePx > 0 the glyphs of system fonts become those of their darkened slots
+// (built here when new); then their join variants (joinRunCharacters).
+void darkenRunCharacters(TextSystem& sys, size_t first, float sizePx);
 
 // ---- Checks of components' input (validate.cpp) --------------------------------------------
 // Each appends the item's problems to `out` and returns false when it must be skipped.
