@@ -30,11 +30,16 @@ struct HbGlyph {
 };
 
 // HarfBuzz on `text` as one buffer (direction, script guessed), positions in em.
-std::vector<HbGlyph> harfbuzz(const ShapingFont& f, std::string_view text, double scale = 1) {
+// HarfBuzz's glyphs of `text` (its default features; without optional ligatures, liga and
+// clig off, when `ligatures` is false).
+std::vector<HbGlyph> harfbuzz(const ShapingFont& f, std::string_view text, double scale = 1, bool ligatures = true) {
   hb_buffer_t* buf = hb_buffer_create();
   hb_buffer_add_utf8(buf, text.data(), int(text.size()), 0, int(text.size()));
   hb_buffer_guess_segment_properties(buf);
-  hb_shape(f.font, buf, nullptr, 0);
+  hb_feature_t off[2];
+  hb_feature_from_string("-liga", -1, &off[0]);
+  hb_feature_from_string("-clig", -1, &off[1]);
+  hb_shape(f.font, buf, ligatures ? nullptr : off, ligatures ? 0 : 2);
   unsigned n = 0;
   const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
   const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
@@ -151,8 +156,8 @@ TEST(RichLayout, LetterSpacingAndLineHeight) {
   o.lineHeight = 1.5;
   const LayoutSpan spans[] = {{0, 2, 0, 2}};  // "of" at 2 em: its spacing 0.2 em
   const TextLayout got = rich(chains, spans, text, o);
-  std::vector<HbGlyph> want = harfbuzz(*chain[0].shaping, "of", 2);
-  for (HbGlyph g : harfbuzz(*chain[0].shaping, "fice")) want.push_back(g);
+  std::vector<HbGlyph> want = harfbuzz(*chain[0].shaping, "of", 2, false);
+  for (HbGlyph g : harfbuzz(*chain[0].shaping, "fice", 1, false)) want.push_back(g);
   ASSERT_EQ(got.lines.size(), 2u);
   ASSERT_EQ(got.lines[0].glyphCount, want.size());
   double pen = 0;
@@ -167,6 +172,32 @@ TEST(RichLayout, LetterSpacingAndLineHeight) {
   TextLayout plain;
   layoutRichParagraphs(chains, {}, "a\nb\nc", o, plain);
   EXPECT_NEAR(plain.lines[2].baselineY, -2 * 1.5 * plain.lineAdvance, 1e-12);
+}
+
+// Letter spacing turns optional ligatures off (CSS Text 3: the spacing would fall inside them):
+// DejaVu Sans' "ffi" is one glyph without spacing and three with it; Arabic lam-alef, a required
+// ligature, stays one glyph.
+TEST(RichLayout, LetterSpacingDropsOptionalLigaturesOnly) {
+  test::LayoutFonts c;
+  const auto sans = c.chain({fonts::kDejaVuSans}), arabic = c.chain({fonts::kNotoSansArabic});
+  const std::span<const LayoutFont> chains[] = {sans};
+  LayoutOptions spaced;
+  spaced.letterSpacingEm = 0.1;
+  const TextLayout tight = rich(chains, {}, "office"), wide = rich(chains, {}, "office", spaced);
+  EXPECT_EQ(tight.glyphs.size(), harfbuzz(*sans[0].shaping, "office").size());
+  EXPECT_EQ(tight.glyphs.size(), 4u) << "o, ffi, c, e";
+  const std::vector<HbGlyph> want = harfbuzz(*sans[0].shaping, "office", 1, false);
+  ASSERT_EQ(wide.glyphs.size(), 6u) << "every letter a glyph of its own";
+  double pen = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(wide.glyphs[i].glyphId, want[i].id) << i;
+    EXPECT_NEAR(wide.glyphs[i].x, pen, 1e-12) << i;
+    pen += want[i].advance + 0.1;
+  }
+  const std::span<const LayoutFont> arabicChains[] = {arabic};
+  const std::string lamAlef = "\u0644\u0627";
+  EXPECT_EQ(rich(arabicChains, {}, lamAlef).glyphs.size(), 1u);
+  EXPECT_EQ(rich(arabicChains, {}, lamAlef, spaced).glyphs.size(), 1u) << "a required ligature stays";
 }
 
 // The glyphs of the last line, visual order.

@@ -72,7 +72,7 @@ struct LayoutOptions {
   double wrapWidthEm = 0;  // 0: lines break only at '\n'
   TextAlign align = TextAlign::Left;
   // Paragraph style (the same for every paragraph of the text):
-  double letterSpacingEm = 0;  // added after every cluster, em of that cluster's own size
+  double letterSpacingEm = 0;  // added after every cluster, em of its size; not 0: no liga, clig
   double lineHeight = 1;       // baseline-to-baseline distance as a multiple of the natural one
   uint32_t maxLines = 0;       // 0: no limit; else lines past it are dropped (TextLayout::truncated)
   // With maxLines: the last line kept ends with U+2026 "…" (or "..." when no font of its

@@ -69,7 +69,9 @@ struct TextSpan {
 
 // How a paragraph's lines are made (LayoutOptions of meshtext/layout.h).
 struct ParagraphStyle {
-  float letterSpacingEm = 0;  // added after every cluster, em of the cluster's own size
+  // Added after every cluster, em of the cluster's own size; non-zero spacing turns the
+  // optional ligatures (liga, clig) off, as CSS does; required ones stay.
+  float letterSpacingEm = 0;
   float lineHeight = 1;       // a multiple of the natural distance between baselines
   uint32_t maxLines = 0;      // 0: no limit; lines past it are not drawn
   bool ellipsis = false;      // with maxLines: the last line ends in "…" when lines were dropped

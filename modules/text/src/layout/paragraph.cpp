@@ -159,6 +159,13 @@ void spaceClusters(std::vector<Shaped>& shaped, size_t first, bool rtl, double s
   }
 }
 
+// Where letters are spaced, optional ligatures are not applied (CSS Text 3, "Letter
+// spacing": ligatures would hide the spacing inside them); required ones (rlig: Arabic lam-alef)
+// are kept. dlig and hlig are off by default.
+const hb_feature_t kNoOptionalLigatures[] = {
+    {HB_TAG('l', 'i', 'g', 'a'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END},
+    {HB_TAG('c', 'l', 'i', 'g'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END}};
+
 // Shapes each item in logical order; shaped gets its glyphs in logical order, em.
 void shapeItems(Chains chains, hb_buffer_t* buf, const uint32_t* cps, const CpStyle* styles, uint32_t n,
                 const std::vector<Item>& items, double spacingEm, std::vector<Shaped>& shaped) {
@@ -176,7 +183,8 @@ void shapeItems(Chains chains, hb_buffer_t* buf, const uint32_t* cps, const CpSt
     hb_buffer_set_direction(buf, (it.level & 1) ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
     hb_buffer_set_script(buf, isNeutralScript(it.script) ? HB_SCRIPT_LATIN : it.script);
     hb_buffer_set_language(buf, hb_language_get_default());
-    hb_shape(f.font, buf, nullptr, 0);
+    if (spacingEm != 0) hb_shape(f.font, buf, kNoOptionalLigatures, 2);
+    else hb_shape(f.font, buf, nullptr, 0);
     unsigned count = 0;
     const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
     const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
