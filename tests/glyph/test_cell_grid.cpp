@@ -82,6 +82,7 @@ TEST(CellGrid, FullAndEmptyCellsAgreeWithTheExactWindingTest) {
     Expected<Font> font = loadFont(c.font);
     ASSERT_TRUE(font.ok()) << font.error();
     GlyphTables tables;
+    tables.cellGrids = true;
     FontSlot slot = addFont(tables, std::move(*font));
     std::vector<uint32_t> ids;
     for (char32_t cp : c.text) ids.push_back(glyphForCodepoint(slot.font, cp));
@@ -112,6 +113,7 @@ TEST(CellGrid, KeptByCompactionAndBakedFiles) {
   Expected<Font> font = loadFont(fonts::kDejaVuSans);
   ASSERT_TRUE(font.ok()) << font.error();
   GlyphTables tables;
+  tables.cellGrids = true;
   FontSlot slot = addFont(tables, std::move(*font));
   const uint32_t o = glyphForCodepoint(slot.font, U'O'), b = glyphForCodepoint(slot.font, U'B');
   const uint32_t ids[] = {o, b};
@@ -132,9 +134,31 @@ TEST(CellGrid, KeptByCompactionAndBakedFiles) {
   Expected<Font> again = loadFont(fonts::kDejaVuSans);
   ASSERT_TRUE(again.ok()) << again.error();
   GlyphTables loaded;
+  loaded.cellGrids = true;
   FontSlot loadedSlot = addFont(loaded, std::move(*again));
   ASSERT_EQ(installBakedGlyphs(loaded, loadedSlot, *baked), 1u);
   EXPECT_EQ(cells(loaded, loadedSlot.base + b), before);
+}
+
+// Tables store grids only when asked (GlyphTables::cellGrids, set by the text system from
+// TextPipelineDesc::analyticCellGrid): without, the same bands and no grid records.
+TEST(CellGrid, StoredOnlyWhenAsked) {
+  size_t bands[2] = {0, 0};
+  for (bool grids : {false, true}) {
+    Expected<Font> font = loadFont(fonts::kDejaVuSans);
+    ASSERT_TRUE(font.ok()) << font.error();
+    GlyphTables tables;
+    tables.cellGrids = grids;
+    FontSlot slot = addFont(tables, std::move(*font));
+    const uint32_t b = glyphForCodepoint(slot.font, U'B');
+    buildGlyphs(tables, slot, std::span(&b, 1), nullptr);
+    const gpu::GpuGlyphEntry& e = tables.entries[slot.base + b];
+    EXPECT_GT(e.bandCount, 0u);
+    EXPECT_EQ(e.cellGrid, grids ? 1u : 0u);
+    bands[grids] = tables.bands.size();
+    if (!grids) EXPECT_EQ(glyphCell(tables, slot.base + b, 8, 8), MT_CELL_PARTIAL);
+  }
+  EXPECT_EQ(bands[1], bands[0] + MT_CELL_GRID / 2) << "a grid's rows, two to a GpuBand record";
 }
 
 TEST(CellGrid, EveryCellPartialWithoutArea) {

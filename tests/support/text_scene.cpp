@@ -76,6 +76,7 @@ void forEachGlyphAt(const TextScene& s, Vec2 run, F&& f) {
 
 bool loadTextScene(Context& ctx, TextScene& s, const std::string& fontPath, const std::string& utf8) {
   s.ctx = &ctx;
+  s.tables.cellGrids = true;  // every mode's scene: analytic with and without the grid alike
   auto font = loadFont(fontPath);
   if (!font) {
     ADD_FAILURE() << font.error();

@@ -631,6 +631,7 @@ int main(int argc, char** argv) {
 
   // Glyphs: the corpus's, built once for every path (setup, not timed).
   GlyphTables tables;
+  tables.cellGrids = args.cells;  // (a) --cells reads them
   FontSlot slot = addFont(tables, *font);
   Corpus corpus;
   const LayoutFont chain[1] = {{&*shaping}};

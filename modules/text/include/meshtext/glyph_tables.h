@@ -26,6 +26,10 @@ struct GlyphTables {
   std::vector<uint32_t> triangles;          // triangle words (gpu::packTriangle)
   std::vector<gpu::GpuBand> bands;          // analytic anti-aliasing: per glyph, its bands
   std::vector<gpu::GpuCurve> curves;        // the bands' boundary curves, glyph-local font units
+  // Whether appendGlyphData stores each glyph's cell grid (classifyCells below), which only
+  // pipelines with TextPipelineDesc::analyticCellGrid read: the text system sets it from its
+  // pipeline. Off, an entry has no grid and every pixel of its quad walks its band.
+  bool cellGrids = false;
   // Paint servers of vector art (gradients, docs/DESIGN.md §3 "Paints"): GpuRun::paint indexes
   // `paints` (index 0 is a placeholder, so 0 means the run's flat colour); each names its
   // stops in `paintStops`. Append-only; never dropped by compaction.

@@ -72,6 +72,7 @@ void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry&
                      [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return left(x) < left(y); });
     tables.curves.insert(tables.curves.end(), list.begin(), list.end());
   }
+  if (!tables.cellGrids) return;
   const std::array<uint32_t, MT_CELL_GRID> rows = classifyCells(g.boundary, e.bounds);
   if (std::all_of(rows.begin(), rows.end(), [](uint32_t r) { return r == 0; })) return;  // all partial
   for (uint32_t r = 0; r < MT_CELL_GRID; r += 2) tables.bands.push_back({rows[r], rows[r + 1]});

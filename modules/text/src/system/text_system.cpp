@@ -241,6 +241,7 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   sys->pipeline = *pipeline;
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   sys->depth = depthSlices(desc);
+  sys->tables.cellGrids = desc.analyticCellGrid;
   sys->glyphUploads = options.glyphUploads;
   if (options.glyphWorker) {
     sys->glyphBudget.perFrame = sys->glyphBudget.left = 0;  // the frames build nothing themselves
