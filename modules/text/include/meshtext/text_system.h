@@ -70,7 +70,9 @@ struct TextFields {
   float color[4] = {1, 1, 1, 1};  // sRGB, straight alpha
   float wrapWidthPx = 0;          // 0: no wrapping
   // Every line's baseline on a whole pixel row (the run's origin rounded, each line moved by
-  // less than half a pixel): at 9-12 px, steadier stems than sub-pixel baselines. Off by default.
+  // less than half a pixel, straight down or up also when slanted), rich text too: all of a
+  // line moves with it (every span size, effect passes, colour glyphs' layers, inline icons,
+  // decorations). At 9-12 px, steadier stems than sub-pixel baselines. Off by default.
   bool snapBaseline = false;
   bool visible = true;
   int32_t layer = 0;                 // HUD draw order ("HUD draw order" above)

@@ -123,11 +123,11 @@ void skipInk(const TextSystem& sys, const CachedLayout& cl, const std::vector<st
   std::sort(gaps.begin(), gaps.end());
   double x = r.x0;
   for (auto [a, b] : gaps) {
-    if (a > x) out.push_back({x, r.y0, std::min(a, r.x1), r.y1, r.span});
+    if (a > x) out.push_back({x, r.y0, std::min(a, r.x1), r.y1, r.span, r.line});
     x = std::max(x, b);
     if (x >= r.x1) return;
   }
-  if (x < r.x1) out.push_back({x, r.y0, r.x1, r.y1, r.span});
+  if (x < r.x1) out.push_back({x, r.y0, r.x1, r.y1, r.span, r.line});
 }
 
 void closeDecoration(const TextSystem& sys, CachedLayout& cl, const std::vector<std::vector<uint32_t>>& chainIds,
@@ -138,10 +138,11 @@ void closeDecoration(const TextSystem& sys, CachedLayout& cl, const std::vector<
   cl.decorations.push_back(d.rect);
 }
 
-// One decoration kind along a line: runs of glyphs whose spans ask for it, at the position and
-// thickness of their chain's first font at their scale.
+// One decoration kind along line `line`: runs of glyphs whose spans ask for it, at the position
+// and thickness of their chain's first font at their scale.
 void decorateLine(const TextSystem& sys, CachedLayout& cl, const std::vector<std::vector<uint32_t>>& chainIds,
-                  const LayoutLine& L, uint8_t bit) {
+                  uint32_t line, uint8_t bit) {
+  const LayoutLine& L = cl.layout.lines[line];
   OpenDecoration d;
   for (uint32_t i = L.firstGlyph; i < L.firstGlyph + L.glyphCount; ++i) {
     const GlyphPlacement& g = cl.layout.glyphs[i];
@@ -160,7 +161,7 @@ void decorateLine(const TextSystem& sys, CachedLayout& cl, const std::vector<std
     const double top = bit == kUnderline ? f.underlinePosition : f.strikeoutPosition;
     const double thick = std::max(1, bit == kUnderline ? f.underlineThickness : f.strikeoutSize);
     d = {true,
-         {g.x, L.baselineY + (top - thick) * em, g.x + g.advance, L.baselineY + top * em, g.span},
+         {g.x, L.baselineY + (top - thick) * em, g.x + g.advance, L.baselineY + top * em, g.span, line},
          s,
          g.scale,
          g.chain};
@@ -169,6 +170,11 @@ void decorateLine(const TextSystem& sys, CachedLayout& cl, const std::vector<std
 }
 
 // ---- Runs ------------------------------------------------------------------------------------
+
+// Layout glyph i's y (em, y up) moved with its line's snapped baseline (snaps: appendRichRuns).
+double snappedY(const CachedLayout& cl, uint32_t i, std::span<const double> snaps) {
+  return snaps.empty() ? cl.layout.glyphs[i].y : cl.layout.glyphs[i].y + snaps[i];
+}
 
 // The unit square [0, 1]² (y up) decorations are drawn with, added on first use.
 uint32_t decorationGlyph(TextSystem& sys) {
@@ -220,16 +226,26 @@ RichRun& pushRectangle(TextSystem& sys, double x0, double y0, double x1, double 
   return r;
 }
 
+// Decoration `d` moved with its line's baseline (snaps: appendRichRuns), else as laid out.
+DecorationRect snapped(const CachedLayout& cl, const DecorationRect& d, std::span<const double> snaps) {
+  if (snaps.empty()) return d;
+  const double snap = snaps[cl.layout.lines[d.line].firstGlyph];
+  return {d.x0, d.y0 + snap, d.x1, d.y1 + snap, d.span, d.line};
+}
+
 // The decorations' shadow runs, then their outline runs (all of them before the glyphs: a fill
 // quad drawn earlier would keep a farther run out of the pixels its quad reaches).
 void appendDecorationEffects(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, float itemAlpha,
-                             float fade, uint32_t firstRun, std::vector<RichRun>& out) {
+                             float fade, uint32_t firstRun, std::span<const double> snaps, std::vector<RichRun>& out) {
   const double w = decorationOutlineEm(fx);
   if (hasShadow(fx))
-    for (const DecorationRect& d : cl.decorations)
+    for (const DecorationRect& laid : cl.decorations) {
+      const DecorationRect d = snapped(cl, laid, snaps);
       pushRectangle(sys, d.x0 - w, d.y0 - w, d.x1 + w, d.y1 + w, EffectPass::Shadow, firstRun, out);
+    }
   if (w <= 0) return;
-  for (const DecorationRect& d : cl.decorations) {
+  for (const DecorationRect& laid : cl.decorations) {
+    const DecorationRect d = snapped(cl, laid, snaps);
     const TextSpan& s = cl.spans[d.span].span;
     const float alpha = s.hasColor ? s.color[3] * fade : itemAlpha;
     if (alpha >= 1) {
@@ -244,8 +260,10 @@ void appendDecorationEffects(TextSystem& sys, const CachedLayout& cl, const Text
 }
 
 // The decorations' fill runs, over the glyphs.
-void appendDecorations(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::vector<RichRun>& out) {
-  for (const DecorationRect& d : cl.decorations) {
+void appendDecorations(TextSystem& sys, const CachedLayout& cl, uint32_t firstRun, std::span<const double> snaps,
+                       std::vector<RichRun>& out) {
+  for (const DecorationRect& laid : cl.decorations) {
+    const DecorationRect d = snapped(cl, laid, snaps);
     const TextSpan& s = cl.spans[d.span].span;
     RichRun& r = pushRectangle(sys, d.x0, d.y0, d.x1, d.y1, EffectPass::Fill, firstRun, out);
     r.hasColor = s.hasColor;
@@ -258,13 +276,14 @@ void appendDecorations(TextSystem& sys, const CachedLayout& cl, uint32_t firstRu
 // analytic pipelines (join variants: disjoint, so their sum is the union's coverage, blurred or
 // not) and blended once where they overlap (the run's depth test). Icons get no outline (CSS's
 // text stroke does not stroke images either).
-void appendIcon(TextSystem& sys, const GlyphPlacement& g, const TextSpan& s, const TextEffects& fx, uint32_t firstRun,
-                std::vector<RichRun>& out) {
+// `baselineY`: the glyph's y in layout em (moved with its line's snapped baseline).
+void appendIcon(TextSystem& sys, const GlyphPlacement& g, double baselineY, const TextSpan& s, const TextEffects& fx,
+                uint32_t firstRun, std::vector<RichRun>& out) {
   const ArtSlot& art = sys.arts[s.icon.index];
   const std::array<double, 4>& vb = art.viewBox;
   if (!(vb[3] > 0)) return;
   const double u = s.iconEm * g.scale / vb[3];  // layout em per user unit
-  const gpu::vec2 pen{float(g.x / u - vb[0]), float(g.y / u + vb[1] + vb[3])};
+  const gpu::vec2 pen{float(g.x / u - vb[0]), float(baselineY / u + vb[1] + vb[3])};
   if (hasShadow(fx)) {
     RichRun& r = out.emplace_back();
     r.local = glm::scale(glm::mat4(1.0f), glm::vec3(float(u), float(u), 1.0f));
@@ -317,10 +336,13 @@ bool sharesEffects(const std::vector<RichSegment>& group, const RichSegment& nex
 // A group of segments (sharesEffects) as its runs: each segment's fill run, or with effects (the
 // item's, or the span's faux bold) one shadow and one outline run of the whole group
 // (appendEffectCharacters: joined over it, so they blend once across a colour change and a ring
-// is cut by the fills of either colour) and the fill runs of its segments. Slanted runs' pens
-// lean each glyph about its own baseline (effects.cpp, slantPens).
+// is cut by the fills of either colour) and the fill runs of its segments. With `snaps` every
+// character then moves to its line's snapped baseline (join variants and rings stay those of the
+// layout's pens, as for plain text, so the cached effect glyphs hold). Slanted runs' pens lean
+// each glyph about its own baseline (effects.cpp, slantPens).
 void appendGlyphGroup(TextSystem& sys, const CachedLayout& cl, const std::vector<RichSegment>& group,
-                      const TextEffects& fx, uint32_t firstRun, uint32_t& nextColor, std::vector<RichRun>& out) {
+                      const TextEffects& fx, uint32_t firstRun, std::span<const double> snaps, uint32_t& nextColor,
+                      std::vector<RichRun>& out) {
   const RichSegment& head = group.front();
   const TextEffects runFx = segmentEffects(head, fx);
   const RichRun base = segmentRun(head, fx);
@@ -355,14 +377,16 @@ void appendGlyphGroup(TextSystem& sys, const CachedLayout& cl, const std::vector
       out.push_back(segmentRun(seg, fx));
     }
   }
+  snapPens(sys, cl.layout, start, first, count, snaps);
   if (base.slant != 0)
     for (size_t i = start; i < sys.characters.size(); ++i)
       sys.characters[i].pen.x -= base.slant * sys.characters[i].pen.y;
   // Each segment's colour glyphs: their layers over its fill run, at the same pens.
   for (size_t k = 0; k < group.size(); ++k)
     for (; nextColor < cl.colorGlyphs.size() && cl.colorGlyphs[nextColor].glyph < group[k].end; ++nextColor) {
-      const GlyphPlacement& g = cl.layout.glyphs[cl.colorGlyphs[nextColor].glyph];
-      const float y = float(g.y / g.scale);
+      const uint32_t i = cl.colorGlyphs[nextColor].glyph;
+      const GlyphPlacement& g = cl.layout.glyphs[i];
+      const float y = float(snappedY(cl, i, snaps) / g.scale);
       placeColorGlyph(sys, nextColor, {float(g.x / g.scale) - base.slant * y, y}, fillStart + uint32_t(k));
     }
 }
@@ -435,18 +459,18 @@ void layoutRich(TextSystem& sys, CachedLayout& entry, FontId font, std::string_v
   options.maxLines = in.paragraph.maxLines;
   options.ellipsis = in.paragraph.ellipsis;
   layoutRichParagraphs(views, spans, utf8, options, entry.layout);
-  for (const LayoutLine& L : entry.layout.lines) {
-    decorateLine(sys, entry, chainIds, L, kUnderline);
-    decorateLine(sys, entry, chainIds, L, kStrikethrough);
+  for (uint32_t line = 0; line < entry.layout.lines.size(); ++line) {
+    decorateLine(sys, entry, chainIds, line, kUnderline);
+    decorateLine(sys, entry, chainIds, line, kStrikethrough);
   }
 }
 
 uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffects& fx, float itemAlpha, float fade,
-                        std::vector<RichRun>& out) {
+                        std::vector<RichRun>& out, std::span<const double> snaps) {
   out.clear();
   const uint32_t firstRun = uint32_t(sys.runs.size());
   const size_t firstCharacter = sys.characters.size();
-  appendDecorationEffects(sys, cl, fx, itemAlpha, fade, firstRun, out);  // under the item's glyphs
+  appendDecorationEffects(sys, cl, fx, itemAlpha, fade, firstRun, snaps, out);  // under the item's glyphs
   // The segments that draw their effects as one (sharesEffects), flushed when the next cannot.
   std::vector<RichSegment>& group = sys.richGroup;
   group.clear();
@@ -455,7 +479,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   uint32_t nextColor = 0;  // the next of cl.colorGlyphs (ascending by layout glyph)
   const auto& glyphs = cl.layout.glyphs;
   auto flushGroup = [&] {
-    if (!group.empty()) appendGlyphGroup(sys, cl, group, fx, firstRun, nextColor, out);
+    if (!group.empty()) appendGlyphGroup(sys, cl, group, fx, firstRun, snaps, nextColor, out);
     group.clear();
   };
   auto closeSegment = [&](size_t end) {
@@ -472,7 +496,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
     if (g.icon) {
       closeSegment(i);
       flushGroup();
-      if (s && s->icon.valid()) appendIcon(sys, g, *s, fx, firstRun, out);
+      if (s && s->icon.valid()) appendIcon(sys, g, snappedY(cl, uint32_t(i), snaps), *s, fx, firstRun, out);
       continue;
     }
     const bool bold = s && s->fauxBold, italic = s && s->fauxItalic;
@@ -486,7 +510,7 @@ uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& cl, const TextEffec
   closeSegment(glyphs.size());
   flushGroup();
   for (uint32_t k = 0; k < out.size(); ++k) out[k].layer = k;  // later runs nearer (span_runs.cpp top)
-  appendDecorations(sys, cl, firstRun, out);
+  appendDecorations(sys, cl, firstRun, snaps, out);
   appendColorLayers(sys, cl, firstRun, out, fx, firstCharacter);  // colour glyphs' layers: runs after the item's own
   if (effectRuns(fx)) orderByPass(sys, firstCharacter, firstRun, out);
   uint64_t glyphlets = 0;

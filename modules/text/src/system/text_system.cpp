@@ -216,6 +216,28 @@ void joinRunCharacters(TextSystem& sys, size_t first, bool always) {
   joinCharacters(sys, std::span(sys.characters).subspan(first), always);
 }
 
+void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::vector<double>& out) {
+  out.assign(layout.glyphs.size(), 0.0);
+  for (const LayoutLine& line : layout.lines) {
+    const double row = std::round(originY - sizePx * line.baselineY);
+    const double snap = (originY - row) / sizePx - line.baselineY;
+    const uint32_t end = std::min(line.firstGlyph + line.glyphCount, uint32_t(out.size()));
+    for (uint32_t i = line.firstGlyph; i < end; ++i) out[i] = snap;
+  }
+}
+
+void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t glyph, uint32_t count,
+              std::span<const double> snaps, float slant) {
+  if (snaps.empty() || count == 0) return;
+  for (size_t k = first; k < sys.characters.size(); ++k) {
+    const uint32_t i = glyph + uint32_t((k - first) % count);
+    const GlyphPlacement& g = layout.glyphs[i];
+    gpu::vec2& pen = sys.characters[k].pen;
+    pen.y = float((g.y + snaps[i]) / g.scale);
+    if (slant != 0) pen.x = float(g.x / g.scale) - slant * pen.y;
+  }
+}
+
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
 
 void paintRun(gpu::GpuRun& run, uint32_t paint, bool linearColor) {
@@ -668,23 +690,16 @@ void emitHudArt(TextSystem& sys, const TextView& view, uint32_t slot, const ArtI
   noteDrawn(sys, TextComponent::VectorArt, slot, firstCharacter);
 }
 
-// Moves each line of `layout` (its characters from `characters`) so that its baseline, at pixel
-// row originY - sizePx * baselineY, lies on a whole row; glyphs keep their offsets within it.
-void snapBaselines(const TextLayout& layout, std::span<gpu::GpuCharacter> characters, float originY, float sizePx) {
-  for (const LayoutLine& line : layout.lines) {
-    const double row = std::round(originY - sizePx * line.baselineY);
-    const float shift = float((originY - row) / sizePx - line.baselineY);
-    for (uint32_t i = line.firstGlyph; i < line.firstGlyph + line.glyphCount && i < characters.size(); ++i)
-      characters[i].pen.y += shift;
-  }
-}
-
 // A rich HUD text: one run per RichRun, each `base` turned by it (all at the text's depth, so
-// a translucent text blends once where its runs overlap).
-// snapBaseline rounds the origin only: the first baseline lies on a whole row.
+// a translucent text blends once where its runs overlap). With snapBaseline every line moves
+// onto a whole row as plain text's do (`originY` already rounded), and all that belongs to the
+// line with it: the frame's characters are made so, while the cached layout stays as it is.
 void emitRichHudText(TextSystem& sys, const TextItem& text, const CachedLayout& cl, const gpu::GpuRun& base,
-                     float sliceStep) {
-  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, sys.richRuns);
+                     float originY, float sliceStep) {
+  std::vector<double>& snaps = sys.lineSnaps;
+  snaps.clear();
+  if (text.snapBaseline) baselineSnaps(cl.layout, originY, text.sizePx, snaps);
+  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, sys.richRuns, snaps);
   const float step = richLayerStep(sys.richRuns, sliceStep);
   for (const RichRun& r : sys.richRuns)
     sys.runs.push_back(richPassRun(sys, base, r, text.effects, text.color, 1.0f, step, sliceStep));
@@ -713,12 +728,14 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
                            slices.depth(slice + effectRuns(text.effects)));
   run.color = premultipliedColor(text.color, 1.0f, sys.linearColor);
   clipRun(run, text.clipPx);
-  if (cl.rich) return emitRichHudText(sys, text, cl, run, slices.step());
+  if (cl.rich) return emitRichHudText(sys, text, cl, run, originY, slices.step());
   const size_t firstCharacter = sys.characters.size();
   sys.stats.glyphlets += appendComponentRuns(sys, cl, text.effects, run, 1.0f, text.sizePx, slices.step());
-  const size_t n = cl.layout.glyphs.size();  // each run of the component: n characters
-  for (size_t c = firstCharacter; text.snapBaseline && c < sys.characters.size(); c += n)
-    snapBaselines(cl.layout, std::span(sys.characters).subspan(c, n), originY, text.sizePx);
+  if (text.snapBaseline) {  // each run of the component: the layout's glyphs in order
+    baselineSnaps(cl.layout, originY, text.sizePx, sys.lineSnaps);
+    snapPens(sys, cl.layout, firstCharacter, 0, uint32_t(cl.layout.glyphs.size()), sys.lineSnaps,
+             text.effects.slant);
+  }
   float layerStep;  // colour glyphs' layers: runs after the fill, within its slice
   sys.stats.glyphlets += appendPlainColorLayers(sys, cl, text.color, text.effects, 1.0f, slices.step(), layerStep);
 }

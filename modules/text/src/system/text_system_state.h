@@ -34,10 +34,12 @@ struct ColorGlyphRef {
 };
 
 // A decoration of a rich layout (underline, strikethrough; a piece between two ink gaps): a
-// rectangle in layout em, y up, drawn in the colour of span `span` (CachedLayout::spans).
+// rectangle in layout em, y up, drawn in the colour of span `span` (CachedLayout::spans), on
+// layout line `line` (it moves with that line's baseline: Text::snapBaseline).
 struct DecorationRect {
   double x0, y0, x1, y1;
   uint32_t span;
+  uint32_t line;
 };
 
 // One run of a rich layout: run space -> layout em (a span's scale; an icon's user units; a
@@ -423,6 +425,8 @@ struct TextSystem {
   std::vector<RichRun> labelRich;       // rich labels' runs of this frame (later views)
   ArtSlot decorationSquare;             // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
+  // Text::snapBaseline: per layout glyph, the move of its line's baseline (em), reused.
+  std::vector<double> lineSnaps;
   EffectState effects;                         // grown glyphs and outline rings (effects.cpp)
   ColorScratch color;                          // colour glyphs' layers per frame (color_glyphs.cpp)
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
@@ -499,9 +503,12 @@ bool sameRichInput(const CachedLayout& layout, const RichInput& input);
 // `out` (replaced); the caller pushes one GpuRun per RichRun. With effects `fx` every glyph
 // run becomes its shadow, outline and fill runs (effects.cpp), lengths in em of the item's
 // size; `itemAlpha` is the fill alpha of glyphs without a span colour, `fade` scales span
-// colours' alpha (a translucent fill gets ring outlines). Returns the glyphlets launched.
+// colours' alpha (a translucent fill gets ring outlines). `snaps` (empty, or one per layout
+// glyph: baselineSnaps) moves everything of each glyph's line by its line's move: the glyphs
+// of every pass, the colour glyphs' layers, icons and decorations. Returns the glyphlets
+// launched.
 uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha, float fade,
-                        std::vector<RichRun>& out);
+                        std::vector<RichRun>& out, std::span<const double> snaps = {});
 // A run of the item (its placement) turned into one of its rich runs: its local transform, its
 // colour (else the item's; an effect pass keeps the effect's colour), times alphaScale (a
 // label's fade), its layer's depth.
@@ -543,6 +550,18 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t
 // with the fill's slant (TextEffects::slant), so later views shear them as the fill.
 uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4],
                                 const TextEffects& fx, float fade, float step, float& layerStep);
+
+// ---- Snapped baselines (text_system.cpp; Text::snapBaseline) ----------------------------------
+// Per glyph of `layout`, the move (layout em, y up) that puts its line's baseline, at
+// framebuffer row originY - sizePx * baselineY, on the nearest whole row (less than half a
+// pixel); replaces `out`.
+void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::vector<double>& out);
+// Characters [first, end) of sys.characters, blocks of `count` characters in the order of layout
+// glyphs [glyph, glyph + count) (a run of each pass), at their lines' snapped baselines: pen.y
+// = (glyph y + snap) / scale, and with `slant` pen.x leaning about the new baseline (as
+// slantPens), so each line moves straight down or up.
+void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t glyph, uint32_t count,
+              std::span<const double> snaps, float slant = 0);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, or on any pipeline with `always` (a blurred run: its quads sum
