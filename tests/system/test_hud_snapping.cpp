@@ -11,6 +11,7 @@
 //  - with snapping, a rich text whose spans change nothing visible is the plain text's image;
 //  - with snapping, a sub-pixel move that rounds to the same rows changes nothing, and a size
 //    drawn after another from the same cached layout gives the image a new system gives.
+// textBounds' line boxes, plain and rich, lie where the snapped lines are drawn.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -178,6 +179,17 @@ class RichHudSnapping : public VulkanTest {
     t.spans = spans;
     return t;
   }
+  // `utf8` (a literal: the item holds a view) in plain white text, snapped.
+  TextItem plainText(const char* utf8, float sizePx, float x, float y) {
+    TextItem t;
+    t.key = 1;
+    t.utf8 = utf8;
+    t.font = font;
+    t.sizePx = sizePx;
+    t.positionPx[0] = x, t.positionPx[1] = y;
+    t.snapBaseline = true;
+    return t;
+  }
   Pixels draw(const TextItem& t) {
     prepareText(*ctx, *sys, TextFrameItems{.texts = std::span(&t, 1)}, view);
     for (const TextDiagnostic& d : textDiagnostics(*sys)) ADD_FAILURE() << d.message;
@@ -296,13 +308,7 @@ TEST_F(RichHudSnapping, InvisibleSpansDrawThePlainText) {
       SCOPED_TRACE(std::string(samples == VK_SAMPLE_COUNT_1_BIT ? "analytic 1x" : "4x MSAA") + ", slant " +
                    std::to_string(slant));
       makeSystem(samples);
-      TextItem plain;
-      plain.key = 1;
-      plain.utf8 = "Hamburg fonts 123\nline two, fonts";
-      plain.font = font;
-      plain.sizePx = 11.3f;  // line advance 13.15 px: fractional
-      plain.positionPx[0] = 10.25f, plain.positionPx[1] = 20.37f;
-      plain.snapBaseline = true;
+      TextItem plain = plainText("Hamburg fonts 123\nline two, fonts", 11.3f, 10.25f, 20.37f);  // pitch 13.15 px
       plain.effects.slant = slant;
       const Pixels a = draw(plain);
       TextItem rich = plain;
@@ -334,6 +340,23 @@ TEST_F(RichHudSnapping, SubPixelMovesAndSizesKeepTheRows) {
     EXPECT_TRUE(other == fresh) << "a size drawn after another kept the other's snapping";
     EXPECT_FALSE(other == a);
   }
+}
+
+// textBounds gives each line's box where it is drawn: with snapping the second box lies a whole
+// number of rows below the first (two equal lines), without it the layout's pitch below it.
+TEST_F(RichHudSnapping, TextBoundsFollowTheSnappedLines) {
+  makeSystem(VK_SAMPLE_COUNT_1_BIT);
+  for (const TextItem& t : {plainText("Hamburg\nHamburg", 11.3f, 10, 20.37f), twoLines(20.37f, true)})
+    for (bool snap : {true, false}) {
+      TextItem item = t;
+      item.snapBaseline = snap;
+      SCOPED_TRACE(std::string(item.spans.empty() ? "plain" : "rich") + (snap ? ", snapped" : ""));
+      draw(item);
+      const std::optional<TextBoundsPx> b = textBounds(*sys, uint64_t(1));
+      ASSERT_TRUE(b && b->lines.size() == 2);
+      const float gap = b->lines[1].y - b->lines[0].y, pitch = pitchPx(item);
+      EXPECT_NEAR(gap, snap ? std::round(pitch) : pitch, 1e-4f) << "pitch " << pitch;  // float rounding
+    }
 }
 
 }  // namespace

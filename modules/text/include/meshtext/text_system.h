@@ -372,7 +372,7 @@ Expected<TextMetricsPx> measureTextPx(TextSystem& system, FontId font, std::stri
 // ---- Inspection (tests, tools, overlays) ----------------------------------------------------
 
 // Where the last prepareText put a HUD Text: framebuffer pixels (y down), the union of its
-// line boxes and each line box. Empty for an entity without a Text drawn that frame
+// line boxes and each line box (with snapBaseline, each box moved with its line's baseline). Empty for an entity without a Text drawn that frame
 // (hidden, empty, skipped for bad input).
 struct TextBoundsPx {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;

@@ -216,11 +216,15 @@ void joinRunCharacters(TextSystem& sys, size_t first, bool always) {
   joinCharacters(sys, std::span(sys.characters).subspan(first), always);
 }
 
+double lineSnap(double baselineY, float originY, float sizePx) {
+  const double row = std::round(originY - sizePx * baselineY);
+  return (originY - row) / sizePx - baselineY;
+}
+
 void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::vector<double>& out) {
   out.assign(layout.glyphs.size(), 0.0);
   for (const LayoutLine& line : layout.lines) {
-    const double row = std::round(originY - sizePx * line.baselineY);
-    const double snap = (originY - row) / sizePx - line.baselineY;
+    const double snap = lineSnap(line.baselineY, originY, sizePx);
     const uint32_t end = std::min(line.firstGlyph + line.glyphCount, uint32_t(out.size()));
     for (uint32_t i = line.firstGlyph; i < end; ++i) out[i] = snap;
   }
@@ -408,9 +412,12 @@ std::optional<TextBoundsPx> textBounds(const TextSystem& sys, uint64_t key) {
   const float top = p.originY - m.ascender;  // block space y = 0 in framebuffer pixels
   b.x0 = b.y0 = 1e30f;
   b.x1 = b.y1 = -1e30f;
-  for (LineBoxPx L : m.lines) {
+  for (size_t i = 0; i < m.lines.size(); ++i) {
+    LineBoxPx L = m.lines[i];
     L.x += p.originX;
     L.y += top;
+    const double baselineY = p.layout->layout.lines[i].baselineY;  // y up: the line drawn that much higher
+    if (p.snapped) L.y -= float(p.sizePx * lineSnap(baselineY, p.originY, p.sizePx));
     b.x0 = std::min(b.x0, L.x), b.y0 = std::min(b.y0, L.y);
     b.x1 = std::max(b.x1, L.x + L.width), b.y1 = std::max(b.y1, L.y + L.height);
     b.lines.push_back(L);
@@ -722,7 +729,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   const float originX = float(text.positionPx[0] - ax * text.sizePx);
   float originY = float(text.positionPx[1] + ay * text.sizePx);
   if (text.snapBaseline) originY = std::round(originY);
-  state.placement = {sys.frame, &cl, text.sizePx, originX, originY};
+  state.placement = {sys.frame, &cl, text.sizePx, originX, originY, text.snapBaseline};
   // The fill takes the last of the component's slices; effect runs the ones before it.
   gpu::GpuRun run = hudRun(originX, originY, text.sizePx, view.width, view.height, text.color,
                            slices.depth(slice + effectRuns(text.effects)));
@@ -733,8 +740,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
   sys.stats.glyphlets += appendComponentRuns(sys, cl, text.effects, run, 1.0f, text.sizePx, slices.step());
   if (text.snapBaseline) {  // each run of the component: the layout's glyphs in order
     baselineSnaps(cl.layout, originY, text.sizePx, sys.lineSnaps);
-    snapPens(sys, cl.layout, firstCharacter, 0, uint32_t(cl.layout.glyphs.size()), sys.lineSnaps,
-             text.effects.slant);
+    snapPens(sys, cl.layout, firstCharacter, 0, uint32_t(cl.layout.glyphs.size()), sys.lineSnaps, text.effects.slant);
   }
   float layerStep;  // colour glyphs' layers: runs after the fill, within its slice
   sys.stats.glyphlets += appendPlainColorLayers(sys, cl, text.color, text.effects, 1.0f, slices.step(), layerStep);

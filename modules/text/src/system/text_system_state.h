@@ -123,11 +123,13 @@ struct InputProblem {
   const char* done = nullptr;  // drawn anyway (skip false): what was done instead of U+FFFD
 };
 
-// Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels.
+// Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels, and
+// whether its lines were snapped to whole rows (Text::snapBaseline).
 struct HudPlacement {
   uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it
   const CachedLayout* layout = nullptr;
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
+  bool snapped = false;
 };
 
 // What a world component or a drawing put into the frame (pixel_bounds.cpp): characters
@@ -552,9 +554,10 @@ uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, con
                                 const TextEffects& fx, float fade, float step, float& layerStep);
 
 // ---- Snapped baselines (text_system.cpp; Text::snapBaseline) ----------------------------------
-// Per glyph of `layout`, the move (layout em, y up) that puts its line's baseline, at
-// framebuffer row originY - sizePx * baselineY, on the nearest whole row (less than half a
-// pixel); replaces `out`.
+// The move (layout em, y up) that puts a line's baseline, at framebuffer row originY - sizePx *
+// baselineY, on the nearest whole row (less than half a pixel).
+double lineSnap(double baselineY, float originY, float sizePx);
+// Per glyph of `layout`, its line's lineSnap; replaces `out`.
 void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::vector<double>& out);
 // Characters [first, end) of sys.characters, blocks of `count` characters in the order of layout
 // glyphs [glyph, glyph + count) (a run of each pass), at their lines' snapped baselines: pen.y
