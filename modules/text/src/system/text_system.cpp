@@ -233,13 +233,14 @@ void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::v
 void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t glyph, uint32_t count,
               std::span<const double> snaps, float slant) {
   if (snaps.empty() || count == 0) return;
-  for (size_t k = first; k < sys.characters.size(); ++k) {
-    const uint32_t i = glyph + uint32_t((k - first) % count);
-    const GlyphPlacement& g = layout.glyphs[i];
-    gpu::vec2& pen = sys.characters[k].pen;
-    pen.y = float((g.y + snaps[i]) / g.scale);
-    if (slant != 0) pen.x = float(g.x / g.scale) - slant * pen.y;
-  }
+  for (size_t block = first; block + count <= sys.characters.size(); block += count)
+    for (uint32_t k = 0; k < count; ++k) {
+      if (snaps[glyph + k] == 0) continue;  // made at that pen already (the first line: the origin rounded)
+      const GlyphPlacement& g = layout.glyphs[glyph + k];
+      gpu::vec2& pen = sys.characters[block + k].pen;
+      pen.y = float((g.y + snaps[glyph + k]) / g.scale);
+      if (slant != 0) pen.x = float(g.x / g.scale) - slant * pen.y;
+    }
 }
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
