@@ -10,6 +10,7 @@
 //   meshtext-textbench [--labels N] [--frames F] [--font FILE]
 //   meshtext-textbench --paragraph [--max N] [--font FILE]
 //   meshtext-textbench --items [--labels N] [--frames F] [--font FILE]
+//   meshtext-textbench --snap [--labels N] [--frames F] [--font FILE]
 //   meshtext-textbench --budget B [--labels N] [--font FILE]
 //   meshtext-textbench --help    (kUsage: every option, its value and default)
 #include <algorithm>
@@ -34,6 +35,7 @@ constexpr const char* kUsage =
     "usage: meshtext-textbench [--labels N] [--frames F] [--views V] [--font FILE]\n"
     "       meshtext-textbench --paragraph [--max N] [--font FILE]\n"
     "       meshtext-textbench --items [--labels N] [--frames F] [--font FILE]\n"
+    "       meshtext-textbench --snap [--labels N] [--frames F] [--font FILE]\n"
     "       meshtext-textbench --budget B [--worker] [--labels N] [--font FILE]\n"
     "       meshtext-textbench --table-budget MIB [--labels N] [--font FILE]\n"
     "CPU time per frame of the text system (prepareText: gathering, cached layout, placement, per-frame buffers)\n"
@@ -46,6 +48,9 @@ constexpr const char* kUsage =
     "prepareText of meshtext's Registry (the feeder) and through item spans built each frame from arrays of the\n"
     "bench's own (structure of arrays, 64-bit ids); prints the median CPU time of the thread for each, and for\n"
     "building each path's spans alone.\n"
+    "With --snap: N rich HUD texts (two lines: a colour, a 1.5x size and an underlined span; line height 1.13),\n"
+    "strings unchanged, each moved by 0.1 px a frame, with snapBaseline off and on, alternated three times (the\n"
+    "best of each); prints the median prepareText CPU time of each and their ratio.\n"
     "With --budget B: one HUD text of N distinct CJK ideographs (from U+4E00; --font a CJK font) shown at once,\n"
     "frames until every glyph is built, with a glyph budget of B a frame (0: none); prints the frames, the\n"
     "slowest and the total prepareText CPU ms and the glyph tables' bytes; with --worker the glyph worker builds\n"
@@ -54,12 +59,13 @@ constexpr const char* kUsage =
     "rounds, without a glyph-table budget and with one of MIB MiB; prints the tables' peak and final size, glyphs\n"
     "built and dropped, compactions, and the median and slowest prepareText CPU ms.\n"
     "\n"
-    "  --labels N    world labels; with --items, components (default 10000)\n"
+    "  --labels N    world labels; with --items, components; with --snap, texts (default 10000)\n"
     "  --frames F    frames per pass (at least 2), the first not counted (default 60)\n"
     "  --views V     views per prepareText, cameras 6.4 cm apart (two eyes, split screen); the labels' time is\n"
     "                then for all V, and the line after it the cost per view past the first (default 1)\n"
     "  --paragraph   the paragraph benchmark instead of the labels\n"
     "  --items       the Registry feeder against item spans\n"
+    "  --snap        rich HUD texts with snapBaseline off and on\n"
     "  --budget B    the glyph budget benchmark, B glyphs a frame (0: no budget, or with --worker none on the\n"
     "                frame's thread)\n"
     "  --worker      --budget: the glyph worker builds what the frames leave, frames at 60 Hz\n"
@@ -212,6 +218,53 @@ int itemsBench(const Context& ctx, TextSystem& registrySys, TextSystem& itemSys,
   return 0;
 }
 
+// The snapped-baseline benchmark (--snap): n rich two-line HUD texts moving by 0.1 px a frame
+// (snapping's work is per frame: the layouts stay cached), drawn with snapBaseline off and on.
+int snapBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, uint32_t frames) {
+  const std::string line = "Score 42 of 100";
+  const std::string text = line + "\n" + line;
+  std::vector<TextSpan> spans;
+  for (uint32_t at : {0u, uint32_t(line.size() + 1)}) {
+    TextSpan red, big;
+    red.begin = at, red.end = at + 5;
+    red.hasColor = true;
+    red.color[1] = red.color[2] = 0;
+    big.begin = at + 6, big.end = at + 8;
+    big.sizeScale = 1.5f;
+    big.decorations = kUnderline;
+    spans.insert(spans.end(), {red, big});
+  }
+  std::vector<TextItem> texts(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    TextItem& t = texts[i];
+    t.key = i + 1, t.utf8 = text, t.font = font, t.sizePx = 15, t.spans = spans;
+    t.paragraph.lineHeight = 1.13f;
+  }
+  TextView view;
+  view.width = 1920;
+  view.height = 1080;
+  auto frame = [&](bool on) {
+    return [&, on](uint32_t f) {
+      for (uint32_t i = 0; i < n; ++i) {
+        texts[i].snapBaseline = on;
+        texts[i].positionPx[0] = float(i % 97) * 19.0f;
+        texts[i].positionPx[1] = float(i % 31) * 34.0f + 0.1f * float(f % 10);
+      }
+      prepareText(ctx, sys, TextFrameItems{.texts = texts}, view);
+    };
+  };
+  medianMs(frames, frame(true));  // warm-up: the layout, its glyphs and the items' states
+  double off = 1e30, on = 1e30;
+  for (int pass = 0; pass < 3; ++pass) {
+    off = std::min(off, medianMs(frames, frame(false)));
+    on = std::min(on, medianMs(frames, frame(true)));
+  }
+  const TextStats& s = textStats(sys);
+  std::printf("device: %s\ntexts=%u characters=%u runs=%u\n", ctx.properties.deviceName, n, s.characters, s.runs);
+  std::printf("prepareText median: snapBaseline off %.3f ms, on %.3f ms (%.2fx)\n", off, on, on / off);
+  return 0;
+}
+
 // The glyph budget benchmark (--budget): frames until a text of n new glyphs is whole.
 int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, uint32_t budget, bool worker) {
   if (budget || !worker) setGlyphBuildBudget(sys, budget ? budget : UINT32_MAX);
@@ -305,7 +358,7 @@ int tableBudgetBench(const Context& ctx, const std::string& fontPath, uint32_t n
 
 int main(int argc, char** argv) {
   uint32_t labels = 10000, frames = 60, maxChars = 1000000, views = 1;
-  bool paragraph = false, items = false, worker = false;
+  bool paragraph = false, items = false, snap = false, worker = false;
   uint32_t budget = UINT32_MAX;  // --budget: UINT32_MAX when not given
   uint32_t tableBudget = 0;      // --table-budget: 0 when not given
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -321,8 +374,8 @@ int main(int argc, char** argv) {
       worker = true;
       continue;
     }
-    if (a == "--paragraph" || a == "--items") {
-      (a == "--items" ? items : paragraph) = true;
+    if (a == "--paragraph" || a == "--items" || a == "--snap") {
+      (a == "--items" ? items : a == "--snap" ? snap : paragraph) = true;
       continue;
     }
     if (a != "--labels" && a != "--frames" && a != "--font" && a != "--max" && a != "--budget" && a != "--views" &&
@@ -385,8 +438,9 @@ int main(int argc, char** argv) {
     destroyContext(**ctx);
     return rc;
   }
-  if (paragraph) {
-    const int rc = paragraphBench(**ctx, **sys, *fontId, maxChars);
+  if (paragraph || snap) {
+    const int rc = snap ? snapBench(**ctx, **sys, *fontId, labels, frames)
+                        : paragraphBench(**ctx, **sys, *fontId, maxChars);
     destroyTextSystem(**ctx, **sys);
     destroyContext(**ctx);
     return rc;
