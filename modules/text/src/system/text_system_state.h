@@ -34,10 +34,12 @@ struct ColorGlyphRef {
 };
 
 // A decoration of a rich layout (underline, strikethrough; a piece between two ink gaps): a
-// rectangle in layout em, y up, drawn in the colour of span `span` (CachedLayout::spans).
+// rectangle in layout em, y up, drawn in the colour of span `span` (CachedLayout::spans), on
+// layout line `line` (it moves with that line's baseline: Text::snapBaseline).
 struct DecorationRect {
   double x0, y0, x1, y1;
   uint32_t span;
+  uint32_t line;
 };
 
 // One run of a rich layout: run space -> layout em (a span's scale; an icon's user units; a
@@ -121,11 +123,13 @@ struct InputProblem {
   const char* done = nullptr;  // drawn anyway (skip false): what was done instead of U+FFFD
 };
 
-// Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels.
+// Where a HUD Text was drawn (textBounds): its layout, size and layout origin in pixels, and
+// whether its lines were snapped to whole rows (Text::snapBaseline).
 struct HudPlacement {
   uint64_t frame = 0;  // TextSystem::frame of the prepareText that drew it
   const CachedLayout* layout = nullptr;
   float sizePx = 0, originX = 0, originY = 0;  // framebuffer pixels of layout (0, 0)
+  bool snapped = false;
 };
 
 // What a world component or a drawing put into the frame (pixel_bounds.cpp): characters
@@ -423,6 +427,8 @@ struct TextSystem {
   std::vector<RichRun> labelRich;       // rich labels' runs of this frame (later views)
   ArtSlot decorationSquare;             // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
+  // Text::snapBaseline: per layout glyph, the move of its line's baseline (em), reused.
+  std::vector<double> lineSnaps;
   EffectState effects;                         // grown glyphs and outline rings (effects.cpp)
   ColorScratch color;                          // colour glyphs' layers per frame (color_glyphs.cpp)
   std::vector<gpu::GpuCharacter> joinScratch;  // one layout's or run's characters, reused
@@ -501,9 +507,11 @@ bool sameRichInput(const CachedLayout& layout, const RichInput& input);
 // size; `itemAlpha` is the fill alpha of glyphs without a span colour, `fade` scales span
 // colours' alpha (a translucent fill gets ring outlines). Glyph runs without effects or faux
 // bold are stem darkened (when on) at `darkenSizePx` (the item's px per em; 0: none) times their
-// span's scale. Returns the glyphlets launched.
+// span's scale. `snaps` (empty, or one per layout glyph: baselineSnaps) moves everything of each
+// glyph's line by its line's move: the glyphs of every pass, the colour glyphs' layers, icons and
+// decorations. Returns the glyphlets launched.
 uint64_t appendRichRuns(TextSystem& sys, const CachedLayout& layout, const TextEffects& fx, float itemAlpha, float fade,
-                        float darkenSizePx, std::vector<RichRun>& out);
+                        float darkenSizePx, std::vector<RichRun>& out, std::span<const double> snaps = {});
 // A run of the item (its placement) turned into one of its rich runs: its local transform, its
 // colour (else the item's; an effect pass keeps the effect's colour), times alphaScale (a
 // label's fade), its layer's depth.
@@ -545,6 +553,19 @@ uint64_t appendColorLayers(TextSystem& sys, const CachedLayout& layout, uint32_t
 // with the fill's slant (TextEffects::slant), so later views shear them as the fill.
 uint64_t appendPlainColorLayers(TextSystem& sys, const CachedLayout& layout, const float color[4],
                                 const TextEffects& fx, float fade, float step, float& layerStep);
+
+// ---- Snapped baselines (text_system.cpp; Text::snapBaseline) ----------------------------------
+// The move (layout em, y up) that puts a line's baseline, at framebuffer row originY - sizePx *
+// baselineY, on the nearest whole row (less than half a pixel).
+double lineSnap(double baselineY, float originY, float sizePx);
+// Per glyph of `layout`, its line's lineSnap; replaces `out`.
+void baselineSnaps(const TextLayout& layout, float originY, float sizePx, std::vector<double>& out);
+// Characters [first, end) of sys.characters, blocks of `count` characters in the order of layout
+// glyphs [glyph, glyph + count) (a run of each pass), at their lines' snapped baselines: pen.y
+// = (glyph y + snap) / scale, and with `slant` pen.x leaning about the new baseline (as
+// slantPens), so each line moves straight down or up.
+void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t glyph, uint32_t count,
+              std::span<const double> snaps, float slant = 0);
 
 // ---- Overlapping glyphs (text_system.cpp) ---------------------------------------------------
 // With an analytic pipeline, or on any pipeline with `always` (a blurred run: its quads sum
