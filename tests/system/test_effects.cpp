@@ -518,6 +518,35 @@ TEST_F(EffectsTest, BlurredRunsDrawInTheOneDrawInEveryMode) {
   }
 }
 
+// Per-sample pipelines keep the band and curve tables off the GPU (GpuGlyphTables::analytic)
+// until a blurred run needs them; then they go up whole, and the soft shadow is drawn as by a
+// system that had them from its first frame. Analytic pipelines have them from the start.
+TEST_F(EffectsTest, CurvesReachTheGpuWithTheFirstBlurredRun) {
+  for (const Mode& m : kSoftModes) {
+    make(m.aa, m.samples);
+    const bool analytic = m.aa == AntiAliasing::Analytic;
+    const std::vector<uint8_t> plain = draw(item(kWhite));
+    const GlyphTablesSize cpu = glyphTablesSize(glyphTables(*sys));
+    EXPECT_GT(cpu.curves, cpu.vertices + cpu.triangles) << m.name << ": most of the tables' bytes";
+    EXPECT_EQ(gpuGlyphTables(*sys).analytic, analytic) << m.name;
+    EXPECT_EQ(gpuGlyphTables(*sys).uploaded.curves, analytic ? cpu.curves : 0u) << m.name;
+    EXPECT_EQ(gpuGlyphTables(*sys).uploaded.bands, analytic ? cpu.bands : 0u) << m.name;
+    if (!analytic) EXPECT_EQ(gpuGlyphTables(*sys).curves.size, 0u) << m.name;
+    TextItem soft = item(kWhite);
+    soft.effects.shadowColor[0] = soft.effects.shadowColor[3] = 1, soft.effects.shadowBlurPx = 6;
+    const std::vector<uint8_t> late = draw(soft);
+    EXPECT_TRUE(gpuGlyphTables(*sys).analytic) << m.name;
+    EXPECT_EQ(gpuGlyphTables(*sys).uploaded.curves, glyphTablesSize(glyphTables(*sys)).curves) << m.name;
+    EXPECT_EQ(gpuGlyphTables(*sys).uploaded.bands, glyphTablesSize(glyphTables(*sys)).bands) << m.name;
+    make(m.aa, m.samples);
+    const std::vector<uint8_t> fresh = draw(soft);
+    EXPECT_TRUE(late == fresh) << m.name << ": the shadow as from the first frame";
+    EXPECT_FALSE(late == plain) << m.name << ": a shadow was drawn";
+    std::printf("[tables] %s: curves %zu B, bands %zu B, vertices %zu B, triangles %zu B\n", m.name, cpu.curves,
+                cpu.bands, cpu.vertices, cpu.triangles);
+  }
+}
+
 // Shadow, outline and fill: three runs in that order, each nearer, in one draw.
 TEST_F(EffectsTest, RunsInOrderInOneDraw) {
   make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);

@@ -297,10 +297,13 @@ int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, ui
   const size_t bytes = t.entries.size() * sizeof(t.entries[0]) + t.glyphlets.size() * sizeof(t.glyphlets[0]) +
                        t.vertices.size() * sizeof(t.vertices[0]) + t.triangles.size() * sizeof(t.triangles[0]) +
                        t.bands.size() * sizeof(t.bands[0]) + t.curves.size() * sizeof(t.curves[0]);
+  // On the GPU: the tables' buffers (rounded up by doubling; no band or curve table on a
+  // per-sample pipeline, GpuGlyphTables::analytic).
+  const double gpuMiB = double(gpuGlyphTables(sys).bytes()) / (1 << 20);
   std::printf("device: %s\nglyphs=%u budget=%u worker=%s frames=%u slowest=%.1f ms total=%.1f ms (this thread's "
-              "CPU) wall=%.1f ms tables=%.2f MiB\n",
+              "CPU) wall=%.1f ms tables=%.2f MiB gpu_tables=%.2f MiB\n",
               ctx.properties.deviceName, n, budget, worker ? "on" : "off", frames, slowest, total, wallMs,
-              double(bytes) / (1 << 20));
+              double(bytes) / (1 << 20), gpuMiB);
   return 0;
 }
 

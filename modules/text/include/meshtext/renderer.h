@@ -34,6 +34,12 @@ struct GpuGlyphTables {
   Buffer entries, glyphlets, vertices, triangles, bands, curves, paints, paintStops;
   GlyphTablesSize uploaded;  // bytes already on the GPU, per table
   uint64_t generation = 0;   // GlyphTables::generation of what the GPU holds
+  // Whether the band and curve tables go up. Only analytic coverage reads them (analytic
+  // pipelines; blurred runs in every mode), and they are most of the tables' bytes. Off, they
+  // stay on the CPU (join variants and effects are made from them there) and their GPU buffers
+  // stay empty; turned on, the next upload sends them whole. The text system starts it on
+  // for an analytic pipeline and turns it on at its first frame with a blurred run.
+  bool analytic = true;
   VkDeviceSize bytes() const {
     return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size + paints.size +
            paintStops.size;

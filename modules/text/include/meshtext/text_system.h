@@ -286,8 +286,9 @@ std::span<const GlyphBuildError> glyphBuildErrors(const TextSystem& system);
 
 // ---- Glyph-table budget (system/glyph_eviction.cpp) ----------------------------------------
 //
-// The glyph tables grow as glyphs are built; with a budget (bytes of the six tables, entries
-// included; SIZE_MAX, the default, for none) a prepareText that ends above it drops the glyphs
+// The glyph tables grow as glyphs are built; with a budget (bytes of the six tables on the CPU,
+// entries included; SIZE_MAX, the default, for none; a per-sample pipeline's GPU copy lacks the
+// band and curve tables until a soft shadow, GpuGlyphTables::analytic) a prepareText that ends above it drops the glyphs
 // drawn least recently — never one of its own frame's, nor vector art — until the tables hold
 // at most 3/4 of the budget, and they are built again when next drawn (a dropped glyph's first
 // frame back costs its build, as a new glyph does). Dropping compacts the tables on the CPU

@@ -65,14 +65,16 @@ TableRef tableRef(Buffer& buffer, size_t& uploaded, const std::vector<T>& table,
 }
 
 std::array<TableRef, 8> tableRefs(GpuGlyphTables& g, const GlyphTables& t) {
-  return {tableRef(g.glyphlets, g.uploaded.glyphlets, t.glyphlets, "the glyphlet table"),
-          tableRef(g.vertices, g.uploaded.vertices, t.vertices, "the glyph vertex table"),
-          tableRef(g.triangles, g.uploaded.triangles, t.triangles, "the glyph triangle table"),
-          tableRef(g.bands, g.uploaded.bands, t.bands, "the glyph band table"),
-          tableRef(g.curves, g.uploaded.curves, t.curves, "the glyph curve table"),
-          tableRef(g.paints, g.uploaded.paints, t.paints, "the paint table"),
-          tableRef(g.paintStops, g.uploaded.paintStops, t.paintStops, "the paint stop table"),
-          tableRef(g.entries, g.uploaded.entries, t.entries, "the glyph entry table")};
+  std::array<TableRef, 8> refs = {tableRef(g.glyphlets, g.uploaded.glyphlets, t.glyphlets, "the glyphlet table"),
+                                  tableRef(g.vertices, g.uploaded.vertices, t.vertices, "the glyph vertex table"),
+                                  tableRef(g.triangles, g.uploaded.triangles, t.triangles, "the glyph triangle table"),
+                                  tableRef(g.bands, g.uploaded.bands, t.bands, "the glyph band table"),
+                                  tableRef(g.curves, g.uploaded.curves, t.curves, "the glyph curve table"),
+                                  tableRef(g.paints, g.uploaded.paints, t.paints, "the paint table"),
+                                  tableRef(g.paintStops, g.uploaded.paintStops, t.paintStops, "the paint stop table"),
+                                  tableRef(g.entries, g.uploaded.entries, t.entries, "the glyph entry table")};
+  if (!g.analytic) refs[3].need = refs[4].need = 0;  // bands and curves stay on the CPU
+  return refs;
 }
 
 // Both renderers' readers (the mesh stages only where the device has them: a stage the device
@@ -219,7 +221,8 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
     g.uploaded = {};
     g.generation = t.generation;
   }
-  const GlyphTablesSize need = glyphTablesSize(t);
+  GlyphTablesSize need = glyphTablesSize(t);
+  if (!g.analytic) need.bands = need.curves = 0;  // they stay on the CPU (GpuGlyphTables::analytic)
   growTable(ctx, g.entries, g.uploaded.entries, need.entries, "the glyph entry table");
   growTable(ctx, g.glyphlets, g.uploaded.glyphlets, need.glyphlets, "the glyphlet table");
   growTable(ctx, g.vertices, g.uploaded.vertices, need.vertices, "the glyph vertex table");
@@ -231,8 +234,10 @@ void syncGlyphTables(const Context& ctx, GpuGlyphTables& g, GlyphTables& t) {
   uploadTail(ctx, g.glyphlets, g.uploaded.glyphlets, t.glyphlets);
   uploadTail(ctx, g.vertices, g.uploaded.vertices, t.vertices);
   uploadTail(ctx, g.triangles, g.uploaded.triangles, t.triangles);
-  uploadTail(ctx, g.bands, g.uploaded.bands, t.bands);
-  uploadTail(ctx, g.curves, g.uploaded.curves, t.curves);
+  if (g.analytic) {
+    uploadTail(ctx, g.bands, g.uploaded.bands, t.bands);
+    uploadTail(ctx, g.curves, g.uploaded.curves, t.curves);
+  }
   uploadTail(ctx, g.paints, g.uploaded.paints, t.paints);
   uploadTail(ctx, g.paintStops, g.uploaded.paintStops, t.paintStops);
   // Entries rewritten in place within what the GPU already has.

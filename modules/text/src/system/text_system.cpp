@@ -269,6 +269,7 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   sys->depth = depthSlices(desc);
   sys->tables.cellGrids = desc.analyticCellGrid;
+  sys->gpu.analytic = sys->pipeline.desc.antiAliasing == AntiAliasing::Analytic;  // else from a blurred run on
   sys->glyphUploads = options.glyphUploads;
   if (options.glyphWorker) {
     sys->glyphBudget.perFrame = sys->glyphBudget.left = 0;  // the frames build nothing themselves
@@ -850,6 +851,8 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   sys.firstHudRun = sys.runs.size();
   emitHud(sys, items, view);
   placeLaterViews(sys, items);
+  // Analytic coverage on a per-sample pipeline: blurred runs (soft shadows) read the curves.
+  for (size_t r = 0; !sys.gpu.analytic && r < sys.runs.size(); ++r) sys.gpu.analytic = sys.runs[r].blurSigma > 0;
   noteGlyphsDrawn(sys);
   enforceGlyphTableBudget(sys);
   if (sys.glyphUploads == GlyphUploads::OneShot) uploadGlyphs(ctx, sys);
