@@ -156,7 +156,9 @@ TEST(CellGrid, StoredOnlyWhenAsked) {
     EXPECT_GT(e.bandCount, 0u);
     EXPECT_EQ(e.cellGrid, grids ? 1u : 0u);
     bands[grids] = tables.bands.size();
-    if (!grids) EXPECT_EQ(glyphCell(tables, slot.base + b, 8, 8), MT_CELL_PARTIAL);
+    if (!grids) {
+      EXPECT_EQ(glyphCell(tables, slot.base + b, 8, 8), MT_CELL_PARTIAL);
+    }
   }
   EXPECT_EQ(bands[1], bands[0] + MT_CELL_GRID / 2) << "a grid's rows, two to a GpuBand record";
 }

@@ -385,7 +385,9 @@ TEST(PerfBench, MinimumTimeMeasuresMoreFrames) {
   // 300 ms: past two frames, the span without its slowest frame is short of it. (Frames of
   // 1,000 characters are a few ms here, so it measures many; a machine loaded by other work
   // may take 150 ms a frame and measure only the two.)
-  if (frames > 2) EXPECT_LT(span - r.at("wall_frame_ms").at("max").get<double>(), 300.0);
+  if (frames > 2) {
+    EXPECT_LT(span - r.at("wall_frame_ms").at("max").get<double>(), 300.0);
+  }
   EXPECT_LE(frames - 1, span / r.at("wall_frame_ms").at("min").get<double>() + 1);
 }
 

@@ -116,7 +116,9 @@ PixelError compareAllPixels(const ImageRGBA8& a, const ImageRGBA8& b) {
 Expected<ArtId> addTestSvg(TextSystem& sys, const std::string& path, size_t warnings) {
   std::vector<std::string> got;
   Expected<ArtId> art = addSystemSvg(sys, path, &got);
-  if (art) EXPECT_EQ(got.size(), warnings) << path << ": " << (got.empty() ? std::string() : got.front());
+  if (art) {  // braces: EXPECT_EQ is an if-else of its own
+    EXPECT_EQ(got.size(), warnings) << path << ": " << (got.empty() ? std::string() : got.front());
+  }
   return art;
 }
 

@@ -531,7 +531,7 @@ TEST_F(EffectsTest, CurvesReachTheGpuWithTheFirstBlurredRun) {
     EXPECT_EQ(gpuGlyphTables(*sys).analytic, analytic) << m.name;
     EXPECT_EQ(gpuGlyphTables(*sys).uploaded.curves, analytic ? cpu.curves : 0u) << m.name;
     EXPECT_EQ(gpuGlyphTables(*sys).uploaded.bands, analytic ? cpu.bands : 0u) << m.name;
-    if (!analytic) EXPECT_EQ(gpuGlyphTables(*sys).curves.size, 0u) << m.name;
+    EXPECT_EQ(gpuGlyphTables(*sys).curves.size == 0, !analytic) << m.name << ": no curve buffer";
     TextItem soft = item(kWhite);
     soft.effects.shadowColor[0] = soft.effects.shadowColor[3] = 1, soft.effects.shadowBlurPx = 6;
     const std::vector<uint8_t> late = draw(soft);
