@@ -56,8 +56,8 @@ FontSlot& grownSlot(TextSystem& sys, uint32_t font, uint32_t steps) {
 
 // The system font of the glyph's font chain (the layout's font, or for rich text its span's
 // chain; then their fallbacks) that holds global glyph index `global`, and the glyph's id in it.
-bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlacement& g, uint32_t global,
-               uint32_t& font, uint32_t& id) {
+bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlacement& g, uint32_t global, uint32_t& font,
+               uint32_t& id) {
   const uint32_t first = cl.rich && g.chain < cl.chainFonts.size() ? cl.chainFonts[g.chain] : cl.font.index;
   const SystemFont& main = *sys.fonts[first];
   for (size_t k = 0; k <= main.fallbacks.size(); ++k) {
@@ -75,7 +75,6 @@ bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlaceme
 // A glyph's pen in its run's space: layout em over the glyph's scale (1 but in rich text,
 // whose runs are in em of their own size, span_runs.cpp).
 gpu::vec2 penOf(const GlyphPlacement& g) { return {float(g.x / g.scale), float(g.y / g.scale)}; }
-
 
 // The layout's glyphs [first, first + count) as characters of run 0 from slots grown by
 // `steps` (0: the font's own glyphs), their glyphs asked for (built within the budget), and

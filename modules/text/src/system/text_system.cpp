@@ -539,8 +539,8 @@ void emitRichLabel(TextSystem& sys, const LabelItem& label, uint32_t index, cons
   const float step = richLayerStep(sys.richRuns, sys.depth.nearer(bias));
   for (const RichRun& r : sys.richRuns) {
     if (sys.views.size() > 1) {
-      sys.labelSources.push_back(
-          {uint32_t(sys.runs.size()), index, ax, ay, uint32_t(sys.labelRich.size()), step, r.pass});
+      sys.labelSources.push_back({uint32_t(sys.runs.size()), index, ax, ay, uint32_t(sys.labelRich.size()), step,
+                                  r.pass});
       sys.labelRich.push_back(r);
     }
     sys.runs.push_back(pose ? richPassRun(sys, base, r, label.effects, label.color, fade, step,
@@ -710,8 +710,7 @@ void emitRichHudText(TextSystem& sys, const TextItem& text, const CachedLayout& 
   std::vector<double>& snaps = sys.lineSnaps;
   snaps.clear();
   if (text.snapBaseline) baselineSnaps(cl.layout, originY, text.sizePx, snaps);
-  sys.stats.glyphlets +=
-      appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, text.sizePx, sys.richRuns, snaps);
+  sys.stats.glyphlets += appendRichRuns(sys, cl, text.effects, base.color.w, 1.0f, text.sizePx, sys.richRuns, snaps);
   const float step = richLayerStep(sys.richRuns, sliceStep);
   for (const RichRun& r : sys.richRuns)
     sys.runs.push_back(richPassRun(sys, base, r, text.effects, text.color, 1.0f, step, sliceStep));

@@ -418,14 +418,14 @@ struct TextSystem {
   // frame that last drew it (kept only with a budget).
   size_t glyphTableBudget = SIZE_MAX;
   std::vector<uint32_t> lastDrawn;
-  std::unique_ptr<GlyphWorker> worker;  // TextSystemOptions::glyphWorker
-  JoinVariants joins;                   // analytic pipelines: glyphs that overlap in a run
-  std::vector<RichRun> richRuns;        // one rich item's runs, reused
-  std::vector<RichSegment> richGroup;   // segments sharing their effect runs (span_runs.cpp), reused
-  std::vector<uint32_t> richBreaks;     // where a group's fill changes run, reused
+  std::unique_ptr<GlyphWorker> worker;       // TextSystemOptions::glyphWorker
+  JoinVariants joins;                        // analytic pipelines: glyphs that overlap in a run
+  std::vector<RichRun> richRuns;             // one rich item's runs, reused
+  std::vector<RichSegment> richGroup;        // segments sharing their effect runs (span_runs.cpp), reused
+  std::vector<uint32_t> richBreaks;          // where a group's fill changes run, reused
   std::vector<gpu::GpuCharacter> richOrder;  // a rich item's characters while ordered by pass
-  std::vector<RichRun> labelRich;       // rich labels' runs of this frame (later views)
-  ArtSlot decorationSquare;             // the unit square decorations are drawn with
+  std::vector<RichRun> labelRich;            // rich labels' runs of this frame (later views)
+  ArtSlot decorationSquare;                  // the unit square decorations are drawn with
   bool hasDecorationSquare = false;
   // Text::snapBaseline: per layout glyph, the move of its line's baseline (em), reused.
   std::vector<double> lineSnaps;

@@ -84,8 +84,8 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
       const gpu::GpuRun base = labelRun(sys, label, pose, vb, source.ax, source.ay);
       runs[source.run] = source.rich == UINT32_MAX
                              ? labelPassRun(sys, label, source.pass, pose.fade, base)
-                             : richPassRun(sys, base, sys.labelRich[source.rich], label.effects, label.color,
-                                           pose.fade, source.layerStep, sys.depth.nearer(sys.depth.bias / 4));
+                             : richPassRun(sys, base, sys.labelRich[source.rich], label.effects, label.color, pose.fade,
+                                           source.layerStep, sys.depth.nearer(sys.depth.bias / 4));
     }
     for (const ArtSource& source : sys.artSources)
       placeWorldArt(sys.depth, vb.viewProj * source.model, std::span(runs).subspan(source.firstRun, source.runCount));
