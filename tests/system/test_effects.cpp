@@ -547,6 +547,34 @@ TEST_F(EffectsTest, CurvesReachTheGpuWithTheFirstBlurredRun) {
   }
 }
 
+// The same for a soft-shadowed label drawn only in a later view (behind the first view's
+// camera, a culled run there): its blurred runs exist only in that view's runs.
+TEST_F(EffectsTest, CurvesReachTheGpuForABlurredRunOfALaterViewOnly) {
+  make(AntiAliasing::SampleMask, VK_SAMPLE_COUNT_4_BIT);
+  const glm::mat4 world(1.0f);
+  LabelItem label = planeLabel(font, "Shade", world);
+  label.effects.shadowColor[0] = label.effects.shadowColor[3] = 1, label.effects.shadowBlurPx = 4;
+  TextView views[2];
+  for (int v = 0; v < 2; ++v) {
+    views[v].width = 320, views[v].height = 200;
+    views[v].cameraPosition = {0.0f, v == 0 ? 3.0f : -3.0f, 1.0f};
+    // Both look along +y: the first from beyond the label (it is behind), the second at it.
+    const glm::vec3 ahead = views[v].cameraPosition + glm::vec3(0, 1, -0.1f);
+    views[v].view = glm::lookAt(views[v].cameraPosition, ahead, glm::vec3(0, 0, 1));
+    views[v].projection = glm::perspective(glm::radians(45.0f), 1.6f, 0.1f, 50.0f);
+  }
+  prepareText(*ctx, *sys, TextFrameItems{.labels = std::span(&label, 1)}, std::span<const TextView>(views));
+  for (const TextDiagnostic& d : textDiagnostics(*sys)) ADD_FAILURE() << d.message;
+  ASSERT_FALSE(frameRuns(*sys, 1).empty());
+  float blurFirst = 0, blurLater = 0;
+  for (const gpu::GpuRun& r : frameRuns(*sys, 0)) blurFirst = std::max(blurFirst, r.blurSigma);
+  for (const gpu::GpuRun& r : frameRuns(*sys, 1)) blurLater = std::max(blurLater, r.blurSigma);
+  EXPECT_EQ(blurFirst, 0.0f) << "culled in the first view";
+  EXPECT_EQ(blurLater, 2.0f) << "blurred in the later one";
+  EXPECT_TRUE(gpuGlyphTables(*sys).analytic);
+  EXPECT_EQ(gpuGlyphTables(*sys).uploaded.curves, glyphTablesSize(glyphTables(*sys)).curves);
+}
+
 // Shadow, outline and fill: three runs in that order, each nearer, in one draw.
 TEST_F(EffectsTest, RunsInOrderInOneDraw) {
   make(AntiAliasing::Analytic, VK_SAMPLE_COUNT_1_BIT);

@@ -38,7 +38,7 @@ struct GpuGlyphTables {
   // pipelines; blurred runs in every mode), and they are most of the tables' bytes. Off, they
   // stay on the CPU (join variants and effects are made from them there) and their GPU buffers
   // stay empty; turned on, the next upload sends them whole. The text system starts it on
-  // for an analytic pipeline and turns it on at its first frame with a blurred run.
+  // for an analytic pipeline and turns it on at its first item drawn with a soft shadow.
   bool analytic = true;
   VkDeviceSize bytes() const {
     return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size + paints.size +

@@ -28,8 +28,6 @@ FontSlot* darkenedSlot(TextSystem& sys, uint32_t font, float sizePx) {
   return &it->second;
 }
 
-bool holds(const FontSlot& s, uint32_t global) { return global >= s.base && global - s.base < s.state.size(); }
-
 // The fonts a layout's glyphs can come from (its font and the fallbacks), with their slots:
 // sys.darkening.runFonts in chain order, so that their glyphs are requested in that order.
 void runFonts(TextSystem& sys, const CachedLayout& cl, float sizePx) {
@@ -48,9 +46,9 @@ void runFonts(TextSystem& sys, const CachedLayout& cl, float sizePx) {
 size_t runFontOf(TextSystem& sys, uint32_t global, float sizePx) {
   Darkening& d = sys.darkening;
   for (size_t k = 0; k < d.runFonts.size(); ++k)
-    if (holds(sys.fonts[d.runFonts[k]]->slot, global)) return k;
+    if (slotHolds(sys.fonts[d.runFonts[k]]->slot, global)) return k;
   for (uint32_t f = 0; f < sys.fonts.size(); ++f)
-    if (holds(sys.fonts[f]->slot, global)) {
+    if (slotHolds(sys.fonts[f]->slot, global)) {
       d.runFonts.push_back(f);
       d.runSlots.push_back(darkenedSlot(sys, f, sizePx));
       return d.runFonts.size() - 1;
@@ -73,7 +71,7 @@ void darkenSeeded(TextSystem& sys, size_t first, float sizePx) {
     d.pending.clear();
     for (size_t i = first; i < sys.characters.size(); ++i) {
       const uint32_t g = sys.characters[i].glyph;
-      if (holds(*dark, g) && !glyphSettled(dark->state[g - dark->base])) d.pending.push_back(g - dark->base);
+      if (slotHolds(*dark, g) && !glyphSettled(dark->state[g - dark->base])) d.pending.push_back(g - dark->base);
     }
     if (!d.pending.empty()) requestGlyphs(sys, *dark, d.pending);
   }

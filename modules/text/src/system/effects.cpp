@@ -64,7 +64,7 @@ bool chainFont(const TextSystem& sys, const CachedLayout& cl, const GlyphPlaceme
     const uint32_t f = k == 0 ? first : main.fallbacks[k - 1].index;
     if (k > 0 && (!main.fallbacks[k - 1].valid() || f >= sys.fonts.size())) continue;
     const FontSlot& s = sys.fonts[f]->slot;
-    if (global >= s.base && global - s.base < s.state.size()) {
+    if (slotHolds(s, global)) {
       font = f, id = global - s.base;
       return true;
     }

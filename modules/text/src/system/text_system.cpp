@@ -80,7 +80,7 @@ void completeLayout(TextSystem& sys, CachedLayout& cl) {
     if (cl.layout.glyphs[i].icon) continue;
     const uint32_t g = cl.globalGlyphs[i];
     for (const auto& f : sys.fonts)
-      if (g >= f->slot.base && g - f->slot.base < f->slot.state.size()) {
+      if (slotHolds(f->slot, g)) {
         if (!glyphSettled(f->slot.state[g - f->slot.base])) return;
         break;
       }
@@ -241,6 +241,12 @@ void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t 
       pen.y = float((g.y + snaps[glyph + k]) / g.scale);
       if (slant != 0) pen.x = float(g.x / g.scale) - slant * pen.y;
     }
+}
+
+// A soft shadow (a blurred run, in any view) reads the band and curve tables in every mode:
+// from the first item drawn with one they go to the GPU too (GpuGlyphTables::analytic).
+void noteBlur(TextSystem& sys, const TextEffects& fx) {
+  if (hasShadow(fx) && fx.shadowBlurPx > 0) sys.gpu.analytic = true;
 }
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
@@ -558,6 +564,7 @@ void emitLabel(TextSystem& sys, const TextFrameItems& items, const TextView& vie
   LabelPose pose;
   const bool here = labelPose(label, view, vb, pose);
   if (!here && (sys.views.size() == 1 || !labelInLaterView(sys, label))) return;
+  noteBlur(sys, label.effects);
   const uint32_t slot = sys.items[int(TextComponent::Label3D)].frameSlots[index];
   const RichInput rich{label.spans, label.paragraph, label.size};
   const CachedLayout& cl =
@@ -721,6 +728,7 @@ void emitHudText(TextSystem& sys, const TextView& view, uint32_t slot, const Tex
                  size_t slice) {
   if (!text.visible || text.utf8.empty()) return;
   if (!checkText(sys, text, sys.problems)) return reportProblems(sys, TextComponent::Text, slot, sys.problems);
+  noteBlur(sys, text.effects);
   const double wrapEm = text.wrapWidthPx > 0 ? text.wrapWidthPx / text.sizePx : 0.0;
   ItemState& state = sys.items[int(TextComponent::Text)].slots[slot];
   const CachedLayout& cl =
@@ -850,8 +858,6 @@ void prepareItems(const Context& ctx, TextSystem& sys, const TextFrameItems& ite
   sys.firstHudRun = sys.runs.size();
   emitHud(sys, items, view);
   placeLaterViews(sys, items);
-  // Analytic coverage on a per-sample pipeline: blurred runs (soft shadows) read the curves.
-  for (size_t r = 0; !sys.gpu.analytic && r < sys.runs.size(); ++r) sys.gpu.analytic = sys.runs[r].blurSigma > 0;
   noteGlyphsDrawn(sys);
   enforceGlyphTableBudget(sys);
   if (sys.glyphUploads == GlyphUploads::OneShot) uploadGlyphs(ctx, sys);

@@ -216,6 +216,10 @@ struct HudItem {
 constexpr uint8_t kGlyphNotBuilt = 0, kGlyphWaiting = 3;
 // Built, or failed and showing .notdef: neither still to build nor waiting for the budget.
 inline bool glyphSettled(uint8_t state) { return state != kGlyphNotBuilt && state != kGlyphWaiting; }
+// Whether global glyph index `global` is one of the slot's glyphs.
+inline bool slotHolds(const FontSlot& s, uint32_t global) {
+  return global >= s.base && global - s.base < s.state.size();
+}
 
 // The per-frame glyph budget (glyph_budget.cpp): glyphs left to build this frame, and the
 // glyphs waiting, oldest first from `next` (slots: a system font's or a darkened one, whose
