@@ -19,7 +19,7 @@ bench() {  # name, then meshtext-bench arguments
   local name=$1
   shift
   bin/meshtext-bench --frames 30 --min-ms 300 "$@" --json "$out/$name.json" > "$out/$name.txt" 2> "$out/$name.err"
-  echo "$name exit=$? :: $(grep -E '^(\([ade]\)|solid|gradient|plain|colr|none|outline|ring|shadow|both|soft[0-9]+|\[colors\]) ' "$out/$name.txt" | tr -s ' ')"
+  echo "$name exit=$? :: $(grep -E '^(\([ade]\)|solid|gradient|plain|colr|none|outline|ring|shadow|both|soft[0-9]+(-walk)?|\[colors\]) ' "$out/$name.txt" | tr -s ' ')"
 }
 # First one figure for each open measurement (a run cut short by its time limit keeps these):
 # analytic 1x against 4x MSAA and the atlas on the 1080p page, the wrap and labels scenes at 4x
@@ -42,6 +42,9 @@ bench gradients_analytic1 --gradients 1000 --n 10000 --aa analytic --msaa 1
 bench effects_msaa4 --effects none,outline,ring,shadow,both,soft2,soft8 --n 10000,100000 --msaa 4
 bench effects_analytic1 --effects none,outline,ring,shadow,both,soft2,soft8 --n 10000,100000 --aa analytic --msaa 1
 bench colors_msaa4 --paths a --colors both --n 10000,100000 --msaa 4
+# Soft shadows from the area grids against the walk of the curves (docs/PERFORMANCE.md "Soft shadows").
+bench blurgrid_analytic1 --effects none,soft2,soft8 --blur-grid both --n 10000 --aa analytic --msaa 1 --frames 10
+bench blurgrid_mask4 --effects none,soft2,soft8 --blur-grid both --n 10000 --aa mask --msaa 4 --frames 10
 # COLRv0 colour glyphs (docs/PERFORMANCE.md "Colour glyphs"): 10^3 to 10^5 characters, every one
 # but the space a colour glyph of 3 layers, against the same components in the plain font.
 bench colr_msaa4 --colr --n 1000,10000,100000 --msaa 4

@@ -82,7 +82,7 @@ TEST(ShaderLayout, TaskShaderTablesAndPushConstantsMatchTheSharedHeader) {
                  {"firstBand", offsetof(gpu::GpuGlyphEntry, firstBand)},
                  {"bandCount", offsetof(gpu::GpuGlyphEntry, bandCount)},
                  {"bandScale", offsetof(gpu::GpuGlyphEntry, bandScale)},
-                 {"cellGrid", offsetof(gpu::GpuGlyphEntry, cellGrid)}});
+                 {"grids", offsetof(gpu::GpuGlyphEntry, grids)}});
   expectMembers(j, "GpuCharacter",
                 {{"pen", offsetof(gpu::GpuCharacter, pen)},
                  {"glyph", offsetof(gpu::GpuCharacter, glyph)},

@@ -62,11 +62,12 @@ class EffectsTest : public VulkanTest {
     sys.reset();
     VulkanTest::TearDown();
   }
-  void make(AntiAliasing aa, VkSampleCountFlagBits samples) {
+  void make(AntiAliasing aa, VkSampleCountFlagBits samples, bool blurGrid = true) {
     if (sys) destroyTextSystem(*ctx, *sys);
     desc = TextPipelineDesc{};
     desc.antiAliasing = aa;
     desc.samples = samples;
+    desc.blurAreaGrid = blurGrid;
     sys = createTestTextSystem(*ctx, font, desc);
     ASSERT_TRUE(sys);
   }
@@ -457,6 +458,63 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
                                  std::to_string(int(blurPx));
         expectSoftShadow(ours, ref, name);
       }
+  }
+}
+
+// Soft shadows from the glyphs' area grids (TextPipelineDesc::blurAreaGrid, the default) against
+// the same shadows with every blurred pixel walking its curves, both against the CPU Gaussian of
+// the exact coverage. Where a glyph's cells are no wider than the blur's sigma (blur 5 and 12 px
+// at 20 px, 12 px at 40 px: sigma 2.5 and 6 px, cells of at most 2.5 px) the grid is used: the
+// image differs from the walk's and is within 0.3% mean and 1.5% at any pixel of the reference,
+// where the walk's 16 rows at the Gaussian's quantiles are within 2% (measured on lavapipe: grid
+// 0.10-0.17% mean, 0.2-0.9% most; walk 0.40-0.73%, 2.7-4.9%). Where no glyph's cells are (40 px,
+// blur 2: sigma 1 px, every glyph's cells over 1 px tall) the two are the same byte for byte.
+TEST_F(EffectsTest, SoftShadowFromTheAreaGridsMatchesTheWalk) {
+  const float clear[4] = {1, 1, 1, 0};
+  struct Case {
+    float sizePx, blurPx;
+    bool gridUsed;
+  };
+  for (const Mode& m : kSoftModes) {
+    if (m.aa == AntiAliasing::Analytic && m.samples != VK_SAMPLE_COUNT_1_BIT) continue;
+    for (const Case& c : {Case{20, 5, true}, Case{20, 12, true}, Case{40, 12, true}, Case{40, 2, false}}) {
+      TextItem t = item(clear);
+      t.sizePx = c.sizePx;
+      t.positionPx[1] = 24;
+      std::copy(kWhite, kWhite + 4, t.effects.shadowColor);
+      t.effects.shadowOffsetEm[0] = 0.1f, t.effects.shadowOffsetEm[1] = 0.1f;
+      t.effects.shadowBlurPx = c.blurPx;
+      std::vector<uint8_t> images[2];
+      for (bool grid : {false, true}) {
+        make(m.aa, m.samples, grid);
+        t.font = font;  // this system's
+        images[grid] = channel(draw(t), 0);
+        EXPECT_TRUE(textDiagnostics(*sys).empty()) << m.name;
+      }
+      const std::string name = std::string("grid_") + m.name + "_" + std::to_string(int(c.sizePx)) + "px_blur" +
+                               std::to_string(int(c.blurPx));
+      const std::vector<double> ref = gaussianBlur(plainReference(0.1, 0.1, c.sizePx), c.blurPx / 2);
+      expectSoftShadow(images[0], ref, name + "_walk");
+      expectSoftShadow(images[1], ref, name);
+      double sum = 0, most = 0;
+      uint32_t differing = 0, pixels = 0;
+      for (size_t i = 0; i < ref.size(); ++i) {
+        const double d = std::abs(double(images[1][i]) - images[0][i]) / 255;
+        differing += d > 0;
+        if (ref[i] < 1 / 255.0) continue;
+        sum += d, most = std::max(most, d), ++pixels;
+      }
+      std::printf("[effects %s] grid against walk: mean %.3f%%, most %.1f%%, %u pixels differ\n", name.c_str(),
+                  100 * sum / std::max(pixels, 1u), 100 * most, differing);
+      if (c.gridUsed) {
+        EXPECT_GT(differing, 0u) << name << ": the grid was not used";
+        const SoftError e = softError(images[1], ref, kW, kH, name);
+        EXPECT_LE(e.mean, 0.003) << name;
+        EXPECT_LE(e.most, 0.015) << name;
+      } else {
+        EXPECT_EQ(differing, 0u) << name << ": cells wider than sigma must walk";
+      }
+    }
   }
 }
 

@@ -51,7 +51,7 @@ uint64_t curvesRead(const GlyphTables& t, const gpu::GpuGlyphEntry& e, double px
 // The cell grid's verdict for the footprint (footprintCells in analytic_coverage.glsl).
 uint32_t footprintCell(const GlyphTables& t, uint32_t glyph, double px, double py, double r) {
   const gpu::GpuGlyphEntry& e = t.entries[glyph];
-  if (e.cellGrid == 0) return MT_CELL_PARTIAL;
+  if ((e.grids & MT_GRID_CELLS) == 0) return MT_CELL_PARTIAL;
   const double sx = MT_CELL_GRID / (double(e.bounds.z) - e.bounds.x),
                sy = MT_CELL_GRID / (double(e.bounds.w) - e.bounds.y);
   const double lx = (px - r - e.bounds.x) * sx, hx = (px + r - e.bounds.x) * sx;

@@ -133,30 +133,36 @@ int effectsBench(Context& ctx, const EffectsBenchOptions& o) {
   RenderTarget target;
   TextPipelineDesc pd;
   if (!openBenchTarget(ctx, o.width, o.height, o.msaa, o.antiAliasing, target, pd)) return 1;
-  int code = 0;
-  std::printf("%-8s %9s %7s %10s %10s %10s %7s\n", "effect", "N", "runs", "glyphlets", "gpu_ms", "cpu_ms", "x_none");
+  std::printf("%-11s %9s %7s %10s %10s %10s %7s\n", "effect", "N", "runs", "glyphlets", "gpu_ms", "cpu_ms", "x_none");
   for (uint64_t n : o.n) {
     double none = 0;
     for (const std::string& effect : o.effects) {
-      FontId font;
-      TextSystemPtr sys = openBenchSystem(ctx, pd, o.font, font);
-      if (!sys) {
-        code = 1;
-        break;
+      const bool soft = softBlurPx(effect) >= 0;
+      std::vector<bool> grids{o.blurGrid != "off"};
+      if (soft && o.blurGrid == "both") grids.push_back(false);
+      for (bool grid : grids) {
+        pd.blurAreaGrid = grid;
+        const std::string name = effect + (soft && !grid ? "-walk" : "");
+        FontId font;
+        TextSystemPtr sys = openBenchSystem(ctx, pd, o.font, font);
+        if (!sys) {
+          destroyRenderTarget(ctx, target);
+          return 1;
+        }
+        std::vector<TextItem> items;
+        makeEffectItems(effect, n, o.sizePx, o.height, font, items);
+        std::fprintf(stderr, "meshtext-bench: --effects %s N=%llu\n", name.c_str(), (unsigned long long)n);
+        const SystemBenchResult r =
+            measureTextSystem(ctx, *sys, target, TextFrameItems{.texts = items}, o.frames, o.warmup);
+        if (effect == "none") none = r.gpuMs;
+        std::printf("%-11s %9llu %7u %10llu %10.3f %10.3f %7.2f\n", name.c_str(), (unsigned long long)n, r.runs,
+                    (unsigned long long)r.glyphlets, r.gpuMs, r.cpuMs, none > 0 ? r.gpuMs / none : 0.0);
+        destroyTextSystem(ctx, *sys);
       }
-      std::vector<TextItem> items;
-      makeEffectItems(effect, n, o.sizePx, o.height, font, items);
-      std::fprintf(stderr, "meshtext-bench: --effects %s N=%llu\n", effect.c_str(), (unsigned long long)n);
-      const SystemBenchResult r =
-          measureTextSystem(ctx, *sys, target, TextFrameItems{.texts = items}, o.frames, o.warmup);
-      if (effect == "none") none = r.gpuMs;
-      std::printf("%-8s %9llu %7u %10llu %10.3f %10.3f %7.2f\n", effect.c_str(), (unsigned long long)n, r.runs,
-                  (unsigned long long)r.glyphlets, r.gpuMs, r.cpuMs, none > 0 ? r.gpuMs / none : 0.0);
-      destroyTextSystem(ctx, *sys);
     }
   }
   destroyRenderTarget(ctx, target);
-  return code;
+  return 0;
 }
 
 }  // namespace meshtext

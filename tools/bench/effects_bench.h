@@ -19,6 +19,10 @@ struct EffectsBenchOptions {
   uint32_t width = 1920, height = 1080, msaa = 4;
   uint32_t frames = 30, warmup = 5;
   AntiAliasing antiAliasing = AntiAliasing::Auto;
+  // Soft shadows (softR): "on" from the glyphs' area grids where they may (TextPipelineDesc::
+  // blurAreaGrid), "off" every blurred pixel walking its curves, "both" each softR twice (the
+  // walk as "softR-walk"), in the same process.
+  std::string blurGrid = "on";
 };
 // Prints a table on stdout (progress on stderr); 1 on a font or target error.
 int effectsBench(Context& ctx, const EffectsBenchOptions& options);

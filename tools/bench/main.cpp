@@ -16,7 +16,7 @@
 //                  [--msaa S] [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]
 //                  [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V] [--validation] [--json PATH]
 //                  [--chart PATH]
-//   meshtext-bench --effects E,E,... | --gradients M | --colr [--effects E,E,...]  (the text-system benchmarks)
+//   meshtext-bench --effects E,E,... [--blur-grid on|off|both] | --gradients M | --colr [--effects E,E,...]
 //   meshtext-bench [--help]     (kUsage: every option, its value and default)
 //
 // Exit codes: 0 done, 1 a device or font error (or validation messages with --validation),
@@ -74,6 +74,7 @@ struct Args {
   std::string barycentrics = "auto";            // (a) only: VK_KHR_fragment_shader_barycentric where offered
   bool pack = true;                             // (a) only: several one-glyphlet characters per mesh workgroup
   bool cells = false;                           // (a) analytic: the cell grid's fast path (--cells)
+  std::string blurGrid = "on";                  // --effects softR: the area grids (--blur-grid)
   bool darken = false;                          // (a) only: HUD lines drawn with stem-darkened glyphs
   uint32_t views = 1;                           // (a) only: views side by side, one draw each
   std::string json, chart, command;
@@ -91,6 +92,7 @@ constexpr const char* kUsage =
     "       [--font FILE] [--hinting] [--aa auto|shading|mask|analytic] [--scene wrap|page|labels]\n"
     "       [--compositing srgb|linear] [--barycentrics auto|on|off] [--pack on|off] [--cells on|off] [--views V]\n"
     "       [--validation] [--json PATH] [--chart PATH] [--effects none,outline,ring,shadow,both,softR]\n"
+    "       [--blur-grid on|off|both]\n"
     "       [--gradients M] [--colr]\n"
     "Frames of N characters through the paths of docs/PERFORMANCE.md: (a) mesh, one mesh-shader draw for all\n"
     "text; (b) baseline, three indexed draws per character; (c) indirect, one indexed indirect draw; (d) atlas,\n"
@@ -139,6 +141,9 @@ constexpr const char* kUsage =
     "  --cells on|off            (a) with --aa analytic: pixels in cells of a glyph wholly inside or outside it\n"
     "                            take coverage 1 or 0 without walking its curves, or every pixel walks them\n"
     "                            (the same image) (default off, as TextPipelineDesc::analyticCellGrid)\n"
+    "  --blur-grid on|off|both   --effects softR: blurred pixels take the blur from their glyphs' area grids\n"
+    "                            where they may (TextPipelineDesc::blurAreaGrid), or walk their curves; both:\n"
+    "                            each softR twice, the walk as softR-walk (default on)\n"
     "  --darken on|off           (a) only: HUD lines drawn with glyphs emboldened by FreeType's stem darkening\n"
     "                            amount for their size, as the text system's setStemDarkening does (world\n"
     "                            labels, sized in metres, keep the plain glyphs) (default off)\n"
@@ -269,6 +274,10 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       if (v != "on" && v != "off") usage("--pack is on or off, got '" + v + "'");
       a.pack = v == "on";
+    } else if (f == "--blur-grid") {
+      a.blurGrid = value();
+      if (a.blurGrid != "on" && a.blurGrid != "off" && a.blurGrid != "both")
+        usage("--blur-grid is on, off or both, got '" + a.blurGrid + "'");
     } else if (f == "--darken" || f == "--cells") {
       const std::string v = value();
       if (v != "on" && v != "off") usage(f + " is on or off, got '" + v + "'");
@@ -621,7 +630,8 @@ int main(int argc, char** argv) {
   }
   if (!args.effects.empty()) {
     const EffectsBenchOptions eo{args.effects, args.n,    args.font,   args.sizes.at(0), args.width,
-                                 args.height,  args.msaa, args.frames, args.warmup,      systemAntiAliasing(args.aa)};
+                                 args.height,  args.msaa, args.frames, args.warmup,      systemAntiAliasing(args.aa),
+                                 args.blurGrid};
     const int code = effectsBench(ctx, eo);
     const bool messages = ctx.validation && ctx.validation->count > 0;
     destroyShapingFont(*shaping);

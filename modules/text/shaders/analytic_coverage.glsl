@@ -143,7 +143,7 @@ float blurCurve(vec2 a, vec2 c, vec2 b) {
 }
 
 // ---- Cells wholly inside or outside (docs/DESIGN.md §1): the glyph's MT_CELL_GRID rows of
-// 2-bit cells follow its bands in the band table (GpuGlyphEntry::cellGrid), two rows a GpuBand.
+// 2-bit cells follow its bands in the band table (GpuGlyphEntry::grids), two rows a GpuBand.
 // Specialization constant 6 (TextPipelineDesc::analyticCellGrid, off by default: slower on
 // lavapipe): false walks every pixel's curves; the images are the same.
 layout(constant_id = 6) const bool kCellGrid = false;
@@ -175,6 +175,63 @@ uint footprintCells(GpuGlyphEntry e, vec2 p, vec2 r) {
   return inside || cls == MT_CELL_EMPTY ? cls : MT_CELL_PARTIAL;
 }
 
+// ---- The area grid of soft shadows (docs/DESIGN.md §2 "Soft shadow"): the glyph's fill share
+// of each of its MT_CELL_GRID x MT_CELL_GRID cells, a byte each, after its cell grid in the
+// band table (GpuGlyphEntry::grids, MT_GRID_AREAS). Where the pixel's Gaussian, taken into
+// glyph-local units by the Jacobian, is separable along the glyph's axes (no correlation of x
+// and y: a similarity, or a scale along those axes) and no narrower than a cell on either,
+// the blurred coverage is taken from the cells as if each were filled evenly:
+//   sum over rows j, columns i of  area_ij * mx_i * my_j,
+// mx_i the Gaussian's mass over column i (a difference of normal CDFs), my_j over row j: 33
+// CDFs and 256 products a glyph, where the curves' walk costs a root and a CDF per crossing of
+// each of 16 rows. Spreading a cell's fill evenly widens an edge inside it by at most the
+// cell's own variance (h^2 / 12 against sigma^2 >= h^2): about 1% of the edge's contrast.
+// Specialization constant 7 (TextPipelineDesc::blurAreaGrid, on by default): false walks the
+// curves of every blurred pixel.
+layout(constant_id = 7) const bool kBlurGrid = true;
+
+vec4 normalCdf4(vec4 x) { return vec4(normalCdf(x.x), normalCdf(x.y), normalCdf(x.z), normalCdf(x.w)); }
+
+// The blurred coverage of the glyph of entry e at glyph-local p, for a Gaussian of standard
+// deviations s (glyph-local units) along local x and y, from its area grid.
+float blurredCellAreas(GpuGlyphEntry e, vec2 p, vec2 s) {
+  uint grid = e.firstBand + e.bandCount + ((e.grids & MT_GRID_CELLS) != 0u ? MT_CELL_GRID / 2u : 0u);
+  vec4 b = e.bounds;
+  vec2 origin = (b.xy - p) / s, step = (b.zw - b.xy) / (float(MT_CELL_GRID) * s);  // cell edges in sigmas
+  vec4 k = vec4(0.0, 1.0, 2.0, 3.0) * step.x + origin.x;
+  vec4 c0 = normalCdf4(k), c1 = normalCdf4(k + 4.0 * step.x), c2 = normalCdf4(k + 8.0 * step.x),
+       c3 = normalCdf4(k + 12.0 * step.x);
+  float c16 = normalCdf(origin.x + 16.0 * step.x);
+  vec4 m0 = vec4(c0.yzw, c1.x) - c0, m1 = vec4(c1.yzw, c2.x) - c1, m2 = vec4(c2.yzw, c3.x) - c2,
+       m3 = vec4(c3.yzw, c16) - c3;  // the mass over columns 0-3, 4-7, 8-11, 12-15
+  BandRef bands = BandRef(pc.bands);
+  float sum = 0.0, below = normalCdf(origin.y);
+  for (uint j = 0u; j < MT_CELL_GRID; ++j) {
+    float top = origin.y + float(j + 1u) * step.y;
+    if (top < -4.5) continue;  // rows wholly below the Gaussian's reach (Φ < 4e-6)
+    float above = normalCdf(top), mass = above - below;
+    below = above;
+    GpuBand r0 = bands.b[grid + 2u * j], r1 = bands.b[grid + 2u * j + 1u];
+    sum += mass * (dot(unpackUnorm4x8(r0.firstCurve), m0) + dot(unpackUnorm4x8(r0.curveCount), m1) +
+                   dot(unpackUnorm4x8(r1.firstCurve), m2) + dot(unpackUnorm4x8(r1.curveCount), m3));
+    if (top > 4.5) break;  // the rows above are out of reach
+  }
+  return clamp(sum, 0.0, 1.0);
+}
+
+// The Gaussian of a blurred pixel in glyph-local units, its standard deviations along local x
+// and y, where the area grid may stand for the curves (above): e has the grid, the Gaussian of
+// sigma px (with the pixel's box, sigma^2 + 1/12) mapped by J = [dpx, dpy] has covariance
+// sigma^2 J J^T with x and y uncorrelated (|correlation| <= 0.03) and both deviations at least
+// a cell. Else (0, 0).
+vec2 blurGridSigma(GpuGlyphEntry e, vec2 dpx, vec2 dpy, float sigma) {
+  if (!kBlurGrid || sigma <= 0.0 || (e.grids & MT_GRID_AREAS) == 0u) return vec2(0.0);
+  float vx = dpx.x * dpx.x + dpy.x * dpy.x, vy = dpx.y * dpx.y + dpy.y * dpy.y, cxy = dpx.x * dpx.y + dpy.x * dpy.y;
+  vec2 s = sqrt((sigma * sigma + 1.0 / 12.0) * vec2(vx, vy));
+  vec2 cell = (e.bounds.zw - e.bounds.xy) / float(MT_CELL_GRID);
+  return cxy * cxy <= 1e-3 * vx * vy && all(lessThanEqual(cell, s)) ? s : vec2(0.0);
+}
+
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local
 // position's change per pixel in x and y, by the glyph of entry e; blurred by a Gaussian of
 // `sigma` pixels where sigma > 0 (the fill's Gaussian-weighted area, above).
@@ -188,9 +245,11 @@ float glyphCoverage(GpuGlyphEntry e, vec2 p, vec2 dpx, vec2 dpy, float sigma) {
   if (e.bandCount == 0u) return 0.0;
   float det = dpx.x * dpy.y - dpx.y * dpy.x;
   if (abs(det) <= 1e-12 * (dot(dpx, dpx) + dot(dpy, dpy))) return 0.0;  // seen edge-on
+  vec2 gridSigma = blurGridSigma(e, dpx, dpy, sigma);
+  if (gridSigma.x > 0.0) return blurredCellAreas(e, p, gridSigma);
   // A footprint (the box around the pixel's parallelogram) in full or empty cells: 1 or 0
   // without reading a curve. Not for a blurred pixel, whose Gaussian reaches farther.
-  if (kCellGrid && sigma == 0.0 && e.cellGrid != 0u) {
+  if (kCellGrid && sigma == 0.0 && (e.grids & MT_GRID_CELLS) != 0u) {
     uint cells = footprintCells(e, p, 0.5 * (abs(dpx) + abs(dpy)));
     if (cells != MT_CELL_PARTIAL) return cells == MT_CELL_FULL ? 1.0 : 0.0;
   }

@@ -96,6 +96,10 @@ struct GlyphletMesh {
   std::vector<uint32_t> triangles;  // gpu::packTriangle words, local indices
   std::vector<gpu::GpuGlyphlet> glyphlets;
   std::vector<BoundaryCurve> boundary;  // GlyphMesh::boundary
+  // The area grid of soft shadows (cellAreas of meshtext/glyph_tables.h over glyphBounds), when
+  // made with the mesh (by the text system's glyph worker, off the frame's thread); empty:
+  // appendGlyphData makes it where the tables ask for one.
+  std::vector<uint32_t> areaGrid;
 };
 
 // Packs a mesh that already fits one glyphlet (<= 64 vertices, <= 124 triangles). Returns an

@@ -30,6 +30,10 @@ struct GlyphTables {
   // pipelines with TextPipelineDesc::analyticCellGrid read: the text system sets it from its
   // pipeline. Off, an entry has no grid and every pixel of its quad walks its band.
   bool cellGrids = false;
+  // Whether appendGlyphData stores each glyph's area grid (cellAreas below), which soft shadows
+  // read on pipelines with TextPipelineDesc::blurAreaGrid: the text system sets it from its
+  // pipeline. Off, a blurred pixel walks its glyph's curves.
+  bool areaGrids = false;
   // Paint servers of vector art (gradients, docs/DESIGN.md §3 "Paints"): GpuRun::paint indexes
   // `paints` (index 0 is a placeholder, so 0 means the run's flat colour); each names its
   // stops in `paintStops`. Append-only; never dropped by compaction.
@@ -70,6 +74,9 @@ size_t compactGlyphTables(GlyphTables& tables, std::span<const uint8_t> evict);
 // are set here) and returns its index for GpuRun::paint (never 0).
 uint32_t appendPaint(GlyphTables& tables, gpu::GpuPaint paint, std::span<const gpu::GpuPaintStop> stops);
 
+// The bounds of a glyph's vertices (xMin, yMin, xMax, yMax; they contain its curves): the
+// entry's bounds, which the task shader culls by and the grids are laid over. Zero when empty.
+gpu::vec4 glyphBounds(const GlyphletMesh& glyph);
 // Appends one glyph's glyphlets, vertices and triangles, and its boundary in bands (not its
 // entry), and returns the entry that points at them; setGlyphEntry writes it in place (marking it dirty for the GPU).
 gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& glyph, double unitsPerEm);
@@ -89,7 +96,24 @@ uint32_t appendFont(GlyphTables& tables, std::span<const GlyphletMesh> glyphs, u
 // is partial.
 std::array<uint32_t, MT_CELL_GRID> classifyCells(std::span<const BoundaryCurve> boundary, gpu::vec4 bounds);
 // The GpuBand records an entry's cell grid takes after its bands (MT_CELL_GRID / 2, or 0).
-inline uint32_t cellGridBands(const gpu::GpuGlyphEntry& e) { return e.cellGrid != 0 ? MT_CELL_GRID / 2 : 0; }
+inline uint32_t cellGridBands(const gpu::GpuGlyphEntry& e) {
+  return (e.grids & MT_GRID_CELLS) != 0 ? MT_CELL_GRID / 2 : 0;
+}
+// The GpuBand records all of an entry's grids take after its bands (cells, then areas).
+inline uint32_t gridBands(const gpu::GpuGlyphEntry& e) {
+  return cellGridBands(e) + ((e.grids & MT_GRID_AREAS) != 0 ? MT_AREA_GRID_BANDS : 0);
+}
+// The area grid of soft shadows (docs/DESIGN.md §2 "Soft shadow"): the share of each of the
+// MT_CELL_GRID x MT_CELL_GRID cells over `bounds` that the boundary's fill covers, exact but for
+// flattening the curves to a thousandth of a cell, rounded to a byte (255 = full) and packed as
+// MT_GRID_AREAS says (cell i of row j in byte i % 4 of word 4j + i / 4). Every cell 0 where
+// the bounds are empty or a coordinate not finite. appendGlyphData stores it after the cell
+// grid when the tables ask for it (GlyphTables::areaGrids).
+inline constexpr size_t kAreaGridWords = MT_CELL_GRID * MT_CELL_GRID / 4;
+std::array<uint32_t, kAreaGridWords> cellAreas(std::span<const BoundaryCurve> boundary, gpu::vec4 bounds);
+// Cell (i, j)'s byte of entry `globalIndex`'s area grid as the tables hold it; UINT32_MAX for
+// an entry without one.
+uint32_t glyphCellArea(const GlyphTables& tables, uint32_t globalIndex, uint32_t i, uint32_t j);
 // Cell (i, j) (column, row from bounds.x, bounds.y) of entry `globalIndex` as the tables hold
 // it; MT_CELL_PARTIAL for an entry without a grid.
 uint32_t glyphCell(const GlyphTables& tables, uint32_t globalIndex, uint32_t i, uint32_t j);

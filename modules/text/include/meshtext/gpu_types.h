@@ -67,6 +67,13 @@
 #define MT_CELL_PARTIAL 0u
 #define MT_CELL_EMPTY 1u
 #define MT_CELL_FULL 2u
+#define MT_GRID_CELLS 1u
+// ---- Area grid of soft shadows (docs/DESIGN.md §2 "Soft shadow"): the fill's exact share of
+// each cell of the same MT_CELL_GRID x MT_CELL_GRID cells, a byte each (255 = full), cell i of
+// row j in byte i % 4 (low byte first) of uint 4j + i / 4: a row in 4 uints, the grid in
+// MT_AREA_GRID_BANDS GpuBand records (firstCurve, curveCount: two uints each).
+#define MT_GRID_AREAS 2u
+#define MT_AREA_GRID_BANDS (MT_CELL_GRID * MT_CELL_GRID / 8u)
 
 #ifdef __cplusplus
 #include <cstddef>
@@ -109,9 +116,12 @@ MT_STRUCT(GpuGlyphEntry) {
   uint firstBand;   // into the band table
   uint bandCount;   // 0: no boundary curves (empty glyph)
   float bandScale;  // bands per font unit
-  // 1: the glyph's cell grid (MT_CELL_GRID uints, one a row from bounds.y) follows its bands
-  // in the band table, as MT_CELL_GRID / 2 GpuBand records; 0: none (every pixel walks curves).
-  uint cellGrid;
+  // MT_GRID_* bits: the grids that follow its bands in the band table, in this order.
+  // MT_GRID_CELLS: the cell grid (MT_CELL_GRID uints, one a row from bounds.y) as
+  // MT_CELL_GRID / 2 GpuBand records; without it every pixel walks curves.
+  // MT_GRID_AREAS: the area grid (MT_AREA_GRID_BANDS GpuBand records); without it a soft
+  // shadow's pixels walk curves.
+  uint grids;
 };
 
 // Analytic anti-aliasing: one horizontal band of a glyph, the curves that reach into it.

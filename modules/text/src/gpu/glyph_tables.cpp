@@ -72,14 +72,31 @@ void appendBands(GlyphTables& tables, const GlyphletMesh& g, gpu::GpuGlyphEntry&
                      [&](const gpu::GpuCurve& x, const gpu::GpuCurve& y) { return left(x) < left(y); });
     tables.curves.insert(tables.curves.end(), list.begin(), list.end());
   }
-  if (!tables.cellGrids) return;
-  const std::array<uint32_t, MT_CELL_GRID> rows = classifyCells(g.boundary, e.bounds);
-  if (std::all_of(rows.begin(), rows.end(), [](uint32_t r) { return r == 0; })) return;  // all partial
-  for (uint32_t r = 0; r < MT_CELL_GRID; r += 2) tables.bands.push_back({rows[r], rows[r + 1]});
-  e.cellGrid = 1;
+  if (tables.cellGrids) {
+    const std::array<uint32_t, MT_CELL_GRID> rows = classifyCells(g.boundary, e.bounds);
+    if (!std::all_of(rows.begin(), rows.end(), [](uint32_t r) { return r == 0; })) {  // not all partial
+      for (uint32_t r = 0; r < MT_CELL_GRID; r += 2) tables.bands.push_back({rows[r], rows[r + 1]});
+      e.grids |= MT_GRID_CELLS;
+    }
+  }
+  if (tables.areaGrids) {
+    std::array<uint32_t, kAreaGridWords> words;
+    if (g.areaGrid.size() == kAreaGridWords) std::copy(g.areaGrid.begin(), g.areaGrid.end(), words.begin());
+    else words = cellAreas(g.boundary, e.bounds);
+    for (size_t k = 0; k < words.size(); k += 2) tables.bands.push_back({words[k], words[k + 1]});
+    e.grids |= MT_GRID_AREAS;
+  }
 }
 
 }  // namespace
+
+gpu::vec4 glyphBounds(const GlyphletMesh& g) {
+  if (g.vertices.empty()) return {0, 0, 0, 0};
+  gpu::vec4 b{g.vertices[0].x, g.vertices[0].y, g.vertices[0].x, g.vertices[0].y};
+  for (const gpu::vec2& v : g.vertices)
+    b = {std::min(b.x, v.x), std::min(b.y, v.y), std::max(b.z, v.x), std::max(b.w, v.y)};
+  return b;
+}
 
 gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& g, double unitsPerEm) {
   gpu::GpuGlyphEntry e{0, 0, float(1.0 / unitsPerEm), 0, {0, 0, 0, 0}};
@@ -89,13 +106,7 @@ gpu::GpuGlyphEntry appendGlyphData(GlyphTables& tables, const GlyphletMesh& g, d
     e.firstGlyphletSize = gpu::packGlyphletSize(g.glyphlets[0].vertexCount, g.glyphlets[0].triangleCount);
   const uint32_t vertexBase = uint32_t(tables.vertices.size());
   const uint32_t triangleBase = uint32_t(tables.triangles.size());
-  // Bounds of the glyph's vertices (they contain its curves): the task shader culls by them.
-  if (!g.vertices.empty()) {
-    gpu::vec4& b = e.bounds;
-    b = {g.vertices[0].x, g.vertices[0].y, g.vertices[0].x, g.vertices[0].y};
-    for (const gpu::vec2& v : g.vertices)
-      b = {std::min(b.x, v.x), std::min(b.y, v.y), std::max(b.z, v.x), std::max(b.w, v.y)};
-  }
+  e.bounds = glyphBounds(g);
   for (gpu::GpuGlyphlet gl : g.glyphlets) {
     gl.vertexBase += vertexBase;
     gl.triangleBase += triangleBase;
@@ -146,7 +157,7 @@ size_t glyphDataBytes(const GlyphTables& t, uint32_t globalIndex) {
   const gpu::GpuGlyphEntry& e = t.entries[globalIndex];
   const GlyphSpans s = glyphSpans(t, e);
   return e.glyphletCount * sizeof(gpu::GpuGlyphlet) + (s.vertex1 - s.vertex0) * sizeof(gpu::vec2) +
-         (s.triangle1 - s.triangle0) * sizeof(uint32_t) + (e.bandCount + cellGridBands(e)) * sizeof(gpu::GpuBand) +
+         (s.triangle1 - s.triangle0) * sizeof(uint32_t) + (e.bandCount + gridBands(e)) * sizeof(gpu::GpuBand) +
          (s.curve1 - s.curve0) * sizeof(gpu::GpuCurve);
 }
 
@@ -164,7 +175,7 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
     gpu::GpuGlyphEntry& e = n.entries[i];
     if (evict[i]) {
       e.glyphletCount = e.firstGlyphlet = e.firstGlyphletSize = 0;
-      e.bandCount = e.firstBand = e.cellGrid = 0;
+      e.bandCount = e.firstBand = e.grids = 0;
       continue;
     }
     if (e.glyphletCount == 0 && e.bandCount == 0) continue;
@@ -191,8 +202,8 @@ size_t compactGlyphTables(GlyphTables& t, std::span<const uint8_t> evict) {
       band.firstCurve += curveShift;
       n.bands.push_back(band);
     }
-    const uint32_t gridBegin = e.firstBand + e.bandCount;  // the cell grid's rows, copied as they are
-    n.bands.insert(n.bands.end(), t.bands.begin() + gridBegin, t.bands.begin() + gridBegin + cellGridBands(e));
+    const uint32_t gridBegin = e.firstBand + e.bandCount;  // the grids' records, copied as they are
+    n.bands.insert(n.bands.end(), t.bands.begin() + gridBegin, t.bands.begin() + gridBegin + gridBands(e));
     moved.emplace(key, std::pair{firstGlyphlet, firstBand});
     e.firstGlyphlet = firstGlyphlet, e.firstBand = firstBand;
   }

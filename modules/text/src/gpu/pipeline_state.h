@@ -38,7 +38,8 @@ inline PipelineDesc textPipelineState(const TextPipelineDesc& desc, VkPipelineLa
 
 // The specialization constants of the text shaders (both renderers): 1 packing (task), 3
 // analytic (task, culling pass), 4 coverage correction (analytic fragment), 5 summing touching
-// glyphs (mesh, culling pass), 6 the cell grid's fast path (analytic fragment), after
+// glyphs (mesh, culling pass), 6 the cell grid's fast path (analytic fragment), 7 the area
+// grid of soft shadows (both fragment shaders), after
 // textPipelineState's 0 (samples).
 inline void specializeText(PipelineDesc& pd, const TextPipelineDesc& desc) {
   auto specialize = [&](uint32_t id, VkBool32 value) {
@@ -52,6 +53,7 @@ inline void specializeText(PipelineDesc& pd, const TextPipelineDesc& desc) {
   specialize(4, desc.compositing == Compositing::Srgb && blendsInLinearLight(desc.colorFormat));
   specialize(5, desc.depthFormat != VK_FORMAT_UNDEFINED);
   specialize(6, desc.analyticCellGrid);
+  specialize(7, desc.blurAreaGrid);
 }
 
 // The push constants of both renderers' draws (TextPush; taskGroupsX is the mesh path's).

@@ -19,7 +19,12 @@ Expected<GlyphletMesh> buildOnWorker(GlyphWorker& w, const GlyphJob& job) {
     if (!own) return Error{own.error()};
     it = w.faces.emplace(job.face, std::move(*own)).first;
   }
-  return buildSlotGlyph(it->second, job.options, job.darken, job.id);
+  Expected<GlyphletMesh> glyph = buildSlotGlyph(it->second, job.options, job.darken, job.id);
+  if (glyph && job.areaGrid) {  // off the frame's thread, which then only copies it
+    const auto words = cellAreas(glyph->boundary, glyphBounds(*glyph));
+    glyph->areaGrid.assign(words.begin(), words.end());
+  }
+  return glyph;
 }
 
 void workerLoop(GlyphWorker& w) {
@@ -60,7 +65,7 @@ void queueGlyph(TextSystem& sys, FontSlot& slot, uint32_t id) {
   {
     std::lock_guard lock(w.mutex);
     // The slot's font and options never change after it is made: the worker reads them.
-    w.jobs.push_back({&slot, slot.font.face.get(), slot.options, slot.darken, id});
+    w.jobs.push_back({&slot, slot.font.face.get(), slot.options, slot.darken, id, sys.tables.areaGrids});
   }
   w.queued++;
   w.wake.notify_one();

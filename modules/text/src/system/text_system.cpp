@@ -275,6 +275,7 @@ Expected<TextSystemPtr> createTextSystem(const Context& ctx, const TextPipelineD
   sys->linearColor = linearRunColors(desc.compositing, desc.colorFormat);
   sys->depth = depthSlices(desc);
   sys->tables.cellGrids = desc.analyticCellGrid;
+  sys->tables.areaGrids = desc.blurAreaGrid;
   sys->gpu.analytic = sys->pipeline.desc.antiAliasing == AntiAliasing::Analytic;  // else from a blurred run on
   sys->glyphUploads = options.glyphUploads;
   if (options.glyphWorker) {

@@ -243,6 +243,7 @@ struct GlyphJob {
   MeshOptions options;
   double darken;
   uint32_t id;
+  bool areaGrid;  // the tables store area grids: the worker makes the glyph's (GlyphletMesh::areaGrid)
 };
 struct GlyphResult {
   FontSlot* slot;
