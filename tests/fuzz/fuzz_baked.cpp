@@ -71,6 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   check(baked);
   if (!baked) return 0;
   GlyphTables tables;
+  tables.cellGrids = tables.areaGrids = true;  // both grids of every accepted boundary, however far out
   FontSlot slot = addFont(tables, *font);
   if (installBakedGlyphs(tables, slot, *baked) != baked->glyphs.size())
     fuzz::bug("an accepted glyph was not installed");

@@ -63,6 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (segments > kMaxSegments) return 0;
 
   GlyphTables tables;
+  tables.cellGrids = tables.areaGrids = true;  // both grids of every shape
   std::vector<std::string> errors;
   const ArtSlot art = addDrawing(tables, *drawing, kName, &errors);
   for (const std::string& e : errors) expectNamed(e);
