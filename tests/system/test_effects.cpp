@@ -463,12 +463,13 @@ TEST_F(EffectsTest, SoftShadowIsTheGaussianOfTheExactCoverage) {
 
 // Soft shadows from the glyphs' area grids (TextPipelineDesc::blurAreaGrid, the default) against
 // the same shadows with every blurred pixel walking its curves, both against the CPU Gaussian of
-// the exact coverage. Where a glyph's cells are no wider than the blur's sigma (blur 5 and 12 px
-// at 20 px, 12 px at 40 px: sigma 2.5 and 6 px, cells of at most 2.5 px) the grid is used: the
-// image differs from the walk's and is within 0.3% mean and 1.5% at any pixel of the reference,
-// where the walk's 16 rows at the Gaussian's quantiles are within 2% (measured on lavapipe: grid
-// 0.10-0.17% mean, 0.2-0.9% most; walk 0.40-0.73%, 2.7-4.9%). Where no glyph's cells are (40 px,
-// blur 2: sigma 1 px, every glyph's cells over 1 px tall) the two are the same byte for byte.
+// the exact coverage. Where a glyph's cells are at most half the blur's sigma (blur 12 px: sigma
+// 6 px, cells of at most 3 px; at 20 px blur 5, sigma 2.5 px, the smaller glyphs) the grid is
+// used: the image differs from the walk's and is within 0.3% mean and 1.5% at any pixel of the
+// reference, where the walk's 16 rows at the Gaussian's quantiles are within 2% (measured on
+// lavapipe: grid 0.10-0.17% mean, 0.2-0.9% most; walk 0.40-0.73%, 2.7-4.9%). Where no glyph's
+// cells are (40 px, blur 2: sigma 1 px, every glyph's cells over 0.5 px tall) the two are the
+// same byte for byte.
 TEST_F(EffectsTest, SoftShadowFromTheAreaGridsMatchesTheWalk) {
   const float clear[4] = {1, 1, 1, 0};
   struct Case {
@@ -512,7 +513,7 @@ TEST_F(EffectsTest, SoftShadowFromTheAreaGridsMatchesTheWalk) {
         EXPECT_LE(e.mean, 0.003) << name;
         EXPECT_LE(e.most, 0.015) << name;
       } else {
-        EXPECT_EQ(differing, 0u) << name << ": cells wider than sigma must walk";
+        EXPECT_EQ(differing, 0u) << name << ": cells wider than sigma / 2 must walk";
       }
     }
   }

@@ -179,13 +179,15 @@ uint footprintCells(GpuGlyphEntry e, vec2 p, vec2 r) {
 // of each of its MT_CELL_GRID x MT_CELL_GRID cells, a byte each, after its cell grid in the
 // band table (GpuGlyphEntry::grids, MT_GRID_AREAS). Where the pixel's Gaussian, taken into
 // glyph-local units by the Jacobian, is separable along the glyph's axes (no correlation of x
-// and y: a similarity, or a scale along those axes) and no narrower than a cell on either,
+// and y: a similarity, or a scale along those axes) and at least two cells wide on either,
 // the blurred coverage is taken from the cells as if each were filled evenly:
 //   sum over rows j, columns i of  area_ij * mx_i * my_j,
 // mx_i the Gaussian's mass over column i (a difference of normal CDFs), my_j over row j: 33
 // CDFs and 256 products a glyph, where the curves' walk costs a root and a CDF per crossing of
-// each of 16 rows. Spreading a cell's fill evenly widens an edge inside it by at most the
-// cell's own variance (h^2 / 12 against sigma^2 >= h^2): about 1% of the edge's contrast.
+// each of 16 rows. Spreading a partial cell's fill evenly over it moves the fill's centre by
+// up to half a cell (a first moment off by f (1 - f) h^2 / 2 for a share f): at most about
+// 0.05 (h / sigma)^2 of an edge's contrast, 1.25% at sigma = 2h; at sigma = h the grid was less
+// exact than the walk on lavapipe's tests (docs/DESIGN.md), so it waits for 2h.
 // Specialization constant 7 (TextPipelineDesc::blurAreaGrid, on by default): false walks the
 // curves of every blurred pixel.
 layout(constant_id = 7) const bool kBlurGrid = true;
@@ -223,13 +225,13 @@ float blurredCellAreas(GpuGlyphEntry e, vec2 p, vec2 s) {
 // and y, where the area grid may stand for the curves (above): e has the grid, the Gaussian of
 // sigma px (with the pixel's box, sigma^2 + 1/12) mapped by J = [dpx, dpy] has covariance
 // sigma^2 J J^T with x and y uncorrelated (|correlation| <= 0.03) and both deviations at least
-// a cell. Else (0, 0).
+// two cells. Else (0, 0).
 vec2 blurGridSigma(GpuGlyphEntry e, vec2 dpx, vec2 dpy, float sigma) {
   if (!kBlurGrid || sigma <= 0.0 || (e.grids & MT_GRID_AREAS) == 0u) return vec2(0.0);
   float vx = dpx.x * dpx.x + dpy.x * dpy.x, vy = dpx.y * dpx.y + dpy.y * dpy.y, cxy = dpx.x * dpx.y + dpy.x * dpy.y;
   vec2 s = sqrt((sigma * sigma + 1.0 / 12.0) * vec2(vx, vy));
   vec2 cell = (e.bounds.zw - e.bounds.xy) / float(MT_CELL_GRID);
-  return cxy * cxy <= 1e-3 * vx * vy && all(lessThanEqual(cell, s)) ? s : vec2(0.0);
+  return cxy * cxy <= 1e-3 * vx * vy && all(lessThanEqual(cell, 0.5 * s)) ? s : vec2(0.0);
 }
 
 // Coverage (0..1) of the pixel whose centre is at glyph-local p, with dpx, dpy the local

@@ -173,11 +173,11 @@ struct TextPipelineDesc {
   // same image either way. Off by default: on lavapipe the test costs more than it saves (4-6%,
   // docs/PERFORMANCE.md "Anti-aliasing modes"); meshtext-bench --cells on|off measures it.
   bool analyticCellGrid = false;
-  // Soft shadows: a blurred pixel whose Gaussian is separable along its glyph's axes and no
-  // narrower than a 16th of the glyph takes the blur from the glyph's area grid (each cell's
-  // fill share: 33 normal CDFs and 256 products a glyph) instead of walking its curves (a
-  // root and a CDF per curve and row crossed). Within about 1% of the walk's coverage
-  // (docs/DESIGN.md §2 "Soft shadow"); meshtext-bench --blur-grid on|off measures it.
+  // Soft shadows: a blurred pixel whose Gaussian is separable along its glyph's axes and at
+  // least an eighth of the glyph wide takes the blur from the glyph's area grid (each of 16 x 16
+  // cells' fill share: 33 normal CDFs and 256 products a glyph) instead of walking its curves
+  // (a root and a CDF per curve and row crossed): faster, and nearer the exact Gaussian
+  // (docs/DESIGN.md §2 "Soft shadow"); meshtext-bench --blur-grid on|off|both measures it.
   bool blurAreaGrid = true;
   Compositing compositing = Compositing::Srgb;
   // Resolved by createTextPipeline (defaultRenderer); TextPipeline::desc holds the choice.
