@@ -162,8 +162,12 @@ void checkAreas(const GlyphTables& tables, uint32_t index, AreaCounts& n, const 
       EXPECT_LE(err, 1 / 255.0 + 0.002) << what << ": cell (" << i << ", " << j << ") " << ours << " against "
                                         << theirs;
       const uint32_t cell = glyphCell(tables, index, i, j);
-      if (cell == MT_CELL_FULL) EXPECT_EQ(byte, 255u) << what << ": full cell (" << i << ", " << j << ")";
-      if (cell == MT_CELL_EMPTY) EXPECT_EQ(byte, 0u) << what << ": empty cell (" << i << ", " << j << ")";
+      if (cell == MT_CELL_FULL) {
+        EXPECT_EQ(byte, 255u) << what << ": full cell (" << i << ", " << j << ")";
+      }
+      if (cell == MT_CELL_EMPTY) {
+        EXPECT_EQ(byte, 0u) << what << ": empty cell (" << i << ", " << j << ")";
+      }
     }
   const double exact = std::abs(signedOutlineArea(o)) / (w * h);  // in cells
   EXPECT_NEAR(total, exact, 0.002 * exact + MT_CELL_GRID * MT_CELL_GRID / 510.0) << what;
