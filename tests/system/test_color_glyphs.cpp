@@ -23,8 +23,11 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <unistd.h>  // getpid
 
 #include "meshtext/colr_font.h"
 #include "meshtext/reference.h"
@@ -69,7 +72,9 @@ class ColorGlyphsTest : public VulkanTest {
     Expected<TestColorFont> f = makeTestColorFont(fonts::kDejaVuSans);
     ASSERT_TRUE(f) << f.error();
     colr = *f;
-    path = outputDir() + "/color_test_font.ttf";
+    // One file per test process: ctest runs this suite's tests in parallel, and a test that
+    // read the file while another rewrote it found it empty.
+    path = outputDir() + "/color_test_font_" + std::to_string(getpid()) + ".ttf";
     ASSERT_TRUE(writeFileBytes(path, colr.bytes));
     Expected<Font> loaded = loadFont(path);
     ASSERT_TRUE(loaded) << loaded.error();
@@ -78,6 +83,7 @@ class ColorGlyphsTest : public VulkanTest {
   void TearDown() override {
     if (sys) destroyTextSystem(*ctx, *sys);
     sys.reset();
+    if (!path.empty()) std::remove(path.c_str());
     VulkanTest::TearDown();
   }
   void make(const Mode& m) {
