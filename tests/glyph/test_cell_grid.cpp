@@ -22,6 +22,13 @@ struct GridCase {
   const char* font;
   std::u32string text;
 };
+// TrueType, CFF and Arabic glyphs, for both grids.
+const GridCase kGridCases[] = {
+    {fonts::kDejaVuSans, U"HAMBURGEFONSTIVhamburgefonstiv0123456789@&%WMgQ"},
+    {fonts::kDejaVuSerif, U"Wolf quickly jumps BORDEAUX"},
+    {fonts::kSourceSans3, U"0123456789 Rag CFF Oobdq@&"},
+    {fonts::kNotoSansArabic, U"\u0628\u0633\u0647\u0645\u0639\u0635\u0642\u0643\u0644\u0646\u0648\u064a"},
+};
 
 // The tables' boundary of a glyph as one outline of quadratics (the winding number is the sum
 // of every piece's crossings, so the pieces need not be in contour order).
@@ -102,15 +109,9 @@ void checkCells(const GlyphTables& tables, uint32_t index, std::mt19937& rng, Ce
 }
 
 TEST(CellGrid, FullAndEmptyCellsAgreeWithTheExactWindingTest) {
-  const GridCase cases[] = {
-      {fonts::kDejaVuSans, U"HAMBURGEFONSTIVhamburgefonstiv0123456789@&%WMgQ"},
-      {fonts::kDejaVuSerif, U"Wolf quickly jumps BORDEAUX"},
-      {fonts::kSourceSans3, U"0123456789 Rag CFF Oobdq@&"},
-      {fonts::kNotoSansArabic, U"\u0628\u0633\u0647\u0645\u0639\u0635\u0642\u0643\u0644\u0646\u0648\u064a"},
-  };
   std::mt19937 rng(7);
   CellCounts total;
-  for (const GridCase& c : cases) {
+  for (const GridCase& c : kGridCases) {
     Expected<Font> font = loadFont(c.font);
     ASSERT_TRUE(font.ok()) << font.error();
     GlyphTables tables;
@@ -174,13 +175,7 @@ void checkAreas(const GlyphTables& tables, uint32_t index, AreaCounts& n, const 
 }
 
 TEST(AreaGrid, CellAreasAreFreetypesExactAreaOfEachCell) {
-  const GridCase cases[] = {
-      {fonts::kDejaVuSans, U"HAMBURGEFONSTIVhamburgefonstiv0123456789@&%WMgQ"},
-      {fonts::kDejaVuSerif, U"Wolf quickly jumps BORDEAUX"},
-      {fonts::kSourceSans3, U"0123456789 Rag CFF Oobdq@&"},
-      {fonts::kNotoSansArabic, U"\u0628\u0633\u0647\u0645\u0639\u0635\u0642\u0643\u0644\u0646\u0648\u064a"},
-  };
-  for (const GridCase& c : cases) {
+  for (const GridCase& c : kGridCases) {
     Expected<Font> font = loadFont(c.font);
     ASSERT_TRUE(font.ok()) << font.error();
     GlyphTables tables;

@@ -406,12 +406,14 @@ SoftError softError(const std::vector<uint8_t>& ours, const std::vector<double>&
   return e;
 }
 
-// A soft shadow of at least 1000 pixels (kW x kH) within 2% mean error of its reference, its ink within 2%.
-void expectSoftShadow(const std::vector<uint8_t>& ours, const std::vector<double>& ref, const std::string& name) {
+// A soft shadow of at least 1000 pixels (kW x kH) within 2% mean error of its reference, its ink
+// within 2%; returns the figures.
+SoftError expectSoftShadow(const std::vector<uint8_t>& ours, const std::vector<double>& ref, const std::string& name) {
   const SoftError e = softError(ours, ref, kW, kH, name);
   EXPECT_GT(e.pixels, 1000u) << name;
   EXPECT_LE(e.mean, 0.02) << name;
   EXPECT_NEAR(e.inkRatio, 1.0, 0.02) << name;
+  return e;
 }
 
 // A label in the world's XY plane at `world`'s origin, 0.5 m per em, centred, and the oblique
@@ -496,7 +498,7 @@ TEST_F(EffectsTest, SoftShadowFromTheAreaGridsMatchesTheWalk) {
                                std::to_string(int(c.blurPx));
       const std::vector<double> ref = gaussianBlur(plainReference(0.1, 0.1, c.sizePx), c.blurPx / 2);
       expectSoftShadow(images[0], ref, name + "_walk");
-      expectSoftShadow(images[1], ref, name);
+      const SoftError e = expectSoftShadow(images[1], ref, name);
       double sum = 0, most = 0;
       uint32_t differing = 0, pixels = 0;
       for (size_t i = 0; i < ref.size(); ++i) {
@@ -509,7 +511,6 @@ TEST_F(EffectsTest, SoftShadowFromTheAreaGridsMatchesTheWalk) {
                   100 * sum / std::max(pixels, 1u), 100 * most, differing);
       if (c.gridUsed) {
         EXPECT_GT(differing, 0u) << name << ": the grid was not used";
-        const SoftError e = softError(images[1], ref, kW, kH, name);
         EXPECT_LE(e.mean, 0.003) << name;
         EXPECT_LE(e.most, 0.015) << name;
       } else {

@@ -104,8 +104,8 @@ inline uint32_t gridBands(const gpu::GpuGlyphEntry& e) {
   return cellGridBands(e) + ((e.grids & MT_GRID_AREAS) != 0 ? MT_AREA_GRID_BANDS : 0);
 }
 // The area grid of soft shadows (docs/DESIGN.md §2 "Soft shadow"): the share of each of the
-// MT_CELL_GRID x MT_CELL_GRID cells over `bounds` that the boundary's fill covers, exact but for
-// flattening the curves to a thousandth of a cell, rounded to a byte (255 = full) and packed as
+// MT_CELL_GRID x MT_CELL_GRID cells over `bounds` that the boundary's fill covers (the box
+// integral's closed form per cell, in double), rounded to a byte (255 = full) and packed as
 // MT_GRID_AREAS says (cell i of row j in byte i % 4 of word 4j + i / 4). Every cell 0 where
 // the bounds are empty or a coordinate not finite. appendGlyphData stores it after the cell
 // grid when the tables ask for it (GlyphTables::areaGrids).

@@ -11,6 +11,13 @@ namespace meshtext {
 
 namespace {
 
+// The parameter of a coordinate's extremum in (0, 1), else 1.
+double extremum(double p0, double p1, double p2) {
+  const double d = p0 - 2 * p1 + p2;
+  const double t = d != 0 ? (p0 - p1) / d : 1.0;
+  return t > 0 && t < 1 ? t : 1.0;
+}
+
 double quadratic(double a, double c, double b, double t) {
   const double s = 1.0 - t;
   return s * s * a + 2.0 * s * t * c + t * t * b;
@@ -39,9 +46,8 @@ int monotoneCrossing(const BoundaryCurve& q, double t0, double t1, double px, do
 int windingAt(std::span<const BoundaryCurve> boundary, double px, double py) {
   int w = 0;
   for (const BoundaryCurve& q : boundary) {
-    const double d = double(q.a.y) - 2.0 * q.c.y + q.b.y;
-    const double t = d != 0 ? (double(q.a.y) - q.c.y) / d : 1.0;  // the y extremum
-    if (t > 0 && t < 1) w += monotoneCrossing(q, 0, t, px, py) + monotoneCrossing(q, t, 1, px, py);
+    const double t = extremum(q.a.y, q.c.y, q.b.y);
+    if (t < 1) w += monotoneCrossing(q, 0, t, px, py) + monotoneCrossing(q, t, 1, px, py);
     else w += monotoneCrossing(q, 0, 1, px, py);
   }
   return w;
@@ -131,12 +137,6 @@ double monotoneRoot(double p0, double p1, double p2, double v) {
   const double q = -0.5 * (b + (b >= 0 ? 1 : -1) * std::sqrt(std::max(b * b - 4 * a * c, 0.0)));
   const double r0 = q / a, r1 = q != 0 ? c / q : -1;
   return std::clamp(r0 >= 0 && r0 <= 1 ? r0 : r1, 0.0, 1.0);
-}
-// The parameter of a coordinate's extremum in (0, 1), else 1.
-double extremum(double p0, double p1, double p2) {
-  const double d = p0 - 2 * p1 + p2;
-  const double t = d != 0 ? (p0 - p1) / d : 1.0;
-  return t > 0 && t < 1 ? t : 1.0;
 }
 
 // Adds the piece (a, c, b), monotone in both, in cell units of the grid, to the cells of the
