@@ -234,7 +234,7 @@ struct QQ {
 // `skipMid`, the y-monotone part holding t = 1/2 is left out (the ray starts on it).
 int rayCrossings(const Piece& p0, Vec2 o, bool swap, bool skipMid) {
   auto sw = [&](Vec2 v) { return swap ? Vec2{v.y, v.x} : v; };
-  const Piece p{sw(p0.a), sw(p0.c), sw(p0.b), p0.line};
+  const Piece p{{sw(p0.a), sw(p0.c), sw(p0.b)}, p0.line};
   const double ymin = std::min({p.a.y, p.b.y, p.line ? p.a.y : p.c.y}),
                ymax = std::max({p.a.y, p.b.y, p.line ? p.a.y : p.c.y});
   if (o.y < ymin || o.y > ymax) return 0;
