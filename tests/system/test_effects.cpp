@@ -592,6 +592,10 @@ TEST_F(EffectsTest, CurvesReachTheGpuWithTheFirstBlurredRun) {
     EXPECT_EQ(gpuGlyphTables(*sys).uploaded.curves, analytic ? cpu.curves : 0u) << m.name;
     EXPECT_EQ(gpuGlyphTables(*sys).uploaded.bands, analytic ? cpu.bands : 0u) << m.name;
     EXPECT_EQ(gpuGlyphTables(*sys).curves.size == 0, !analytic) << m.name << ": no curve buffer";
+    const size_t held = cpu.entries + cpu.glyphlets + cpu.vertices + cpu.triangles + cpu.paints + cpu.paintStops +
+                        (analytic ? cpu.bands + cpu.curves : 0);
+    EXPECT_EQ(gpuGlyphTables(*sys).usedBytes(), held) << m.name << ": what the buffers hold";
+    EXPECT_LE(gpuGlyphTables(*sys).usedBytes(), gpuGlyphTables(*sys).bytes()) << m.name;
     TextItem soft = item(kWhite);
     soft.effects.shadowColor[0] = soft.effects.shadowColor[3] = 1, soft.effects.shadowBlurPx = 6;
     const std::vector<uint8_t> late = draw(soft);

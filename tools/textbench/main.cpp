@@ -299,11 +299,13 @@ int budgetBench(const Context& ctx, TextSystem& sys, FontId font, uint32_t n, ui
                        t.bands.size() * sizeof(t.bands[0]) + t.curves.size() * sizeof(t.curves[0]);
   // On the GPU: the tables' buffers (rounded up by doubling; no band or curve table on a
   // per-sample pipeline, GpuGlyphTables::analytic).
-  const double gpuMiB = double(gpuGlyphTables(sys).bytes()) / (1 << 20);
+  // gpu_used: what they hold, the same whether the glyphs came in one upload or in several.
+  const double gpuMiB = double(gpuGlyphTables(sys).bytes()) / (1 << 20),
+               gpuUsedMiB = double(gpuGlyphTables(sys).usedBytes()) / (1 << 20);
   std::printf("device: %s\nglyphs=%u budget=%u worker=%s frames=%u slowest=%.1f ms total=%.1f ms (this thread's "
-              "CPU) wall=%.1f ms tables=%.2f MiB gpu_tables=%.2f MiB\n",
+              "CPU) wall=%.1f ms tables=%.2f MiB gpu_tables=%.2f MiB gpu_used=%.2f MiB\n",
               ctx.properties.deviceName, n, budget, worker ? "on" : "off", frames, slowest, total, wallMs,
-              double(bytes) / (1 << 20), gpuMiB);
+              double(bytes) / (1 << 20), gpuMiB, gpuUsedMiB);
   return 0;
 }
 

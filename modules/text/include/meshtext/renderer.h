@@ -44,6 +44,11 @@ struct GpuGlyphTables {
     return entries.size + glyphlets.size + vertices.size + triangles.size + bands.size + curves.size + paints.size +
            paintStops.size;
   }
+  // What the buffers hold (bytes() less the room that growth by doubling left unused).
+  size_t usedBytes() const {
+    return uploaded.entries + uploaded.glyphlets + uploaded.vertices + uploaded.triangles + uploaded.bands +
+           uploaded.curves + uploaded.paints + uploaded.paintStops;
+  }
 };
 
 // Uploads what `tables` gained since the last call (newSince(tables, gpu.uploaded)). A table that outgrows its buffer gets one
