@@ -26,9 +26,16 @@ const std::string kBreezeDir = "/usr/share/icons/breeze/";
 const std::string kSampleList = std::string(MESHTEXT_SOURCE_DIR) + "/tests/data/breeze-sample.txt";
 constexpr double kRequiredPassRate = 0.95, kBadPixels = 0.005;
 
+// MESHTEXT_BREEZE_SAMPLE=FILE compares the icons FILE lists instead (the same format), for
+// looking beyond the fixed sample.
+std::string sampleList() {
+  const char* other = std::getenv("MESHTEXT_BREEZE_SAMPLE");
+  return other && *other ? other : kSampleList;
+}
+
 std::vector<std::string> sampleFiles() {
   std::vector<std::string> files;
-  std::ifstream in(kSampleList);
+  std::ifstream in(sampleList());
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && line[0] != '#') files.push_back(line);
   return files;
@@ -83,7 +90,8 @@ class SvgBreeze : public VulkanTest {
 TEST_F(SvgBreeze, SampleMatchesRsvgConvertAt1xAnd8x) {
   if (!std::filesystem::is_directory(kBreezeDir)) GTEST_SKIP() << "breeze-icon-theme not installed: " << kBreezeDir;
   const std::vector<std::string> files = sampleFiles();
-  ASSERT_GE(files.size(), 250u) << kSampleList;
+  if (sampleList() == kSampleList) ASSERT_GE(files.size(), 250u) << kSampleList;
+  ASSERT_FALSE(files.empty()) << sampleList() << ": no icons listed";
   std::vector<FileResult> results;
   uint32_t missing = 0;
   for (const std::string& file : files) {

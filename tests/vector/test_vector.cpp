@@ -1132,6 +1132,51 @@ TEST(Stroke, CurvesStayQuadraticWithinTheTolerance) {
   EXPECT_TRUE(buildGlyphMesh(t, mo));
 }
 
+// Cubics with a handle on an end point (Illustrator writes these; breeze's
+// apps/48/kgeography.svg strokes one): the speed goes to 0 at that end while the curve turns
+// there, so the curvature is unbounded in a part of a piece that barely turns. The stroke is
+// still the band along the curve: the area of its length times the width (less where the inner
+// side folds at the handle), and nothing farther from the curve's box than the width.
+TEST(Stroke, CubicsWithAHandleOnAnEndAreBandsAlongThem) {
+  struct Case {
+    const char* name;
+    Vec2 p[4];
+    double width, foldShare;  // the area's share the inner side's fold may take
+  };
+  const Vec2 a{-221.02572, 145.86758}, b{-115.82647, 135.06294};
+  const Case cases[] = {
+      {"kgeography", {a, {-220.03414, 145.86758}, b, b}, 0.41063756, 0.01},
+      {"handle on the start", {b, b, {-220.03414, 145.86758}, a}, 0.41063756, 0.01},
+      {"quarter turn", {{0, 0}, {10, 0}, {10, 10}, {10, 10}}, 2, 0.05},
+  };
+  for (const Case& c : cases) {
+    const Segment cubic{Segment::Cubic, {c.p[0], c.p[1], c.p[2], c.p[3]}};
+    double length = 0;
+    for (int i = 0; i < 4096; ++i)
+      length += meshtext::length(segmentAt(cubic, (i + 1) / 4096.0) - segmentAt(cubic, i / 4096.0));
+    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+    for (const Vec2& v : c.p)
+      x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+    StrokeStyle s;
+    s.width = c.width;
+    for (double tol : {1e-3, 1e-2, 126 / 8000.0, 0.05, 0.2}) {  // 126 / 8000: kgeography.svg's
+      SCOPED_TRACE(std::string(c.name) + ", tolerance " + std::to_string(tol));
+      const Outline o = strokePath(Path{{c.p[0], {cubic}, false}}, s, tol);
+      const double area = filledArea(o), band = length * c.width;
+      EXPECT_LE(area, band * 1.01);
+      EXPECT_GE(area, band * (1 - c.foldShare) * 0.99);
+      for (const Contour& k : o.contours)
+        for (const Segment& q : k.segments)
+          for (int i = 0; i < (q.kind == Segment::Line ? 2 : 3); ++i) {
+            EXPECT_GE(q.p[i].x, x0 - c.width);
+            EXPECT_LE(q.p[i].x, x1 + c.width);
+            EXPECT_GE(q.p[i].y, y0 - c.width);
+            EXPECT_LE(q.p[i].y, y1 + c.width);
+          }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace meshtext::test
 
@@ -1214,6 +1259,7 @@ INSTANTIATE_TEST_SUITE_P(
                       SvgCase{"root-slice.svg", 50, 52}, SvgCase{"root-none.svg", 36, 8},
                       SvgCase{"root-size.svg", 68, 20}, SvgCase{"use-symbol.svg", 25, 45}, SvgCase{"css.svg", 50, 70},
                       SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}, SvgCase{"clip-paths.svg", 62, 26},
+                      SvgCase{"handles.svg", 30, 14},
                       // The drawing's corner on a whole pixel at 8x: librsvg composites a group's
                       // layer shifted by the fractional part of its page offset with bilinear
                       // filtering, which would soften every edge of the group over two pixels.

@@ -21,7 +21,10 @@
 //
 // Where an offset side folds (the radius of curvature is smaller than h, so the offset runs
 // backwards), the band of that side is not simple. Its swept region is then the two sectors
-// around X, the point where the end normals cross: (X, a, P, b) and (X, a', offset, b').
+// around X, the point where the end normals cross: (X, a, P, b) and (X, a', offset, b'). X
+// must lie on that side within h of both ends; where it does not (the curvature is high only
+// in part of the piece, as next to a handle on an end point), the piece is halved until it
+// does, and at the deepest cut it stays a band.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -122,11 +125,28 @@ struct Stroker {
     return false;
   }
 
+  // Where the end normals of a piece that folds on side s cross: X, within h of both ends on
+  // that side (so the two sectors around it hold the swept normals). False where they cross
+  // farther or behind: the curvature is high only in a part of the piece (near a handle on an
+  // end point: the speed goes to 0 there while the piece barely turns), and the sectors around
+  // so far a point would fill far past the stroke.
+  bool foldCentre(const Quadratic& q, Vec2 n0, Vec2 n1, double s, Vec2& x) const {
+    if (!intersectLines(q.a, n0, q.b, n1, x)) return false;
+    const double reach = h * (1 + 1e-9), along0 = s * dot(x - q.a, n0), along1 = s * dot(x - q.b, n1);
+    return along0 > 0 && along0 <= reach && along1 > 0 && along1 <= reach;
+  }
+
   // One piece of the centre line with its offsets, n0/n1 the unit left normals at its ends.
   void piece(const Quadratic& q, Vec2 n0, Vec2 n1, int depth) {
     const Quadratic L = offset(q, n0, n1, 1), R = offset(q, n0, n1, -1);
     const bool turnsTooMuch = dot(startTangent(q), endTangent(q)) < kMaxTurnCos;
-    if (depth < kMaxDepth && (turnsTooMuch || std::max(offsetError(q, L, 1), offsetError(q, R, -1)) > tol)) {
+    const bool foldL = folds(q, 1), foldR = folds(q, -1);
+    Vec2 xL{}, xR{};
+    const bool centreL = foldL && foldCentre(q, n0, n1, 1, xL), centreR = foldR && foldCentre(q, n0, n1, -1, xR);
+    // A fold without its centre is cut until its part that folds has one.
+    const bool foldApart = (foldL && !centreL) || (foldR && !centreR);
+    if (depth < kMaxDepth &&
+        (turnsTooMuch || foldApart || std::max(offsetError(q, L, 1), offsetError(q, R, -1)) > tol)) {
       const Quadratic first = splitQuadratic(q, 0, 0.5), second = splitQuadratic(q, 0.5, 1);
       const Vec2 nm = leftNormal(unit(second.c - first.c));  // the tangent at t = 1/2, shared by both halves
       piece(first, n0, nm, depth + 1);
@@ -134,12 +154,13 @@ struct Stroker {
       return;
     }
     Builder b;
-    const bool foldL = folds(q, 1), foldR = folds(q, -1);
-    // Each side as a half band a -> b along P, out to the offset's end, back along it.
+    // Each side as a half band a -> b along P, out to the offset's end, back along it; where it
+    // folds, the two sectors around the centre (at the deepest cut without a centre: the band,
+    // its fold no wider than the piece's turn allows).
     for (double s : {1.0, -1.0}) {
       const Quadratic& o = s > 0 ? L : R;
-      Vec2 x;
-      if ((s > 0 ? foldL : foldR) && intersectLines(q.a, n0, q.b, n1, x)) {
+      const Vec2 x = s > 0 ? xL : xR;
+      if (s > 0 ? centreL : centreR) {
         b.move(x);
         b.line(q.a);
         b.quad(q.c, q.b);
