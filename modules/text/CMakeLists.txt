@@ -24,6 +24,7 @@ add_library(meshtext_text ${MESHTEXT_LIBRARY_TYPE}
   src/vector/svg_values.cpp
   src/vector/svg_viewport.cpp
   src/vector/svg_css.cpp
+  src/vector/svg_xml.cpp
   src/vector/dash.cpp
   src/vector/regions.cpp
   src/vector/svg_import.cpp

@@ -677,6 +677,97 @@ TEST(SvgErrors, BadRootAttributesAreIgnored) {
   EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.scale));
 }
 
+// ---- the internal DTD subset (Adobe Illustrator's exports) ----------------------------------
+
+// Illustrator writes its styles as general entities of the internal subset; tinyxml2 expands
+// only the five predefined ones, so without this every shape drew in the initial black.
+TEST(SvgXml, InternalEntitiesAreExpandedWhereTheyAreUsed) {
+  const std::string doc =
+      "<?xml version='1.0' encoding='iso-8859-1'?>\n"
+      "<!-- Generator: a test -->\n"
+      "<!DOCTYPE svg PUBLIC '-//W3C//DTD SVG 1.0//EN' 'http://www.w3.org/TR/2001/PR-SVG-20010719/DTD/svg10.dtd' [\n"
+      "\t<!ENTITY ns_svg \"http://www.w3.org/2000/svg\">\n"
+      "\t<!ENTITY st0 \"fill:#FF0000;stroke:none;\">\n"
+      "\t<!ENTITY st1 'opacity:0.5;&st0;'>\n"             // an entity within an entity
+      "\t<!ENTITY half \"&#x35;0\">\n"                    // a character reference: 50
+      "\t<!ENTITY rule \".b { fill: &#35;0000ff }\">\n"   // &#35; is '#'
+      "\t<!ENTITY st0 \"fill:#00FF00;\">\n"               // a second declaration: the first binds
+      "\t<!ENTITY two \"fill:#00ff00;\nstroke:none\">\n"  // a line end inside: a space
+      "\t<!ELEMENT svg ANY>\n"
+      "]>\n"
+      "<svg xmlns='&ns_svg;' width='100' height='100' viewBox='0 0 100 100'>\n"
+      "<style>&rule;</style>\n"
+      "<rect style='&st0;' width='&half;' height='10'/>\n"
+      "<rect style=\"&st1;\" y='20' width='10' height='10'/>\n"
+      "<rect class='b' y='40' width='10' height='10'/>\n"
+      "<rect style='&two;' y='60' width='10' height='10'/>\n"
+      "<!-- &st0; in a comment --><![CDATA[ &st0; ]]>\n"
+      "<rect fill='grean' y='80' width='10' height='10'/>\n"
+      "</svg>\n";
+  const Drawing d = parseOk(doc);
+  ASSERT_EQ(d.shapes.size(), 5u) << allWarnings(d);
+  expectColor(d.shapes[0], 1, 0, 0, 1, "&st0;");
+  EXPECT_NEAR(d.shapes[0].outline.contours[0].segments[0].p[1].x, 50, 1e-9) << "width &half; = 50";
+  expectColor(d.shapes[1], 1, 0, 0, 0.5f, "&st1; holding &st0;");
+  expectColor(d.shapes[2], 0, 0, 1, 1, "a sheet from an entity");
+  expectColor(d.shapes[3], 0, 1, 0, 1, "a value over two lines");
+  expectColor(d.shapes[4], 0, 0, 0, 1, "the bad colour ignored");
+  // Line numbers stay the file's: the bad colour is on line 21.
+  ASSERT_EQ(d.warnings.size(), 1u) << allWarnings(d);
+  EXPECT_EQ(d.warningDetails[0].line, 21) << d.warnings[0];
+}
+
+TEST(SvgXml, WhatTheSubsetCannotGiveIsReported) {
+  // Each problem once, with its line; the drawing is still read.
+  std::string laughs = "<!ENTITY l0 \"ha\">\n";
+  for (int i = 1; i <= 12; ++i) {  // 10^12 times "ha"
+    std::string v;
+    for (int k = 0; k < 10; ++k) v += "&l" + std::to_string(i - 1) + ";";
+    laughs += "<!ENTITY l" + std::to_string(i) + " \"" + v + "\">";
+  }
+  laughs += "\n";
+  const std::string doc = "<!DOCTYPE svg [\n"                                                 // 1
+                          "<!ENTITY ext SYSTEM 'file:///etc/passwd'>\n"                       // 2
+                          "<!ENTITY % par 'fill:red'>\n"                                      // 3
+                          "<!ATTLIST rect fill CDATA 'red'>\n"                                // 4
+                          "<!ENTITY a '&b;'><!ENTITY b 'x&a;'>\n"                             // 5
+                          "%par;\n" +                                                         // 6
+                          laughs +                                                            // 7-8
+                          "]>\n"                                                              // 9
+                          "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'>\n"  // 10
+                          "<rect style='&nothing;' width='10' height='10'/>\n"                // 11
+                          "<rect id='&a;' width='10' height='10' fill='&ext;'/>\n"            // 12
+                          "<desc>&l12;</desc>\n"                                              // 13
+                          "<rect style='fill:lime; junk' width='10' height='10'/>\n"          // 14
+                          "</svg>\n";
+  const Drawing d = parseOk(doc);
+  EXPECT_EQ(d.shapes.size(), 3u) << allWarnings(d);
+  const std::vector<std::pair<int, std::string>> want = {
+      {2, "external entity 'ext' not loaded"},
+      {3, "parameter entity '%par' not read, ignored"},
+      {4, "DTD attribute-list declarations not read, ignored"},
+      {6, "parameter-entity references not read, ignored"},
+      {11, "undefined entity '&nothing;', kept as text"},
+      {11, "style: declaration '&nothing' without a ':', skipped"},
+      {12, "entity 'a' refers to itself, not expanded"},
+      {12, "undefined entity '&ext;', kept as text"},
+      {13, "entities expand past 4 MiB, the rest not expanded"},
+      {14, "style: declaration 'junk' without a ':', skipped"},
+  };
+  for (const auto& [line, what] : want) {
+    const std::string text = "test.svg:" + std::to_string(line) + ": " + what;
+    EXPECT_EQ(std::count(d.warnings.begin(), d.warnings.end(), text), 1) << text << "\n" << allWarnings(d);
+  }
+  // A chain of entities 40 deep, each of no text: stopped at 16.
+  std::string chain = "<!DOCTYPE svg [\n";
+  for (int i = 0; i < 40; ++i) chain += "<!ENTITY d" + std::to_string(i) + " '&d" + std::to_string(i + 1) + ";'>";
+  chain += "\n]>\n<svg xmlns='http://www.w3.org/2000/svg'><rect id='&d0;' width='1' height='1'/></svg>\n";
+  const Drawing deep = parseOk(chain);
+  EXPECT_EQ(deep.shapes.size(), 1u);
+  ASSERT_EQ(deep.warnings.size(), 1u) << allWarnings(deep);
+  EXPECT_EQ(deep.warnings[0], "test.svg:4: entities nested deeper than 16, the rest not expanded");
+}
+
 TEST(SvgErrors, OnlyMalformedXmlAndTheRootFail) {
   // tinyxml2 names the line of the element it could not finish: the unclosed <g>.
   Expected<Drawing> xml = parseSvg("<svg xmlns='http://www.w3.org/2000/svg'>\n<g>\n<rect/>\n</svg>\n", "bad.svg");
@@ -1259,7 +1350,7 @@ INSTANTIATE_TEST_SUITE_P(
                       SvgCase{"root-slice.svg", 50, 52}, SvgCase{"root-none.svg", 36, 8},
                       SvgCase{"root-size.svg", 68, 20}, SvgCase{"use-symbol.svg", 25, 45}, SvgCase{"css.svg", 50, 70},
                       SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}, SvgCase{"clip-paths.svg", 62, 26},
-                      SvgCase{"handles.svg", 30, 14},
+                      SvgCase{"handles.svg", 30, 14}, SvgCase{"entities.svg", 75, 75},
                       // The drawing's corner on a whole pixel at 8x: librsvg composites a group's
                       // layer shifted by the fractional part of its page offset with bilinear
                       // filtering, which would soften every edge of the group over two pixels.

@@ -134,10 +134,23 @@ void parseStyleSheet(std::string_view text, int line, StyleSheet& sheet,
                      std::vector<std::pair<int, std::string>>& problems);
 // Whether the rule's selector matches `el` (the compounds right to left, up the XML tree).
 bool selectorMatches(const CssRule& rule, const tinyxml2::XMLElement* el);
-// Splits a declaration block ("a: b; c: d !important") into declarations, all on `line`.
-std::vector<CssDeclaration> parseDeclarations(std::string_view block, int line);
+// Splits a declaration block ("a: b; c: d !important") starting on `line` into declarations
+// (each with its own line). One without a ':' is skipped, and reported in `problems` as
+// (line, what) where given.
+std::vector<CssDeclaration> parseDeclarations(std::string_view block, int line,
+                                              std::vector<std::pair<int, std::string>>* problems = nullptr);
 // The text without CSS comments.
 std::string stripCssComments(std::string_view text);
+
+// ---- svg_xml.cpp ----------------------------------------------------------------------------
+
+// The document as tinyxml2 should read it: the general entities of its internal DTD subset
+// (<!DOCTYPE svg [ <!ENTITY st0 "fill:red;"> ]>, as Adobe Illustrator writes) replaced where
+// they are referred to, in content and in attribute values (line ends as spaces, so line
+// numbers stay the file's), and the DOCTYPE left out (its lines kept). What is not read goes to
+// `problems` as (line, what): external and parameter entities, attribute-list declarations,
+// references to undefined entities (kept as text), self-reference, expansion past 4 MiB.
+std::string expandInternalEntities(std::string_view text, std::vector<std::pair<int, std::string>>& problems);
 
 // ---- dash.cpp -------------------------------------------------------------------------------
 

@@ -126,7 +126,8 @@ std::string stripCssComments(std::string_view in) {
   return text;
 }
 
-std::vector<CssDeclaration> parseDeclarations(std::string_view rest, int line) {
+std::vector<CssDeclaration> parseDeclarations(std::string_view rest, int line,
+                                              std::vector<std::pair<int, std::string>>* problems) {
   std::vector<CssDeclaration> out;
   while (!rest.empty()) {
     const size_t semi = rest.find(';');
@@ -134,8 +135,14 @@ std::vector<CssDeclaration> parseDeclarations(std::string_view rest, int line) {
     rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
     const size_t colon = decl.find(':');
     const int at = line + linesIn(decl.substr(0, colon == std::string_view::npos ? decl.size() : colon));
+    const int begins = line + linesIn(decl.substr(0, std::min(decl.size(), decl.find_first_not_of(" \t\r\n\f"))));
     line += linesIn(decl);
-    if (colon == std::string_view::npos) continue;
+    if (colon == std::string_view::npos) {
+      // CSS 2.1 §4.2: a malformed declaration is skipped (an empty one is no error).
+      if (problems && !trim(decl).empty())
+        problems->emplace_back(begins, "declaration '" + std::string(trim(decl)) + "' without a ':', skipped");
+      continue;
+    }
     CssDeclaration d;
     std::string_view value = trim(decl.substr(colon + 1));
     if (const size_t bang = value.rfind('!');
@@ -191,7 +198,8 @@ void parseStyleSheet(std::string_view raw, int line, StyleSheet& sheet,
     }
     const std::string_view selectors = rest.substr(0, open);
     const int blockLine = line + linesIn(rest.substr(0, open));
-    const std::vector<CssDeclaration> decls = parseDeclarations(rest.substr(open + 1, close - open - 1), blockLine);
+    const std::vector<CssDeclaration> decls =
+        parseDeclarations(rest.substr(open + 1, close - open - 1), blockLine, &problems);
     for (size_t at = 0; at <= selectors.size();) {
       const size_t comma = std::min(selectors.find(',', at), selectors.size());
       const std::string_view one = trim(selectors.substr(at, comma - at));

@@ -1504,6 +1504,12 @@ Affine rootViewport(Importer& im, const tinyxml2::XMLElement* root, const Style&
 void indexDocument(Importer& im, const tinyxml2::XMLElement* el) {
   for (const tinyxml2::XMLElement* c = el; c; c = c->NextSiblingElement()) {
     if (const char* id = c->Attribute("id")) im.ids.emplace(id, c);
+    if (const char* style = c->Attribute("style")) {  // its malformed declarations, once
+      std::vector<std::pair<int, std::string>> problems;
+      svg::parseDeclarations(svg::stripCssComments(style), attributeLine(c, "style"), &problems);
+      for (const auto& [line, what] : problems)
+        im.add(line, "style", im.name + ":" + std::to_string(line) + ": style: " + what);
+    }
     if (localName(c->Name()) == "style") {
       const char* type = c->Attribute("type");
       if (type && !svg::equalsIgnoringCase(svg::trim(type), "text/css") && !svg::trim(type).empty()) {
@@ -1525,8 +1531,10 @@ void indexDocument(Importer& im, const tinyxml2::XMLElement* el) {
 }  // namespace
 
 Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const SvgOptions& options) {
+  std::vector<std::pair<int, std::string>> xmlProblems;
+  const std::string xml = svg::expandInternalEntities(text, xmlProblems);
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     const char* detail = doc.ErrorStr();
     return Error{name + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML (" + doc.ErrorName() + ")" +
                  (detail ? std::string(": ") + detail : std::string())};
@@ -1539,6 +1547,7 @@ Expected<Drawing> parseSvg(std::string_view text, const std::string& name, const
   Importer im;
   im.name = name;
   im.languages = options.languages;
+  for (const auto& [line, what] : xmlProblems) im.add(line, "DOCTYPE", name + ":" + std::to_string(line) + ": " + what);
   indexDocument(im, root);
   Drawing& dr = im.drawing;
   const Declarations d(root, im.sheet);
