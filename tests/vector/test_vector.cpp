@@ -715,6 +715,11 @@ TEST(SvgXml, InternalEntitiesAreExpandedWhereTheyAreUsed) {
   // Line numbers stay the file's: the bad colour is on line 21.
   ASSERT_EQ(d.warnings.size(), 1u) << allWarnings(d);
   EXPECT_EQ(d.warningDetails[0].line, 21) << d.warnings[0];
+  // The same after a UTF-8 byte order mark.
+  const Drawing bom = parseOk("\xEF\xBB\xBF" + doc);
+  ASSERT_EQ(bom.shapes.size(), 5u) << allWarnings(bom);
+  expectColor(bom.shapes[1], 1, 0, 0, 0.5f, "&st1; after a byte order mark");
+  EXPECT_EQ(bom.warnings.size(), 1u) << allWarnings(bom);
 }
 
 TEST(SvgXml, WhatTheSubsetCannotGiveIsReported) {

@@ -273,7 +273,7 @@ struct Expander {
 std::string expandInternalEntities(std::string_view text, std::vector<std::pair<int, std::string>>& problems) {
   Expander x{text, problems, {}, {}};
   // The prolog: the XML declaration, comments, instructions, then perhaps the DOCTYPE.
-  size_t i = 0;
+  size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
   for (size_t past; i < text.size() && (past = skipMisc(text, i)) != i;) i = past;
   std::string out;
   if (text.compare(i, 9, "<!DOCTYPE") != 0) {
