@@ -767,6 +767,15 @@ TEST(SvgXml, WhatTheSubsetCannotGiveIsReported) {
   std::string chain = "<!DOCTYPE svg [\n";
   for (int i = 0; i < 40; ++i) chain += "<!ENTITY d" + std::to_string(i) + " '&d" + std::to_string(i + 1) + ";'>";
   chain += "\n]>\n<svg xmlns='http://www.w3.org/2000/svg'><rect id='&d0;' width='1' height='1'/></svg>\n";
+  // Markup that is not a declaration inside the subset (an element: the fuzzer's hang): skipped to
+  // the next declaration, and the file still read.
+  const Drawing stray = parseOk("<!DOCTYPE svg [\n<!ENTITY a \"fill:red\">\n<stop offset='0'/>\n]>\n"
+                                "<svg xmlns='http://www.w3.org/2000/svg'><rect width='1' height='1'/></svg>\n");
+  EXPECT_EQ(stray.shapes.size(), 1u);
+  EXPECT_EQ(std::count(stray.warnings.begin(), stray.warnings.end(),
+                       "test.svg:3: unexpected text in the DTD, skipped to the next declaration"),
+            1)
+      << allWarnings(stray);
   const Drawing deep = parseOk(chain);
   EXPECT_EQ(deep.shapes.size(), 1u);
   ASSERT_EQ(deep.warnings.size(), 1u) << allWarnings(deep);

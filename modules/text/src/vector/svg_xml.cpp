@@ -172,7 +172,7 @@ struct Expander {
         i = semi == std::string_view::npos ? text.size() : semi + 1;
       } else {
         problem(i, "unexpected text in the DTD, skipped to the next declaration");
-        const size_t next = text.find_first_of("<]", i);
+        const size_t next = text.find_first_of("<]", i + 1);  // past it: text[i] may be '<'
         i = next == std::string_view::npos ? text.size() : next;
       }
     }
