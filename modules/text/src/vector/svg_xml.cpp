@@ -55,28 +55,37 @@ size_t skipMisc(std::string_view text, size_t i) {
   return i;
 }
 
+// The name at `at` of `s` (empty where none starts there).
+std::string_view nameAt(std::string_view s, size_t at) {
+  if (at >= s.size() || !nameStart(s[at])) return {};
+  size_t end = at + 1;
+  while (end < s.size() && nameChar(s[end])) ++end;
+  return s.substr(at, end - at);
+}
+
+// The first of `stops` at or after `i` outside quoted literals (text.size() where none).
+size_t outsideQuotes(std::string_view text, size_t i, std::string_view stops) {
+  for (char quote = 0; i < text.size(); ++i) {
+    if (quote) quote = text[i] == quote ? 0 : quote;
+    else if (text[i] == '"' || text[i] == '\'') quote = text[i];
+    else if (stops.find(text[i]) != std::string_view::npos) return i;
+  }
+  return text.size();
+}
+
 struct Expander {
   std::string_view text;
   std::vector<std::pair<int, std::string>>& problems;
   std::map<std::string, std::string, std::less<>> entities;  // name -> replacement text
-  std::set<std::string, std::less<>> reported;               // undefined names, once each
-  size_t expanded = 0;                                       // replacement bytes written
-  bool stopped = false;                                      // past kMaxExpansion
+  size_t expanded = 0;                                       // replacement bytes written and references followed
+  bool stopped = false;                                      // past kMaxExpansion or kMaxDepth
 
   int lineAt(size_t at) const {
     return 1 + int(std::count(text.begin(), text.begin() + std::min(at, text.size()), '\n'));
   }
-  std::set<std::string, std::less<>> said;  // each problem once
+  std::set<std::string, std::less<>> said;  // each problem once (an undefined name too)
   void problem(size_t at, std::string what) {
     if (said.insert(what).second) problems.emplace_back(lineAt(at), std::move(what));
-  }
-
-  // The name at `at` (empty where none starts there).
-  std::string_view nameAt(std::string_view s, size_t at) const {
-    if (at >= s.size() || !nameStart(s[at])) return {};
-    size_t end = at + 1;
-    while (end < s.size() && nameChar(s[end])) ++end;
-    return s.substr(at, end - at);
   }
 
   // A literal entity value with its character references replaced (§4.5).
@@ -115,14 +124,7 @@ struct Expander {
     auto skipSpace = [&] {
       while (i < text.size() && space(text[i])) ++i;
     };
-    auto toClose = [&] {  // past the declaration's '>', quotes honoured
-      for (char quote = 0; i < text.size(); ++i) {
-        if (quote) quote = text[i] == quote ? 0 : quote;
-        else if (text[i] == '"' || text[i] == '\'') quote = text[i];
-        else if (text[i] == '>') return ++i;
-      }
-      return i;
-    };
+    auto toClose = [&] { return std::min(outsideQuotes(text, i, ">") + 1, text.size()); };
     const std::string_view keyword = nameAt(text, i);
     i += keyword.size();
     if (keyword != "ENTITY") {
@@ -256,8 +258,7 @@ struct Expander {
         continue;
       }
       if (!entities.count(name)) {
-        if (reported.emplace(name).second)
-          problem(i, "undefined entity '&" + std::string(name) + ";', kept as text");
+        problem(i, "undefined entity '&" + std::string(name) + ";', kept as text");
         out += c;
         continue;
       }
@@ -271,7 +272,7 @@ struct Expander {
 }  // namespace
 
 std::string expandInternalEntities(std::string_view text, std::vector<std::pair<int, std::string>>& problems) {
-  Expander x{text, problems, {}, {}};
+  Expander x{text, problems, {}};
   // The prolog: the XML declaration, comments, instructions, then perhaps the DOCTYPE.
   size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
   for (size_t past; i < text.size() && (past = skipMisc(text, i)) != i;) i = past;
@@ -282,12 +283,7 @@ std::string expandInternalEntities(std::string_view text, std::vector<std::pair<
     return out;
   }
   // <!DOCTYPE name ExternalID? [subset]? >: the external DTD is not read.
-  size_t j = i + 9;
-  for (char quote = 0; j < text.size(); ++j) {
-    if (quote) quote = text[j] == quote ? 0 : quote;
-    else if (text[j] == '"' || text[j] == '\'') quote = text[j];
-    else if (text[j] == '[' || text[j] == '>') break;
-  }
+  size_t j = outsideQuotes(text, i + 9, "[>");
   if (j < text.size() && text[j] == '[') {
     j = x.subset(j + 1);
     j = text.find('>', j);
