@@ -17,7 +17,9 @@
 //     so that the fill is on the left. Groups that meet only each other at a point share their
 //     windings, so one ray per chain of such groups is enough.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <unordered_map>
 
 #include "glyph/stages.h"
@@ -467,13 +469,64 @@ Groups groupCoincident(const std::vector<Cut>& cuts, double eps) {
   return out;
 }
 
+// The cuts by the band of the ray axis they span (y, or x for the swapped rays): a ray at
+// height h meets only cuts whose extent holds h, and all of those are in h's band. Bands are
+// even slices of the cuts' range; the band of a value is monotonic in it, so a cut listed in
+// the bands from its minimum's to its maximum's is in every band it could be asked for.
+class BandIndex {
+ public:
+  BandIndex(const std::vector<Cut>& cuts, bool swap) : swap_(swap) {
+    const size_t m = cuts.size();
+    std::vector<std::array<double, 2>> extent(m);
+    double lo = 1e300, hi = -1e300;
+    for (size_t k = 0; k < m; ++k) {
+      const Piece& p = cuts[k].p;
+      const double a = axis(p.a), b = axis(p.b), c = p.line ? a : axis(p.c);
+      extent[k] = {std::min({a, b, c}), std::max({a, b, c})};
+      lo = std::min(lo, extent[k][0]), hi = std::max(hi, extent[k][1]);
+    }
+    lo_ = lo;
+    // About two cuts a band; fewer bands while long cuts would be listed too many times.
+    for (bands_ = int(std::clamp<size_t>(m / 2, 1, 1 << 16));; bands_ = std::max(1, bands_ / 2)) {
+      scale_ = hi > lo ? bands_ / (hi - lo) : 0;
+      start_.assign(size_t(bands_) + 1, 0);
+      size_t total = 0;
+      for (const auto& e : extent) total += size_t(band(e[1]) - band(e[0]) + 1);
+      if (bands_ == 1 || total <= 8 * m) break;
+    }
+    for (const auto& e : extent)
+      for (int b = band(e[0]); b <= band(e[1]); ++b) ++start_[size_t(b) + 1];
+    for (size_t b = 0; b < size_t(bands_); ++b) start_[b + 1] += start_[b];
+    ids_.resize(start_.back());
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (uint32_t k = 0; k < m; ++k)
+      for (int b = band(extent[k][0]); b <= band(extent[k][1]); ++b) ids_[fill[size_t(b)]++] = k;
+  }
+  // The cuts a ray at height h (in the ray's frame) may cross.
+  std::span<const uint32_t> near(double h) const {
+    const int b = band(h);
+    return {ids_.data() + start_[size_t(b)], ids_.data() + start_[size_t(b) + 1]};
+  }
+
+ private:
+  double axis(Vec2 v) const { return swap_ ? v.x : v.y; }
+  int band(double v) const {
+    const double x = (v - lo_) * scale_;
+    return x >= 0 ? int(std::min(x, double(bands_ - 1))) : 0;
+  }
+  bool swap_;
+  double lo_ = 0, scale_ = 0;
+  int bands_ = 1;
+  std::vector<uint32_t> start_, ids_;
+};
+
 // Step 5: the winding numbers left and right of each group's representative: one ray cast per
 // chain of groups (points of degree 2), the windings carried along the chain from there.
 struct Windings {
   std::vector<int> left, right;  // per group
 };
 Windings sideWindings(const std::vector<Cut>& cuts, const Groups& groups, size_t pointCount) {
-  const size_t m = cuts.size(), ng = groups.rep.size();
+  const size_t ng = groups.rep.size();
   // Degree of each point over groups, for chains.
   std::vector<uint32_t> degree(pointCount, 0);
   std::vector<std::array<uint32_t, 2>> groupsAt(pointCount);  // the first two groups
@@ -483,6 +536,7 @@ Windings sideWindings(const std::vector<Cut>& cuts, const Groups& groups, size_t
       if (degree[v]++ < 2) groupsAt[v][degree[v] - 1] = g;
   }
 
+  const BandIndex byY(cuts, false), byX(cuts, true);
   Windings out{std::vector<int>(ng), std::vector<int>(ng)};
   std::vector<int>&wl = out.left, &wr = out.right;
   std::vector<uint8_t> known(ng, 0);
@@ -494,7 +548,8 @@ Windings sideWindings(const std::vector<Cut>& cuts, const Groups& groups, size_t
     const bool swap = std::abs(tan.x) > std::abs(tan.y);
     const Vec2 o = swap ? Vec2{mid.y, mid.x} : mid;
     int w = 0;
-    for (uint32_t k = 0; k < m; ++k) w += rayCrossings(cuts[k].p, o, swap, groups.groupOf[k] == g0);
+    for (const uint32_t k : (swap ? byX : byY).near(o.y))
+      w += rayCrossings(cuts[k].p, o, swap, groups.groupOf[k] == g0);
     const double ty = swap ? tan.x : tan.y;
     int left, right;  // in the (possibly swapped) frame
     if (ty > 0) right = w, left = w + groups.netCount[g0];
