@@ -263,6 +263,49 @@ TEST(Resolve, TouchingContours) {
   buildAndCheck(o, 1000, "T-junction");
 }
 
+// Points a segment's kind does not use mean nothing (an importer's transform may have moved
+// them anywhere). They once set the scale of the snapping distance: two thin stroke bands
+// 0.01 apart (from the stroke of breeze's apps/48/audacity.svg), beside a sliver that fixes
+// the outline's extent, with the unused points of every segment at the importer's translation
+// (-383.4, 499.1), resolved at 100 times too coarse a distance and left an open boundary.
+TEST(Resolve, UnusedSegmentPointsMeanNothing) {
+  Outline o;
+  o.contours = {{{line({16.713436193201062, -23.545567871896083}, {16.894091078235306, -23.262492274952251}),
+                  quad({16.894091078235306, -23.262492274952251}, {16.898743543530259, -23.265469806878059},
+                       {16.903257520476984, -23.268456425261547}),
+                  line({16.903257520476984, -23.268456425261547}, {16.71832749683557, -23.548749930497593}),
+                  quad({16.71832749683557, -23.548749930497593}, {16.715940533211494, -23.547170624815521},
+                       {16.713436193201062, -23.545567871896083})}},
+                {{line({16.720685116363029, -23.550323374370237}, {16.907862269439875, -23.271529701111831}),
+                  quad({16.907862269439875, -23.271529701111831}, {16.910191964826765, -23.273098239203591},
+                       {16.912485713767751, -23.274670661095911}),
+                  line({16.912485713767751, -23.274670661095911}, {16.722984047697366, -23.551885094624026}),
+                  quad({16.722984047697366, -23.551885094624026}, {16.72184925407845, -23.551107165401845},
+                       {16.720685116363029, -23.550323374370237})}},
+                {{line({16.880818817500426, -37.662014653575852}, {17.21629173613286, -37.662115259513143}),
+                  line({17.21629173613286, -37.662115259513143}, {17.216291723481959, -37.662157563348387}),
+                  line({17.216291723481959, -37.662157563348387}, {17.216291700192187, -37.662199866879178}),
+                  line({17.216291700192187, -37.662199866879178}, {16.880818817500426, -37.662014653575852})}}};
+  MeshOptions options;
+  options.tolerance = 0.006;  // the drawing's (48 px icon, viewBox / 8000)
+  Expected<GlyphMesh> clean = buildGlyphMesh(o, options);
+  ASSERT_TRUE(clean.ok()) << clean.error();
+  for (const Vec2 junk : {Vec2{-383.36151790000002, 499.12926222999999}, Vec2{1e30, -1e30}, Vec2{NAN, INFINITY}}) {
+    Outline dirty = o;
+    for (Contour& c : dirty.contours)
+      for (Segment& seg : c.segments)
+        for (int k = seg.pointCount(); k < 4; ++k) seg.p[k] = junk;
+    Expected<GlyphMesh> m = buildGlyphMesh(dirty, options);
+    ASSERT_TRUE(m.ok()) << "unused points at (" << junk.x << ", " << junk.y << "): " << m.error();
+    ASSERT_EQ(m->vertices.size(), clean->vertices.size());
+    ASSERT_EQ(m->triangles.size(), clean->triangles.size());
+    for (size_t i = 0; i < m->vertices.size(); ++i) {
+      EXPECT_EQ(m->vertices[i].x, clean->vertices[i].x);
+      EXPECT_EQ(m->vertices[i].y, clean->vertices[i].y);
+    }
+  }
+}
+
 TEST(Resolve, RandomSelfIntersectingOutlines) {
   // Random contours of lines, quadratics and cubics, crossing themselves and each other, half
   // of them on a coarse grid (coincident points, collinear and overlapping edges, T-junctions),

@@ -31,7 +31,10 @@ struct Segment {
   enum Kind : uint8_t { Line, Quadratic, Cubic };
   Kind kind = Line;
   Vec2 p[4];
-  Vec2 end() const { return p[kind == Line ? 1 : kind == Quadratic ? 2 : 3]; }
+  // The points the kind uses, p[0] to p[pointCount() - 1]; the others mean nothing (an
+  // importer may leave anything there).
+  int pointCount() const { return kind == Line ? 2 : kind == Quadratic ? 3 : 4; }
+  Vec2 end() const { return p[pointCount() - 1]; }
 };
 
 inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }

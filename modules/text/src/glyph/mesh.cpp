@@ -47,16 +47,14 @@ Expected<GlyphMesh> buildGlyphMesh(const Outline& outline, const MeshOptions& op
                  "(meshtext-bake) and load it with loadBakedGlyphs"};
   GlyphMesh mesh;
   bool hasCubic = false;
-  double extent = 0;
   for (const Contour& c : outline.contours)
     for (const Segment& s : c.segments) {
       hasCubic |= s.kind == Segment::Cubic;
-      for (int k = 0; k < 4; ++k) extent = std::max({extent, std::abs(s.p[k].x), std::abs(s.p[k].y)});
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < s.pointCount(); ++k)
         if (!std::isfinite(s.p[k].x) || !std::isfinite(s.p[k].y)) return Error{"outline has a non-finite coordinate"};
     }
   if (outline.contours.empty()) return mesh;
-  const double eps = 1e-7 * std::max(extent, 1.0);
+  const double eps = 1e-7 * std::max(outlineExtent(outline), 1.0);
   const Outline quads = hasCubic ? cubicsToQuadratics(outline, options.tolerance) : Outline{};
   std::vector<Piece> pieces = piecesFromOutline(hasCubic ? quads : outline, eps);
 

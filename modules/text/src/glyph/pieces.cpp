@@ -1,11 +1,21 @@
 // Pieces from outline segments: the directed boundary pieces that fill-region resolution
 // (resolve.cpp) works on (docs/DESIGN.md §1). Zero-length segments bound nothing and are
 // dropped; a quadratic whose control point lies within eps of its chord is a line.
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include "glyph/stages.h"
 
 namespace meshtext::detail {
+
+double outlineExtent(const Outline& outline) {
+  double extent = 0;
+  for (const Contour& c : outline.contours)
+    for (const Segment& s : c.segments)
+      for (int k = 0; k < s.pointCount(); ++k) extent = std::max({extent, std::abs(s.p[k].x), std::abs(s.p[k].y)});
+  return extent;
+}
 
 std::vector<Piece> piecesFromOutline(const Outline& outline, double eps) {
   std::vector<Piece> out;

@@ -47,6 +47,9 @@ enum class CurveClass : uint8_t { Line, Convex, Concave };
 // The segments of a line/quadratic outline as pieces: zero-length segments dropped, quadratics
 // whose control point lies within `eps` of the chord made lines (docs/DESIGN.md §1).
 std::vector<Piece> piecesFromOutline(const Outline& outline, double eps);
+// The largest absolute coordinate of the points the segments use (the scale of the eps of
+// resolution: 1e-7 of it, docs/DESIGN.md §1); 0 for an empty outline.
+double outlineExtent(const Outline& outline);
 // For a piece with the fill on its left: a control point on the fill side is concave.
 CurveClass classify(const Piece& piece);
 // Splits curve pieces (t = 1/2, de Casteljau) whose triangles (a, c, b) overlap another curve

@@ -25,14 +25,6 @@ using namespace detail;
 
 namespace {
 
-double extentOf(const Outline& o) {
-  double extent = 0;
-  for (const Contour& c : o.contours)
-    for (const Segment& s : c.segments)
-      for (int k = 0; k < 3; ++k) extent = std::max({extent, std::abs(s.p[k].x), std::abs(s.p[k].y)});
-  return extent;
-}
-
 // The resolved pieces chained into closed contours. Every point of the result is balanced
 // (resolveFillRegion checks it) and end points are snapped to one value per point, so a piece
 // ending at p is followed by any unused piece starting at exactly p.
@@ -65,7 +57,7 @@ Outline chain(const std::vector<Piece>& pieces) {
 // Resolution of quadratic outlines with `rule`, once more at 100 eps when it fails (as
 // buildGlyphMesh does: curves a hair apart are then coincident).
 Expected<Outline> resolveWith(const Outline& quads, FillRule rule) {
-  const double eps = 1e-7 * std::max(extentOf(quads), 1.0);
+  const double eps = 1e-7 * std::max(detail::outlineExtent(quads), 1.0);
   Expected<Resolved> r = resolveFillRegion(piecesFromOutline(quads, eps), rule, eps);
   if (!r) r = resolveFillRegion(piecesFromOutline(quads, 100 * eps), rule, 100 * eps);
   if (!r) return Error{r.error()};
