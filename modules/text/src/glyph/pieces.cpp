@@ -1,6 +1,7 @@
 // Pieces from outline segments: the directed boundary pieces that fill-region resolution
-// (resolve.cpp) works on (docs/DESIGN.md §1). Zero-length segments bound nothing and are
-// dropped; a quadratic whose control point lies within eps of its chord is a line.
+// (resolve.cpp) works on (docs/DESIGN.md §1). Segments shorter than eps bound nothing and are
+// dropped, the pieces around them kept joined; a quadratic whose control point lies within eps
+// of its chord is a line.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -20,10 +21,17 @@ double outlineExtent(const Outline& outline) {
 std::vector<Piece> piecesFromOutline(const Outline& outline, double eps) {
   std::vector<Piece> out;
   for (const Contour& c : outline.contours) {
+    const size_t first = out.size();
+    // Where the next piece starts: the end of the last piece kept, where the segment starts
+    // within eps of it (else the segment's own start: a gap stays a gap). A segment that would
+    // end within eps of it bounds nothing and is dropped; measuring from the kept end (not the
+    // segment's own start) keeps the pieces joined where a run of short segments adds up to
+    // more than eps.
+    Vec2 start = c.segments.empty() ? Vec2{} : c.segments.front().p[0];
     for (const Segment& s : c.segments) {
       assert(s.kind != Segment::Cubic && "convert cubics first (cubicsToQuadratics)");
       Piece p;
-      p.a = s.p[0];
+      p.a = length(s.p[0] - start) <= eps ? start : s.p[0];
       p.b = s.end();
       if (s.kind == Segment::Quadratic) {
         p.c = s.p[1];
@@ -34,6 +42,20 @@ std::vector<Piece> piecesFromOutline(const Outline& outline, double eps) {
       if (!p.line && chordDistance(p) <= eps) p.line = true;
       if (p.line) p.c = 0.5 * (p.a + p.b);
       out.push_back(p);
+      start = p.b;
+    }
+    // Short segments dropped at the end leave the last piece within eps of the first's start:
+    // it ends there exactly (the contour is closed); dropped if that leaves it within eps too.
+    while (out.size() > first + 1) {
+      Piece& last = out.back();
+      const Vec2 close = out[first].a;
+      if ((last.b.x == close.x && last.b.y == close.y) || length(last.b - close) > eps) break;
+      last.b = close;
+      if (length(last.b - last.a) > eps) {
+        if (last.line || chordDistance(last) <= eps) last.line = true, last.c = 0.5 * (last.a + last.b);
+        break;
+      }
+      out.pop_back();
     }
   }
   return out;
