@@ -99,9 +99,12 @@ float curveCoverage(vec2 a, vec2 c, vec2 b) {
 //   ∫∫ inside(x, y) g(x) g(y) dx dy = ∫ g(y) Σ_crossings dir · Φ(x_c(y)) dy,
 // since along a row the fill-on-the-left boundary crossing at x_c going up (dir +1) puts the
 // fill left of x_c (Green's theorem again, clamp(x + 1/2) replaced by the normal CDF Φ). The
-// y integral is the mean over kBlurRows rows at the normal quantiles (k + 1/2) / kBlurRows
-// (each row the same share of g's mass), the x integral exact at each crossing: each row costs
-// one root and one Φ per curve it crosses, and a horizontal edge is placed to 1/32 of g's mass.
+// y integral of a piece monotone in y over [lo, hi] is its exact mass Φ(hi) - Φ(lo) times
+// the mean of Φ(x) over the rows at the normal quantiles (k + 1/2) / kBlurRows inside it (each
+// row the same share of g's mass; a piece between two rows, at its middle): exact for a
+// vertical edge, and continuous in the pixel's position. (The plain mean over rows, each row in
+// or out, put an edge across the rows to 1/32 of the mass: a blurred horizontal edge came out
+// in 16 visible steps.) Each row costs one root and one Φ per curve it crosses.
 const uint kBlurRows = 16u;
 const float kBlurRowZ[16] = float[](-1.8627319, -1.3180109, -1.0099902, -0.7764218, -0.5791322, -0.4022501,
                                     -0.2372021, -0.0784124, 0.0784124, 0.2372021, 0.4022501, 0.5791322,
@@ -116,21 +119,24 @@ float normalCdf(float x) {
   return x >= 0.0 ? 1.0 - tail : tail;
 }
 
-// The first row at or above y (in sigmas): rows k with z_k < y are those with
+// The first row at or above a height whose CDF is `cdf`: rows k with z_k < y are those with
 // (k + 1/2) / kBlurRows < Φ(y).
-uint blurRowAt(float y) { return uint(clamp(ceil(float(kBlurRows) * normalCdf(y) - 0.5), 0.0, float(kBlurRows))); }
+uint blurRowAt(float cdf) { return uint(clamp(ceil(float(kBlurRows) * cdf - 0.5), 0.0, float(kBlurRows))); }
 
-// A piece monotone in y, in sigmas: its rows' crossings, each its direction times Φ(x).
-// Rows [k0, k1) are those with lo <= z_k < hi, so a row through a shared end point is counted
-// by one of the two pieces that meet there (or by both, cancelling, at a y extremum).
+// A piece monotone in y, in sigmas: its direction times its mass times the mean Φ(x) of its
+// rows, times kBlurRows. The masses of pieces that meet add up exactly at the shared point.
 float blurMonotone(vec2 a, vec2 c, vec2 b) {
   float dir = b.y > a.y ? 1.0 : -1.0;
-  uint k0 = blurRowAt(min(a.y, b.y)), k1 = blurRowAt(max(a.y, b.y));
-  if (k0 >= k1) return 0.0;
-  if (min(a.x, min(c.x, b.x)) >= 4.5) return dir * float(k1 - k0);  // wholly right: Φ = 1
+  float lo = min(a.y, b.y), hi = max(a.y, b.y), cdfLo = normalCdf(lo), cdfHi = normalCdf(hi);
+  float mass = cdfHi - cdfLo;
+  if (!(mass > 0.0)) return 0.0;
+  float weight = dir * float(kBlurRows) * mass;
+  if (min(a.x, min(c.x, b.x)) >= 4.5) return weight;  // wholly right: Φ = 1
+  uint k0 = blurRowAt(cdfLo), k1 = blurRowAt(cdfHi);
+  if (k0 >= k1) return weight * normalCdf(quadAt(a, c, b, monotoneRoot(a.y, c.y, b.y, 0.5 * (lo + hi))).x);
   float sum = 0.0;
   for (uint k = k0; k < k1; ++k) sum += normalCdf(quadAt(a, c, b, monotoneRoot(a.y, c.y, b.y, kBlurRowZ[k])).x);
-  return dir * sum;
+  return weight * sum / float(k1 - k0);
 }
 
 // One curve's blurred contribution times kBlurRows (in sigmas): cut at its y extremum.
