@@ -18,7 +18,16 @@
 
 namespace meshtext::test {
 
-constexpr double kSvgTolerance = 0.04;       // mean absolute error per channel over edge pixels, 0..1
+// The mean absolute error per channel over edge pixels (0..1) a file may have against
+// rsvg-convert. With analytic anti-aliasing, the exact area of each pixel as cairo's: 0.02,
+// what is left being the two renderers' own curve flattening and 8-bit rounding. Through 4x
+// MSAA: 0.04, for coverage comes in quarter steps (a pixel that a straight edge cuts is off by
+// 1/16 on average, by up to 1/8).
+constexpr double kSvgAnalyticTolerance = 0.02;
+constexpr double kSvgMsaaTolerance = 0.04;
+constexpr double svgTolerance(AntiAliasing aa) {
+  return aa == AntiAliasing::Analytic ? kSvgAnalyticTolerance : kSvgMsaaTolerance;
+}
 constexpr double kSvgFlatTolerance = 0.005;  // fraction of flat pixels allowed off by more than 3/255
 
 struct Rendered {

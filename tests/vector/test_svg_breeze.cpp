@@ -3,8 +3,8 @@
 // header says how it was made), gradients, <style> classes and currentColor among them. Each
 // icon is drawn at its own size (1x) and at 8x on a canvas of that size, with analytic
 // anti-aliasing (the exact area, as cairo's), and compared with rsvg-convert at the same place
-// (svg_compare.h). A file passes when at both sizes its edge pixels are within the SVG
-// goldens' tolerance (kSvgTolerance, mean absolute error 0.04) and at most 0.5% of all its
+// (svg_compare.h). A file passes when at both sizes its edge pixels are within the analytic
+// tolerance (kSvgAnalyticTolerance, mean absolute error 0.02) and at most 0.5% of all its
 // pixels are off by more than 0.1. The test prints every file's numbers, the pass rate and
 // the worst files, and requires at least 95% to pass; the README lists the files that do not
 // and why. Skipped where the theme is not installed (scripts/setup.sh installs it).
@@ -74,7 +74,7 @@ class SvgBreeze : public VulkanTest {
           file.c_str(), zoom, cw, ch, w, h, r->edge.mean, r->all.mean, 100 * r->all.bad, warnings.size());
       out.worstEdge = std::max(out.worstEdge, r->edge.mean);
       out.worstBad = std::max(out.worstBad, r->all.bad);
-      const bool ok = r->edge.mean <= kSvgTolerance && r->all.bad <= kBadPixels;
+      const bool ok = r->edge.mean <= kSvgAnalyticTolerance && r->all.bad <= kBadPixels;
       out.pass &= ok;
       if (!ok || std::getenv("MESHTEXT_SVG_IMAGES")) {
         std::string name = file;
@@ -90,7 +90,9 @@ class SvgBreeze : public VulkanTest {
 TEST_F(SvgBreeze, SampleMatchesRsvgConvertAt1xAnd8x) {
   if (!std::filesystem::is_directory(kBreezeDir)) GTEST_SKIP() << "breeze-icon-theme not installed: " << kBreezeDir;
   const std::vector<std::string> files = sampleFiles();
-  if (sampleList() == kSampleList) ASSERT_GE(files.size(), 250u) << kSampleList;
+  if (sampleList() == kSampleList) {
+    ASSERT_GE(files.size(), 250u) << kSampleList;
+  }
   ASSERT_FALSE(files.empty()) << sampleList() << ": no icons listed";
   std::vector<FileResult> results;
   uint32_t missing = 0;

@@ -3,7 +3,7 @@
 // 64 x 64 canvas (4x the icons' 16 px) through MSAA and analytic anti-aliasing and compared
 // with rsvg-convert of the same file at the same place (svg_compare.h: mean edge error and
 // flat pixels). A file drawn without warnings must be within the tolerances of the SVG
-// goldens; a file with warnings (a feature not supported) is counted and its warnings are
+// goldens (the edge error 0.02 analytic, 0.04 through 4x MSAA); a file with warnings (a feature not supported) is counted and its warnings are
 // printed, its error reported but not held to them. MESHTEXT_SVG_CORPUS=all runs every SVG
 // of the theme instead of the sample (not in CI: hundreds of files).
 #include <gtest/gtest.h>
@@ -78,7 +78,8 @@ struct Tally {
 class SvgCorpus : public VulkanTest {
  protected:
   // One file through `sys`: its error against rsvg-convert, or a failure.
-  void compareFile(TextSystem& sys, const std::string& file, const char* mode, Tally& tally) {
+  void compareFile(TextSystem& sys, const std::string& file, AntiAliasing aa, Tally& tally) {
+    const char* mode = antiAliasingName(aa);
     const std::string path = kThemeDir + file;
     std::vector<std::string> warnings;
     auto art = addSystemSvg(sys, path, &warnings);
@@ -101,7 +102,7 @@ class SvgCorpus : public VulkanTest {
     std::printf("svg_corpus file=%s mode=%s mae=%.4f edge_pixels=%u flat_off=%.3f%% warnings=%zu\n", file.c_str(), mode,
                 e.mean, e.edgePixels, 100 * e.flatBad, warnings.size());
     for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
-    const bool ok = e.mean <= kSvgTolerance && e.flatBad <= kSvgFlatTolerance;
+    const bool ok = e.mean <= svgTolerance(aa) && e.flatBad <= kSvgFlatTolerance;
     tally.files++;
     tally.sum += e.mean;
     if (e.mean > tally.worst) tally.worst = e.mean, tally.worstFile = file;
@@ -134,7 +135,7 @@ TEST_F(SvgCorpus, AdwaitaIconsMatchRsvgConvert) {
         ++missing;
         continue;
       }
-      compareFile(**sys, file, mode, tally);
+      compareFile(**sys, file, aa, tally);
     }
     std::printf("svg_corpus_summary mode=%s files=%u missing=%u with_warnings=%u over_tolerance=%u mean_mae=%.4f "
                 "worst_mae=%.4f (%s)\n",

@@ -4,8 +4,8 @@
 // drawn through both renderers (mesh, indirect) and both anti-aliasing paths (Loop-Blinn with
 // MSAA, analytic) against rsvg-convert at 1x and 8x (svg_compare.h).
 //
-// Image tolerances, per file: edge pixels within a mean absolute error of 0.02 (the goldens of
-// test_vector allow 0.04), and over ALL pixels at most 0.5% off by more than 0.1 in a channel,
+// Image tolerances, per file: edge pixels within a mean absolute error of 0.02 in both modes
+// (test_vector's goldens allow 0.04 through MSAA), and over ALL pixels at most 0.5% off by more than 0.1 in a channel,
 // since the inside of a gradient matters as much as its edge; the mean over all pixels is
 // printed beside.
 #include <gtest/gtest.h>

@@ -29,6 +29,7 @@
 #include <sstream>
 
 #include "meshtext/reference.h"
+#include "meshtext/text_effects.h"
 #include "meshtext/vector.h"
 #include "support/fonts.h"
 #include "support/svg_compare.h"
@@ -500,6 +501,121 @@ TEST(SvgColour, AlphaMultipliesWithTheOpacities) {
 }
 
 // ---- errors: SVG 2 "Error processing", CSS "invalid values are ignored" ----------------------
+
+// Filter Effects 1: a filter whose only primitive is feGaussianBlur of the SourceGraphic (or
+// the CSS function blur()) blurs the element's shapes by stdDeviation in its user space.
+TEST(SvgFilter, GaussianBlursInUserSpace) {
+  const Drawing d = parseOk(svg(
+      "<defs><filter id='b'><feGaussianBlur stdDeviation='2'/></filter>\n"
+      "<filter id='src'><desc>a soft edge</desc><feGaussianBlur in='SourceGraphic' stdDeviation='1.5 1.5'/></filter>\n"
+      "<filter id='box' primitiveUnits='objectBoundingBox'><feGaussianBlur stdDeviation='0.1'/></filter>\n"
+      "<filter id='zero'><feGaussianBlur stdDeviation='0'/></filter>\n"
+      "<filter id='negative'><feGaussianBlur stdDeviation='-3'/></filter>\n"
+      "<filter id='unset'><feGaussianBlur/></filter></defs>\n"
+      "<rect width='10' height='10' filter='url(#b)'/>\n"
+      "<rect width='10' height='10' transform='scale(3)' filter='url(#b)'/>\n"
+      "<rect width='10' height='10' style='filter: url(\"#src\")'/>\n"
+      "<rect width='20' height='20' filter='url(#box)'/>\n"
+      "<g filter='url(#b)'><rect width='10' height='10' filter='url(#src)'/></g>\n"
+      "<rect width='10' height='10' filter='blur(4px)'/>\n"
+      "<rect width='10' height='10' filter='blur(0.25in)'/>\n"
+      "<rect width='10' height='10' filter='url(#zero)'/>\n"
+      "<rect width='10' height='10' filter='url(#negative)'/>\n"
+      "<rect width='10' height='10' filter='url(#unset)'/>\n"
+      "<rect width='10' height='10' filter='none'/>"));
+  EXPECT_TRUE(d.warnings.empty()) << allWarnings(d);
+  const double expected[] = {2, 6, 1.5, 2, std::sqrt(2.0 * 2 + 1.5 * 1.5), 4, 24, 0, 0, 0, 0};
+  ASSERT_EQ(d.shapes.size(), std::size(expected));
+  for (size_t k = 0; k < d.shapes.size(); ++k) EXPECT_NEAR(d.shapes[k].blur, expected[k], 1e-9) << "shape " << k;
+}
+
+TEST(SvgFilter, WhatIsNotOneBlurIsReportedAndDrawnSharp) {
+  const Drawing d = parseOk(
+      svg("<defs><filter id='shadow'><feOffset dx='2' dy='2'/><feGaussianBlur stdDeviation='2'/>"
+          "<feMerge><feMergeNode/><feMergeNode in='SourceGraphic'/></feMerge></filter>\n"
+          "<filter id='alpha'><feGaussianBlur in='SourceAlpha' stdDeviation='2'/></filter>\n"
+          "<filter id='bad'><feGaussianBlur stdDeviation='2 3 4'/></filter>\n"
+          "<filter id='wide'><feGaussianBlur stdDeviation='4 1'/></filter>\n"
+          "<linearGradient id='g'/></defs>\n"
+          "<rect width='10' height='10' filter='url(#shadow)'/>\n"  // line 7
+          "<rect width='10' height='10' filter='url(#shadow)'/>\n"  // reported once
+          "<rect width='10' height='10' filter='url(#alpha)'/>\n"
+          "<rect width='10' height='10' filter='url(#bad)'/>\n"  // line 10
+          "<rect width='10' height='10' filter='url(#missing)'/>\n"
+          "<rect width='10' height='10' filter='url(#g)'/>\n"
+          "<rect width='10' height='10' filter='url(other.svg#f)'/>\n"
+          "<rect width='10' height='10' filter='sepia(1)'/>\n"
+          "<rect width='10' height='10' filter='blur(lots)'/>\n"  // line 15
+          "<rect width='10' height='10' filter='url(#wide)'/>\n"
+          "<rect width='10' height='10' transform='scale(4 1)' filter='blur(1)'/>\n"
+          "<g filter='blur(1)'><rect width='10' height='10'/><rect x='5' width='10' height='10'/></g>\n"
+          "<g clip-path='url(#c)'><rect width='10' height='10' filter='blur(1)'/></g>\n"
+          "<clipPath id='c'><rect width='5' height='5'/></clipPath>\n"
+          "<g opacity='0.5'><rect width='10' height='10' filter='blur(1)'/><rect x='5' width='10' height='10'/></g>"));
+  const std::string all = allWarnings(d);
+  const char* expected[] = {
+      "test.svg:7: filters other than one feGaussianBlur of the SourceGraphic (feOffset, feGaussianBlur, feMerge) not supported",
+      "test.svg:9: filters other than one feGaussianBlur of the SourceGraphic (feGaussianBlur of SourceAlpha) not "
+      "supported",
+      "test.svg:4: stdDeviation: expected one or two numbers, got '2 3 4', not blurred",
+      "test.svg:11: filter: '#missing' names no element, not filtered",
+      "test.svg:12: filter: '#g' is not a <filter>, not filtered",
+      "test.svg:13: references to other files not supported",
+      "test.svg:14: filter functions other than blur() not supported",
+      "test.svg:15: filter: blur(): ",
+      "test.svg:16: filter: a blur stretched more one way than the other drawn with one standard deviation",
+      "test.svg:18: filter: overlapping shapes under one filter are blurred each on its own",
+      "test.svg:19: clip-path: a blurred shape is cut before its blur, not after",
+      "test.svg:21: opacity: group opacity applied to each shape (blurred shapes",
+  };
+  for (const char* e : expected) EXPECT_NE(all.find(e), std::string::npos) << e << "\nin:\n" << all;
+  EXPECT_EQ(d.warnings.size(), std::size(expected)) << all;
+  // Every shape drawn; the unfiltered ones sharp, the blurs where a blur was read.
+  ASSERT_EQ(d.shapes.size(), 16u);
+  for (size_t k = 0; k < 9; ++k) EXPECT_EQ(d.shapes[k].blur, 0) << "shape " << k;
+  EXPECT_NEAR(d.shapes[9].blur, 2, 1e-9);   // sqrt(4 * 1): the geometric mean
+  EXPECT_NEAR(d.shapes[10].blur, 2, 1e-9);  // 1 * sqrt(4 * 1)
+  for (size_t k = 11; k < 15; ++k) EXPECT_EQ(d.shapes[k].blur, 1) << "shape " << k;
+  EXPECT_EQ(d.shapes[15].blur, 0);
+}
+
+// A shape's blur becomes its run's blurSigma in pixels: times the placement's scale for HUD
+// art; through the run transform (perspective divide included) at the shape's centre for
+// world art, checked here against a finite-difference Jacobian.
+TEST(SvgFilter, BlursBecomePixelsThroughTheRunTransform) {
+  const Drawing d = parseOk(svg("<rect x='10' y='10' width='20' height='20' filter='blur(2)'/>\n"
+                                "<rect x='50' y='10' width='20' height='20'/>"));
+  GlyphTables tables;
+  std::vector<std::string> errors;
+  const ArtSlot art = addDrawing(tables, d, "test.svg", &errors);
+  EXPECT_TRUE(errors.empty());
+  ASSERT_EQ(art.blurs.size(), 2u);
+  std::vector<gpu::GpuCharacter> characters;
+  std::vector<gpu::GpuRun> runs;
+  appendHudArt(art, {5, 7, 1.5f}, 1, false, 200, 100, 0.5f, 1e-4f, characters, runs);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_FLOAT_EQ(runs[0].blurSigma, 3.0f);  // 2 user units at 1.5 px each
+  EXPECT_EQ(runs[1].blurSigma, 0.0f);
+  EXPECT_NEAR(runBlurPx(runs[0], {20, -20}, 2, 200, 100), 3.0, 1e-5) << "the HUD run maps 1.5 px per unit";
+  // A perspective transform: clip = M (x, y, 0, 1) with w = 2 + 0.01 x + 0.02 y.
+  gpu::GpuRun run = runs[0];
+  const float m[16] = {0.3f, 0.05f, 0, 0.01f, -0.02f, 0.4f, 0, 0.02f, 0, 0, 1, 0, 0.1f, -0.2f, 0.5f, 2};
+  std::copy(m, m + 16, run.transform.m);
+  auto pixel = [&](double x, double y) {
+    const double cx = m[0] * x + m[4] * y + m[12], cy = m[1] * x + m[5] * y + m[13], w = m[3] * x + m[7] * y + m[15];
+    return std::array<double, 2>{(cx / w + 1) * 100, (cy / w + 1) * 50};
+  };
+  const double h = 1e-3, x = 20, y = -20;
+  const auto p0 = pixel(x, y), px = pixel(x + h, y), py = pixel(x, y + h);
+  const double det = ((px[0] - p0[0]) * (py[1] - p0[1]) - (py[0] - p0[0]) * (px[1] - p0[1])) / (h * h);
+  EXPECT_NEAR(runBlurPx(run, {float(x), float(y)}, 2, 200, 100), 2 * std::sqrt(std::abs(det)), 1e-3);
+  blurArtRuns(art, tables, std::span(&run, 1), 200, 100);
+  EXPECT_NEAR(run.blurSigma, runBlurPx(run, {20, -20}, 2, 200, 100), 1e-5) << "at the shape's centre (20, -20)";
+  // Behind the eye: no blur; a huge one: held to kMaxShadowBlurPx / 2.
+  run.transform.m[15] = -100;
+  EXPECT_EQ(runBlurPx(run, {0, 0}, 2, 200, 100), 0.0f);
+  EXPECT_EQ(runBlurPx(runs[0], {0, 0}, 1e9, 200, 100), kMaxShadowBlurPx / 2);
+}
 
 TEST(SvgErrors, AnInvalidValueIsIgnoredWithOneWarning) {
   Expected<Drawing> d = parseSvg(svg("<g fill='red' stroke='blue' stroke-width='4'>\n"
@@ -1346,9 +1462,9 @@ void SvgGolden::matchesRsvg(AntiAliasing aa) {
     const EdgeError e = compareImages(got.image, *ref);
     std::printf("svg_mae file=%s mode=%s zoom=%gx mae=%.4f edge_pixels=%u flat_off=%.4f%% shapes=%u\n", c.file, mode,
                 zoom, e.mean, e.edgePixels, 100 * e.flatBad, got.stats.shapes);
-    const bool ok = e.mean <= kSvgTolerance && e.flatBad <= kSvgFlatTolerance && e.edgePixels > 0;
+    const bool ok = e.mean <= svgTolerance(aa) && e.flatBad <= kSvgFlatTolerance && e.edgePixels > 0;
     EXPECT_TRUE(ok) << c.file << " (" << mode << ") at " << zoom << "x: mean edge error " << e.mean << " (tolerance "
-                    << kSvgTolerance << "), flat pixels off " << e.flatBad;
+                    << svgTolerance(aa) << "), flat pixels off " << e.flatBad;
     if (!ok || std::getenv("MESHTEXT_SVG_IMAGES"))
       writeDiff(outputDir() + "/svg_" + std::string(c.file) + "_" + mode + "_" + std::to_string(int(zoom)) + "x",
                 got.image, *ref);
@@ -1365,6 +1481,9 @@ INSTANTIATE_TEST_SUITE_P(
                       SvgCase{"root-size.svg", 68, 20}, SvgCase{"use-symbol.svg", 25, 45}, SvgCase{"css.svg", 50, 70},
                       SvgCase{"dashes.svg", 50, 48}, SvgCase{"radii.svg", 60, 40}, SvgCase{"clip-paths.svg", 62, 26},
                       SvgCase{"handles.svg", 30, 14}, SvgCase{"entities.svg", 75, 75},
+                      // At 8x a card's corner over its soft shadow; the centre on a whole pixel
+                      // (librsvg composites a filter's layer as it does a group's, below).
+                      SvgCase{"blur.svg", 43.75, 34.375},
                       // The drawing's corner on a whole pixel at 8x: librsvg composites a group's
                       // layer shifted by the fractional part of its page offset with bilinear
                       // filtering, which would soften every edge of the group over two pixels.

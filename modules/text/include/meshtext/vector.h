@@ -17,6 +17,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -113,6 +114,9 @@ struct VectorShape {
   std::optional<Gradient> gradient;  // a gradient fill or stroke (else the flat colour)
   bool stroke = false;               // a stroke outline (else a fill, or a cell of a composited group)
   int line = 0;                      // line of the element in the file
+  // A Gaussian blur of the shape (filter: feGaussianBlur, blur()): its standard deviation in
+  // root user units; 0 sharp. Drawn as a run's blurSigma (appendHudArt).
+  double blur = 0;
 };
 
 // One warning of the import, as data. An invalid value: "name:12: fill: unknown colour 'grean',
@@ -177,9 +181,13 @@ struct SvgOptions {
 // naming a linearGradient or radialGradient (SVG 1.1 §13.2, SVG 2 §14.4): gradientUnits,
 // gradientTransform, spreadMethod, x1 y1 x2 y2, cx cy r fx fy fr, stops with offset, stop-color
 // and stop-opacity (attributes, `style`, sheets), href / xlink:href inheritance of attributes
-// and stops; drawn on the GPU from a paint table (VectorShape::gradient). Patterns, filters,
-// text, masks, images, markers, references to other files and CSS at-rules or other selectors
-// are reported once in warnings and skipped.
+// and stops; drawn on the GPU from a paint table (VectorShape::gradient). filter (Filter
+// Effects 1) of url(#id) naming a <filter> whose only primitive is feGaussianBlur of the
+// SourceGraphic, or blur(length): the element's shapes blurred (VectorShape::blur; unequal
+// deviations, the shapes of one filtered group and a clip around a blur approximated with a
+// warning; the filter region not applied). Patterns, other filters, text, masks, images,
+// markers, references to other files and CSS at-rules or other selectors are reported once in
+// warnings and skipped.
 //
 // Coordinates: Drawing::viewBox is the root viewport in the drawing's units. Those are the
 // root's user units when the viewBox maps into the viewport by one scale (then the box is the
@@ -205,6 +213,7 @@ struct ArtSlot {
   std::vector<std::array<float, 4>> colors;   // per shape: sRGB, straight alpha
   std::vector<uint32_t> paints;               // per shape: GpuRun::paint (0: the flat colour)
   std::vector<uint32_t> glyphlets;            // per shape (0: empty, nothing drawn)
+  std::vector<float> blurs;                   // per shape: VectorShape::blur (user units; 0 sharp)
   std::array<double, 4> viewBox{0, 0, 0, 0};  // x, y, width, height, user units (y down)
 };
 
@@ -233,6 +242,7 @@ struct ArtPaint {
 // placed by `placement` (pixels, y down); shape k gets depth `depth - k * depthStep` (later
 // shapes nearer, so they blend over earlier ones). Colours: straight sRGB times the tint,
 // alpha times the opacity, made premultiplied, linear when `linearColor` (sRGB targets).
+// A blurred shape's run gets blurSigma = its blur times placement.scale (runBlurPx).
 void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, const ArtPaint& paint, bool linearColor,
                   uint32_t width, uint32_t height, float depth, float depthStep,
                   std::vector<gpu::GpuCharacter>& characters, std::vector<gpu::GpuRun>& runs);
@@ -244,6 +254,17 @@ inline void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, floa
   paint.opacity = opacity;
   appendHudArt(art, placement, paint, linearColor, width, height, depth, depthStep, characters, runs);
 }
+
+// A blur of `sigma` run units as GpuRun::blurSigma (pixels of a width x height target):
+// sigma times the run's scale at run point `at` (the square root of the area scale of
+// run.transform there, through the perspective divide), at most kMaxShadowBlurPx / 2; 0 where
+// the point is behind the eye or sigma is not above 0.
+float runBlurPx(const gpu::GpuRun& run, gpu::vec2 at, double sigma, uint32_t width, uint32_t height);
+// Sets blurSigma of the runs of `art` that appendHudArt made (`runs`, one per non-empty
+// shape, in order) from the shapes' blurs, each at the centre of its shape (`tables`' entry
+// bounds), after their transforms are final (world art under perspective).
+void blurArtRuns(const ArtSlot& art, const GlyphTables& tables, std::span<gpu::GpuRun> runs, uint32_t width,
+                 uint32_t height);
 
 // ---- Components (system/text_system.cpp) ----------------------------------------------------
 // ArtId, the handle of a drawing, is declared in meshtext/rich_text.h (spans name icons by it).

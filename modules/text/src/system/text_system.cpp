@@ -248,6 +248,10 @@ void snapPens(TextSystem& sys, const TextLayout& layout, size_t first, uint32_t 
 void noteBlur(TextSystem& sys, const TextEffects& fx) {
   if (hasShadow(fx) && fx.shadowBlurPx > 0) sys.gpu.analytic = true;
 }
+// So does a drawing with blurred shapes (an SVG filter's Gaussian blur).
+void noteBlur(TextSystem& sys, const ArtSlot& art) {
+  if (std::any_of(art.blurs.begin(), art.blurs.end(), [](float b) { return b > 0; })) sys.gpu.analytic = true;
+}
 
 void TextSystemDeleter::operator()(TextSystem* system) const { delete system; }
 
@@ -622,6 +626,7 @@ void emitWorldArt(TextSystem& sys, const TextFrameItems& items, uint32_t index, 
   double ax, ay;
   artAnchor(art, a.anchor, ax, ay);
   const glm::mat4 model = planeToWorld(p, right, up, s, ax, ay);
+  noteBlur(sys, art);
   const size_t first = sys.runs.size(), firstCharacter = sys.characters.size();
   const DepthSlices& d = sys.depth;
   ArtPaint paint;
@@ -635,7 +640,9 @@ void emitWorldArt(TextSystem& sys, const TextFrameItems& items, uint32_t index, 
                         (a.depthTested ? MT_RUN_DEPTH_FROM_TRANSFORM : 0u);
   }
   placeWorldArt(sys.depth, vb.viewProj * model, std::span(sys.runs).subspan(first));
-  if (sys.views.size() > 1) sys.artSources.push_back({uint32_t(first), uint32_t(sys.runs.size() - first), model});
+  blurArtRuns(art, sys.tables, std::span(sys.runs).subspan(first), view.width, view.height);
+  if (sys.views.size() > 1)
+    sys.artSources.push_back({uint32_t(first), uint32_t(sys.runs.size() - first), model, a.art.index});
   sys.stats.shapes += uint32_t(sys.runs.size() - first);
   sys.stats.glyphlets += artGlyphlets(art);
   noteDrawn(sys, TextComponent::VectorArt3D, sys.items[int(TextComponent::VectorArt3D)].frameSlots[index],
@@ -701,6 +708,7 @@ void emitHudArt(TextSystem& sys, const TextView& view, uint32_t slot, const ArtI
   paint.opacity = a.opacity;
   std::copy(a.tint, a.tint + 4, paint.tint);
   paint.clipPx = a.clipPx;
+  noteBlur(sys, art);
   const size_t before = sys.runs.size(), firstCharacter = sys.characters.size();
   appendHudArt(art, placement, paint, sys.linearColor, view.width, view.height, slices.depth(slice), slices.step(),
                sys.characters, sys.runs);

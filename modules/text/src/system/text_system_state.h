@@ -346,6 +346,7 @@ struct LabelSource {
 struct ArtSource {
   uint32_t firstRun, runCount;
   glm::mat4 model;  // run space -> world
+  uint32_t art;     // its ArtId's index (blurred shapes: blurArtRuns per view)
 };
 
 // What every world run needs of a view: the view-projection and the camera's axes.

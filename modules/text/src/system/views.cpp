@@ -87,8 +87,11 @@ void placeLaterViews(TextSystem& sys, const TextFrameItems& items) {
                              : richPassRun(sys, base, sys.labelRich[source.rich], label.effects, label.color, pose.fade,
                                            source.layerStep, sys.depth.nearer(sys.depth.bias / 4));
     }
-    for (const ArtSource& source : sys.artSources)
-      placeWorldArt(sys.depth, vb.viewProj * source.model, std::span(runs).subspan(source.firstRun, source.runCount));
+    for (const ArtSource& source : sys.artSources) {
+      const std::span<gpu::GpuRun> artRuns = std::span(runs).subspan(source.firstRun, source.runCount);
+      placeWorldArt(sys.depth, vb.viewProj * source.model, artRuns);
+      blurArtRuns(sys.arts[source.art], sys.tables, artRuns, sys.views[v].width, sys.views[v].height);
+    }
     const glm::mat4 remap = pixelRemap(sys.views[0], sys.views[v]);
     for (size_t r = sys.firstHudRun; r < runs.size(); ++r) remapRun(runs[r], remap);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meshtext/text_effects.h"
 #include "meshtext/vector.h"
 #include "vector/svg.h"
 
@@ -34,6 +35,7 @@ ArtSlot addDrawing(GlyphTables& tables, const Drawing& drawing, const std::strin
       meshes.push_back(buildGlyphlets(*mesh));
     }
     art.colors.push_back({shape.color[0], shape.color[1], shape.color[2], shape.color[3]});
+    art.blurs.push_back(float(shape.blur));
     uint32_t paint = 0;
     if (shape.gradient) {
       const gpu::GpuPaint p = svg::gradientPaint(*shape.gradient, stops);  // fills `stops`
@@ -70,6 +72,34 @@ void appendHudArt(const ArtSlot& art, const ArtPlacement& placement, const ArtPa
                           depth - float(k) * depthStep));
     paintRun(runs.back(), art.paints[k], linearColor);
     clipRun(runs.back(), paint.clipPx);
+    if (k < art.blurs.size() && art.blurs[k] > 0)
+      runs.back().blurSigma = std::min(float(art.blurs[k] * placement.scale), kMaxShadowBlurPx / 2);
+  }
+}
+
+float runBlurPx(const gpu::GpuRun& run, gpu::vec2 at, double sigma, uint32_t width, uint32_t height) {
+  if (!(sigma > 0)) return 0;
+  const float* m = run.transform.m;  // column-major: clip = m * (x, y, 0, 1)
+  const double x = at.x, y = at.y;
+  const double cx = m[0] * x + m[4] * y + m[12], cy = m[1] * x + m[5] * y + m[13], w = m[3] * x + m[7] * y + m[15];
+  if (!(w > 1e-12)) return 0;
+  // d(ndc)/du = (d(clip.xy)/du w - clip.xy dw/du) / w^2 for u = x, y; pixels are ndc * size / 2.
+  const double jx0 = (m[0] * w - cx * m[3]) / (w * w), jy0 = (m[1] * w - cy * m[3]) / (w * w);
+  const double jx1 = (m[4] * w - cx * m[7]) / (w * w), jy1 = (m[5] * w - cy * m[7]) / (w * w);
+  const double area = std::abs(jx0 * jy1 - jx1 * jy0) * 0.25 * double(width) * double(height);
+  const double px = sigma * std::sqrt(area);
+  return std::isfinite(px) ? float(std::min(px, double(kMaxShadowBlurPx / 2))) : 0.0f;
+}
+
+void blurArtRuns(const ArtSlot& art, const GlyphTables& tables, std::span<gpu::GpuRun> runs, uint32_t width,
+                 uint32_t height) {
+  size_t r = 0;
+  for (uint32_t k = 0; k < art.colors.size() && r < runs.size(); ++k) {
+    if (art.glyphlets[k] == 0) continue;
+    gpu::GpuRun& run = runs[r++];
+    if (k >= art.blurs.size() || !(art.blurs[k] > 0)) continue;
+    const gpu::vec4& b = tables.entries[art.base + k].bounds;  // user units, y up: the run's space
+    run.blurSigma = runBlurPx(run, {0.5f * (b.x + b.z), 0.5f * (b.y + b.w)}, art.blurs[k], width, height);
   }
 }
 

@@ -406,11 +406,8 @@ void applyStyle(Importer& im, const Declarations& d, const Style& parent, Style&
   s.strokeStyle.join = LineJoin(join);
   s.strokeStyle.cap = LineCap(cap);
   s.visible = visible == 0;
-  const std::pair<const char*, const char*> unsupported[] = {{"filter", "filters"},
-                                                             {"mask", "masks"},
-                                                             {"marker-start", "markers"},
-                                                             {"marker-mid", "markers"},
-                                                             {"marker-end", "markers"}};
+  const std::pair<const char*, const char*> unsupported[] = {
+      {"mask", "masks"}, {"marker-start", "markers"}, {"marker-mid", "markers"}, {"marker-end", "markers"}};
   for (const auto& [property, feature] : unsupported)
     if (const char* v = d.get(property); v && !svg::equalsIgnoringCase(svg::trim(v), "none"))
       im.unsupported(line, property, feature);
@@ -1066,6 +1063,28 @@ Style elementStyle(Importer& im, const Declarations& d, const Style& parent) {
 
 // ---- clip paths (CSS Masking 1 §6, SVG 1.1 §14.3) and group opacity (SVG 1.1 §14.5) ----------
 
+// The element of this file that `url` (url(#id), the id maybe quoted) names, where it is a
+// <tag>; else nullptr, reported: a reference to another file as unsupported, one to no
+// element or to another kind as invalid ("..., <ignored>").
+const tinyxml2::XMLElement* urlTarget(Importer& im, int line, std::string_view attribute, std::string_view url,
+                                      std::string_view tag, const std::string& ignored) {
+  std::string_view ref = svg::trim(url.substr(4, url.size() - 5));
+  if (ref.size() >= 2 && (ref[0] == '"' || ref[0] == '\'') && ref.back() == ref[0])
+    ref = svg::trim(ref.substr(1, ref.size() - 2));
+  if (ref.empty() || ref[0] != '#') {
+    im.unsupported(line, attribute, "references to other files");
+    return nullptr;
+  }
+  const auto it = im.ids.find(std::string(ref.substr(1)));
+  if (it == im.ids.end() || localName(it->second->Name()) != tag) {
+    im.invalid(line, attribute,
+               "'" + std::string(ref) + "' " +
+                   (it == im.ids.end() ? "names no element" : "is not a <" + std::string(tag) + ">") + ", " + ignored);
+    return nullptr;
+  }
+  return it->second;
+}
+
 // clip-path="url(#id)" of a <clipPath> of this file.
 struct ClipRef {
   const tinyxml2::XMLElement* el = nullptr;
@@ -1086,26 +1105,14 @@ std::optional<ClipRef> clipReference(Importer& im, const Declarations& d) {
     im.unsupported(line, "clip-path", "clip-path shapes (only url(#id) is read)");
     return std::nullopt;
   }
-  ref = svg::trim(ref.substr(4, ref.size() - 5));
-  if (ref.size() >= 2 && (ref[0] == '"' || ref[0] == '\'') && ref.back() == ref[0])
-    ref = svg::trim(ref.substr(1, ref.size() - 2));
-  if (ref.empty() || ref[0] != '#') {
-    im.unsupported(line, "clip-path", "references to other files");
-    return std::nullopt;
-  }
-  const auto it = im.ids.find(std::string(ref.substr(1)));
-  if (it == im.ids.end() || localName(it->second->Name()) != "clipPath") {
-    im.invalid(line, "clip-path",
-               "'" + std::string(ref) + "' " + (it == im.ids.end() ? "names no element" : "is not a <clipPath>") +
-                   ", not clipped");
-    return std::nullopt;
-  }
-  ClipRef out{it->second, false, line};
-  if (const char* units = it->second->Attribute("clipPathUnits")) {
+  const tinyxml2::XMLElement* el = urlTarget(im, line, "clip-path", ref, "clipPath", "not clipped");
+  if (!el) return std::nullopt;
+  ClipRef out{el, false, line};
+  if (const char* units = el->Attribute("clipPathUnits")) {
     const std::string_view u = svg::trim(units);
     out.boundingBox = u == "objectBoundingBox";
-    if (!out.boundingBox && u != "userSpaceOnUse" && !im.clipsEvaluated.count(it->second))
-      im.invalid(attributeLine(it->second, "clipPathUnits"), "clipPathUnits",
+    if (!out.boundingBox && u != "userSpaceOnUse" && !im.clipsEvaluated.count(el))
+      im.invalid(attributeLine(el, "clipPathUnits"), "clipPathUnits",
                  "unknown value '" + std::string(u) + "', userSpaceOnUse used");
   }
   return out;
@@ -1121,6 +1128,120 @@ detail::Box localBox(const std::vector<Outline>& outlines, size_t first, const A
     b = {std::min(b.x0, g.x0), std::min(b.y0, g.y0), std::max(b.x1, g.x1), std::max(b.y1, g.y1)};
   }
   return b;
+}
+
+// ---- filter: Gaussian blurs ---------------------------------------------------------------
+
+// A filter this importer draws: one Gaussian blur of the element (Filter Effects 1 §9.16
+// feGaussianBlur of SourceGraphic, the only primitive of a <filter>; or the CSS function
+// blur(length), §7.1), standard deviations in the element's user space (or fractions of its
+// bounding box: primitiveUnits="objectBoundingBox").
+struct Blur {
+  double sx = 0, sy = 0;
+  bool boundingBox = false;
+  int line = 0;  // of the filter declaration
+};
+
+bool anyBlurred(const std::vector<VectorShape>& shapes, size_t first) {
+  return std::any_of(shapes.begin() + std::ptrdiff_t(first), shapes.end(),
+                     [](const VectorShape& sh) { return sh.blur > 0; });
+}
+
+// The blur of a <filter>: its one primitive, an feGaussianBlur of SourceGraphic. Anything else
+// is reported once and nullopt returned (the element is drawn unfiltered).
+std::optional<Blur> filterElementBlur(Importer& im, const tinyxml2::XMLElement* f, int line) {
+  std::vector<const tinyxml2::XMLElement*> primitives;
+  std::string names;
+  for (const tinyxml2::XMLElement* p = f->FirstChildElement(); p; p = p->NextSiblingElement()) {
+    const std::string_view t = localName(p->Name());
+    if (t.substr(0, 2) != "fe") continue;  // <desc>, <title>, foreign elements
+    primitives.push_back(p);
+    if (names.find(std::string(t)) == std::string::npos) names += (names.empty() ? "" : ", ") + std::string(t);
+  }
+  const char* in = primitives.size() == 1 ? primitives[0]->Attribute("in") : nullptr;
+  const bool blur = primitives.size() == 1 && localName(primitives[0]->Name()) == "feGaussianBlur";
+  if (blur && in && svg::trim(in) != "SourceGraphic") names += " of " + std::string(svg::trim(in));
+  if (!blur || (in && svg::trim(in) != "SourceGraphic")) {
+    im.unsupported(line, "filter",
+                   "filters other than one feGaussianBlur of the SourceGraphic (" + (names.empty() ? "none" : names) +
+                       ")");
+    return std::nullopt;
+  }
+  Blur b{0, 0, false, line};
+  if (const char* u = f->Attribute("primitiveUnits")) b.boundingBox = svg::trim(u) == "objectBoundingBox";
+  const char* sd = primitives[0]->Attribute("stdDeviation");
+  std::vector<double> v;
+  if (sd &&
+      (!svg::parseNumberList(sd, v) || v.empty() || v.size() > 2 || !std::isfinite(v[0]) || !std::isfinite(v.back()))) {
+    im.invalid(attributeLine(primitives[0], "stdDeviation"), "stdDeviation",
+               "expected one or two numbers, got '" + std::string(sd) + "', not blurred");
+    return std::nullopt;
+  }
+  if (v.empty()) return std::nullopt;  // initial value 0: the blur is disabled (§9.16)
+  b.sx = v[0], b.sy = v.back();
+  return b;
+}
+
+// The element's filter (Filter Effects 1 §5.2): none; url(#id) of a <filter> whose only
+// primitive is a Gaussian blur; blur(length). A reference to nothing or to another element
+// is ignored with a warning (the element drawn unfiltered, as §5.2 says); other filters are
+// reported as unsupported. A blur of 0 (or less, §9.16: disabled) is none.
+std::optional<Blur> filterBlur(Importer& im, const Declarations& d) {
+  std::string value;
+  int line = d.el->GetLineNum();
+  d.each("filter", [&](std::string_view v, int at) { value = v, line = at; });
+  std::string_view v = svg::trim(value);
+  if (v.empty() || svg::equalsIgnoringCase(v, "none")) return std::nullopt;
+  std::optional<Blur> out;
+  if (svg::equalsIgnoringCase(v.substr(0, 5), "blur(") && v.back() == ')') {
+    const std::string_view arg = svg::trim(v.substr(5, v.size() - 6));
+    double sigma = 0;
+    std::string why;
+    if (!arg.empty() && !parseLengthValue(im, arg, 16, Axis::X, true, sigma, why)) {
+      im.invalid(line, "filter", "blur(): " + why + ", not blurred");
+      return std::nullopt;
+    }
+    out = Blur{sigma, sigma, false, line};
+  } else if (svg::equalsIgnoringCase(v.substr(0, 4), "url(") && v.back() == ')') {
+    const tinyxml2::XMLElement* el = urlTarget(im, line, "filter", v, "filter", "not filtered");
+    if (!el) return std::nullopt;
+    out = filterElementBlur(im, el, line);
+  } else {
+    im.unsupported(line, "filter", "filter functions other than blur()");
+    return std::nullopt;
+  }
+  if (out && !(out->sx > 0 && out->sy > 0)) return std::nullopt;
+  return out;
+}
+
+// The element's shapes [first, end) blurred: standard deviations in its user space (`s.ctm`
+// to root units: times the square root of the map's area scale), composed with a blur they
+// already have (Gaussians convolve: the variances add). One standard deviation per shape: where
+// x and y differ, or the map stretches one way more, their geometric mean, with a warning. An
+// element of several overlapping shapes (a group, a fill with its stroke) has each blurred on
+// its own, with a warning (not the blur of their composite).
+void applyBlur(Importer& im, const Blur& b, const Style& s, size_t first) {
+  std::vector<VectorShape>& shapes = im.drawing.shapes;
+  if (shapes.size() == first) return;
+  double sx = b.sx, sy = b.sy;
+  if (b.boundingBox) {
+    std::vector<Outline> outlines;
+    for (size_t k = first; k < shapes.size(); ++k) outlines.push_back(shapes[k].outline);
+    const detail::Box box = localBox(outlines, 0, s.ctm);
+    sx *= std::max(box.x1 - box.x0, 0.0), sy *= std::max(box.y1 - box.y0, 0.0);
+  }
+  const double area = std::abs(s.ctm.a * s.ctm.d - s.ctm.b * s.ctm.c), stretch = svg::maxScale(s.ctm);
+  const double sigma = std::sqrt(sx * sy * area);
+  if (!(sigma > 0) || !std::isfinite(sigma)) return;
+  if (std::abs(sx - sy) > 0.05 * std::max(sx, sy) || stretch * stretch > 1.05 * area)
+    im.approximated(b.line, "filter", "anisotropic blur",
+                    "a blur stretched more one way than the other drawn with one standard deviation (their "
+                    "geometric mean)");
+  if (shapes.size() - first > 1 && shapesOverlap(shapes, first))
+    im.approximated(b.line, "filter", "blur of overlapping shapes",
+                    "overlapping shapes under one filter are blurred each on its own, not as one image");
+  for (size_t k = first; k < shapes.size(); ++k)
+    shapes[k].blur = std::sqrt(shapes[k].blur * shapes[k].blur + sigma * sigma);
 }
 
 Expected<Outline> clipRegion(Importer& im, const ClipRef& ref, const Affine& ctm, const detail::Box& box);
@@ -1210,6 +1331,8 @@ void applyClip(Importer& im, const ClipRef& ref, const Style& s, size_t geometry
   }
   std::vector<VectorShape>& shapes = im.drawing.shapes;
   if (shapes.size() == first) return;
+  if (anyBlurred(shapes, first))
+    im.approximated(ref.line, "clip-path", "clip of a blur", "a blurred shape is cut before its blur, not after");
   Expected<Outline> clip = clipRegion(im, ref, s.ctm, box);
   if (!clip) {
     im.invalid(ref.line, "clip-path", clip.error() + ", not clipped");
@@ -1352,7 +1475,8 @@ void groupOpacity(Importer& im, size_t first, const Style& s, int line) {
   size_t segments = 0;
   for (size_t k = first; k < shapes.size(); ++k)
     for (const Contour& c : shapes[k].outline.contours) segments += c.segments.size();
-  Expected<std::vector<Cell>> cells = shapes.size() - first > kMaxComposited
+  Expected<std::vector<Cell>> cells = anyBlurred(shapes, first) ? Error{"blurred shapes"}
+                                      : shapes.size() - first > kMaxComposited
                                           ? Error{"more than " + std::to_string(kMaxComposited) + " shapes"}
                                       : segments > kMaxSegments
                                           ? Error{"more than " + std::to_string(kMaxSegments) + " segments"}
@@ -1395,8 +1519,8 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
     }
     return;  // definitions are only drawn when referenced
   }
-  if ((tag == "symbol" && !use) || tag == "clipPath" || isGradient(tag))
-    return;  // drawn only through <use>, clip-path, a paint
+  if ((tag == "symbol" && !use) || tag == "clipPath" || tag == "filter" || isGradient(tag))
+    return;  // drawn only through <use>, clip-path, filter, a paint
   if (!isShape(tag) && !isContainer(tag)) {
     im.unsupported(c->GetLineNum(), "", unsupportedElement(tag));
     return;
@@ -1411,6 +1535,7 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
   if (displayNone(d)) return;
   const Style s = elementStyle(im, d, parent);
   const std::optional<ClipRef> clip = clipReference(im, d);
+  const std::optional<Blur> blur = filterBlur(im, d);
   const size_t geometryFirst = im.geometry.size(), before = im.drawing.shapes.size();
   if (clip && clip->boundingBox) ++im.boxesWanted;
   if (isContainer(tag)) {
@@ -1425,6 +1550,7 @@ void element(Importer& im, const tinyxml2::XMLElement* c, const Style& parent, c
     shapePath(im, c, tag, s, im.drawing.tolerance / scale, path);
     addShapes(im, s, path, c->GetLineNum());
   }
+  if (blur) applyBlur(im, *blur, s, before);  // SVG 2 §"Rendering order": filter, clip, opacity
   if (clip) applyClip(im, *clip, s, geometryFirst, before);
   groupOpacity(im, before, s, c->GetLineNum());
 }
