@@ -60,13 +60,21 @@ LengthTable measure(const Segment& s, double tolerance) {
   // n chords of a curve of length L and curvature ~1/L are short by about L / n^2.
   const int n = degree == 1 ? 1 : std::clamp(int(std::ceil(std::sqrt(hull / std::max(tolerance, 1e-12)))), 8, 1024);
   t.at.resize(size_t(n) + 1);
-  Vec2 prev = s.p[0];
+  // Measured from the start point: far from the origin (a coordinate of 1e92 and a radius of
+  // 16) the curve's points round by more than the curve is long, and those chords once made
+  // a length of 1e77, millions of dashes, for a path the dash count check had let through.
+  Segment local = s;
+  for (int k = 0; k <= degree; ++k) local.p[k] = s.p[k] - s.p[0];
+  Vec2 prev{0, 0};
   t.at[0] = 0;
   for (int k = 1; k <= n; ++k) {
-    const Vec2 p = segmentAt(s, double(k) / n);
+    const Vec2 p = segmentAt(local, double(k) / n);
     t.at[size_t(k)] = t.at[size_t(k) - 1] + length(p - prev);
     prev = p;
   }
+  // The arc is never longer than its control polygon (what the dash count check bounds).
+  if (const double total = t.total(); total > hull)
+    for (double& a : t.at) a *= hull / total;
   return t;
 }
 
